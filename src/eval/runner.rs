@@ -1,0 +1,272 @@
+//! Paths x episodes x policies, in parallel, on shared channel realisations.
+//!
+//! The pipeline, in order:
+//! 1. generate the ten plans from `flight_seed` and sample the selected ones at the step;
+//! 2. build one [`Channel`] per world (`world_seed .. world_seed + worlds`);
+//! 3. evaluate each world along each path once ([`Channel::world_along`]) and the model's
+//!    prediction along it (the planner's and MOP's only radio knowledge);
+//! 4. for every (world, path, episode), draw the flight from `(seed, path, episode, 0)` and run
+//!    every policy variant on that same realisation;
+//! 5. reduce in task order, so the numbers do not depend on the thread count.
+
+use std::sync::Arc;
+
+use anyhow::{Context, Result, bail};
+use rayon::prelude::*;
+
+use crate::flight::{self, FlightPlan};
+use crate::policy::{self, CellId, EpisodeContext};
+use crate::radio::{Channel, PathWorld, Position, Series};
+use crate::scenario::{HandoverParams, Scenario};
+use crate::sim::{self, Kpis};
+
+/// What to evaluate.
+#[derive(Debug, Clone)]
+pub struct EvalOptions {
+    /// The scenario (threshold and preset already applied).
+    pub scenario: Scenario,
+    /// First world seed.
+    pub world_seed: u64,
+    /// Number of worlds, `world_seed .. world_seed + worlds`.
+    pub worlds: u64,
+    /// Seed of the flight-plan generator.
+    pub flight_seed: u64,
+    /// Seed of the per-flight randomness.
+    pub seed: u64,
+    /// Path indices to fly.
+    pub paths: Vec<usize>,
+    /// Episodes per path and world.
+    pub episodes: usize,
+    /// Policies of the main table, by name.
+    pub policies: Vec<String>,
+    /// SINR thresholds to sweep (outage vs threshold), dB.
+    pub sweep_threshold_db: Vec<f64>,
+    /// Greedy margins to sweep (frontier), dB.
+    pub sweep_margin_db: Vec<f64>,
+    /// A3 time-to-trigger values to sweep (frontier), ms.
+    pub sweep_ttt_ms: Vec<f64>,
+    /// Path whose first episode in the first world is recorded for plots.
+    pub plot_path: Option<usize>,
+}
+
+/// Which part of the report a variant feeds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Group {
+    /// The main table.
+    Main,
+    /// The outage-vs-threshold sweep at this threshold.
+    Threshold(f64),
+    /// A frontier family: parameter name and value.
+    Frontier(&'static str, f64),
+}
+
+/// One policy variant run on every realisation.
+#[derive(Debug, Clone)]
+pub struct Variant {
+    /// Policy name.
+    pub policy: String,
+    /// Its parameters.
+    pub params: HandoverParams,
+    /// Where its numbers go.
+    pub group: Group,
+}
+
+/// One recorded episode, for plots.
+#[derive(Debug, Clone)]
+pub struct Recorded {
+    /// Path index.
+    pub path: usize,
+    /// Sampled positions.
+    pub positions: Arc<[Position]>,
+    /// True SINR, dB.
+    pub true_sinr_db: Series,
+    /// Reported SINR, dB.
+    pub reported_sinr_db: Series,
+    /// Serving cell per step, for each main-table policy (in `policies` order).
+    pub serving: Vec<(String, Vec<CellId>)>,
+}
+
+/// The raw outcome: KPIs per variant per task.
+#[derive(Debug, Clone)]
+pub struct EvalRun {
+    /// The options evaluated.
+    pub options: EvalOptions,
+    /// The plans (all ten, whatever was selected).
+    pub plans: Vec<FlightPlan>,
+    /// The variants, in order.
+    pub variants: Vec<Variant>,
+    /// `(world index, path)` of each task, in task order.
+    pub tasks: Vec<(u64, usize)>,
+    /// `kpis[task][variant]`.
+    pub kpis: Vec<Vec<Kpis>>,
+    /// The recorded episode, if any.
+    pub recorded: Option<Recorded>,
+}
+
+/// The variants for `options`: main policies, then the threshold sweep, then the frontiers.
+pub fn variants(o: &EvalOptions) -> Result<Vec<Variant>> {
+    let base = o.scenario.handover_params();
+    let mut out = Vec::new();
+    for p in &o.policies {
+        policy::build(p, &base)?;
+        out.push(Variant {
+            policy: p.clone(),
+            params: base.clone(),
+            group: Group::Main,
+        });
+    }
+    for &th in &o.sweep_threshold_db {
+        for p in &o.policies {
+            let mut params = base.clone();
+            params.sinr_threshold_db = th;
+            out.push(Variant {
+                policy: p.clone(),
+                params,
+                group: Group::Threshold(th),
+            });
+        }
+    }
+    for &m in &o.sweep_margin_db {
+        let mut params = base.clone();
+        params.margin_db = m;
+        out.push(Variant {
+            policy: "greedy".into(),
+            params,
+            group: Group::Frontier("margin_db", m),
+        });
+    }
+    for &ms in &o.sweep_ttt_ms {
+        let mut params = base.clone();
+        params.ttt_s = ms / 1000.0;
+        out.push(Variant {
+            policy: "a3".into(),
+            params,
+            group: Group::Frontier("ttt_ms", ms),
+        });
+    }
+    Ok(out)
+}
+
+/// One path prepared in one world.
+struct Prepared {
+    positions: Arc<[Position]>,
+    world: PathWorld,
+    predicted: Arc<Series>,
+}
+
+/// Runs the evaluation; `progress` is called with the number of tasks finished each time one
+/// finishes (the total is `worlds * paths * episodes`).
+pub fn run(options: &EvalOptions, progress: &(dyn Fn(u64) + Sync)) -> Result<EvalRun> {
+    let o = options;
+    if o.episodes == 0 || o.worlds == 0 || o.paths.is_empty() {
+        bail!("nothing to evaluate: episodes, worlds and paths must all be at least 1");
+    }
+    let plans = flight::generate(&o.scenario, o.flight_seed);
+    for &p in &o.paths {
+        if p >= plans.len() {
+            bail!(
+                "--paths: path {p} does not exist (paths are 0..{})",
+                plans.len() - 1
+            );
+        }
+    }
+    let variants = variants(o)?;
+    let step_s = o.scenario.uav.step_s;
+    let sampled: Vec<Arc<[Position]>> = o
+        .paths
+        .iter()
+        .map(|&p| plans[p].sample(step_s).into())
+        .collect();
+
+    let channels: Vec<Channel> = (0..o.worlds)
+        .into_par_iter()
+        .map(|w| Channel::new(&o.scenario, o.world_seed + w))
+        .collect();
+    let pairs: Vec<(usize, usize)> = (0..o.worlds as usize)
+        .flat_map(|w| (0..o.paths.len()).map(move |p| (w, p)))
+        .collect();
+    let prepared: Vec<Prepared> = pairs
+        .par_iter()
+        .map(|&(w, p)| {
+            let world = channels[w].world_along(&sampled[p]);
+            let predicted = Arc::new(channels[w].expected_sinr(&world));
+            Prepared {
+                positions: sampled[p].clone(),
+                world,
+                predicted,
+            }
+        })
+        .collect();
+
+    let tasks: Vec<(usize, usize)> = (0..pairs.len())
+        .flat_map(|pair| (0..o.episodes).map(move |e| (pair, e)))
+        .collect();
+    let done = std::sync::atomic::AtomicU64::new(0);
+    let results: Vec<Result<(Vec<Kpis>, Option<Recorded>)>> = tasks
+        .par_iter()
+        .map(|&(pair, episode)| {
+            let (w, p) = pairs[pair];
+            let path_id = o.paths[p];
+            let prep = &prepared[pair];
+            let real = channels[w].realise(
+                &prep.world,
+                &prep.positions,
+                [o.seed, path_id as u64, episode as u64, 0],
+            );
+            let record = episode == 0 && w == 0 && o.plot_path == Some(path_id);
+            let truth = Arc::new(real.true_sinr_db);
+            let mut kpis = Vec::with_capacity(variants.len());
+            let mut serving = Vec::new();
+            for v in &variants {
+                let mut pol = policy::build(&v.policy, &v.params)?;
+                let ctx = EpisodeContext {
+                    n_cells: channels[w].n_cells(),
+                    params: v.params.clone(),
+                    plan: prep.positions.clone(),
+                    predicted_sinr_db: prep.predicted.clone(),
+                    realised_sinr_db: pol.needs_future().then(|| truth.clone()),
+                };
+                let rec = record && v.group == Group::Main;
+                let out = sim::run(pol.as_mut(), &ctx, &truth, &real.reported_sinr_db, rec)
+                    .with_context(|| {
+                        format!("path {path_id}, episode {episode}, policy {}", v.policy)
+                    })?;
+                if let Some(s) = out.serving {
+                    serving.push((v.policy.clone(), s));
+                }
+                kpis.push(out.kpis);
+            }
+            let recorded = record.then(|| Recorded {
+                path: path_id,
+                positions: prep.positions.clone(),
+                true_sinr_db: (*truth).clone(),
+                reported_sinr_db: real.reported_sinr_db.clone(),
+                serving,
+            });
+            progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
+            Ok((kpis, recorded))
+        })
+        .collect();
+
+    let mut kpis = Vec::with_capacity(results.len());
+    let mut recorded = None;
+    for r in results {
+        let (k, rec) = r?;
+        kpis.push(k);
+        if rec.is_some() {
+            recorded = rec;
+        }
+    }
+    let tasks = tasks
+        .iter()
+        .map(|&(pair, _)| (pairs[pair].0 as u64, o.paths[pairs[pair].1]))
+        .collect();
+    Ok(EvalRun {
+        options: o.clone(),
+        plans,
+        variants,
+        tasks,
+        kpis,
+        recorded,
+    })
+}

@@ -1,0 +1,28 @@
+//! # uav-handover
+//!
+//! An O-RAN Near-RT RIC xApp, and its offline toolkit, for proactive handover management of
+//! UAVs flying pre-filed flight plans (Qazzaz et al., "xApp Empowered Resource Management for
+//! Non-Terrestrial Users in 5G O-RAN Networks").
+//!
+//! ## Layout
+//!
+//! A pure core that knows nothing of networks or files, and a shell around it that does the I/O.
+//! Data flows one way: scenario -> channel + flight plan -> episode -> policy -> KPIs -> reports.
+//!
+//! - [`scenario`]: one typed configuration (network, radio, flights, thresholds, seeds).
+//! - [`rng`]: named random streams derived from seeds and indices.
+//! - [`radio`]: the 3GPP aerial channel (pure).
+//! - [`flight`]: 4-D flight plans, the mission generator, WGS84 <-> local frame (pure).
+//! - [`policy`]: the handover schemes behind one trait (pure).
+//! - [`sim`]: one UAV, one path, one policy; the KPIs (pure).
+//! - [`eval`]: the evaluator: paths x episodes x policies in parallel, tables, JSON, plots.
+//! - [`plot`]: PNG rendering helpers shared by the evaluator and the CLI.
+
+pub mod eval;
+pub mod flight;
+pub mod plot;
+pub mod policy;
+pub mod radio;
+pub mod rng;
+pub mod scenario;
+pub mod sim;

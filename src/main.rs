@@ -1,0 +1,410 @@
+//! `uav-handover`: the command-line entry point. Parses arguments, loads the scenario, calls the
+//! library, writes files. No simulation logic lives here.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use uav_handover::eval::{self, EvalOptions, Report};
+use uav_handover::flight::{self, geojson};
+use uav_handover::plot;
+use uav_handover::policy;
+use uav_handover::scenario::{Preset, Scenario};
+
+/// Proactive UAV handover management for O-RAN: the offline simulator, baselines and evaluator.
+#[derive(Parser, Debug)]
+#[command(name = "uav-handover", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Evaluate handover policies over paths x episodes (the paper's "Performance Summary").
+    Evaluate(EvaluateArgs),
+    /// Write the generated flight plans as JSON and GeoJSON, and a PNG map.
+    Paths(PathsArgs),
+}
+
+/// Scenario selection shared by the subcommands.
+#[derive(Args, Debug, Clone)]
+struct ScenarioArgs {
+    /// Scenario TOML overriding the embedded `config/default.toml` key by key.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// Channel preset: paper (deterministic, the paper's equations), 3gpp-umi (default) or
+    /// 3gpp-uma.
+    #[arg(long)]
+    preset: Option<Preset>,
+    /// Seed of the flight-plan generator.
+    #[arg(long, default_value_t = 0)]
+    flight_seed: u64,
+}
+
+impl ScenarioArgs {
+    fn load(&self) -> Result<Scenario> {
+        let mut s = match &self.scenario {
+            Some(p) => Scenario::load(p)?,
+            None => Scenario::default_scenario(),
+        };
+        if let Some(p) = self.preset {
+            s.radio.preset = p;
+        }
+        Ok(s)
+    }
+}
+
+#[derive(Args, Debug)]
+struct EvaluateArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// First world seed (the city); default: the scenario's `seeds.world_seed`.
+    #[arg(long)]
+    world_seed: Option<u64>,
+    /// Number of worlds to average over: world_seed .. world_seed + N - 1.
+    #[arg(long, default_value_t = 1)]
+    worlds: u64,
+    /// Per-flight seed; default: the scenario's `seeds.seed`.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Paths to fly: `all`, a list `8,9`, a range `0-7`, or a mix `0-3,8`.
+    #[arg(long, default_value = "all")]
+    paths: String,
+    /// Episodes per path and world.
+    #[arg(long, default_value_t = 500)]
+    episodes: usize,
+    /// Policies, comma separated (greedy, a3, mop, planner, oracle).
+    #[arg(
+        long,
+        default_value = "greedy,a3,mop,planner,oracle",
+        value_delimiter = ','
+    )]
+    policies: Vec<String>,
+    /// Outage threshold in dB; default: the scenario's `handover.sinr_threshold_db`.
+    #[arg(long, allow_hyphen_values = true)]
+    sinr_threshold: Option<f64>,
+    /// Sweep the outage threshold, `FROM:TO:STEP` in dB (e.g. -10:5:1).
+    #[arg(long, allow_hyphen_values = true, value_name = "FROM:TO:STEP")]
+    sweep_threshold: Option<String>,
+    /// Sweep the greedy margin, `FROM:TO:STEP` in dB (e.g. 0:6:1): a tuned-baseline frontier.
+    #[arg(long, allow_hyphen_values = true, value_name = "FROM:TO:STEP")]
+    sweep_margin: Option<String>,
+    /// Sweep the A3 time-to-trigger, a list in ms (e.g. 0,40,80,160,320,640,1280,2560).
+    #[arg(long, value_delimiter = ',', value_name = "MS,...")]
+    sweep_ttt: Vec<f64>,
+    /// Path recorded for the map and SINR-vs-time plots; default: the first path flown.
+    #[arg(long)]
+    plot_path: Option<usize>,
+    /// Write the report as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// Write plots, `report.json` and `episodes.csv` into this directory.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// No progress bar and no log lines; only the table.
+    #[arg(long)]
+    quiet: bool,
+}
+
+#[derive(Args, Debug)]
+struct PathsArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Output directory.
+    #[arg(long, value_name = "DIR", default_value = "out/paths")]
+    out: PathBuf,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let quiet = matches!(&cli.command, Command::Evaluate(a) if a.quiet);
+    init_logging(quiet);
+    let result = match cli.command {
+        Command::Evaluate(a) => evaluate(a),
+        Command::Paths(a) => paths(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn init_logging(quiet: bool) {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
+        tracing_subscriber::EnvFilter::new(if quiet { "warn" } else { "info" })
+    });
+    tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+        .with_target(false)
+        .init();
+}
+
+fn evaluate(a: EvaluateArgs) -> Result<()> {
+    let mut scenario = a.scenario.load()?;
+    if let Some(th) = a.sinr_threshold {
+        scenario.handover.sinr_threshold_db = th;
+        let problems = scenario.validate();
+        if !problems.is_empty() {
+            bail!("--sinr-threshold: {}", problems.join("; "));
+        }
+    }
+    for p in &a.policies {
+        policy::build(p, &scenario.handover_params()).context("--policies")?;
+    }
+    let paths = parse_paths(&a.paths).context("--paths")?;
+    let options = EvalOptions {
+        world_seed: a.world_seed.unwrap_or(scenario.seeds.world_seed),
+        seed: a.seed.unwrap_or(scenario.seeds.seed),
+        worlds: a.worlds,
+        flight_seed: a.scenario.flight_seed,
+        plot_path: Some(a.plot_path.unwrap_or(paths[0])),
+        paths,
+        episodes: a.episodes,
+        policies: a.policies.clone(),
+        sweep_threshold_db: a
+            .sweep_threshold
+            .as_deref()
+            .map(parse_range)
+            .transpose()
+            .context("--sweep-threshold")?
+            .unwrap_or_default(),
+        sweep_margin_db: a
+            .sweep_margin
+            .as_deref()
+            .map(parse_range)
+            .transpose()
+            .context("--sweep-margin")?
+            .unwrap_or_default(),
+        sweep_ttt_ms: a.sweep_ttt.clone(),
+        scenario,
+    };
+    let total = options.worlds * options.paths.len() as u64 * options.episodes as u64;
+    let bar = if a.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} evaluate [{elapsed_precise}] {wide_bar} {pos}/{len} episodes ({per_sec}, eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let started = Instant::now();
+    let run = eval::run(&options, &|done| {
+        if done % 16 == 0 || done == total {
+            bar.set_position(done);
+        }
+    })?;
+    bar.finish_and_clear();
+    let elapsed = started.elapsed().as_secs_f64();
+    let report = Report::from_run(&run);
+    println!("{}", report.table());
+    if !a.quiet {
+        tracing::info!(
+            "{} episodes x {} policy variants in {:.1} s ({} threads)",
+            total,
+            run.variants.len(),
+            elapsed,
+            rayon::current_num_threads()
+        );
+    }
+    let json = serde_json::to_string_pretty(&report)?;
+    if let Some(p) = &a.json {
+        write_file(p, json.as_bytes())?;
+        if !a.quiet {
+            tracing::info!("wrote {}", p.display());
+        }
+    }
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        write_file(&dir.join("report.json"), json.as_bytes())?;
+        write_file(&dir.join("episodes.csv"), episodes_csv(&run).as_bytes())?;
+        let files = eval::plots::write_all(&run, &report, dir)?;
+        if !a.quiet {
+            tracing::info!(
+                "wrote report.json, episodes.csv and {} plots to {}",
+                files.len(),
+                dir.display()
+            );
+        }
+    }
+    Ok(())
+}
+
+fn episodes_csv(run: &eval::EvalRun) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from(
+        "world_seed,path,episode,policy,handovers,outage_steps,steps,outage_pct,ping_pongs,rlf,mean_serving_sinr_db,cost\n",
+    );
+    let eps = run.options.episodes;
+    for (ti, (k, (w, p))) in run.kpis.iter().zip(&run.tasks).enumerate() {
+        for (vi, v) in run.variants.iter().enumerate() {
+            if v.group != eval::runner::Group::Main {
+                continue;
+            }
+            let x = &k[vi];
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{},{},{:.4},{},{},{:.3},{}",
+                run.options.world_seed + w,
+                p,
+                ti % eps,
+                v.policy,
+                x.handovers,
+                x.outage_steps,
+                x.steps,
+                x.outage_pct,
+                x.ping_pongs,
+                x.rlf,
+                x.mean_serving_sinr_db,
+                x.cost
+            );
+        }
+    }
+    s
+}
+
+fn paths(a: PathsArgs) -> Result<()> {
+    let scenario = a.scenario.load()?;
+    let plans = flight::generate(&scenario, a.scenario.flight_seed);
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    println!("| path | mission | length (m) | duration (s) | steps | set |");
+    println!("|---:|---|---:|---:|---:|---|");
+    for p in &plans {
+        write_file(
+            &a.out.join(format!("path-{}.json", p.id)),
+            serde_json::to_string_pretty(p)?.as_bytes(),
+        )?;
+        let gj = geojson::plan_feature_collection(p, &scenario);
+        write_file(
+            &a.out.join(format!("path-{}.geojson", p.id)),
+            serde_json::to_string_pretty(&gj)?.as_bytes(),
+        )?;
+        println!(
+            "| {} | {} | {:.0} | {:.1} | {} | {} |",
+            p.id,
+            p.name.trim_start_matches(&format!("path-{}-", p.id)),
+            p.length_m(),
+            p.duration_s(),
+            p.sample(scenario.uav.step_s).len(),
+            if p.held_out { "held out" } else { "training" }
+        );
+    }
+    plot::paths_map(&scenario, &plans, &a.out.join("paths.png"))?;
+    plot::channel_vs_height(&scenario, &a.out.join("channel_vs_height.png"))?;
+    tracing::info!(
+        "wrote {} plans (JSON, GeoJSON), paths.png and channel_vs_height.png to {}",
+        plans.len(),
+        a.out.display()
+    );
+    Ok(())
+}
+
+fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
+}
+
+/// `all`, `8,9`, `0-7`, `0-3,8` -> path indices (sorted, unique).
+fn parse_paths(s: &str) -> Result<Vec<usize>> {
+    if s.trim() == "all" {
+        return Ok((0..flight::N_PATHS).collect());
+    }
+    let mut out = Vec::new();
+    for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        if let Some((a, b)) = part.split_once('-') {
+            let (a, b): (usize, usize) = (
+                a.trim()
+                    .parse()
+                    .with_context(|| format!("`{part}`: not a range like 0-7"))?,
+                b.trim()
+                    .parse()
+                    .with_context(|| format!("`{part}`: not a range like 0-7"))?,
+            );
+            if a > b {
+                bail!("`{part}`: range runs backwards");
+            }
+            out.extend(a..=b);
+        } else {
+            out.push(
+                part.parse()
+                    .with_context(|| format!("`{part}`: not a path index"))?,
+            );
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    if out.is_empty() {
+        bail!("no paths given (use `all`, `8,9` or `0-7`)");
+    }
+    if let Some(bad) = out.iter().find(|&&p| p >= flight::N_PATHS) {
+        bail!(
+            "path {bad} does not exist: paths are 0..{}",
+            flight::N_PATHS - 1
+        );
+    }
+    Ok(out)
+}
+
+/// `FROM:TO:STEP` -> the inclusive arithmetic sequence.
+fn parse_range(s: &str) -> Result<Vec<f64>> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let [a, b, step] = parts.as_slice() else {
+        bail!("`{s}`: expected FROM:TO:STEP, e.g. -10:5:1");
+    };
+    let (a, b, step): (f64, f64, f64) = (
+        a.trim()
+            .parse()
+            .with_context(|| format!("`{s}`: FROM is not a number"))?,
+        b.trim()
+            .parse()
+            .with_context(|| format!("`{s}`: TO is not a number"))?,
+        step.trim()
+            .parse()
+            .with_context(|| format!("`{s}`: STEP is not a number"))?,
+    );
+    if !(step > 0.0) || !a.is_finite() || !b.is_finite() || b < a {
+        bail!("`{s}`: need FROM <= TO and STEP > 0");
+    }
+    let n = ((b - a) / step + 1e-9).floor() as usize;
+    if n > 1000 {
+        bail!("`{s}`: more than 1000 values");
+    }
+    Ok((0..=n).map(|i| a + i as f64 * step).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn path_lists_and_ranges_parse() {
+        assert_eq!(parse_paths("all").unwrap().len(), 10);
+        assert_eq!(parse_paths("8,9").unwrap(), vec![8, 9]);
+        assert_eq!(parse_paths("0-3,8").unwrap(), vec![0, 1, 2, 3, 8]);
+        assert!(parse_paths("12").is_err());
+        assert!(parse_paths("5-2").is_err());
+    }
+
+    #[test]
+    fn sweep_ranges_are_inclusive() {
+        assert_eq!(parse_range("-10:5:1").unwrap().len(), 16);
+        assert_eq!(
+            parse_range("0:6:1").unwrap(),
+            vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+        );
+        assert!(parse_range("3:1:1").is_err());
+        assert!(parse_range("0:1").is_err());
+    }
+}
