@@ -26,7 +26,7 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Evaluate handover policies over paths x episodes (the paper's "Performance Summary").
-    Evaluate(EvaluateArgs),
+    Evaluate(Box<EvaluateArgs>),
     /// Write the generated flight plans as JSON and GeoJSON, and a PNG map.
     Paths(PathsArgs),
 }
@@ -125,7 +125,7 @@ fn main() -> ExitCode {
     let quiet = matches!(&cli.command, Command::Evaluate(a) if a.quiet);
     init_logging(quiet);
     let result = match cli.command {
-        Command::Evaluate(a) => evaluate(a),
+        Command::Evaluate(a) => evaluate(*a),
         Command::Paths(a) => paths(a),
     };
     match result {
@@ -374,7 +374,7 @@ fn parse_range(s: &str) -> Result<Vec<f64>> {
             .parse()
             .with_context(|| format!("`{s}`: STEP is not a number"))?,
     );
-    if !(step > 0.0) || !a.is_finite() || !b.is_finite() || b < a {
+    if step.is_nan() || step <= 0.0 || !a.is_finite() || !b.is_finite() || b < a {
         bail!("`{s}`: need FROM <= TO and STEP > 0");
     }
     let n = ((b - a) / step + 1e-9).floor() as usize;

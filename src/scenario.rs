@@ -21,18 +21,29 @@ pub const DEFAULT_TOML: &str = include_str!("../config/default.toml");
 
 /// Which channel model to simulate (see `shared/design/channel-model.md`, "Presets").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
 pub enum Preset {
     /// The paper's equations exactly: UMi-AV at every height, P_LOS-weighted path loss in dB,
     /// no shadowing, no measurement noise. Every episode is the same.
-    #[serde(rename = "paper")]
     Paper,
     /// TR 36.777 UMi-AV above 22.5 m, TR 38.901 UMi-Street Canyon below; frozen world fields
     /// for LoS state and shadowing; measurement noise per flight. The default.
-    #[serde(rename = "3gpp-umi")]
     ThreeGppUmi,
     /// TR 36.777 UMa-AV above 22.5 m, TR 38.901 UMa below; a second, harder scenario.
-    #[serde(rename = "3gpp-uma")]
     ThreeGppUma,
+}
+
+impl TryFrom<String> for Preset {
+    type Error = String;
+    fn try_from(s: String) -> Result<Self, Self::Error> {
+        s.parse()
+    }
+}
+
+impl From<Preset> for String {
+    fn from(p: Preset) -> String {
+        p.as_str().to_string()
+    }
 }
 
 impl Preset {

@@ -134,10 +134,10 @@ mod tests {
         let mut truth = Series::zeros(steps, cells);
         let mut rep = Series::zeros(steps, cells);
         for t in 0..steps {
-            for k in 0..cells {
-                level[k] = (level[k] + rng.random_range(-1.5..1.5)).clamp(-25.0, 20.0);
-                truth.row_mut(t)[k] = level[k];
-                rep.row_mut(t)[k] = level[k] + rng.random_range(-2.0..2.0);
+            for (k, l) in level.iter_mut().enumerate() {
+                *l = (*l + rng.random_range(-1.5..1.5)).clamp(-25.0, 20.0);
+                truth.row_mut(t)[k] = *l;
+                rep.row_mut(t)[k] = *l + rng.random_range(-2.0..2.0);
             }
         }
         (truth, rep)
