@@ -1,1 +1,111 @@
-fn main() {}
+//! Criterion benchmarks of the simulator's hot paths: one channel step (the world evaluated at
+//! one position, then SINR) for 5 and for 100 cells, one flight realisation per step, and one
+//! decision of each policy.
+//!
+//! Run: `cargo bench --bench simulation`. Compare figures within one run; these machines are
+//! shared and noisy.
+
+use std::hint::black_box;
+use std::sync::Arc;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use uav_handover::policy::{self, EpisodeContext, Measurement, NAMES, StepContext};
+use uav_handover::radio::{Channel, Position, sinr_db};
+use uav_handover::scenario::{Cell, Scenario};
+
+fn scenario_with_cells(n: usize) -> Scenario {
+    let mut s = Scenario::default_scenario();
+    if n != s.cells.len() {
+        let side = (n as f64).sqrt().ceil() as usize;
+        s.cells = (0..n)
+            .map(|i| Cell {
+                name: format!("bs-{i}"),
+                x_m: 100.0 + 1800.0 * (i % side) as f64 / (side - 1).max(1) as f64,
+                y_m: 100.0 + 1800.0 * (i / side) as f64 / (side - 1).max(1) as f64,
+                height_m: None,
+                tx_power_dbm: 45.0,
+            })
+            .collect();
+    }
+    s
+}
+
+fn channel_step(c: &mut Criterion) {
+    for n in [5usize, 100] {
+        let s = scenario_with_cells(n);
+        let ch = Channel::new(&s, 1);
+        let mut rx = vec![0.0; n];
+        let mut sinr = vec![0.0; n];
+        let mut x = 0.0;
+        c.bench_function(&format!("channel_step/{n}_cells"), |b| {
+            b.iter(|| {
+                x = (x + 1.0) % 2000.0;
+                ch.rx_power_dbm(&Position::new(x, 1000.0, 25.0), &mut rx);
+                sinr_db(&rx, -100.0, &mut sinr);
+                black_box(&sinr);
+            })
+        });
+    }
+    // One flight over a precomputed world, per step (measurement noise, L3 filter, SINR).
+    let s = Scenario::default_scenario();
+    let ch = Channel::new(&s, 1);
+    let plan = &uav_handover::flight::generate(&s, 0)[8];
+    let positions = plan.sample(s.uav.step_s);
+    let world = ch.world_along(&positions);
+    let steps = positions.len() as u64;
+    let mut g = c.benchmark_group("realise");
+    g.throughput(criterion::Throughput::Elements(steps));
+    g.bench_function("flight_over_path_8_per_step", |b| {
+        let mut e = 0;
+        b.iter(|| {
+            e += 1;
+            black_box(ch.realise(&world, &positions, [0, 8, e, 0]));
+        })
+    });
+    g.finish();
+}
+
+fn policy_decision(c: &mut Criterion) {
+    let s = Scenario::default_scenario();
+    let ch = Channel::new(&s, 1);
+    let plan = &uav_handover::flight::generate(&s, 0)[8];
+    let positions: Arc<[Position]> = plan.sample(s.uav.step_s).into();
+    let world = ch.world_along(&positions);
+    let real = ch.realise(&world, &positions, [0, 8, 0, 0]);
+    let ctx = EpisodeContext {
+        n_cells: ch.n_cells(),
+        params: s.handover_params(),
+        plan: positions.clone(),
+        predicted_sinr_db: Arc::new(ch.expected_sinr(&world)),
+        realised_sinr_db: Some(Arc::new(real.true_sinr_db.clone())),
+    };
+    let steps = positions.len();
+    for name in NAMES {
+        let mut p = policy::build(name, &ctx.params).expect("known policy");
+        p.reset(&ctx).expect("context fits");
+        let mut t = 0usize;
+        c.bench_function(&format!("decide/{name}"), |b| {
+            b.iter(|| {
+                t = (t + 1) % (steps - 1);
+                let m = Measurement {
+                    step: t,
+                    serving: 2,
+                    sinr_db: real.reported_sinr_db.row(t),
+                };
+                let sc = StepContext {
+                    step: t,
+                    position: positions[t],
+                    next_position: positions[t + 1],
+                };
+                black_box(p.decide(&m, &sc))
+            })
+        });
+    }
+    c.bench_function("reset/planner_dp_path_8", |b| {
+        let mut p = policy::build("planner", &ctx.params).expect("known policy");
+        b.iter(|| p.reset(black_box(&ctx)))
+    });
+}
+
+criterion_group!(benches, channel_step, policy_decision);
+criterion_main!(benches);

@@ -454,6 +454,12 @@ impl HandoverParams {
     pub fn steps(&self, seconds: f64) -> usize {
         (seconds / self.step_s).round().max(0.0) as usize
     }
+
+    /// The number of report periods a timer of `seconds` needs to expire: reports come once a
+    /// step, so a 40 ms time-to-trigger expires at the next report (1 step), 2 s after 20.
+    pub fn timer_steps(&self, seconds: f64) -> usize {
+        (seconds / self.step_s - 1e-9).ceil().max(0.0) as usize
+    }
 }
 
 /// Collects validation problems, each `key: message`.
@@ -544,6 +550,8 @@ mod tests {
     fn ttt_converts_to_whole_steps() {
         let p = Scenario::default_scenario().handover_params();
         assert_eq!(p.steps(2.0), 20);
-        assert_eq!(p.steps(0.04), 0);
+        assert_eq!(p.timer_steps(2.0), 20);
+        assert_eq!(p.timer_steps(0.04), 1);
+        assert_eq!(p.timer_steps(0.0), 0);
     }
 }

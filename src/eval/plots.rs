@@ -63,6 +63,34 @@ fn main_columns(run: &EvalRun) -> Vec<(String, Vec<f64>)> {
         .collect()
 }
 
+/// Tukey box statistics: whiskers at the most extreme data within 1.5 IQR of the box.
+fn tukey(xs: &[f64]) -> [f64; 5] {
+    let mut v: Vec<f64> = xs.to_vec();
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() {
+        return [0.0; 5];
+    }
+    let q = |p: f64| {
+        let pos = p * (v.len() - 1) as f64;
+        let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
+        v[lo] + (v[hi] - v[lo]) * (pos - lo as f64)
+    };
+    let (q1, med, q3) = (q(0.25), q(0.5), q(0.75));
+    let iqr = q3 - q1;
+    let lo = v
+        .iter()
+        .copied()
+        .find(|&x| x >= q1 - 1.5 * iqr)
+        .unwrap_or(q1);
+    let hi = v
+        .iter()
+        .rev()
+        .copied()
+        .find(|&x| x <= q3 + 1.5 * iqr)
+        .unwrap_or(q3);
+    [lo, q1, med, q3, hi]
+}
+
 fn distribution(run: &EvalRun, path: &Path) -> Result<()> {
     let e = err(path);
     let cols = main_columns(run);
@@ -76,29 +104,53 @@ fn distribution(run: &EvalRun, path: &Path) -> Result<()> {
     root.fill(&WHITE).map_err(&e)?;
     let names: Vec<String> = cols.iter().map(|c| c.0.clone()).collect();
     let mut chart = ChartBuilder::on(&root)
-        .caption("Handover events per episode", (FONT, 22))
+        .caption(
+            "Handover events per episode (box: quartiles, whiskers: 1.5 IQR)",
+            (FONT, 20),
+        )
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(55)
-        .build_cartesian_2d((0..cols.len()).into_segmented(), 0f32..ymax as f32)
+        .build_cartesian_2d(-0.5..cols.len() as f64 - 0.5, 0.0..ymax)
         .map_err(&e)?;
     chart
         .configure_mesh()
-        .x_label_formatter(&|v| match v {
-            SegmentValue::CenterOf(i) => names.get(*i).cloned().unwrap_or_default(),
-            _ => String::new(),
+        .disable_x_mesh()
+        .x_labels(cols.len())
+        .x_label_formatter(&|v| {
+            let i = v.round();
+            if (v - i).abs() < 1e-6 && i >= 0.0 {
+                names.get(i as usize).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
         })
         .y_desc("handovers")
         .label_style((FONT, 14))
         .draw()
         .map_err(&e)?;
-    chart
-        .draw_series(cols.iter().enumerate().map(|(i, (_, xs))| {
-            Boxplot::new_vertical(SegmentValue::CenterOf(i), &Quartiles::new(xs))
-                .width(40)
-                .style(colour(i).stroke_width(2))
-        }))
-        .map_err(&e)?;
+    for (i, (_, xs)) in cols.iter().enumerate() {
+        let [lo, q1, med, q3, hi] = tukey(xs);
+        let x = i as f64;
+        let c = colour(i).stroke_width(2);
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(x - 0.25, q1), (x + 0.25, q3)],
+                c,
+            )))
+            .map_err(&e)?;
+        for seg in [
+            vec![(x - 0.25, med), (x + 0.25, med)],
+            vec![(x, q3), (x, hi)],
+            vec![(x, q1), (x, lo)],
+            vec![(x - 0.12, hi), (x + 0.12, hi)],
+            vec![(x - 0.12, lo), (x + 0.12, lo)],
+        ] {
+            chart
+                .draw_series(std::iter::once(PathElement::new(seg, c)))
+                .map_err(&e)?;
+        }
+    }
     root.present().map_err(&e)?;
     Ok(())
 }
@@ -122,10 +174,14 @@ fn mean_bars(report: &Report, path: &Path) -> Result<()> {
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(55)
-        .build_cartesian_2d((0..rows.len()).into_segmented(), 0.0..ymax)
+        .build_cartesian_2d(
+            (0..rows.len().saturating_sub(1)).into_segmented(),
+            0.0..ymax,
+        )
         .map_err(&e)?;
     chart
         .configure_mesh()
+        .disable_x_mesh()
         .x_label_formatter(&|v| match v {
             SegmentValue::CenterOf(i) => names.get(*i).cloned().unwrap_or_default(),
             _ => String::new(),
@@ -136,15 +192,15 @@ fn mean_bars(report: &Report, path: &Path) -> Result<()> {
         .map_err(&e)?;
     for (i, r) in rows.iter().enumerate() {
         let m = r.stats.handovers.mean;
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                [
-                    (SegmentValue::Exact(i), 0.0),
-                    (SegmentValue::Exact(i + 1), m),
-                ],
-                colour(i).mix(0.8).filled(),
-            )))
-            .map_err(&e)?;
+        let mut bar = Rectangle::new(
+            [
+                (SegmentValue::Exact(i), 0.0),
+                (SegmentValue::Exact(i + 1), m),
+            ],
+            colour(i).mix(0.8).filled(),
+        );
+        bar.set_margin(0, 0, 14, 14);
+        chart.draw_series(std::iter::once(bar)).map_err(&e)?;
         let label = match r.ho_reduction_vs_greedy_pct {
             Some(v) if r.policy != "greedy" => format!("{m:.1} ({v:.1} %)"),
             _ => format!("{m:.1}"),

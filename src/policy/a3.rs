@@ -6,7 +6,8 @@
 //! neighbour; the strongest is what a handover would target). When no neighbour satisfies it,
 //! the timer stops. The handover fires at the first report where the condition has held for
 //! `TTT`, i.e. `ttt_steps` reports after the first one (`TTT = 0` is greedy with margin
-//! `Hys + Off`).
+//! `Hys + Off`). Reports come once a step (100 ms), so a TTT is rounded up to whole steps:
+//! 40 and 80 ms both expire at the next report.
 //!
 //! The paper's 2 s is not a 3GPP `TimeToTrigger` value; the nearest are 1280 and 2560 ms
 //! (0, 40, 64, 80, 100, 128, 160, 256, 320, 480, 512, 640, 1024, 1280, 2560, 5120 ms).

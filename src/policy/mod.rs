@@ -120,7 +120,7 @@ pub fn build(name: &str, params: &HandoverParams) -> Result<Box<dyn Policy>, Pol
         "a3" => Box::new(a3::A3::new(
             params.a3_offset_db,
             params.margin_db,
-            params.steps(params.ttt_s),
+            params.timer_steps(params.ttt_s),
         )),
         "mop" => Box::new(mop::Mop::new()),
         "planner" => Box::new(planner::Planner::new()),

@@ -61,7 +61,7 @@ impl KpiCounter {
         KpiCounter {
             threshold_db: params.sinr_threshold_db,
             qout_db: params.qout_db,
-            t310_steps: params.steps(params.t310_s).max(1),
+            t310_steps: params.timer_steps(params.t310_s).max(1),
             ping_pong_steps: params.steps(params.ping_pong_s),
             interruption_steps: params.interruption_steps,
             alpha: params.alpha,
