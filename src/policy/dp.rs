@@ -12,7 +12,7 @@
 //! The programme is exact for the KPI cost when handover interruption is 0 (the default); with
 //! `interruption_steps > 0` the extra outage steps are not part of its model.
 
-use super::CellId;
+use super::{CellId, Decision, Measurement};
 use crate::radio::Series;
 
 /// Cost-to-go of every (step, serving cell).
@@ -84,6 +84,16 @@ impl CostToGo {
             }
         }
         best
+    }
+
+    /// The decision that follows the programme from the report `m`.
+    pub fn decide(&self, m: &Measurement<'_>) -> Decision {
+        let next = self.next_cell(m.step, m.serving);
+        if next != m.serving {
+            Decision::HandoverTo(next)
+        } else {
+            Decision::Stay
+        }
     }
 }
 

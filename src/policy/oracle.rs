@@ -35,16 +35,6 @@ impl Policy for Oracle {
         Ok(())
     }
     fn decide(&mut self, m: &Measurement<'_>, _ctx: &StepContext) -> Decision {
-        match &self.plan {
-            Some(plan) => {
-                let next = plan.next_cell(m.step, m.serving);
-                if next != m.serving {
-                    Decision::HandoverTo(next)
-                } else {
-                    Decision::Stay
-                }
-            }
-            None => Decision::Stay,
-        }
+        self.plan.as_ref().map_or(Decision::Stay, |p| p.decide(m))
     }
 }
