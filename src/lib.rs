@@ -15,11 +15,13 @@
 //! - [`flight`]: 4-D flight plans, the mission generator, WGS84 <-> local frame (pure).
 //! - [`policy`]: the handover schemes behind one trait (pure).
 //! - [`sim`]: one UAV, one path, one policy; the KPIs (pure).
+//! - [`learn`]: DQN/DDQN training, weight averaging, fine-tuning, ONNX export.
 //! - [`eval`]: the evaluator: paths x episodes x policies in parallel, tables, JSON, plots.
 //! - [`plot`]: PNG rendering helpers shared by the evaluator and the CLI.
 
 pub mod eval;
 pub mod flight;
+pub mod learn;
 pub mod plot;
 pub mod policy;
 pub mod radio;

@@ -401,6 +401,36 @@ impl Scenario {
             .unwrap_or_else(|| self.radio.preset.default_bs_height_m())
     }
 
+    /// A hash of what a trained model depends on: the cells (positions, heights, powers), the
+    /// carrier, the noise, the preset and the area (the observation's normalisation); not the
+    /// flights, nor the thresholds. FNV-1a 64 over a canonical text, hex.
+    pub fn network_hash(&self) -> String {
+        let mut text = format!(
+            "preset={};fc={};noise={};area={}x{};",
+            self.radio.preset,
+            self.radio.carrier_ghz,
+            self.radio.noise_dbm,
+            self.area.width_m,
+            self.area.height_m
+        );
+        for (i, c) in self.cells.iter().enumerate() {
+            text.push_str(&format!(
+                "cell={},{},{},{};",
+                c.x_m,
+                c.y_m,
+                self.bs_height_m(i),
+                c.tx_power_dbm
+            ));
+        }
+        text.push_str(&format!("zmax={}", self.uav.max_altitude_m));
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in text.bytes() {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        format!("{h:016x}")
+    }
+
     /// The handover parameters the policies and KPIs read, in simulation units.
     pub fn handover_params(&self) -> HandoverParams {
         HandoverParams {
@@ -544,6 +574,19 @@ mod tests {
         assert_eq!(s.radio.preset, Preset::Paper);
         assert_eq!(s.cells.len(), 5);
         assert_eq!(s.uav.speed_mps, 10.0);
+    }
+
+    #[test]
+    fn network_hash_follows_the_radio_not_the_thresholds() {
+        let a = Scenario::default_scenario();
+        let mut b = a.clone();
+        b.handover.sinr_threshold_db = -3.0;
+        assert_eq!(a.network_hash(), b.network_hash());
+        b.cells[0].tx_power_dbm = 43.0;
+        assert_ne!(a.network_hash(), b.network_hash());
+        let mut c = a.clone();
+        c.radio.preset = Preset::Paper;
+        assert_ne!(a.network_hash(), c.network_hash());
     }
 
     #[test]

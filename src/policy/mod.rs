@@ -17,9 +17,11 @@ use crate::radio::{Position, Series};
 use crate::scenario::HandoverParams;
 
 pub mod a3;
+pub mod ddqn;
 pub mod dp;
 pub mod greedy;
 pub mod mop;
+pub mod observation;
 pub mod oracle;
 pub mod planner;
 

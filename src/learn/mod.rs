@@ -1,0 +1,14 @@
+//! Learning: the environment over the simulator ([`env`]), the replay buffer ([`replay`]), the
+//! hand-written Q-network and Adam ([`qnet`]), DQN/DDQN ([`trainer`]), weight averaging and
+//! similarity ([`averaging`]), and ONNX export ([`onnx`]).
+//!
+//! The pipeline: train one model per training path -> average into a global model ->
+//! fine-tune on a held-out path with the lower layers frozen -> export to ONNX -> serve with
+//! tract ([`crate::policy::ddqn`]).
+
+pub mod averaging;
+pub mod env;
+pub mod onnx;
+pub mod qnet;
+pub mod replay;
+pub mod trainer;

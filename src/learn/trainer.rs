@@ -1,0 +1,325 @@
+//! DQN and DDQN (paper Algorithm "DDQN Training"), read top to bottom.
+//!
+//! Per step: epsilon-greedy action on the online network; store `(s, a, r, s', terminal)`;
+//! every `train_freq` steps after `learning_starts`, one gradient step on a minibatch:
+//!
+//! - DQN target: `y = r + gamma (1 - terminal) max_a' Q_target(s', a')`;
+//! - DDQN target: `y = r + gamma (1 - terminal) Q_target(s', argmax_a' Q_online(s', a'))`;
+//! - loss: Huber (delta 1) on `Q_online(s, a) - y`, mean over the batch; gradient clipped to a
+//!   global norm of `max_grad_norm` (both as Stable-Baselines3's DQN does); Adam.
+//!
+//! The target network is copied from the online one every `target_update` steps. DQN and DDQN
+//! differ only in the target. Only real ends of a flight are terminal.
+
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+use super::env::Env;
+use super::qnet::{Adam, Grads, QNet, Workspace, huber};
+use super::replay::{Batch, Replay};
+use crate::policy::observation::{N_ACTIONS, OBS_DIM, argmax};
+use crate::rng::{Purpose, stream};
+
+/// The algorithm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Algo {
+    /// Deep Q-network (Mnih et al. 2015).
+    Dqn,
+    /// Double DQN (van Hasselt et al. 2016).
+    Ddqn,
+}
+
+impl Algo {
+    /// `dqn` or `ddqn`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Algo::Dqn => "dqn",
+            Algo::Ddqn => "ddqn",
+        }
+    }
+}
+
+impl std::str::FromStr for Algo {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "dqn" => Ok(Algo::Dqn),
+            "ddqn" => Ok(Algo::Ddqn),
+            _ => Err(format!("unknown algorithm `{s}`: expected dqn or ddqn")),
+        }
+    }
+}
+
+/// Hyperparameters; paper Table "DDQN Training Hyperparameters" where it gives them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Hyper {
+    /// DQN or DDQN.
+    pub algo: Algo,
+    /// Hidden layer widths (paper: three of 128).
+    pub hidden: Vec<usize>,
+    /// Adam learning rate (paper: 1e-3).
+    pub lr: f32,
+    /// Discount factor (paper: 0.99).
+    pub gamma: f32,
+    /// Initial exploration rate (paper: 1.0).
+    pub eps_start: f32,
+    /// Final exploration rate (paper: 0.01).
+    pub eps_end: f32,
+    /// Fraction of all training steps over which epsilon decays linearly (ours; SB3 uses 0.1).
+    pub exploration_fraction: f32,
+    /// Steps between target-network copies (paper: 1000).
+    pub target_update: usize,
+    /// Replay capacity (paper: 10,000).
+    pub buffer: usize,
+    /// Minibatch size (paper: 64).
+    pub batch: usize,
+    /// Steps before learning starts (SB3-style warm-up; ours: 1000).
+    pub learning_starts: usize,
+    /// Environment steps per gradient step (paper: 1; ours: 4, see MODEL_CARD.md).
+    pub train_freq: usize,
+    /// Global gradient-norm clip (SB3 DQN default: 10).
+    pub max_grad_norm: f32,
+    /// Training episodes per path (paper: 500).
+    pub episodes: usize,
+    /// Seed of initialisation, exploration and replay sampling.
+    pub seed: u64,
+}
+
+impl Hyper {
+    /// The paper's hyperparameters for `algo`.
+    pub fn paper(algo: Algo) -> Self {
+        Hyper {
+            algo,
+            hidden: vec![128, 128, 128],
+            lr: 1e-3,
+            gamma: 0.99,
+            eps_start: 1.0,
+            eps_end: 0.01,
+            exploration_fraction: 0.3,
+            target_update: 1000,
+            buffer: 10_000,
+            batch: 64,
+            learning_starts: 1000,
+            train_freq: 4,
+            max_grad_norm: 10.0,
+            episodes: 500,
+            seed: 0,
+        }
+    }
+
+    /// Layer widths of the network, input to output.
+    pub fn sizes(&self) -> Vec<usize> {
+        let mut s = vec![OBS_DIM];
+        s.extend(&self.hidden);
+        s.push(N_ACTIONS);
+        s
+    }
+}
+
+/// One episode of the training curve (names as in the paper's figures).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EpisodeLog {
+    /// Path trained on.
+    pub path: usize,
+    /// Episode index.
+    pub episode: usize,
+    /// Sum of rewards (`charts/episodic_return`).
+    pub reward: f64,
+    /// Handovers in the episode.
+    pub handovers: u32,
+    /// Outage, % of steps.
+    pub outage_pct: f64,
+    /// Exploration rate at the episode's end.
+    pub epsilon: f32,
+    /// Mean TD loss over the episode's gradient steps (`losses/td_loss`).
+    pub td_loss: f64,
+}
+
+/// Options of one training run beyond the hyperparameters.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    /// Start from these weights (fine-tuning) instead of a fresh initialisation.
+    pub init: Option<QNet>,
+    /// Layers `0..frozen` are not updated (fine-tuning).
+    pub frozen: usize,
+    /// Episode indices of the flights, from `episode_offset` on (kept apart from the
+    /// evaluator's episodes 0..N).
+    pub episode_offset: u64,
+    /// Stream index of this run (per path), so runs in parallel do not share randomness.
+    pub stream: u64,
+}
+
+/// Trains on the environments `envs` (episodes cycle through them) and returns the online
+/// network and the curve. `on_episode` is called after every episode.
+pub fn train(
+    envs: &mut [Env<'_>],
+    paths: &[usize],
+    h: &Hyper,
+    spec: &RunSpec,
+    on_episode: &dyn Fn(&EpisodeLog),
+) -> (QNet, Vec<EpisodeLog>) {
+    let mut rng = stream(Purpose::Other, &[h.seed, 0x7472_6169_6e, spec.stream]);
+    let mut online = match &spec.init {
+        Some(n) => n.clone(),
+        // All runs of one seed start from the same weights, so that averaging them is
+        // meaningful (a single-round FedAvg from a common initialisation).
+        None => QNet::new(
+            &h.sizes(),
+            &mut stream(Purpose::Other, &[h.seed, 0x696e_6974]),
+        ),
+    };
+    let mut target = online.clone();
+    let mut adam = Adam::new(&online, h.lr);
+    let mut replay = Replay::new(h.buffer);
+    let total_steps: usize = (0..h.episodes)
+        .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
+        .sum();
+    let decay_steps = ((total_steps as f32) * h.exploration_fraction).max(1.0);
+    let (mut ws, mut ws2, mut g, mut batch, mut dl) = (
+        Workspace::default(),
+        Workspace::default(),
+        Grads::default(),
+        Batch::default(),
+        Vec::new(),
+    );
+    let eps_at = |step: usize| {
+        h.eps_start + (h.eps_end - h.eps_start) * (step as f32 / decay_steps).min(1.0)
+    };
+    let mut curve = Vec::with_capacity(h.episodes);
+    let mut step = 0usize;
+    for episode in 0..h.episodes {
+        let which = episode % envs.len();
+        let env = &mut envs[which];
+        let mut obs = env.reset(spec.episode_offset + episode as u64);
+        let (mut ret, mut loss_sum, mut loss_n) = (0.0f64, 0.0f64, 0usize);
+        loop {
+            // 1. Act, epsilon-greedy.
+            let epsilon = eps_at(step);
+            let action = if rng.random::<f32>() < epsilon {
+                rng.random_range(0..N_ACTIONS)
+            } else {
+                argmax(&online.q_values(&obs.features, &mut ws))
+            };
+            let res = env.step(&obs, action);
+            replay.push(
+                &obs.features,
+                action,
+                res.reward,
+                &res.obs.features,
+                res.done,
+            );
+            ret += res.reward as f64;
+            obs = res.obs;
+            step += 1;
+            // 2. Learn.
+            if step >= h.learning_starts && step % h.train_freq == 0 && replay.len() >= h.batch {
+                replay.sample(h.batch, &mut rng, &mut batch);
+                let td_target = td_targets(&online, &target, &batch, h, &mut ws, &mut ws2);
+                let q_all = online.forward(&batch.s, h.batch, &mut ws).to_vec();
+                let q_taken: Vec<f32> = (0..h.batch)
+                    .map(|j| q_all[j * N_ACTIONS + batch.a[j]])
+                    .collect();
+                loss_sum += huber(&q_taken, &td_target, &mut dl) as f64;
+                loss_n += 1;
+                let mut d_out = vec![0.0; h.batch * N_ACTIONS];
+                for j in 0..h.batch {
+                    d_out[j * N_ACTIONS + batch.a[j]] = dl[j];
+                }
+                online.backward(&batch.s, h.batch, &d_out, &mut ws, &mut g);
+                let norm = g.norm(spec.frozen);
+                if norm > h.max_grad_norm {
+                    g.scale(h.max_grad_norm / norm);
+                }
+                adam.step(&mut online, &g, spec.frozen);
+            }
+            // 3. Target network.
+            if step % h.target_update == 0 {
+                target = online.clone();
+            }
+            if res.done {
+                break;
+            }
+        }
+        let k = env.kpis();
+        let log = EpisodeLog {
+            path: paths[which],
+            episode,
+            reward: ret,
+            handovers: k.handovers,
+            outage_pct: k.outage_pct,
+            epsilon: eps_at(step),
+            td_loss: if loss_n > 0 {
+                loss_sum / loss_n as f64
+            } else {
+                f64::NAN
+            },
+        };
+        on_episode(&log);
+        curve.push(log);
+    }
+    (online, curve)
+}
+
+/// The TD targets of a minibatch: DQN maximises the target network over `s'`; DDQN evaluates
+/// the target network at the online network's argmax.
+fn td_targets(
+    online: &QNet,
+    target: &QNet,
+    b: &Batch,
+    h: &Hyper,
+    ws: &mut Workspace,
+    ws2: &mut Workspace,
+) -> Vec<f32> {
+    let n = b.r.len();
+    let q_target = target.forward(&b.s2, n, ws2);
+    let q_online_next: Option<&[f32]> = match h.algo {
+        Algo::Ddqn => Some(online.forward(&b.s2, n, ws)),
+        Algo::Dqn => None,
+    };
+    (0..n)
+        .map(|j| {
+            let row = &q_target[j * N_ACTIONS..(j + 1) * N_ACTIONS];
+            let next = match q_online_next {
+                Some(qo) => row[argmax(&qo[j * N_ACTIONS..(j + 1) * N_ACTIONS])],
+                None => row.iter().copied().fold(f32::NEG_INFINITY, f32::max),
+            };
+            b.r[j] + h.gamma * (1.0 - b.terminal[j]) * next
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ddqn_and_dqn_targets_differ_only_in_action_selection() {
+        let mut rng = stream(Purpose::Other, &[3]);
+        let online = QNet::new(&[OBS_DIM, 8, N_ACTIONS], &mut rng);
+        let target = QNet::new(&[OBS_DIM, 8, N_ACTIONS], &mut rng);
+        let s2: Vec<f32> = (0..2 * OBS_DIM)
+            .map(|_| rng.random_range(-1.0..1.0))
+            .collect();
+        let b = Batch {
+            s: s2.clone(),
+            a: vec![0, 1],
+            r: vec![1.0, -1.0],
+            s2: s2.clone(),
+            terminal: vec![0.0, 1.0],
+        };
+        let (mut w1, mut w2) = (Workspace::default(), Workspace::default());
+        let mut h = Hyper::paper(Algo::Dqn);
+        let dqn = td_targets(&online, &target, &b, &h, &mut w1, &mut w2);
+        h.algo = Algo::Ddqn;
+        let ddqn = td_targets(&online, &target, &b, &h, &mut w1, &mut w2);
+        let qt = target.forward(&s2, 2, &mut w2).to_vec();
+        let qo = online.forward(&s2, 2, &mut w1).to_vec();
+        let max0 = qt[0..3].iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        assert!((dqn[0] - (1.0 + 0.99 * max0)).abs() < 1e-6);
+        assert!((ddqn[0] - (1.0 + 0.99 * qt[argmax(&qo[0..3])])).abs() < 1e-6);
+        // Terminal: no bootstrap in either.
+        assert_eq!(dqn[1], -1.0);
+        assert_eq!(ddqn[1], -1.0);
+    }
+}

@@ -1,0 +1,257 @@
+//! The learned policies (DQN, DDQN) served from their ONNX files by tract.
+//!
+//! Lifecycle, as tract spells it: `onnx().model_for_read` -> `into_optimized` ->
+//! `into_runnable` gives one plan, shared (`Arc`) by every worker; each worker holds its own
+//! state (`spawn`) and reuses it across calls. Before any of that, the file's metadata is
+//! checked: the observation layout and the network hash must match the running scenario, or
+//! loading fails with both values named.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use prost::Message;
+use tract_onnx::pb;
+use tract_onnx::prelude::*;
+
+use super::a3::A3;
+use super::observation::{self, N_ACTIONS, Normalisation, OBS_DIM};
+use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext};
+use crate::scenario::Scenario;
+
+/// Metadata key of the network hash.
+pub const KEY_NETWORK_HASH: &str = "uav_handover.network_hash";
+/// Metadata key of the algorithm (`dqn` or `ddqn`).
+pub const KEY_ALGO: &str = "uav_handover.algo";
+
+/// Why a model cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    /// The file could not be read.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The file is not a usable model.
+    #[error("{0}: {1}")]
+    Invalid(String, String),
+    /// The model was trained for another network.
+    #[error(
+        "{label}: trained for network {model_hash}, but the running scenario is {scenario_hash} \
+         (preset, cells, carrier or area differ); train a model for this scenario or load the one \
+         for its preset"
+    )]
+    WrongNetwork {
+        /// The model.
+        label: String,
+        /// Hash stored in the model.
+        model_hash: String,
+        /// Hash of the running scenario.
+        scenario_hash: String,
+    },
+    /// tract failed to load or run the model.
+    #[error("{0}: tract: {1}")]
+    Tract(String, String),
+}
+
+/// A loaded, optimised model: one per file, shared by every worker.
+#[derive(Debug)]
+pub struct QModel {
+    label: String,
+    algo: String,
+    plan: Arc<TypedRunnableModel>,
+    norm: Normalisation,
+    metadata: Vec<(String, String)>,
+}
+
+impl QModel {
+    /// Loads `path` for `scenario`.
+    pub fn load(path: &Path, scenario: &Scenario) -> Result<Self, ModelError> {
+        let label = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|source| ModelError::Io {
+            path: label.clone(),
+            source,
+        })?;
+        Self::from_bytes(&bytes, scenario, &label)
+    }
+
+    /// Loads a model from its bytes; `label` names it in errors.
+    pub fn from_bytes(bytes: &[u8], scenario: &Scenario, label: &str) -> Result<Self, ModelError> {
+        let proto = pb::ModelProto::decode(bytes)
+            .map_err(|e| ModelError::Invalid(label.into(), format!("not an ONNX model: {e}")))?;
+        let metadata: Vec<(String, String)> = proto
+            .metadata_props
+            .iter()
+            .map(|e| (e.key.clone(), e.value.clone()))
+            .collect();
+        let get = |k: &str| {
+            metadata
+                .iter()
+                .find(|(a, _)| a == k)
+                .map(|(_, v)| v.clone())
+        };
+        let model_hash = get(KEY_NETWORK_HASH).ok_or_else(|| {
+            ModelError::Invalid(
+                label.into(),
+                format!("metadata key {KEY_NETWORK_HASH} missing"),
+            )
+        })?;
+        let scenario_hash = scenario.network_hash();
+        if model_hash != scenario_hash {
+            return Err(ModelError::WrongNetwork {
+                label: label.into(),
+                model_hash,
+                scenario_hash,
+            });
+        }
+        let norm =
+            Normalisation::from_metadata(get).map_err(|e| ModelError::Invalid(label.into(), e))?;
+        let algo = get(KEY_ALGO).unwrap_or_else(|| "unknown".into());
+        let tract_err = |e: TractError| ModelError::Tract(label.into(), format!("{e:#}"));
+        let plan = tract_onnx::onnx()
+            .model_for_read(&mut std::io::Cursor::new(bytes))
+            .map_err(tract_err)?
+            .into_optimized()
+            .map_err(tract_err)?
+            .into_runnable()
+            .map_err(tract_err)?;
+        Ok(QModel {
+            label: label.into(),
+            algo,
+            plan,
+            norm,
+            metadata,
+        })
+    }
+
+    /// The file or label the model came from.
+    pub fn label(&self) -> &str {
+        &self.label
+    }
+    /// `dqn` or `ddqn` (from the metadata).
+    pub fn algo(&self) -> &str {
+        &self.algo
+    }
+    /// The observation's normalisation the model was trained with.
+    pub fn normalisation(&self) -> &Normalisation {
+        &self.norm
+    }
+    /// All metadata properties.
+    pub fn metadata(&self) -> &[(String, String)] {
+        &self.metadata
+    }
+
+    /// A per-worker session (its own tract state, reused across calls).
+    pub fn session(self: &Arc<Self>) -> Result<QSession, ModelError> {
+        let state = self
+            .plan
+            .spawn()
+            .map_err(|e| ModelError::Tract(self.label.clone(), format!("{e:#}")))?;
+        Ok(QSession {
+            model: self.clone(),
+            state,
+        })
+    }
+}
+
+/// One worker's tract state.
+#[derive(Debug)]
+pub struct QSession {
+    model: Arc<QModel>,
+    state: TypedSimpleState,
+}
+
+impl QSession {
+    /// Q-values of `batch` states (`[batch, 13]` row-major) into `out` (`[batch, 3]`).
+    pub fn q_values(
+        &mut self,
+        states: &[f32],
+        batch: usize,
+        out: &mut Vec<f32>,
+    ) -> Result<(), ModelError> {
+        let label = &self.model.label;
+        let err = |e: TractError| ModelError::Tract(label.clone(), format!("{e:#}"));
+        let input = Tensor::from_shape(&[batch, OBS_DIM], states).map_err(err)?;
+        let result = self.state.run(tvec!(input.into())).map_err(err)?;
+        let view = result[0].to_plain_array_view::<f32>().map_err(err)?;
+        out.clear();
+        out.extend(view.iter().copied());
+        if out.len() != batch * N_ACTIONS {
+            return Err(ModelError::Invalid(
+                label.clone(),
+                format!(
+                    "output has {} values, expected {}",
+                    out.len(),
+                    batch * N_ACTIONS
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Arc<QModel> {
+        &self.model
+    }
+}
+
+/// A learned policy: greedy in the model's Q-values, with A3 as the fallback when inference
+/// fails (counted in [`QPolicy::fallbacks`]).
+#[derive(Debug)]
+pub struct QPolicy {
+    name: &'static str,
+    session: QSession,
+    fallback: A3,
+    fallbacks: u64,
+    q: Vec<f32>,
+}
+
+impl QPolicy {
+    /// A policy named `name` (`ddqn`, `dqn`, ...) over `model`, with A3 as fallback.
+    pub fn new(name: &'static str, model: &Arc<QModel>, fallback: A3) -> Result<Self, ModelError> {
+        Ok(QPolicy {
+            name,
+            session: model.session()?,
+            fallback,
+            fallbacks: 0,
+            q: Vec::with_capacity(N_ACTIONS),
+        })
+    }
+
+    /// Decisions that fell back to A3 so far.
+    pub fn fallbacks(&self) -> u64 {
+        self.fallbacks
+    }
+}
+
+impl Policy for QPolicy {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+    fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError> {
+        let n = self.session.model().normalisation().n_cells;
+        if n != ctx.n_cells {
+            return Err(PolicyError::BadContext {
+                policy: self.name,
+                message: format!("model trained for {n} cells, scenario has {}", ctx.n_cells),
+            });
+        }
+        self.fallback.reset(ctx)
+    }
+    fn decide(&mut self, m: &Measurement<'_>, ctx: &StepContext) -> Decision {
+        let fallback = self.fallback.decide(m, ctx);
+        let obs = observation::observe(m, ctx, self.session.model().normalisation());
+        match self.session.q_values(&obs.features, 1, &mut self.q) {
+            Ok(()) => observation::decision(observation::argmax(&self.q), &obs),
+            Err(e) => {
+                if self.fallbacks == 0 {
+                    tracing::warn!("{}: inference failed, falling back to a3: {e}", self.name);
+                }
+                self.fallbacks += 1;
+                fallback
+            }
+        }
+    }
+}
