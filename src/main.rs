@@ -9,11 +9,17 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
+use std::sync::Arc;
 use uav_handover::eval::{self, EvalOptions, Report};
 use uav_handover::flight::{self, geojson};
 use uav_handover::plot;
+
 use uav_handover::policy;
+use uav_handover::policy::ddqn::QModel;
+use uav_handover::policy::rem_planner::RadioMap;
 use uav_handover::scenario::{Preset, Scenario};
+
+mod cli;
 
 /// Proactive UAV handover management for O-RAN: the offline simulator, baselines and evaluator.
 #[derive(Parser, Debug)]
@@ -29,11 +35,13 @@ enum Command {
     Evaluate(Box<EvaluateArgs>),
     /// Write the generated flight plans as JSON and GeoJSON, and a PNG map.
     Paths(PathsArgs),
+    /// Train DQN/DDQN agents per path, average them, fine-tune on held-out paths, export ONNX.
+    Train(Box<cli::train::TrainArgs>),
 }
 
 /// Scenario selection shared by the subcommands.
 #[derive(Args, Debug, Clone)]
-struct ScenarioArgs {
+pub(crate) struct ScenarioArgs {
     /// Scenario TOML overriding the embedded `config/default.toml` key by key.
     #[arg(long, value_name = "FILE")]
     scenario: Option<PathBuf>,
@@ -43,11 +51,11 @@ struct ScenarioArgs {
     preset: Option<Preset>,
     /// Seed of the flight-plan generator.
     #[arg(long, default_value_t = 0)]
-    flight_seed: u64,
+    pub(crate) flight_seed: u64,
 }
 
 impl ScenarioArgs {
-    fn load(&self) -> Result<Scenario> {
+    pub(crate) fn load(&self) -> Result<Scenario> {
         let mut s = match &self.scenario {
             Some(p) => Scenario::load(p)?,
             None => Scenario::default_scenario(),
@@ -78,13 +86,22 @@ struct EvaluateArgs {
     /// Episodes per path and world.
     #[arg(long, default_value_t = 500)]
     episodes: usize,
-    /// Policies, comma separated (greedy, a3, mop, planner, oracle).
-    #[arg(
-        long,
-        default_value = "greedy,a3,mop,planner,oracle",
-        value_delimiter = ','
-    )]
-    policies: Vec<String>,
+    /// Policies, comma separated: greedy, a3, mop, planner, oracle, and the learned rem-planner,
+    /// ddqn, dqn, ddqn-ft, dqn-ft. Default: the five baselines plus every learned policy whose
+    /// model or radio map exists for the preset.
+    #[arg(long, value_delimiter = ',')]
+    policies: Option<Vec<String>>,
+    /// A learned policy's ONNX model, `NAME=FILE` (repeatable) or just `FILE` for ddqn. Default:
+    /// `MODELS_DIR/<preset>/ddqn-global.onnx`, `dqn-global.onnx`, `ddqn-finetuned.onnx` (ddqn-ft),
+    /// `dqn-finetuned.onnx` (dqn-ft).
+    #[arg(long, value_name = "[NAME=]FILE")]
+    model: Vec<String>,
+    /// Where the shipped models and radio maps live.
+    #[arg(long, value_name = "DIR", default_value = "models")]
+    models_dir: PathBuf,
+    /// The rem-planner's radio map; default `MODELS_DIR/<preset>/radio_map.json`.
+    #[arg(long, value_name = "FILE")]
+    radio_map: Option<PathBuf>,
     /// Outage threshold in dB; default: the scenario's `handover.sinr_threshold_db`.
     #[arg(long, allow_hyphen_values = true)]
     sinr_threshold: Option<f64>,
@@ -122,11 +139,16 @@ struct PathsArgs {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let quiet = matches!(&cli.command, Command::Evaluate(a) if a.quiet);
+    let quiet = match &cli.command {
+        Command::Evaluate(a) => a.quiet,
+        Command::Train(a) => a.quiet,
+        Command::Paths(_) => false,
+    };
     init_logging(quiet);
     let result = match cli.command {
         Command::Evaluate(a) => evaluate(*a),
         Command::Paths(a) => paths(a),
+        Command::Train(a) => cli::train::run(*a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -158,8 +180,75 @@ fn evaluate(a: EvaluateArgs) -> Result<()> {
             bail!("--sinr-threshold: {}", problems.join("; "));
         }
     }
-    for p in &a.policies {
-        policy::build(p, &scenario.handover_params()).context("--policies")?;
+    let preset_dir = a.models_dir.join(scenario.radio.preset.as_str());
+    let default_file = |name: &str| -> PathBuf {
+        match name {
+            "rem-planner" => preset_dir.join("radio_map.json"),
+            "ddqn-ft" => preset_dir.join("ddqn-finetuned.onnx"),
+            "dqn-ft" => preset_dir.join("dqn-finetuned.onnx"),
+            other => preset_dir.join(format!("{other}-global.onnx")),
+        }
+    };
+    let mut model_files: Vec<(String, PathBuf)> = Vec::new();
+    for m in &a.model {
+        let (name, file) = m
+            .split_once('=')
+            .map_or(("ddqn", m.as_str()), |(n, f)| (n, f));
+        if policy::learned_name(name).is_none_or(|n| n == "rem-planner") {
+            bail!("--model {m}: `{name}` is not a model policy (ddqn, dqn, ddqn-ft, dqn-ft)");
+        }
+        model_files.push((name.to_string(), PathBuf::from(file)));
+    }
+    let map_file = a
+        .radio_map
+        .clone()
+        .unwrap_or_else(|| default_file("rem-planner"));
+    let policies: Vec<String> = match &a.policies {
+        Some(p) => p.clone(),
+        None => {
+            let mut p: Vec<String> = policy::NAMES.iter().map(|s| s.to_string()).collect();
+            for l in policy::LEARNED {
+                let given = model_files.iter().any(|(n, _)| n == l)
+                    || (l == "rem-planner" && a.radio_map.is_some());
+                if given || default_file(l).exists() {
+                    p.push(l.to_string());
+                }
+            }
+            p
+        }
+    };
+    let mut learned = eval::runner::Learned::default();
+    for name in policies.iter().filter_map(|p| policy::learned_name(p)) {
+        if name == "rem-planner" {
+            let text = std::fs::read_to_string(&map_file).with_context(|| {
+                format!("rem-planner: reading {} (train one with `uav-handover train`, or pass --radio-map)", map_file.display())
+            })?;
+            let map = RadioMap::from_json(&text)
+                .with_context(|| format!("rem-planner: {}", map_file.display()))?;
+            if map.network_hash != scenario.network_hash() {
+                bail!(
+                    "rem-planner: {} was built for network {}, the scenario is {}",
+                    map_file.display(),
+                    map.network_hash,
+                    scenario.network_hash()
+                );
+            }
+            learned.radio_map = Some(Arc::new(map));
+        } else {
+            let file = model_files
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, f)| f.clone())
+                .unwrap_or_else(|| default_file(name));
+            let model = QModel::load(&file, &scenario)
+                .with_context(|| format!("{name}: loading the model (train one with `uav-handover train`, or pass --model {name}=FILE)"))?;
+            learned.models.push((name.to_string(), Arc::new(model)));
+        }
+    }
+    for p in &policies {
+        learned
+            .build(p, &scenario.handover_params())
+            .context("--policies")?;
     }
     let paths = parse_paths(&a.paths).context("--paths")?;
     let options = EvalOptions {
@@ -170,7 +259,8 @@ fn evaluate(a: EvaluateArgs) -> Result<()> {
         plot_path: Some(a.plot_path.unwrap_or(paths[0])),
         paths,
         episodes: a.episodes,
-        policies: a.policies.clone(),
+        policies,
+        learned,
         sweep_threshold_db: a
             .sweep_threshold
             .as_deref()
@@ -309,7 +399,7 @@ fn paths(a: PathsArgs) -> Result<()> {
     Ok(())
 }
 
-fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
+pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -317,7 +407,7 @@ fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
 }
 
 /// `all`, `8,9`, `0-7`, `0-3,8` -> path indices (sorted, unique).
-fn parse_paths(s: &str) -> Result<Vec<usize>> {
+pub(crate) fn parse_paths(s: &str) -> Result<Vec<usize>> {
     if s.trim() == "all" {
         return Ok((0..flight::N_PATHS).collect());
     }

@@ -28,6 +28,7 @@ fn options(preset: Preset, paths: Vec<usize>, episodes: usize) -> EvalOptions {
         sweep_margin_db: vec![],
         sweep_ttt_ms: vec![],
         plot_path: None,
+        learned: Default::default(),
     }
 }
 

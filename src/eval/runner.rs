@@ -15,10 +15,49 @@ use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
 
 use crate::flight::{self, FlightPlan};
-use crate::policy::{self, CellId, EpisodeContext};
-use crate::radio::{Channel, PathWorld, Position, Series};
+use crate::policy::a3::A3;
+use crate::policy::ddqn::{QModel, QPolicy};
+use crate::policy::rem_planner::{RadioMap, RemPlanner};
+use crate::policy::{self, CellId, Policy};
+use crate::radio::{Channel, Position, Series};
 use crate::scenario::{HandoverParams, Scenario};
-use crate::sim::{self, Kpis};
+use crate::sim::{self, Kpis, PreparedPath};
+
+/// Learned artefacts the learned policies need.
+#[derive(Debug, Clone, Default)]
+pub struct Learned {
+    /// ONNX models by policy name (`ddqn`, `dqn`, `ddqn-ft`, `dqn-ft`).
+    pub models: Vec<(String, Arc<QModel>)>,
+    /// The radio map of `rem-planner`.
+    pub radio_map: Option<Arc<RadioMap>>,
+}
+
+impl Learned {
+    /// Builds the policy `name`: a baseline by name, or a learned one from its artefact.
+    pub fn build(&self, name: &str, params: &HandoverParams) -> Result<Box<dyn Policy>> {
+        let Some(learned) = policy::learned_name(name) else {
+            return Ok(policy::build(name, params)?);
+        };
+        if learned == "rem-planner" {
+            let map = self.radio_map.as_ref().with_context(
+                || "rem-planner needs a radio map (--radio-map, written by `uav-handover train`)",
+            )?;
+            return Ok(Box::new(RemPlanner::new(map.clone())));
+        }
+        let model = self
+            .models
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, m)| m)
+            .with_context(|| format!("policy {name} needs a model (--model {name}=FILE)"))?;
+        let a3 = A3::new(
+            params.a3_offset_db,
+            params.margin_db,
+            params.timer_steps(params.ttt_s),
+        );
+        Ok(Box::new(QPolicy::new(learned, model, a3)?))
+    }
+}
 
 /// What to evaluate.
 #[derive(Debug, Clone)]
@@ -47,6 +86,8 @@ pub struct EvalOptions {
     pub sweep_ttt_ms: Vec<f64>,
     /// Path whose first episode in the first world is recorded for plots.
     pub plot_path: Option<usize>,
+    /// Models and radio map of the learned policies.
+    pub learned: Learned,
 }
 
 /// Which part of the report a variant feeds.
@@ -108,7 +149,7 @@ pub fn variants(o: &EvalOptions) -> Result<Vec<Variant>> {
     let base = o.scenario.handover_params();
     let mut out = Vec::new();
     for p in &o.policies {
-        policy::build(p, &base)?;
+        o.learned.build(p, &base)?;
         out.push(Variant {
             policy: p.clone(),
             params: base.clone(),
@@ -147,13 +188,6 @@ pub fn variants(o: &EvalOptions) -> Result<Vec<Variant>> {
     Ok(out)
 }
 
-/// One path prepared in one world.
-struct Prepared {
-    positions: Arc<[Position]>,
-    world: PathWorld,
-    predicted: Arc<Series>,
-}
-
 /// Runs the evaluation; `progress` is called with the number of tasks finished each time one
 /// finishes (the total is `worlds * paths * episodes`).
 pub fn run(options: &EvalOptions, progress: &(dyn Fn(u64) + Sync)) -> Result<EvalRun> {
@@ -172,12 +206,6 @@ pub fn run(options: &EvalOptions, progress: &(dyn Fn(u64) + Sync)) -> Result<Eva
     }
     let variants = variants(o)?;
     let step_s = o.scenario.uav.step_s;
-    let sampled: Vec<Arc<[Position]>> = o
-        .paths
-        .iter()
-        .map(|&p| plans[p].sample(step_s).into())
-        .collect();
-
     let channels: Vec<Channel> = (0..o.worlds)
         .into_par_iter()
         .map(|w| Channel::new(&o.scenario, o.world_seed + w))
@@ -185,17 +213,9 @@ pub fn run(options: &EvalOptions, progress: &(dyn Fn(u64) + Sync)) -> Result<Eva
     let pairs: Vec<(usize, usize)> = (0..o.worlds as usize)
         .flat_map(|w| (0..o.paths.len()).map(move |p| (w, p)))
         .collect();
-    let prepared: Vec<Prepared> = pairs
+    let prepared: Vec<PreparedPath> = pairs
         .par_iter()
-        .map(|&(w, p)| {
-            let world = channels[w].world_along(&sampled[p]);
-            let predicted = Arc::new(channels[w].expected_sinr(&world));
-            Prepared {
-                positions: sampled[p].clone(),
-                world,
-                predicted,
-            }
-        })
+        .map(|&(w, p)| PreparedPath::new(&channels[w], &plans[o.paths[p]], step_s))
         .collect();
 
     let tasks: Vec<(usize, usize)> = (0..pairs.len())
@@ -208,24 +228,15 @@ pub fn run(options: &EvalOptions, progress: &(dyn Fn(u64) + Sync)) -> Result<Eva
             let (w, p) = pairs[pair];
             let path_id = o.paths[p];
             let prep = &prepared[pair];
-            let real = channels[w].realise(
-                &prep.world,
-                &prep.positions,
-                [o.seed, path_id as u64, episode as u64, 0],
-            );
+            let real = prep.realise(&channels[w], o.seed, episode as u64, 0);
             let record = episode == 0 && w == 0 && o.plot_path == Some(path_id);
             let truth = Arc::new(real.true_sinr_db);
             let mut kpis = Vec::with_capacity(variants.len());
             let mut serving = Vec::new();
             for v in &variants {
-                let mut pol = policy::build(&v.policy, &v.params)?;
-                let ctx = EpisodeContext {
-                    n_cells: channels[w].n_cells(),
-                    params: v.params.clone(),
-                    plan: prep.positions.clone(),
-                    predicted_sinr_db: prep.predicted.clone(),
-                    realised_sinr_db: pol.needs_future().then(|| truth.clone()),
-                };
+                let mut pol = o.learned.build(&v.policy, &v.params)?;
+                let future = pol.needs_future().then(|| truth.clone());
+                let ctx = prep.context(channels[w].n_cells(), &v.params, future);
                 let rec = record && v.group == Group::Main;
                 let out = sim::run(pol.as_mut(), &ctx, &truth, &real.reported_sinr_db, rec)
                     .with_context(|| {

@@ -9,6 +9,7 @@
 pub mod averaging;
 pub mod env;
 pub mod onnx;
+pub mod pipeline;
 pub mod qnet;
 pub mod replay;
 pub mod trainer;

@@ -24,6 +24,7 @@ pub mod mop;
 pub mod observation;
 pub mod oracle;
 pub mod planner;
+pub mod rem_planner;
 
 /// A cell, by its index in the scenario's cell list.
 pub type CellId = usize;
@@ -80,7 +81,11 @@ pub struct StepContext {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PolicyError {
     /// No policy by that name.
-    #[error("unknown policy `{0}`: expected one of {names}", names = NAMES.join(", "))]
+    #[error(
+        "unknown policy `{0}`: expected one of {names}, {learned}",
+        names = NAMES.join(", "),
+        learned = LEARNED.join(", ")
+    )]
     Unknown(String),
     /// The policy needs the realised future, which this context does not give.
     #[error(
@@ -115,6 +120,15 @@ pub trait Policy: Send {
 /// The names [`build`] knows, in the evaluator's default order.
 pub const NAMES: [&str; 5] = ["greedy", "a3", "mop", "planner", "oracle"];
 
+/// Policies that need a learned artefact: the radio map (`rem-planner`) or an ONNX model
+/// (global DDQN and DQN, and the models fine-tuned on the held-out paths).
+pub const LEARNED: [&str; 5] = ["rem-planner", "ddqn", "dqn", "ddqn-ft", "dqn-ft"];
+
+/// The `&'static` name of a learned policy, if `name` is one.
+pub fn learned_name(name: &str) -> Option<&'static str> {
+    LEARNED.iter().copied().find(|n| *n == name)
+}
+
 /// Builds the policy called `name` with `params`.
 pub fn build(name: &str, params: &HandoverParams) -> Result<Box<dyn Policy>, PolicyError> {
     Ok(match name {
@@ -127,7 +141,15 @@ pub fn build(name: &str, params: &HandoverParams) -> Result<Box<dyn Policy>, Pol
         "mop" => Box::new(mop::Mop::new()),
         "planner" => Box::new(planner::Planner::new()),
         "oracle" => Box::new(oracle::Oracle::new()),
-        other => return Err(PolicyError::Unknown(other.to_string())),
+        other => {
+            return Err(match learned_name(other) {
+                Some(n) => PolicyError::BadContext {
+                    policy: n,
+                    message: "needs a learned model or radio map (see `uav-handover train`)".into(),
+                },
+                None => PolicyError::Unknown(other.to_string()),
+            });
+        }
     })
 }
 

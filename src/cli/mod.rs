@@ -1,0 +1,3 @@
+//! Subcommands of the binary that grew past a few lines.
+
+pub mod train;

@@ -1,0 +1,312 @@
+//! `uav-handover train`: individual models per path -> global model -> fine-tuning -> ONNX, with
+//! curves (CSV), similarity (JSON), plots, and a summary beside the models.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde_json::json;
+
+use uav_handover::learn::env::RewardKind;
+use uav_handover::learn::onnx;
+use uav_handover::learn::pipeline::{self, TrainOptions, TrainOutput};
+use uav_handover::learn::qnet::QNet;
+use uav_handover::learn::trainer::{Algo, EpisodeLog, Hyper};
+use uav_handover::plot;
+
+use crate::{ScenarioArgs, parse_paths, write_file};
+
+/// Flags of `train`.
+#[derive(Args, Debug)]
+pub struct TrainArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Algorithms, comma separated: ddqn, dqn (both: the comparison plots).
+    #[arg(long, default_value = "ddqn", value_delimiter = ',')]
+    algo: Vec<String>,
+    /// Training paths (paper: the eight training paths 0-7).
+    #[arg(long, default_value = "0-7")]
+    paths: String,
+    /// Training episodes per path (paper: 500).
+    #[arg(long, default_value_t = 500)]
+    episodes: usize,
+    /// Held-out paths to fine-tune the global model on (empty string: none).
+    #[arg(long, default_value = "8,9")]
+    fine_tune: String,
+    /// Fine-tuning episodes in all, cycling through the fine-tune paths.
+    #[arg(long, default_value_t = 100)]
+    fine_tune_episodes: usize,
+    /// Learning-rate factor for fine-tuning.
+    #[arg(long, default_value_t = 0.1)]
+    fine_tune_lr_factor: f32,
+    /// Layers frozen while fine-tuning (2: the first two hidden layers).
+    #[arg(long, default_value_t = 2)]
+    frozen: usize,
+    /// Environment steps per gradient step (paper: 1).
+    #[arg(long, default_value_t = 4)]
+    train_freq: usize,
+    /// Handover penalty of the reward: paper (Eq. soft_HO) or cost (beta per handover).
+    #[arg(long, default_value = "paper")]
+    reward: String,
+    /// Seed of initialisation, exploration, replay and training flights.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// World the agents train in; default: the scenario's `seeds.world_seed`.
+    #[arg(long)]
+    world_seed: Option<u64>,
+    /// Training flights per path whose reports build the rem-planner's radio map.
+    #[arg(long, default_value_t = 50)]
+    map_flights: usize,
+    /// Output directory; models go to `OUT/<preset>/`.
+    #[arg(long, default_value = "models")]
+    out: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    pub(crate) quiet: bool,
+}
+
+fn git_commit() -> String {
+    let run = |args: &[&str]| {
+        std::process::Command::new("git")
+            .args(args)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
+    match run(&["rev-parse", "--short=12", "HEAD"]) {
+        Some(c) => {
+            let dirty = run(&["status", "--porcelain", "--untracked-files=no"])
+                .is_some_and(|s| !s.is_empty());
+            if dirty { format!("{c}-dirty") } else { c }
+        }
+        None => "unknown".into(),
+    }
+}
+
+/// Runs `train`.
+pub fn run(a: TrainArgs) -> Result<()> {
+    let scenario = a.scenario.load()?;
+    let algos: Vec<Algo> = a
+        .algo
+        .iter()
+        .map(|s| s.parse().map_err(anyhow::Error::msg))
+        .collect::<Result<_>>()
+        .context("--algo")?;
+    let reward = match a.reward.as_str() {
+        "paper" => RewardKind::Paper,
+        "cost" => RewardKind::Cost,
+        other => anyhow::bail!("--reward: `{other}` is not paper or cost"),
+    };
+    let paths = parse_paths(&a.paths).context("--paths")?;
+    let fine_tune = if a.fine_tune.trim().is_empty() {
+        vec![]
+    } else {
+        parse_paths(&a.fine_tune).context("--fine-tune")?
+    };
+    anyhow::ensure!(a.train_freq >= 1, "--train-freq: must be at least 1");
+    let dir = a.out.join(scenario.radio.preset.as_str());
+    std::fs::create_dir_all(dir.join("per-path"))
+        .with_context(|| format!("creating {}", dir.display()))?;
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let commit = git_commit();
+    let mut results: Vec<(Algo, TrainOutput)> = Vec::new();
+    let base = TrainOptions {
+        world_seed: a.world_seed.unwrap_or(scenario.seeds.world_seed),
+        scenario: scenario.clone(),
+        hyper: Hyper::paper(Algo::Ddqn),
+        paths: paths.clone(),
+        fine_tune: fine_tune.clone(),
+        fine_tune_episodes: a.fine_tune_episodes,
+        fine_tune_lr_factor: a.fine_tune_lr_factor,
+        frozen: a.frozen,
+        reward,
+        flight_seed: a.scenario.flight_seed,
+        seed: a.seed,
+    };
+    let map = pipeline::build_radio_map(&base, a.map_flights);
+    write_file(
+        &dir.join("radio_map.json"),
+        serde_json::to_string(&map)?.as_bytes(),
+    )?;
+    tracing::info!(
+        "radio map: {} squares of 10 m from {} flights per training path",
+        map.bins.len(),
+        a.map_flights
+    );
+    for &algo in &algos {
+        let mut hyper = Hyper::paper(algo);
+        hyper.episodes = a.episodes;
+        hyper.seed = a.seed;
+        hyper.train_freq = a.train_freq;
+        let opts = TrainOptions {
+            world_seed: a.world_seed.unwrap_or(scenario.seeds.world_seed),
+            scenario: scenario.clone(),
+            hyper: hyper.clone(),
+            paths: paths.clone(),
+            fine_tune: fine_tune.clone(),
+            fine_tune_episodes: if fine_tune.is_empty() {
+                0
+            } else {
+                a.fine_tune_episodes
+            },
+            fine_tune_lr_factor: a.fine_tune_lr_factor,
+            frozen: a.frozen,
+            reward,
+            flight_seed: a.scenario.flight_seed,
+            seed: a.seed,
+        };
+        let total = (paths.len() * a.episodes + opts.fine_tune_episodes) as u64;
+        let bar = if a.quiet {
+            ProgressBar::hidden()
+        } else {
+            ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+        };
+        bar.set_style(
+            ProgressStyle::with_template("{spinner} train {prefix} [{elapsed_precise}] {wide_bar} {pos}/{len} episodes (eta {eta}) {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar.set_prefix(algo.as_str());
+        let started = Instant::now();
+        let on_episode = |l: &EpisodeLog| {
+            bar.inc(1);
+            bar.set_message(format!(
+                "path {} ep {} reward {:.1} HO {} outage {:.2} % eps {:.2}",
+                l.path, l.episode, l.reward, l.handovers, l.outage_pct, l.epsilon
+            ));
+        };
+        let out = pipeline::run(&opts, &on_episode)?;
+        bar.finish_and_clear();
+        let wall = started.elapsed().as_secs_f64();
+        tracing::info!(
+            "{}: {} paths x {} episodes in {:.0} s (individual {:.0} s, fine-tune {:.0} s)",
+            algo.as_str(),
+            paths.len(),
+            a.episodes,
+            wall,
+            out.wall_s.0,
+            out.wall_s.1
+        );
+        let save = |net: &QNet, kind: &str, file: PathBuf| -> Result<()> {
+            let md = onnx::metadata(&scenario, algo, kind, &hyper, &command, &commit);
+            write_file(&file, &onnx::to_onnx_bytes(net, &md))
+        };
+        let name = algo.as_str();
+        save(
+            &out.global,
+            "global",
+            dir.join(format!("{name}-global.onnx")),
+        )?;
+        if let Some((ft, _)) = &out.finetuned {
+            save(ft, "finetuned", dir.join(format!("{name}-finetuned.onnx")))?;
+        }
+        for (p, net, _) in &out.individual {
+            save(
+                net,
+                &format!("path-{p}"),
+                dir.join("per-path").join(format!("{name}-path-{p}.onnx")),
+            )?;
+        }
+        let mut csv =
+            String::from("phase,path,episode,reward,handovers,outage_pct,epsilon,td_loss\n");
+        let rows = out
+            .individual
+            .iter()
+            .flat_map(|(_, _, c)| c.iter().map(|l| ("individual", l)))
+            .chain(
+                out.finetuned
+                    .iter()
+                    .flat_map(|(_, c)| c.iter().map(|l| ("finetune", l))),
+            );
+        for (phase, l) in rows {
+            csv.push_str(&format!(
+                "{phase},{},{},{:.4},{},{:.4},{:.4},{:.6}\n",
+                l.path, l.episode, l.reward, l.handovers, l.outage_pct, l.epsilon, l.td_loss
+            ));
+        }
+        write_file(&dir.join(format!("{name}-training.csv")), csv.as_bytes())?;
+        let summary = json!({
+            "algo": name,
+            "preset": scenario.radio.preset.as_str(),
+            "network_hash": scenario.network_hash(),
+            "hyperparameters": hyper,
+            "reward": reward,
+            "paths": paths,
+            "fine_tune": fine_tune,
+            "fine_tune_episodes": opts.fine_tune_episodes,
+            "fine_tune_lr_factor": a.fine_tune_lr_factor,
+            "frozen_layers": a.frozen,
+            "world_seed": opts.world_seed,
+            "flight_seed": opts.flight_seed,
+            "seed": a.seed,
+            "wall_s": {"total": wall, "individual": out.wall_s.0, "fine_tune": out.wall_s.1},
+            "threads": rayon::current_num_threads(),
+            "similarity": out.similarity,
+            "command": command,
+            "git_commit": commit,
+        });
+        write_file(
+            &dir.join(format!("{name}-train.json")),
+            serde_json::to_string_pretty(&summary)?.as_bytes(),
+        )?;
+        results.push((algo, out));
+    }
+    // Plots: individual training rewards per path (one file per algorithm), fine-tuning of the
+    // global models (DQN vs DDQN), similarity before/after fine-tuning.
+    for (algo, out) in &results {
+        let series: Vec<(String, Vec<(f64, f64)>)> = out
+            .individual
+            .iter()
+            .map(|(p, _, c)| {
+                let r: Vec<f64> = c.iter().map(|l| l.reward).collect();
+                (
+                    format!("path {p}"),
+                    plot::smooth(&r, 10)
+                        .into_iter()
+                        .enumerate()
+                        .map(|(i, y)| (i as f64, y))
+                        .collect(),
+                )
+            })
+            .collect();
+        plot::lines(
+            &dir.join(format!("{}-training-individual.png", algo.as_str())),
+            &format!(
+                "{} training reward per path (10-episode mean)",
+                algo.as_str().to_uppercase()
+            ),
+            "episode",
+            "episode reward",
+            &series,
+        )?;
+    }
+    let ft: Vec<(String, Vec<(f64, f64)>)> = results
+        .iter()
+        .filter_map(|(algo, out)| {
+            out.finetuned.as_ref().map(|(_, c)| {
+                let r: Vec<f64> = c.iter().map(|l| l.reward).collect();
+                (
+                    format!("{} global model", algo.as_str().to_uppercase()),
+                    plot::smooth(&r, 10)
+                        .into_iter()
+                        .enumerate()
+                        .map(|(i, y)| (i as f64, y))
+                        .collect(),
+                )
+            })
+        })
+        .collect();
+    if !ft.is_empty() {
+        plot::lines(
+            &dir.join("training-global-finetune.png"),
+            "Fine-tuning the global model on held-out paths (10-episode mean)",
+            "episode",
+            "episode reward",
+            &ft,
+        )?;
+    }
+    tracing::info!("wrote models, curves and plots to {}", dir.display());
+    Ok(())
+}

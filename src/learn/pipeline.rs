@@ -1,0 +1,216 @@
+//! The transfer-learning pipeline (paper Algorithm "Centralised Weight Averaging and Transfer
+//! Learning"), in the order it runs:
+//!
+//! 1. **individual**: one model per training path, trained in parallel (rayon over paths), all
+//!    from the same initial weights;
+//! 2. **average**: the global model is their element-wise mean;
+//! 3. **fine-tune**: the global model trained further on the held-out paths with the lower
+//!    `frozen` layers fixed (default: the first two hidden layers) and a reduced learning rate;
+//! 4. **similarity**: cosine similarity and Euclidean distance between each individual model
+//!    and the global model, before and after fine-tuning (paper Fig. "Transfer Learning
+//!    Effectiveness Analysis").
+//!
+//! Every flight the trainer draws uses episode indices from [`TRAIN_EPISODE_OFFSET`] on, so no
+//! training flight is an evaluation flight (the evaluator's episodes are 0..N).
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::averaging::{average, cosine_similarity, euclidean_distance};
+use super::env::{Env, RewardConfig, RewardKind};
+use super::qnet::QNet;
+use super::trainer::{EpisodeLog, Hyper, RunSpec, train};
+use crate::flight;
+use crate::policy::observation::Normalisation;
+use crate::radio::Channel;
+use crate::scenario::Scenario;
+use crate::sim::PreparedPath;
+
+/// Training flights use episode indices from here on.
+pub const TRAIN_EPISODE_OFFSET: u64 = 1_000_000;
+/// Fine-tuning flights use episode indices from here on.
+pub const FINE_TUNE_EPISODE_OFFSET: u64 = 2_000_000;
+
+/// What to train.
+#[derive(Debug, Clone)]
+pub struct TrainOptions {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Hyperparameters (algorithm, episodes per path, seed, ...).
+    pub hyper: Hyper,
+    /// Training paths (paper: 0-7).
+    pub paths: Vec<usize>,
+    /// Held-out paths to fine-tune on (8, 9); empty: no fine-tuning.
+    pub fine_tune: Vec<usize>,
+    /// Fine-tuning episodes in all (cycling through `fine_tune`).
+    pub fine_tune_episodes: usize,
+    /// Learning-rate factor of fine-tuning (paper: "reduced").
+    pub fine_tune_lr_factor: f32,
+    /// Layers frozen during fine-tuning.
+    pub frozen: usize,
+    /// The reward's handover penalty.
+    pub reward: RewardKind,
+    /// World the agents train in.
+    pub world_seed: u64,
+    /// Flight-plan generator seed.
+    pub flight_seed: u64,
+    /// Per-flight seed of the training flights.
+    pub seed: u64,
+}
+
+/// Similarity of one individual model to the global model.
+#[derive(Debug, Clone, Serialize)]
+pub struct Similarity {
+    /// The individual model's path.
+    pub path: usize,
+    /// Cosine similarity to the global model before fine-tuning.
+    pub cosine_before: f64,
+    /// Cosine similarity to the fine-tuned model.
+    pub cosine_after: Option<f64>,
+    /// Euclidean distance to the global model before fine-tuning.
+    pub euclidean_before: f64,
+    /// Euclidean distance to the fine-tuned model.
+    pub euclidean_after: Option<f64>,
+}
+
+/// What the pipeline produced.
+#[derive(Debug, Clone)]
+pub struct TrainOutput {
+    /// Individual models and their curves, in `paths` order.
+    pub individual: Vec<(usize, QNet, Vec<EpisodeLog>)>,
+    /// The averaged global model.
+    pub global: QNet,
+    /// The fine-tuned global model and its curve.
+    pub finetuned: Option<(QNet, Vec<EpisodeLog>)>,
+    /// Similarities (paper Fig. "Transfer Learning Effectiveness Analysis").
+    pub similarity: Vec<Similarity>,
+    /// Wall time of each phase, seconds: individual, fine-tune.
+    pub wall_s: (f64, f64),
+}
+
+/// The radio map (for `rem-planner`) from the reports of `flights` training flights per
+/// training path: the first flights the agents train on, so both learn from the same data.
+pub fn build_radio_map(o: &TrainOptions, flights: usize) -> crate::policy::rem_planner::RadioMap {
+    let plans = flight::generate(&o.scenario, o.flight_seed);
+    let channel = Channel::new(&o.scenario, o.world_seed);
+    let mut b = crate::policy::rem_planner::RadioMapBuilder::new(10.0, channel.n_cells());
+    for &p in o.paths.iter().filter(|&&p| p < plans.len()) {
+        let prep = PreparedPath::new(&channel, &plans[p], o.scenario.uav.step_s);
+        for e in 0..flights as u64 {
+            let real = prep.realise(&channel, o.seed, TRAIN_EPISODE_OFFSET + e, 0);
+            b.add_flight(&prep.positions, &real.reported_sinr_db, &prep.predicted);
+        }
+    }
+    b.finish(o.scenario.network_hash())
+}
+
+/// Runs the pipeline; `on_episode` is called after every training episode of every run.
+pub fn run(
+    o: &TrainOptions,
+    on_episode: &(dyn Fn(&EpisodeLog) + Sync),
+) -> anyhow::Result<TrainOutput> {
+    anyhow::ensure!(!o.paths.is_empty(), "--paths: nothing to train on");
+    if let Some(p) = o.paths.iter().find(|p| o.fine_tune.contains(p)) {
+        anyhow::bail!("path {p} is both a training and a fine-tuning (held-out) path");
+    }
+    let plans = flight::generate(&o.scenario, o.flight_seed);
+    for &p in o.paths.iter().chain(&o.fine_tune) {
+        anyhow::ensure!(
+            p < plans.len(),
+            "path {p} does not exist (paths are 0..{})",
+            plans.len() - 1
+        );
+    }
+    let channel = Channel::new(&o.scenario, o.world_seed);
+    let step_s = o.scenario.uav.step_s;
+    let prepare = |ids: &[usize]| -> Vec<PreparedPath> {
+        ids.par_iter()
+            .map(|&p| PreparedPath::new(&channel, &plans[p], step_s))
+            .collect()
+    };
+    let train_paths = prepare(&o.paths);
+    let tune_paths = prepare(&o.fine_tune);
+    let reward = RewardConfig::from_scenario(&o.scenario, o.reward);
+    fn env<'a>(
+        c: &'a Channel,
+        p: &'a PreparedPath,
+        o: &TrainOptions,
+        reward: RewardConfig,
+    ) -> Env<'a> {
+        let s = &o.scenario;
+        Env::new(
+            c,
+            p,
+            s.handover_params(),
+            reward,
+            Normalisation::for_scenario(s),
+            o.seed,
+        )
+    }
+
+    let t0 = std::time::Instant::now();
+    let individual: Vec<(usize, QNet, Vec<EpisodeLog>)> = train_paths
+        .par_iter()
+        .map(|p| {
+            let spec = RunSpec {
+                init: None,
+                frozen: 0,
+                episode_offset: TRAIN_EPISODE_OFFSET,
+                stream: p.id as u64,
+            };
+            let (net, curve) = train(
+                &mut [env(&channel, p, o, reward)],
+                &[p.id],
+                &o.hyper,
+                &spec,
+                on_episode,
+            );
+            (p.id, net, curve)
+        })
+        .collect();
+    let wall_individual = t0.elapsed().as_secs_f64();
+    let models: Vec<QNet> = individual.iter().map(|(_, n, _)| n.clone()).collect();
+    let global =
+        average(&models).ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?;
+
+    let t1 = std::time::Instant::now();
+    let finetuned = if tune_paths.is_empty() || o.fine_tune_episodes == 0 {
+        None
+    } else {
+        let mut h = o.hyper.clone();
+        h.episodes = o.fine_tune_episodes;
+        h.lr *= o.fine_tune_lr_factor;
+        // Start from a trained policy: explore little.
+        h.eps_start = 0.1;
+        h.learning_starts = h.learning_starts.min(h.batch * 4);
+        let spec = RunSpec {
+            init: Some(global.clone()),
+            frozen: o.frozen,
+            episode_offset: FINE_TUNE_EPISODE_OFFSET,
+            stream: 1000,
+        };
+        let mut envs: Vec<Env<'_>> = tune_paths
+            .iter()
+            .map(|p| env(&channel, p, o, reward))
+            .collect();
+        Some(train(&mut envs, &o.fine_tune, &h, &spec, on_episode))
+    };
+    let wall_tune = t1.elapsed().as_secs_f64();
+    let similarity = individual
+        .iter()
+        .map(|(p, m, _)| Similarity {
+            path: *p,
+            cosine_before: cosine_similarity(m, &global),
+            cosine_after: finetuned.as_ref().map(|(f, _)| cosine_similarity(m, f)),
+            euclidean_before: euclidean_distance(m, &global),
+            euclidean_after: finetuned.as_ref().map(|(f, _)| euclidean_distance(m, f)),
+        })
+        .collect();
+    Ok(TrainOutput {
+        individual,
+        global,
+        finetuned,
+        similarity,
+        wall_s: (wall_individual, wall_tune),
+    })
+}
