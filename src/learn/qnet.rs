@@ -101,6 +101,24 @@ fn gemm(
     }
 }
 
+/// Dot product in eight independent lanes, so that it vectorises.
+fn dot(a: &[f32], b: &[f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
+    let tail: f32 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ca.zip(cb) {
+        for k in 0..8 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    acc.iter().sum::<f32>() + tail
+}
+
 impl Dense {
     /// A layer initialised as PyTorch's `nn.Linear` does: weights and biases uniform in
     /// `[-1/sqrt(in), 1/sqrt(in)]`.
@@ -167,19 +185,29 @@ impl QNet {
             for _ in 0..batch {
                 z.extend_from_slice(&layer.b);
             }
-            // z[B x out] = input[B x in] * W^T[in x out] + z (bias)
-            gemm(
-                batch,
-                layer.in_dim,
-                layer.out_dim,
-                input,
-                (layer.in_dim, 1),
-                &layer.w,
-                (1, layer.in_dim),
-                1.0,
-                z,
-                (layer.out_dim, 1),
-            );
+            if batch == 1 {
+                // One row (acting): a plain matrix-vector product beats packing for gemm.
+                for (o, zo) in z.iter_mut().enumerate() {
+                    *zo += dot(
+                        &layer.w[o * layer.in_dim..(o + 1) * layer.in_dim],
+                        &input[..layer.in_dim],
+                    );
+                }
+            } else {
+                // z[B x out] = input[B x in] * W^T[in x out] + z (bias)
+                gemm(
+                    batch,
+                    layer.in_dim,
+                    layer.out_dim,
+                    input,
+                    (layer.in_dim, 1),
+                    &layer.w,
+                    (1, layer.in_dim),
+                    1.0,
+                    z,
+                    (layer.out_dim, 1),
+                );
+            }
             let a = &mut rest[0];
             a.clear();
             if l + 1 < n {
@@ -332,18 +360,32 @@ impl Adam {
             let (gw, gb) = &g.layers[l];
             let (mw, mb) = &mut self.m[l];
             let (vw, vb) = &mut self.v[l];
-            for (p, (gr, (m, v))) in layer.w.iter_mut().chain(layer.b.iter_mut()).zip(
-                gw.iter().chain(gb).zip(
-                    mw.iter_mut()
-                        .chain(mb.iter_mut())
-                        .zip(vw.iter_mut().chain(vb.iter_mut())),
-                ),
-            ) {
-                *m = self.beta1 * *m + (1.0 - self.beta1) * gr;
-                *v = self.beta2 * *v + (1.0 - self.beta2) * gr * gr;
-                *p -= step * *m / ((*v / bc2).sqrt() + self.eps);
-            }
+            let (b1, b2, eps) = (self.beta1, self.beta2, self.eps);
+            adam_update(&mut layer.w, gw, mw, vw, (b1, b2, eps, step, bc2));
+            adam_update(&mut layer.b, gb, mb, vb, (b1, b2, eps, step, bc2));
         }
+    }
+}
+
+/// The element-wise Adam update of one parameter tensor, written as a plain indexed loop over
+/// equal-length slices so that it vectorises (sqrt and division included).
+fn adam_update(
+    p: &mut [f32],
+    g: &[f32],
+    m: &mut [f32],
+    v: &mut [f32],
+    (b1, b2, eps, step, bc2): (f32, f32, f32, f32, f32),
+) {
+    let n = p.len();
+    let (g, m, v) = (&g[..n], &mut m[..n], &mut v[..n]);
+    // Moments of parameters whose gradient stays 0 (dead ReLUs) decay geometrically into
+    // subnormal floats, which run ~100x slower on x86; flush them to zero (numerically exact
+    // for the update: they are below 1e-30 and eps is 1e-8).
+    let flush = |x: f32| if x.abs() < 1e-30 { 0.0 } else { x };
+    for i in 0..n {
+        m[i] = flush(b1 * m[i] + (1.0 - b1) * g[i]);
+        v[i] = flush(b2 * v[i] + (1.0 - b2) * g[i] * g[i]);
+        p[i] -= step * m[i] / ((v[i] / bc2).sqrt() + eps);
     }
 }
 
@@ -423,6 +465,25 @@ mod tests {
                         if which == 0 { "W" } else { "b" }
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn single_row_forward_equals_the_batched_gemm_path() {
+        let mut rng = stream(Purpose::Other, &[5]);
+        let net = QNet::new(&[13, 128, 128, 128, 3], &mut rng);
+        let x: Vec<f32> = (0..3 * 13).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let mut ws = Workspace::default();
+        let batched = net.forward(&x, 3, &mut ws).to_vec();
+        for r in 0..3 {
+            let one = net.q_values(&x[r * 13..(r + 1) * 13], &mut ws);
+            for k in 0..3 {
+                assert!(
+                    (one[k] - batched[r * 3 + k]).abs() < 1e-4,
+                    "row {r}: {one:?} vs {:?}",
+                    &batched[r * 3..r * 3 + 3]
+                );
             }
         }
     }
