@@ -110,7 +110,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
     let dir = a.out.join(scenario.radio.preset.as_str());
     std::fs::create_dir_all(dir.join("per-path"))
         .with_context(|| format!("creating {}", dir.display()))?;
-    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    // The command as a user would type it, whatever the binary's path.
+    let command = std::iter::once("uav-handover".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
     let commit = git_commit();
     let mut results: Vec<(Algo, TrainOutput)> = Vec::new();
     let base = TrainOptions {
