@@ -37,6 +37,8 @@ enum Command {
     Paths(PathsArgs),
     /// Train DQN/DDQN agents per path, average them, fine-tune on held-out paths, export ONNX.
     Train(Box<cli::train::TrainArgs>),
+    /// Show a model's metadata; optionally its Q-values on random states (for cross-checks).
+    Inspect(cli::inspect::InspectArgs),
 }
 
 /// Scenario selection shared by the subcommands.
@@ -142,13 +144,14 @@ fn main() -> ExitCode {
     let quiet = match &cli.command {
         Command::Evaluate(a) => a.quiet,
         Command::Train(a) => a.quiet,
-        Command::Paths(_) => false,
+        Command::Paths(_) | Command::Inspect(_) => false,
     };
     init_logging(quiet);
     let result = match cli.command {
         Command::Evaluate(a) => evaluate(*a),
         Command::Paths(a) => paths(a),
         Command::Train(a) => cli::train::run(*a),
+        Command::Inspect(a) => cli::inspect::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -257,3 +257,66 @@ fn paths_writes_json_geojson_and_a_map() {
     assert!(dir.path().join("paths.png").exists());
     assert!(dir.path().join("channel_vs_height.png").exists());
 }
+
+#[test]
+fn evaluate_serves_a_learned_model_and_refuses_one_for_another_preset() {
+    use uav_handover::learn::onnx;
+    use uav_handover::learn::qnet::QNet;
+    use uav_handover::learn::trainer::{Algo, Hyper};
+    let dir = tempfile::tempdir().unwrap();
+    let s = Scenario::default_scenario();
+    let h = Hyper::paper(Algo::Ddqn);
+    let net = QNet::new(
+        &h.sizes(),
+        &mut uav_handover::rng::stream(uav_handover::rng::Purpose::Other, &[9]),
+    );
+    let file = dir.path().join("m.onnx");
+    std::fs::write(
+        &file,
+        onnx::to_onnx_bytes(&net, &onnx::metadata(&s, Algo::Ddqn, "t", &h, "t", "t")),
+    )
+    .unwrap();
+    let json = dir.path().join("r.json");
+    let st = bin()
+        .args([
+            "evaluate",
+            "--episodes",
+            "2",
+            "--paths",
+            "8",
+            "--quiet",
+            "--policies",
+            "greedy,ddqn",
+            "--model",
+        ])
+        .arg(&file)
+        .arg("--json")
+        .arg(&json)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["results"][1]["policy"], "ddqn");
+    let out = bin()
+        .args([
+            "evaluate",
+            "--preset",
+            "paper",
+            "--episodes",
+            "1",
+            "--quiet",
+            "--policies",
+            "ddqn",
+            "--model",
+        ])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("trained for network"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -1,0 +1,90 @@
+//! The learning pipeline end to end on a small budget: reproducible weights, the global model
+//! is the average, fine-tuning leaves the frozen layers alone, and the exported model serves
+//! the same Q-values through tract.
+
+use std::sync::Arc;
+
+use uav_handover::learn::averaging::average;
+use uav_handover::learn::env::RewardKind;
+use uav_handover::learn::onnx;
+use uav_handover::learn::pipeline::{self, TrainOptions};
+use uav_handover::learn::qnet::Workspace;
+use uav_handover::learn::trainer::{Algo, Hyper};
+use uav_handover::policy::ddqn::QModel;
+use uav_handover::scenario::{Preset, Scenario};
+
+fn options(algo: Algo) -> TrainOptions {
+    let mut scenario = Scenario::default_scenario();
+    scenario.radio.preset = Preset::Paper;
+    let mut hyper = Hyper::paper(algo);
+    hyper.episodes = 2;
+    hyper.learning_starts = 200;
+    hyper.train_freq = 8;
+    TrainOptions {
+        world_seed: 1,
+        scenario,
+        hyper,
+        paths: vec![0, 1],
+        fine_tune: vec![8],
+        fine_tune_episodes: 1,
+        fine_tune_lr_factor: 0.1,
+        frozen: 2,
+        reward: RewardKind::Cost,
+        flight_seed: 0,
+        seed: 3,
+    }
+}
+
+#[test]
+fn the_same_command_gives_the_same_weights() {
+    let o = options(Algo::Ddqn);
+    let a = pipeline::run(&o, &|_| {}).unwrap();
+    let b = pipeline::run(&o, &|_| {}).unwrap();
+    assert_eq!(a.global, b.global);
+    assert_eq!(
+        a.finetuned.as_ref().unwrap().0,
+        b.finetuned.as_ref().unwrap().0
+    );
+    let mut o2 = o.clone();
+    o2.hyper.seed = 4;
+    let c = pipeline::run(&o2, &|_| {}).unwrap();
+    assert_ne!(a.global, c.global);
+}
+
+#[test]
+fn global_is_the_average_and_fine_tuning_keeps_the_frozen_layers() {
+    let out = pipeline::run(&options(Algo::Dqn), &|_| {}).unwrap();
+    let models: Vec<_> = out.individual.iter().map(|(_, m, _)| m.clone()).collect();
+    assert_eq!(average(&models).unwrap(), out.global);
+    assert_ne!(models[0], models[1], "paths train to different weights");
+    let (ft, curve) = out.finetuned.unwrap();
+    assert_eq!(curve.len(), 1);
+    assert_eq!(ft.layers[0], out.global.layers[0]);
+    assert_eq!(ft.layers[1], out.global.layers[1]);
+    assert_ne!(ft.layers[3], out.global.layers[3]);
+    assert_eq!(out.similarity.len(), 2);
+    assert!(
+        out.similarity
+            .iter()
+            .all(|s| s.cosine_before > 0.0 && s.cosine_after.is_some())
+    );
+}
+
+#[test]
+fn an_exported_global_model_serves_its_q_values_through_tract() {
+    let o = options(Algo::Ddqn);
+    let out = pipeline::run(&o, &|_| {}).unwrap();
+    let md = onnx::metadata(&o.scenario, Algo::Ddqn, "global", &o.hyper, "test", "none");
+    let model = Arc::new(
+        QModel::from_bytes(&onnx::to_onnx_bytes(&out.global, &md), &o.scenario, "t").unwrap(),
+    );
+    let x = [
+        0.1f32, -0.2, 0.8, 0.1, -0.2, 0.8, 0.3, -0.1, -0.4, 0.5, 0.0, 1.0, 0.5,
+    ];
+    let mut q = Vec::new();
+    model.session().unwrap().q_values(&x, 1, &mut q).unwrap();
+    let rust = out.global.q_values(&x, &mut Workspace::default());
+    for k in 0..3 {
+        assert!((q[k] - rust[k]).abs() <= 1e-5, "{q:?} vs {rust:?}");
+    }
+}
