@@ -32,6 +32,7 @@ fn options(algo: Algo) -> TrainOptions {
         reward: RewardKind::Cost,
         flight_seed: 0,
         seed: 3,
+        sync_every: 0,
     }
 }
 
@@ -87,4 +88,18 @@ fn an_exported_global_model_serves_its_q_values_through_tract() {
     for k in 0..3 {
         assert!((q[k] - rust[k]).abs() <= 1e-5, "{q:?} vs {rust:?}");
     }
+}
+
+#[test]
+fn synchronised_averaging_is_reproducible_and_ends_in_the_average() {
+    let mut o = options(Algo::Ddqn);
+    o.sync_every = 1;
+    o.fine_tune.clear();
+    let a = pipeline::run(&o, &|_| {}).unwrap();
+    let b = pipeline::run(&o, &|_| {}).unwrap();
+    assert_eq!(a.global, b.global);
+    let models: Vec<_> = a.individual.iter().map(|(_, m, _)| m.clone()).collect();
+    assert_eq!(average(&models).unwrap(), a.global);
+    let single = pipeline::run(&options(Algo::Ddqn), &|_| {}).unwrap();
+    assert_ne!(single.global, a.global, "rounds change the result");
 }

@@ -56,6 +56,10 @@ pub struct TrainArgs {
     /// World the agents train in; default: the scenario's `seeds.world_seed`.
     #[arg(long)]
     world_seed: Option<u64>,
+    /// Average the per-path models every N episodes and restart each from the average
+    /// (multi-round FedAvg); 0 averages once at the end, as the paper does.
+    #[arg(long, default_value_t = 0)]
+    sync_every: usize,
     /// Training flights per path whose reports build the rem-planner's radio map.
     #[arg(long, default_value_t = 50)]
     map_flights: usize,
@@ -129,6 +133,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         reward,
         flight_seed: a.scenario.flight_seed,
         seed: a.seed,
+        sync_every: a.sync_every,
     };
     let map = pipeline::build_radio_map(&base, a.map_flights);
     write_file(
@@ -161,6 +166,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             reward,
             flight_seed: a.scenario.flight_seed,
             seed: a.seed,
+            sync_every: a.sync_every,
         };
         let total = (paths.len() * a.episodes + opts.fine_tune_episodes) as u64;
         let bar = if a.quiet {
@@ -242,6 +248,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             "fine_tune_episodes": opts.fine_tune_episodes,
             "fine_tune_lr_factor": a.fine_tune_lr_factor,
             "frozen_layers": a.frozen,
+            "sync_every": a.sync_every,
             "world_seed": opts.world_seed,
             "flight_seed": opts.flight_seed,
             "seed": a.seed,

@@ -19,7 +19,7 @@ use serde::Serialize;
 use super::averaging::{average, cosine_similarity, euclidean_distance};
 use super::env::{Env, RewardConfig, RewardKind};
 use super::qnet::QNet;
-use super::trainer::{EpisodeLog, Hyper, RunSpec, train};
+use super::trainer::{EpisodeLog, Hyper, RunSpec, Trainer, train};
 use crate::flight;
 use crate::policy::observation::Normalisation;
 use crate::radio::Channel;
@@ -56,6 +56,9 @@ pub struct TrainOptions {
     pub flight_seed: u64,
     /// Per-flight seed of the training flights.
     pub seed: u64,
+    /// Average the individual models every this many episodes and restart each from the
+    /// average (multi-round FedAvg); 0 averages once at the end (the paper's single round).
+    pub sync_every: usize,
 }
 
 /// Similarity of one individual model to the global model.
@@ -149,25 +152,71 @@ pub fn run(
     }
 
     let t0 = std::time::Instant::now();
-    let individual: Vec<(usize, QNet, Vec<EpisodeLog>)> = train_paths
-        .par_iter()
-        .map(|p| {
-            let spec = RunSpec {
-                init: None,
-                frozen: 0,
-                episode_offset: TRAIN_EPISODE_OFFSET,
-                stream: p.id as u64,
-            };
-            let (net, curve) = train(
-                &mut [env(&channel, p, o, reward)],
-                &[p.id],
-                &o.hyper,
-                &spec,
-                on_episode,
-            );
-            (p.id, net, curve)
-        })
-        .collect();
+    let individual: Vec<(usize, QNet, Vec<EpisodeLog>)> = if o.sync_every == 0 {
+        train_paths
+            .par_iter()
+            .map(|p| {
+                let spec = RunSpec {
+                    init: None,
+                    frozen: 0,
+                    episode_offset: TRAIN_EPISODE_OFFSET,
+                    stream: p.id as u64,
+                };
+                let (net, curve) = train(
+                    &mut [env(&channel, p, o, reward)],
+                    &[p.id],
+                    &o.hyper,
+                    &spec,
+                    on_episode,
+                );
+                (p.id, net, curve)
+            })
+            .collect()
+    } else {
+        // Synchronised rounds: every path trains `sync_every` episodes from the current
+        // average, then the average is taken again and handed back to all.
+        let mut runs: Vec<(usize, Trainer, Env<'_>)> = train_paths
+            .iter()
+            .map(|p| {
+                let spec = RunSpec {
+                    init: None,
+                    frozen: 0,
+                    episode_offset: TRAIN_EPISODE_OFFSET,
+                    stream: p.id as u64,
+                };
+                let total = o.hyper.episodes * p.positions.len().saturating_sub(1);
+                (
+                    p.id,
+                    Trainer::new(&o.hyper, &spec, total),
+                    env(&channel, p, o, reward),
+                )
+            })
+            .collect();
+        let mut done = 0;
+        while done < o.hyper.episodes {
+            let n = o.sync_every.min(o.hyper.episodes - done);
+            runs.par_iter_mut().for_each(|(id, t, e)| {
+                for _ in 0..n {
+                    t.run_episode(e, *id, on_episode);
+                }
+            });
+            done += n;
+            if done < o.hyper.episodes {
+                let models: Vec<QNet> = runs.iter().map(|(_, t, _)| t.online().clone()).collect();
+                let avg = average(&models)
+                    .ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?;
+                for (_, t, _) in &mut runs {
+                    t.set_weights(&avg);
+                }
+            }
+        }
+        runs.into_iter()
+            .map(|(id, t, _)| {
+                let (net, curve) = t.finish();
+                (id, net, curve)
+            })
+            .collect()
+    };
     let wall_individual = t0.elapsed().as_secs_f64();
     let models: Vec<QNet> = individual.iter().map(|(_, n, _)| n.clone()).collect();
     let global =

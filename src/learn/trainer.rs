@@ -150,6 +150,181 @@ pub struct RunSpec {
     pub stream: u64,
 }
 
+/// A training run in progress: the online and target networks, Adam, the replay buffer and
+/// the schedule. [`train`] drives one from start to end; the pipeline's synchronised averaging
+/// drives several in rounds and replaces their weights between rounds.
+pub struct Trainer {
+    h: Hyper,
+    frozen: usize,
+    episode_offset: u64,
+    rng: crate::rng::Stream,
+    online: QNet,
+    target: QNet,
+    adam: Adam,
+    replay: Replay,
+    step: usize,
+    episode: usize,
+    decay_steps: f32,
+    ws: Workspace,
+    ws2: Workspace,
+    g: Grads,
+    batch: Batch,
+    dl: Vec<f32>,
+    curve: Vec<EpisodeLog>,
+}
+
+impl Trainer {
+    /// A run of `h` with `spec`, whose epsilon decays over `h.exploration_fraction` of
+    /// `total_steps`.
+    pub fn new(h: &Hyper, spec: &RunSpec, total_steps: usize) -> Self {
+        let online = match &spec.init {
+            Some(n) => n.clone(),
+            // All runs of one seed start from the same weights, so that averaging them is
+            // meaningful (FedAvg from a common initialisation).
+            None => QNet::new(
+                &h.sizes(),
+                &mut stream(Purpose::Other, &[h.seed, 0x696e_6974]),
+            ),
+        };
+        Trainer {
+            h: h.clone(),
+            frozen: spec.frozen,
+            episode_offset: spec.episode_offset,
+            rng: stream(Purpose::Other, &[h.seed, 0x7472_6169_6e, spec.stream]),
+            target: online.clone(),
+            adam: Adam::new(&online, h.lr),
+            online,
+            replay: Replay::new(h.buffer),
+            step: 0,
+            episode: 0,
+            decay_steps: ((total_steps as f32) * h.exploration_fraction).max(1.0),
+            ws: Workspace::default(),
+            ws2: Workspace::default(),
+            g: Grads::default(),
+            batch: Batch::default(),
+            dl: Vec::new(),
+            curve: Vec::with_capacity(h.episodes),
+        }
+    }
+
+    fn epsilon(&self) -> f32 {
+        let h = &self.h;
+        h.eps_start + (h.eps_end - h.eps_start) * (self.step as f32 / self.decay_steps).min(1.0)
+    }
+
+    /// The online network.
+    pub fn online(&self) -> &QNet {
+        &self.online
+    }
+
+    /// Replaces the online and target weights (a synchronisation round); Adam's moments, the
+    /// replay buffer and the schedule carry on.
+    pub fn set_weights(&mut self, net: &QNet) {
+        self.online = net.clone();
+        self.target = net.clone();
+    }
+
+    /// Flies one training episode on `env` (path `path`).
+    pub fn run_episode(
+        &mut self,
+        env: &mut Env<'_>,
+        path: usize,
+        on_episode: &dyn Fn(&EpisodeLog),
+    ) {
+        let h = self.h.clone();
+        let mut obs = env.reset(self.episode_offset + self.episode as u64);
+        let (mut ret, mut loss_sum, mut loss_n) = (0.0f64, 0.0f64, 0usize);
+        loop {
+            // 1. Act, epsilon-greedy.
+            let action = if self.rng.random::<f32>() < self.epsilon() {
+                self.rng.random_range(0..N_ACTIONS)
+            } else {
+                argmax(&self.online.q_values(&obs.features, &mut self.ws))
+            };
+            let res = env.step(&obs, action);
+            self.replay.push(
+                &obs.features,
+                action,
+                res.reward,
+                &res.obs.features,
+                res.done,
+            );
+            ret += res.reward as f64;
+            obs = res.obs;
+            self.step += 1;
+            // 2. Learn.
+            if self.step >= h.learning_starts
+                && self.step % h.train_freq == 0
+                && self.replay.len() >= h.batch
+            {
+                loss_sum += self.gradient_step() as f64;
+                loss_n += 1;
+            }
+            // 3. Target network.
+            if self.step % h.target_update == 0 {
+                self.target = self.online.clone();
+            }
+            if res.done {
+                break;
+            }
+        }
+        let k = env.kpis();
+        let log = EpisodeLog {
+            path,
+            episode: self.episode,
+            reward: ret,
+            handovers: k.handovers,
+            outage_pct: k.outage_pct,
+            epsilon: self.epsilon(),
+            td_loss: if loss_n > 0 {
+                loss_sum / loss_n as f64
+            } else {
+                f64::NAN
+            },
+        };
+        on_episode(&log);
+        self.curve.push(log);
+        self.episode += 1;
+    }
+
+    /// One gradient step on a sampled minibatch; returns the TD loss.
+    fn gradient_step(&mut self) -> f32 {
+        let h = &self.h;
+        self.replay.sample(h.batch, &mut self.rng, &mut self.batch);
+        let b = &self.batch;
+        let td_target = td_targets(
+            &self.online,
+            &self.target,
+            b,
+            h,
+            &mut self.ws,
+            &mut self.ws2,
+        );
+        let q_all = self.online.forward(&b.s, h.batch, &mut self.ws);
+        let q_taken: Vec<f32> = (0..h.batch)
+            .map(|j| q_all[j * N_ACTIONS + b.a[j]])
+            .collect();
+        let loss = huber(&q_taken, &td_target, &mut self.dl);
+        let mut d_out = vec![0.0; h.batch * N_ACTIONS];
+        for j in 0..h.batch {
+            d_out[j * N_ACTIONS + b.a[j]] = self.dl[j];
+        }
+        self.online
+            .backward(&b.s, h.batch, &d_out, &mut self.ws, &mut self.g);
+        let norm = self.g.norm(self.frozen);
+        if norm > h.max_grad_norm {
+            self.g.scale(h.max_grad_norm / norm);
+        }
+        self.adam.step(&mut self.online, &self.g, self.frozen);
+        loss
+    }
+
+    /// The online network and the curve.
+    pub fn finish(self) -> (QNet, Vec<EpisodeLog>) {
+        (self.online, self.curve)
+    }
+}
+
 /// Trains on the environments `envs` (episodes cycle through them) and returns the online
 /// network and the curve. `on_episode` is called after every episode.
 pub fn train(
@@ -159,106 +334,15 @@ pub fn train(
     spec: &RunSpec,
     on_episode: &dyn Fn(&EpisodeLog),
 ) -> (QNet, Vec<EpisodeLog>) {
-    let mut rng = stream(Purpose::Other, &[h.seed, 0x7472_6169_6e, spec.stream]);
-    let mut online = match &spec.init {
-        Some(n) => n.clone(),
-        // All runs of one seed start from the same weights, so that averaging them is
-        // meaningful (a single-round FedAvg from a common initialisation).
-        None => QNet::new(
-            &h.sizes(),
-            &mut stream(Purpose::Other, &[h.seed, 0x696e_6974]),
-        ),
-    };
-    let mut target = online.clone();
-    let mut adam = Adam::new(&online, h.lr);
-    let mut replay = Replay::new(h.buffer);
     let total_steps: usize = (0..h.episodes)
         .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
         .sum();
-    let decay_steps = ((total_steps as f32) * h.exploration_fraction).max(1.0);
-    let (mut ws, mut ws2, mut g, mut batch, mut dl) = (
-        Workspace::default(),
-        Workspace::default(),
-        Grads::default(),
-        Batch::default(),
-        Vec::new(),
-    );
-    let eps_at = |step: usize| {
-        h.eps_start + (h.eps_end - h.eps_start) * (step as f32 / decay_steps).min(1.0)
-    };
-    let mut curve = Vec::with_capacity(h.episodes);
-    let mut step = 0usize;
-    for episode in 0..h.episodes {
-        let which = episode % envs.len();
-        let env = &mut envs[which];
-        let mut obs = env.reset(spec.episode_offset + episode as u64);
-        let (mut ret, mut loss_sum, mut loss_n) = (0.0f64, 0.0f64, 0usize);
-        loop {
-            // 1. Act, epsilon-greedy.
-            let epsilon = eps_at(step);
-            let action = if rng.random::<f32>() < epsilon {
-                rng.random_range(0..N_ACTIONS)
-            } else {
-                argmax(&online.q_values(&obs.features, &mut ws))
-            };
-            let res = env.step(&obs, action);
-            replay.push(
-                &obs.features,
-                action,
-                res.reward,
-                &res.obs.features,
-                res.done,
-            );
-            ret += res.reward as f64;
-            obs = res.obs;
-            step += 1;
-            // 2. Learn.
-            if step >= h.learning_starts && step % h.train_freq == 0 && replay.len() >= h.batch {
-                replay.sample(h.batch, &mut rng, &mut batch);
-                let td_target = td_targets(&online, &target, &batch, h, &mut ws, &mut ws2);
-                let q_all = online.forward(&batch.s, h.batch, &mut ws).to_vec();
-                let q_taken: Vec<f32> = (0..h.batch)
-                    .map(|j| q_all[j * N_ACTIONS + batch.a[j]])
-                    .collect();
-                loss_sum += huber(&q_taken, &td_target, &mut dl) as f64;
-                loss_n += 1;
-                let mut d_out = vec![0.0; h.batch * N_ACTIONS];
-                for j in 0..h.batch {
-                    d_out[j * N_ACTIONS + batch.a[j]] = dl[j];
-                }
-                online.backward(&batch.s, h.batch, &d_out, &mut ws, &mut g);
-                let norm = g.norm(spec.frozen);
-                if norm > h.max_grad_norm {
-                    g.scale(h.max_grad_norm / norm);
-                }
-                adam.step(&mut online, &g, spec.frozen);
-            }
-            // 3. Target network.
-            if step % h.target_update == 0 {
-                target = online.clone();
-            }
-            if res.done {
-                break;
-            }
-        }
-        let k = env.kpis();
-        let log = EpisodeLog {
-            path: paths[which],
-            episode,
-            reward: ret,
-            handovers: k.handovers,
-            outage_pct: k.outage_pct,
-            epsilon: eps_at(step),
-            td_loss: if loss_n > 0 {
-                loss_sum / loss_n as f64
-            } else {
-                f64::NAN
-            },
-        };
-        on_episode(&log);
-        curve.push(log);
+    let mut t = Trainer::new(h, spec, total_steps);
+    for e in 0..h.episodes {
+        let which = e % envs.len();
+        t.run_episode(&mut envs[which], paths[which], on_episode);
     }
-    (online, curve)
+    t.finish()
 }
 
 /// The TD targets of a minibatch: DQN maximises the target network over `s'`; DDQN evaluates
