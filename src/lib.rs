@@ -19,6 +19,8 @@
 //! - [`eval`]: the evaluator: paths x episodes x policies in parallel, tables, JSON, plots.
 //! - [`plot`]: PNG rendering helpers shared by the evaluator and the CLI.
 
+#![warn(missing_docs)]
+
 pub mod eval;
 pub mod flight;
 pub mod learn;

@@ -89,8 +89,9 @@ struct EvaluateArgs {
     #[arg(long, default_value_t = 500)]
     episodes: usize,
     /// Policies, comma separated: greedy, a3, mop, planner, oracle, and the learned rem-planner,
-    /// ddqn, dqn, ddqn-ft, dqn-ft. Default: the five baselines plus every learned policy whose
-    /// model or radio map exists for the preset.
+    /// ddqn, dqn, ddqn-ft, dqn-ft. Default: the five baselines, plus rem-planner and ddqn when
+    /// their radio map and model exist for the preset (or are given), plus any policy named by
+    /// --model.
     #[arg(long, value_delimiter = ',')]
     policies: Option<Vec<String>>,
     /// A learned policy's ONNX model, `NAME=FILE` (repeatable) or just `FILE` for ddqn. Default:
@@ -213,7 +214,8 @@ fn evaluate(a: EvaluateArgs) -> Result<()> {
             for l in policy::LEARNED {
                 let given = model_files.iter().any(|(n, _)| n == l)
                     || (l == "rem-planner" && a.radio_map.is_some());
-                if given || default_file(l).exists() {
+                let shipped = matches!(l, "rem-planner" | "ddqn") && default_file(l).exists();
+                if given || shipped {
                     p.push(l.to_string());
                 }
             }

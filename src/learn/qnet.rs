@@ -48,7 +48,7 @@ pub struct Workspace {
 }
 
 /// Gradients of every parameter, same layout as the network.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Grads {
     /// Per layer: `(dW, db)`.
     pub layers: Vec<(Vec<f32>, Vec<f32>)>,
@@ -310,11 +310,6 @@ impl Grads {
     }
 }
 
-impl Default for Grads {
-    fn default() -> Self {
-        Grads { layers: Vec::new() }
-    }
-}
 
 /// Adam (Kingma & Ba 2015) with PyTorch's defaults for betas and epsilon.
 #[derive(Debug, Clone)]

@@ -190,7 +190,7 @@ impl Trainer {
             h: h.clone(),
             frozen: spec.frozen,
             episode_offset: spec.episode_offset,
-            rng: stream(Purpose::Other, &[h.seed, 0x7472_6169_6e, spec.stream]),
+            rng: stream(Purpose::Other, &[h.seed, 0x0074_7261_696e, spec.stream]),
             target: online.clone(),
             adam: Adam::new(&online, h.lr),
             online,
