@@ -310,7 +310,6 @@ impl Grads {
     }
 }
 
-
 /// Adam (Kingma & Ba 2015) with PyTorch's defaults for betas and epsilon.
 #[derive(Debug, Clone)]
 pub struct Adam {
