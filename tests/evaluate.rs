@@ -177,7 +177,11 @@ fn evaluate_out_writes_plots_report_and_csv() {
             "--sweep-margin",
             "0:3:3",
         ])
-        .args(["--sweep-threshold=-8:-6:2"])
+        .args([
+            "--sweep-threshold=-8:-6:2",
+            "--policies",
+            "greedy,a3,mop,planner,oracle",
+        ])
         .arg("--out")
         .arg(dir.path())
         .status()

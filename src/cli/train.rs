@@ -90,6 +90,16 @@ fn git_commit() -> String {
     }
 }
 
+/// Episode reward against episode, as a 10-episode moving average.
+fn reward_curve(c: &[EpisodeLog]) -> Vec<(f64, f64)> {
+    let r: Vec<f64> = c.iter().map(|l| l.reward).collect();
+    plot::smooth(&r, 10)
+        .into_iter()
+        .enumerate()
+        .map(|(i, y)| (i as f64, y))
+        .collect()
+}
+
 /// Runs `train`.
 pub fn run(a: TrainArgs) -> Result<()> {
     let scenario = a.scenario.load()?;
@@ -270,17 +280,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         let series: Vec<(String, Vec<(f64, f64)>)> = out
             .individual
             .iter()
-            .map(|(p, _, c)| {
-                let r: Vec<f64> = c.iter().map(|l| l.reward).collect();
-                (
-                    format!("path {p}"),
-                    plot::smooth(&r, 10)
-                        .into_iter()
-                        .enumerate()
-                        .map(|(i, y)| (i as f64, y))
-                        .collect(),
-                )
-            })
+            .map(|(p, _, c)| (format!("path {p}"), reward_curve(c)))
             .collect();
         plot::lines(
             &dir.join(format!("{}-training-individual.png", algo.as_str())),
@@ -297,14 +297,9 @@ pub fn run(a: TrainArgs) -> Result<()> {
         .iter()
         .filter_map(|(algo, out)| {
             out.finetuned.as_ref().map(|(_, c)| {
-                let r: Vec<f64> = c.iter().map(|l| l.reward).collect();
                 (
                     format!("{} global model", algo.as_str().to_uppercase()),
-                    plot::smooth(&r, 10)
-                        .into_iter()
-                        .enumerate()
-                        .map(|(i, y)| (i as f64, y))
-                        .collect(),
+                    reward_curve(c),
                 )
             })
         })

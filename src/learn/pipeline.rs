@@ -107,6 +107,16 @@ pub fn build_radio_map(o: &TrainOptions, flights: usize) -> crate::policy::rem_p
     b.finish(o.scenario.network_hash())
 }
 
+/// The run of the individual model of path `id`: fresh common initialisation, its own stream.
+fn individual_spec(id: usize) -> RunSpec {
+    RunSpec {
+        init: None,
+        frozen: 0,
+        episode_offset: TRAIN_EPISODE_OFFSET,
+        stream: id as u64,
+    }
+}
+
 /// Runs the pipeline; `on_episode` is called after every training episode of every run.
 pub fn run(
     o: &TrainOptions,
@@ -156,12 +166,7 @@ pub fn run(
         train_paths
             .par_iter()
             .map(|p| {
-                let spec = RunSpec {
-                    init: None,
-                    frozen: 0,
-                    episode_offset: TRAIN_EPISODE_OFFSET,
-                    stream: p.id as u64,
-                };
+                let spec = individual_spec(p.id);
                 let (net, curve) = train(
                     &mut [env(&channel, p, o, reward)],
                     &[p.id],
@@ -178,12 +183,7 @@ pub fn run(
         let mut runs: Vec<(usize, Trainer, Env<'_>)> = train_paths
             .iter()
             .map(|p| {
-                let spec = RunSpec {
-                    init: None,
-                    frozen: 0,
-                    episode_offset: TRAIN_EPISODE_OFFSET,
-                    stream: p.id as u64,
-                };
+                let spec = individual_spec(p.id);
                 let total = o.hyper.episodes * p.positions.len().saturating_sub(1);
                 (
                     p.id,
