@@ -137,7 +137,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
         hyper: Hyper::paper(Algo::Ddqn),
         paths: paths.clone(),
         fine_tune: fine_tune.clone(),
-        fine_tune_episodes: a.fine_tune_episodes,
+        fine_tune_episodes: if fine_tune.is_empty() {
+            0
+        } else {
+            a.fine_tune_episodes
+        },
         fine_tune_lr_factor: a.fine_tune_lr_factor,
         frozen: a.frozen,
         reward,
@@ -161,22 +165,8 @@ pub fn run(a: TrainArgs) -> Result<()> {
         hyper.seed = a.seed;
         hyper.train_freq = a.train_freq;
         let opts = TrainOptions {
-            world_seed: a.world_seed.unwrap_or(scenario.seeds.world_seed),
-            scenario: scenario.clone(),
             hyper: hyper.clone(),
-            paths: paths.clone(),
-            fine_tune: fine_tune.clone(),
-            fine_tune_episodes: if fine_tune.is_empty() {
-                0
-            } else {
-                a.fine_tune_episodes
-            },
-            fine_tune_lr_factor: a.fine_tune_lr_factor,
-            frozen: a.frozen,
-            reward,
-            flight_seed: a.scenario.flight_seed,
-            seed: a.seed,
-            sync_every: a.sync_every,
+            ..base.clone()
         };
         let total = (paths.len() * a.episodes + opts.fine_tune_episodes) as u64;
         let bar = if a.quiet {
