@@ -245,7 +245,7 @@ fn evaluate(a: EvaluateArgs) -> Result<()> {
                 .find(|(n, _)| n == name)
                 .map(|(_, f)| f.clone())
                 .unwrap_or_else(|| default_file(name));
-            let model = QModel::load(&file, &scenario)
+            let model = load_model(&file, &scenario)
                 .with_context(|| format!("{name}: loading the model (train one with `uav-handover train`, or pass --model {name}=FILE)"))?;
             learned.models.push((name.to_string(), Arc::new(model)));
         }
@@ -284,14 +284,10 @@ fn evaluate(a: EvaluateArgs) -> Result<()> {
         scenario,
     };
     let total = options.worlds * options.paths.len() as u64 * options.episodes as u64;
-    let bar = if a.quiet {
-        ProgressBar::hidden()
-    } else {
-        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{spinner} evaluate [{elapsed_precise}] {wide_bar} {pos}/{len} episodes ({per_sec}, eta {eta})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    let bar = progress_bar(
+        total,
+        a.quiet,
+        "{spinner} evaluate [{elapsed_precise}] {wide_bar} {pos}/{len} episodes ({per_sec}, eta {eta})",
     );
     let started = Instant::now();
     let run = eval::run(&options, &|done| {
@@ -402,6 +398,29 @@ fn paths(a: PathsArgs) -> Result<()> {
         a.out.display()
     );
     Ok(())
+}
+
+/// A progress bar on stderr for `total` steps (hidden with `--quiet` or off a terminal).
+pub(crate) fn progress_bar(total: u64, quiet: bool, template: &str) -> ProgressBar {
+    let bar = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+    };
+    bar.set_style(
+        ProgressStyle::with_template(template).unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar
+}
+
+/// Reads an ONNX model file and loads it for `scenario`.
+pub(crate) fn load_model(path: &Path, scenario: &Scenario) -> Result<QModel> {
+    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+    Ok(QModel::from_bytes(
+        &bytes,
+        scenario,
+        &path.display().to_string(),
+    )?)
 }
 
 pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {

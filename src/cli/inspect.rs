@@ -9,11 +9,10 @@ use clap::Args;
 use rand::Rng;
 use serde_json::json;
 
-use uav_handover::policy::ddqn::QModel;
 use uav_handover::policy::observation::{N_ACTIONS, OBS_DIM};
 use uav_handover::rng::{Purpose, stream};
 
-use crate::{ScenarioArgs, write_file};
+use crate::{ScenarioArgs, load_model, write_file};
 
 /// Flags of `inspect`.
 #[derive(Args, Debug)]
@@ -34,7 +33,7 @@ pub struct InspectArgs {
 /// Runs `inspect`.
 pub fn run(a: InspectArgs) -> Result<()> {
     let scenario = a.scenario.load()?;
-    let model = Arc::new(QModel::load(&a.model, &scenario)?);
+    let model = Arc::new(load_model(&a.model, &scenario)?);
     println!(
         "{}: {} model, tract-optimised",
         a.model.display(),

@@ -6,7 +6,6 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
 use uav_handover::learn::env::RewardKind;
@@ -16,7 +15,7 @@ use uav_handover::learn::qnet::QNet;
 use uav_handover::learn::trainer::{Algo, EpisodeLog, Hyper};
 use uav_handover::plot;
 
-use crate::{ScenarioArgs, parse_paths, write_file};
+use crate::{ScenarioArgs, parse_paths, progress_bar, write_file};
 
 /// Flags of `train`.
 #[derive(Args, Debug)]
@@ -169,14 +168,10 @@ pub fn run(a: TrainArgs) -> Result<()> {
             ..base.clone()
         };
         let total = (paths.len() * a.episodes + opts.fine_tune_episodes) as u64;
-        let bar = if a.quiet {
-            ProgressBar::hidden()
-        } else {
-            ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-        };
-        bar.set_style(
-            ProgressStyle::with_template("{spinner} train {prefix} [{elapsed_precise}] {wide_bar} {pos}/{len} episodes (eta {eta}) {msg}")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        let bar = progress_bar(
+            total,
+            a.quiet,
+            "{spinner} train {prefix} [{elapsed_precise}] {wide_bar} {pos}/{len} episodes (eta {eta}) {msg}",
         );
         bar.set_prefix(algo.as_str());
         let started = Instant::now();

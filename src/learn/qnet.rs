@@ -373,7 +373,7 @@ fn adam_update(
     let n = p.len();
     let (g, m, v) = (&g[..n], &mut m[..n], &mut v[..n]);
     // Moments of parameters whose gradient stays 0 (dead ReLUs) decay geometrically into
-    // subnormal floats, which run ~100x slower on x86; flush them to zero (numerically exact
+    // subnormal floats, which x86 computes far more slowly (the step ran 2.7x slower); flush them to zero (numerically exact
     // for the update: they are below 1e-30 and eps is 1e-8).
     let flush = |x: f32| if x.abs() < 1e-30 { 0.0 } else { x };
     for i in 0..n {

@@ -6,7 +6,6 @@
 //! checked: the observation layout and the network hash must match the running scenario, or
 //! loading fails with both values named.
 
-use std::path::Path;
 use std::sync::Arc;
 
 use prost::Message;
@@ -26,14 +25,6 @@ pub const KEY_ALGO: &str = "uav_handover.algo";
 /// Why a model cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
-    /// The file could not be read.
-    #[error("{path}: {source}")]
-    Io {
-        /// The file.
-        path: String,
-        /// The error.
-        source: std::io::Error,
-    },
     /// The file is not a usable model.
     #[error("{0}: {1}")]
     Invalid(String, String),
@@ -67,17 +58,8 @@ pub struct QModel {
 }
 
 impl QModel {
-    /// Loads `path` for `scenario`.
-    pub fn load(path: &Path, scenario: &Scenario) -> Result<Self, ModelError> {
-        let label = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|source| ModelError::Io {
-            path: label.clone(),
-            source,
-        })?;
-        Self::from_bytes(&bytes, scenario, &label)
-    }
-
-    /// Loads a model from its bytes; `label` names it in errors.
+    /// Loads a model from its bytes (the caller reads the file: the policy core does no I/O);
+    /// `label` names it in errors.
     pub fn from_bytes(bytes: &[u8], scenario: &Scenario, label: &str) -> Result<Self, ModelError> {
         let proto = pb::ModelProto::decode(bytes)
             .map_err(|e| ModelError::Invalid(label.into(), format!("not an ONNX model: {e}")))?;

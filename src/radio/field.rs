@@ -11,7 +11,7 @@
 //! The ensemble covariance is exactly `exp(-|r|/d)` and the variance exactly 1 at every point;
 //! the field is a continuous function of position, evaluated exactly where it is needed (no grid,
 //! no interpolation error, a few kilobytes per field). We depart here from the design's "grid with
-//! bilinear interpolation": a 5 m grid smooths a 10 m-correlation field by ~15 % in standard
+//! bilinear interpolation": a 5 m grid smooths a 10 m-correlation field by 10-18 % in standard
 //! deviation between nodes, and values along a path are computed once per (world, path) anyway.
 
 use rand::Rng;
