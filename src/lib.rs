@@ -18,15 +18,23 @@
 //! - [`learn`]: DQN/DDQN training, weight averaging, fine-tuning, ONNX export.
 //! - [`eval`]: the evaluator: paths x episodes x policies in parallel, tables, JSON, plots.
 //! - [`plot`]: PNG rendering helpers shared by the evaluator and the CLI.
+//! - [`models`]: the shipped DDQN models, embedded.
+//! - [`e2`]: the E2 protocol (generated from `proto/`) and NR CGI handling.
+//! - [`xapp`]: the xApp service (E2 over gRPC, A1-EI and REST over HTTP, metrics).
+//! - [`emulator`]: E2 nodes and a UTM feeder flying UAVs through the channel, with ground truth.
 
 #![warn(missing_docs)]
 
+pub mod e2;
+pub mod emulator;
 pub mod eval;
 pub mod flight;
 pub mod learn;
+pub mod models;
 pub mod plot;
 pub mod policy;
 pub mod radio;
 pub mod rng;
 pub mod scenario;
 pub mod sim;
+pub mod xapp;

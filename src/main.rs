@@ -39,6 +39,12 @@ enum Command {
     Train(Box<cli::train::TrainArgs>),
     /// Show a model's metadata; optionally its Q-values on random states (for cross-checks).
     Inspect(cli::inspect::InspectArgs),
+    /// Run the xApp: E2 (gRPC) for E2 nodes, HTTP for A1-EI flight plans, REST and /metrics.
+    Serve(Box<cli::xapp::ServeArgs>),
+    /// Run E2 nodes and UTM against an xApp, flying UAVs through the channel simulator.
+    Emulate(Box<cli::xapp::EmulateArgs>),
+    /// The closed loop in one process on loopback: xApp + emulator, once per policy.
+    Demo(Box<cli::xapp::DemoArgs>),
 }
 
 /// Scenario selection shared by the subcommands.
@@ -145,7 +151,9 @@ fn main() -> ExitCode {
     let quiet = match &cli.command {
         Command::Evaluate(a) => a.quiet,
         Command::Train(a) => a.quiet,
-        Command::Paths(_) | Command::Inspect(_) => false,
+        Command::Emulate(a) => a.flight.quiet,
+        Command::Demo(a) => a.flight.quiet,
+        Command::Paths(_) | Command::Inspect(_) | Command::Serve(_) => false,
     };
     init_logging(quiet);
     let result = match cli.command {
@@ -153,6 +161,9 @@ fn main() -> ExitCode {
         Command::Paths(a) => paths(a),
         Command::Train(a) => cli::train::run(*a),
         Command::Inspect(a) => cli::inspect::run(a),
+        Command::Serve(a) => cli::xapp::serve(*a),
+        Command::Emulate(a) => cli::xapp::emulate(*a),
+        Command::Demo(a) => cli::xapp::demo(*a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

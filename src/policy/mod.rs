@@ -111,6 +111,11 @@ pub trait Policy: Send {
     fn needs_future(&self) -> bool {
         false
     }
+    /// Whether the policy reads [`EpisodeContext::predicted_sinr_db`] (MOP and the planners);
+    /// the xApp computes the prediction along a received plan only for those.
+    fn needs_prediction(&self) -> bool {
+        false
+    }
     /// Prepares for a new episode.
     fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError>;
     /// Decides, from the report of step `m.step`, what happens from the next step.

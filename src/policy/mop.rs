@@ -48,6 +48,9 @@ impl Mop {
 }
 
 impl Policy for Mop {
+    fn needs_prediction(&self) -> bool {
+        true
+    }
     fn name(&self) -> &'static str {
         "mop"
     }

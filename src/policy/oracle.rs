@@ -19,6 +19,9 @@ impl Oracle {
 }
 
 impl Policy for Oracle {
+    fn needs_prediction(&self) -> bool {
+        true
+    }
     fn name(&self) -> &'static str {
         "oracle"
     }

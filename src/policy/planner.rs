@@ -21,6 +21,9 @@ impl Planner {
 }
 
 impl Policy for Planner {
+    fn needs_prediction(&self) -> bool {
+        true
+    }
     fn name(&self) -> &'static str {
         "planner"
     }

@@ -160,6 +160,9 @@ impl RemPlanner {
 }
 
 impl Policy for RemPlanner {
+    fn needs_prediction(&self) -> bool {
+        true
+    }
     fn name(&self) -> &'static str {
         "rem-planner"
     }

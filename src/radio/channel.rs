@@ -68,6 +68,11 @@ impl Series {
     pub fn row(&self, t: usize) -> &[f64] {
         &self.data[t * self.n_cells..(t + 1) * self.n_cells]
     }
+    /// The first `steps` rows (all of them when there are fewer).
+    pub fn truncated(&self, steps: usize) -> Self {
+        let n = steps.min(self.steps());
+        Series::from_rows(self.n_cells, (0..n).map(|t| self.row(t).to_vec()))
+    }
     /// Mutable row `t`.
     pub fn row_mut(&mut self, t: usize) -> &mut [f64] {
         &mut self.data[t * self.n_cells..(t + 1) * self.n_cells]
@@ -89,6 +94,18 @@ pub struct PathWorld {
     /// The model-expected received power (P_LOS-weighted path loss, no shadowing), dBm: what a
     /// predictor that knows the flight plan but not the city can compute.
     pub expected_rx_dbm: Series,
+}
+
+impl PathWorld {
+    /// The world along the first `steps` positions only.
+    pub fn truncated(&self, steps: usize) -> Self {
+        let m = self.rx_dbm.n_cells();
+        PathWorld {
+            rx_dbm: self.rx_dbm.truncated(steps),
+            los: self.los[..(steps.min(self.rx_dbm.steps()) * m)].to_vec(),
+            expected_rx_dbm: self.expected_rx_dbm.truncated(steps),
+        }
+    }
 }
 
 /// One flight over a [`PathWorld`]: what the UAV truly experiences and what it reports.
@@ -390,6 +407,19 @@ impl Channel {
             true_sinr_db: true_sinr,
             reported_sinr_db: reported,
         }
+    }
+
+    /// The model-expected SINR at every position, dB, without evaluating the world: what the
+    /// xApp computes for a flight plan it receives.
+    pub fn expected_sinr_along(&self, positions: &[Position]) -> Series {
+        let m = self.n_cells();
+        let mut out = Series::zeros(positions.len(), m);
+        let mut rx = vec![0.0; m];
+        for (t, p) in positions.iter().enumerate() {
+            self.expected_rx_power_dbm(p, &mut rx);
+            sinr_db(&rx, self.noise_dbm, out.row_mut(t));
+        }
+        out
     }
 
     /// The model-expected SINR along a plan (from [`PathWorld::expected_rx_dbm`]), dB.

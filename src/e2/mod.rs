@@ -1,0 +1,259 @@
+//! The E2 protocol as generated from `proto/uav_handover/e2/v1/e2.proto`, and its conversions to
+//! domain types: NR CGI (validated), causes, and the cell identities of a scenario.
+//!
+//! Both ends derive a scenario cell's NR CGI with [`cell_cgi`]: PLMN 001-01 (MCC 001 is reserved
+//! for test networks by ITU-T E.212) and NR cell identity
+//! `gnb_id << 14 | 1` with `gnb_id = 1 + cell index` (TS 38.413 section 9.3.1.7: a 22- to 32-bit
+//! gNB id in the leading bits of the 36-bit NCI; we use 22 bits, leaving 14 for the cell).
+
+#![allow(missing_docs)] // generated code
+
+/// Generated protobuf messages and the tonic client and server of `uav_handover.e2.v1`.
+pub mod pb {
+    tonic::include_proto!("uav_handover.e2.v1");
+}
+
+/// The encoded file descriptor set, for gRPC server reflection.
+pub const FILE_DESCRIPTOR_SET: &[u8] =
+    include_bytes!(concat!(env!("OUT_DIR"), "/e2_descriptor.bin"));
+
+/// E2SM-KPM RAN function OID (O-RAN.WG3.E2SM-KPM v2+).
+pub const KPM_OID: &str = "1.3.6.1.4.1.53148.1.2.2.2";
+/// E2SM-RC RAN function OID (O-RAN.WG3.E2SM-RC v1+).
+pub const RC_OID: &str = "1.3.6.1.4.1.53148.1.1.2.3";
+/// RAN function id the emulator gives KPM.
+pub const KPM_FUNCTION_ID: u32 = 2;
+/// RAN function id the emulator gives RC.
+pub const RC_FUNCTION_ID: u32 = 3;
+/// E2SM-RC control style 3: connected mode mobility control.
+pub const RC_STYLE_MOBILITY: u32 = 3;
+/// E2SM-RC style 3 control action 1: handover control.
+pub const RC_ACTION_HANDOVER: u32 = 1;
+/// The measurements the xApp subscribes to (TS 28.552 names).
+pub const KPM_MEASUREMENTS: [&str; 4] = [
+    "L3 serving SS-RSRP",
+    "L3 serving SS-SINR",
+    "L3 neighbor SS-RSRP",
+    "L3 neighbor SS-SINR",
+];
+
+/// The test PLMN 001-01 in TBCD (TS 38.413 section 9.3.3.5): MCC digits 0,0,1, MNC 0,1, filler F.
+pub const TEST_PLMN: [u8; 3] = [0x00, 0xF1, 0x10];
+/// Bits of the NR cell identity (TS 38.413 section 9.3.1.7).
+pub const NCI_BITS: u32 = 36;
+/// Bits of the gNB id we use (22, the minimum TS 38.413 allows).
+pub const GNB_ID_BITS: u32 = 22;
+
+/// A validated NR Cell Global Identity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Cgi {
+    /// PLMN identity, TBCD, 3 octets.
+    pub plmn: [u8; 3],
+    /// 36-bit NR cell identity.
+    pub nci: u64,
+}
+
+/// Why an identity from the wire is not valid.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum CgiError {
+    /// The NR CGI field is absent.
+    #[error("{0}: NR CGI missing")]
+    Missing(&'static str),
+    /// The PLMN is not 3 octets.
+    #[error("{field}: PLMN identity must be 3 octets, got {len}")]
+    PlmnLength {
+        /// Which field.
+        field: &'static str,
+        /// Its length.
+        len: usize,
+    },
+    /// A PLMN nibble is not a decimal digit (only the MNC's third digit may be the filler F).
+    #[error(
+        "{field}: PLMN identity {plmn:02x?} is not TBCD (digits 0-9, filler F only as the MNC's third digit)"
+    )]
+    PlmnDigits {
+        /// Which field.
+        field: &'static str,
+        /// The octets.
+        plmn: Vec<u8>,
+    },
+    /// The NCI does not fit in 36 bits.
+    #[error("{field}: NR cell identity {nci:#x} does not fit in 36 bits")]
+    NciRange {
+        /// Which field.
+        field: &'static str,
+        /// The value.
+        nci: u64,
+    },
+}
+
+impl Cgi {
+    /// Validates a wire NR CGI; `field` names it in errors.
+    pub fn from_pb(c: Option<&pb::NrCgi>, field: &'static str) -> Result<Self, CgiError> {
+        let c = c.ok_or(CgiError::Missing(field))?;
+        let plmn: [u8; 3] = c
+            .plmn_id
+            .as_slice()
+            .try_into()
+            .map_err(|_| CgiError::PlmnLength {
+                field,
+                len: c.plmn_id.len(),
+            })?;
+        // Octet 1: MCC2 MCC1; octet 2: MNC3 MCC3; octet 3: MNC2 MNC1.
+        let digit = |n: u8| n <= 9;
+        let ok = digit(plmn[0] & 0xF)
+            && digit(plmn[0] >> 4)
+            && digit(plmn[1] & 0xF)
+            && (digit(plmn[1] >> 4) || plmn[1] >> 4 == 0xF)
+            && digit(plmn[2] & 0xF)
+            && digit(plmn[2] >> 4);
+        if !ok {
+            return Err(CgiError::PlmnDigits {
+                field,
+                plmn: plmn.to_vec(),
+            });
+        }
+        if c.nr_cell_id >> NCI_BITS != 0 {
+            return Err(CgiError::NciRange {
+                field,
+                nci: c.nr_cell_id,
+            });
+        }
+        Ok(Cgi {
+            plmn,
+            nci: c.nr_cell_id,
+        })
+    }
+
+    /// The wire form.
+    pub fn to_pb(self) -> pb::NrCgi {
+        pb::NrCgi {
+            plmn_id: self.plmn.to_vec(),
+            nr_cell_id: self.nci,
+        }
+    }
+
+    /// The gNB id in the leading [`GNB_ID_BITS`] bits.
+    pub fn gnb_id(self) -> u32 {
+        (self.nci >> (NCI_BITS - GNB_ID_BITS)) as u32
+    }
+}
+
+impl Cgi {
+    /// The PLMN as `MCC-MNC`, e.g. `001-01`.
+    pub fn plmn_string(&self) -> String {
+        let p = self.plmn;
+        let mcc = format!("{}{}{}", p[0] & 0xF, p[0] >> 4, p[1] & 0xF);
+        let mnc = if p[1] >> 4 == 0xF {
+            format!("{}{}", p[2] & 0xF, p[2] >> 4)
+        } else {
+            format!("{}{}{}", p[2] & 0xF, p[2] >> 4, p[1] >> 4)
+        };
+        format!("{mcc}-{mnc}")
+    }
+}
+
+impl std::fmt::Display for Cgi {
+    /// `MCC-MNC-NCI` with the NCI in hex, e.g. `001-01-0x000004001`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}-{:#011x}", self.plmn_string(), self.nci)
+    }
+}
+
+/// The NR CGI of scenario cell `index` (see the module docs).
+pub fn cell_cgi(index: usize) -> Cgi {
+    let gnb_id = 1 + index as u64;
+    Cgi {
+        plmn: TEST_PLMN,
+        nci: (gnb_id << (NCI_BITS - GNB_ID_BITS)) | 1,
+    }
+}
+
+/// The scenario cell index of `cgi`, if it is one of the first `n_cells`.
+pub fn cell_index(cgi: Cgi, n_cells: usize) -> Option<usize> {
+    (0..n_cells).find(|&i| cell_cgi(i) == cgi)
+}
+
+/// A cause (E2AP section 9.2.1).
+pub fn cause(group: pb::cause::Group, value: &str, detail: impl Into<String>) -> pb::Cause {
+    pb::Cause {
+        group: group as i32,
+        value: value.into(),
+        detail: detail.into(),
+    }
+}
+
+/// A cause as `group/value` for metric labels and logs.
+pub fn cause_label(c: Option<&pb::Cause>) -> String {
+    match c {
+        None => "unspecified".into(),
+        Some(c) => {
+            let g = pb::cause::Group::try_from(c.group)
+                .map(|g| g.as_str_name().to_ascii_lowercase().replace('_', "-"))
+                .unwrap_or_else(|_| "unknown-group".into());
+            let v = if c.value.is_empty() {
+                "unspecified"
+            } else {
+                &c.value
+            };
+            format!("{g}/{v}")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cell_cgis_round_trip_and_are_distinct() {
+        for i in 0..100 {
+            let c = cell_cgi(i);
+            let back = Cgi::from_pb(Some(&c.to_pb()), "cgi").unwrap();
+            assert_eq!(back, c);
+            assert_eq!(cell_index(c, 100), Some(i));
+            assert_eq!(c.gnb_id() as usize, i + 1);
+        }
+        assert_eq!(cell_cgi(0).to_string(), "001-01-0x000004001");
+    }
+
+    #[test]
+    fn invalid_cgis_are_refused_with_the_field_named() {
+        let bad_len = pb::NrCgi {
+            plmn_id: vec![0, 1],
+            nr_cell_id: 1,
+        };
+        let e = Cgi::from_pb(Some(&bad_len), "target_cell").unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("target_cell: PLMN identity must be 3 octets")
+        );
+        let bad_digit = pb::NrCgi {
+            plmn_id: vec![0xA0, 0xF1, 0x10],
+            nr_cell_id: 1,
+        };
+        assert!(matches!(
+            Cgi::from_pb(Some(&bad_digit), "x"),
+            Err(CgiError::PlmnDigits { .. })
+        ));
+        let big = pb::NrCgi {
+            plmn_id: TEST_PLMN.to_vec(),
+            nr_cell_id: 1 << 36,
+        };
+        assert!(matches!(
+            Cgi::from_pb(Some(&big), "x"),
+            Err(CgiError::NciRange { .. })
+        ));
+        assert_eq!(
+            Cgi::from_pb(None, "serving"),
+            Err(CgiError::Missing("serving"))
+        );
+    }
+
+    #[test]
+    fn cause_labels_name_group_and_value() {
+        let c = cause(pb::cause::Group::RicRequest, "unknown-ue", "x");
+        assert_eq!(cause_label(Some(&c)), "ric-request/unknown-ue");
+        assert_eq!(cause_label(None), "unspecified");
+    }
+}

@@ -1,0 +1,240 @@
+//! HTTP (axum): A1-EI flight plans and telemetry, the UAV/cell REST views, O-RAN SC health and
+//! config, Prometheus metrics. Handlers are thin; errors map to status codes in one place
+//! ([`ApiError`]).
+//!
+//! | route | |
+//! |---|---|
+//! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/results` | `utm.flightplan.v1` plan(s): 204, 400 naming the field, 413 |
+//! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/telemetry` | `{ue_id, time, lat/lng/alt_m or x/y/z}`: 204, 400, 404 unknown UE |
+//! | `GET /v1/uavs`, `/v1/uavs/{ue_id}`, `/v1/cells` | JSON views |
+//! | `GET /ric/v1/health/alive`, `/ric/v1/health/ready` | 200 / 503 |
+//! | `GET /ric/v1/config` | the effective configuration |
+//! | `GET /metrics`, `/ric/v1/metrics` | Prometheus text |
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use axum::Router;
+use axum::body::Bytes;
+use axum::extract::{DefaultBodyLimit, Path, State};
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use serde::Deserialize;
+use serde_json::json;
+
+use crate::flight::geo::LocalFrame;
+use crate::radio::Position;
+use crate::xapp::control::Shared;
+use crate::xapp::sessions::{PlanFieldError, Telemetry, parse_plans};
+
+/// The HTTP side's state.
+#[derive(Debug, Clone)]
+pub struct AppState {
+    /// The xApp.
+    pub shared: Arc<Shared>,
+    /// Set once the E2 endpoint is serving.
+    pub ready: Arc<AtomicBool>,
+}
+
+/// Errors, each with its status code and a stable JSON body `{"error", "field"}`.
+#[derive(Debug, thiserror::Error)]
+pub enum ApiError {
+    /// A bad field in the request.
+    #[error(transparent)]
+    BadField(#[from] PlanFieldError),
+    /// The named UE has no session.
+    #[error("no UAV `{0}`: post its flight plan first")]
+    UnknownUe(String),
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        let (code, field) = match &self {
+            ApiError::BadField(e) => (StatusCode::BAD_REQUEST, Some(e.field.clone())),
+            ApiError::UnknownUe(_) => (StatusCode::NOT_FOUND, None),
+        };
+        tracing::debug!("{code}: {self}");
+        (
+            code,
+            axum::Json(json!({"error": self.to_string(), "field": field})),
+        )
+            .into_response()
+    }
+}
+
+/// The router. Separate from serving so that tests can call it without a socket.
+pub fn app(state: AppState) -> Router {
+    let limit = state.shared.config.max_plan_bytes;
+    Router::new()
+        .route("/a1-ei/v1/ei-jobs/{ei_job_id}/results", post(post_results))
+        .route(
+            "/a1-ei/v1/ei-jobs/{ei_job_id}/telemetry",
+            post(post_telemetry),
+        )
+        .route("/v1/uavs", get(get_uavs))
+        .route("/v1/uavs/{ue_id}", get(get_uav))
+        .route("/v1/cells", get(get_cells))
+        .route(
+            "/ric/v1/health/alive",
+            get(|| async { (StatusCode::OK, "alive\n") }),
+        )
+        .route("/ric/v1/health/ready", get(ready))
+        .route("/ric/v1/config", get(get_config))
+        .route("/metrics", get(metrics))
+        .route("/ric/v1/metrics", get(metrics))
+        .layer(DefaultBodyLimit::max(limit))
+        .with_state(state)
+}
+
+async fn post_results(
+    State(st): State<AppState>,
+    Path(job): Path<String>,
+    body: Bytes,
+) -> Result<StatusCode, ApiError> {
+    let plans = parse_plans(&body, &st.shared.scenario, &job)?;
+    tracing::debug!(job, n = plans.len(), "flight plans received");
+    st.shared.store_plans(plans);
+    Ok(StatusCode::NO_CONTENT)
+}
+
+/// A telemetry report: where a UAV is, overriding its plan while fresh.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TelemetryMessage {
+    ue_id: String,
+    time: String,
+    #[serde(default)]
+    lat: Option<f64>,
+    #[serde(default)]
+    lng: Option<f64>,
+    #[serde(default)]
+    alt_m: Option<f64>,
+    #[serde(default)]
+    x: Option<f64>,
+    #[serde(default)]
+    y: Option<f64>,
+    #[serde(default)]
+    z: Option<f64>,
+}
+
+async fn post_telemetry(
+    State(st): State<AppState>,
+    Path(_job): Path<String>,
+    body: Bytes,
+) -> Result<StatusCode, ApiError> {
+    let bad = |field: &str, message: String| {
+        ApiError::BadField(PlanFieldError {
+            field: field.into(),
+            message,
+        })
+    };
+    let de = &mut serde_json::Deserializer::from_slice(&body);
+    let t: TelemetryMessage = serde_path_to_error::deserialize(de).map_err(|e| {
+        let p = e.path().to_string();
+        bad(if p == "." { "$" } else { &p }, e.into_inner().to_string())
+    })?;
+    let unix_ns =
+        time::OffsetDateTime::parse(&t.time, &time::format_description::well_known::Rfc3339)
+            .map_err(|e| {
+                bad(
+                    "time",
+                    format!("`{}` is not an RFC 3339 time ({e})", t.time),
+                )
+            })?
+            .unix_timestamp_nanos();
+    let s = &st.shared.scenario;
+    let position = match (t.lat, t.lng, t.alt_m, t.x, t.y, t.z) {
+        (Some(lat), Some(lng), Some(alt), None, None, None) => {
+            LocalFrame::new(s.area.origin_lat_deg, s.area.origin_lon_deg).to_local(lat, lng, alt)
+        }
+        (None, None, None, Some(x), Some(y), Some(z)) => Position::new(x, y, z),
+        _ => return Err(bad("$", "give lat, lng and alt_m, or x, y and z".into())),
+    };
+    if ![position.x, position.y, position.z]
+        .iter()
+        .all(|v| v.is_finite())
+    {
+        return Err(bad("$", "coordinates must be finite numbers".into()));
+    }
+    if st
+        .shared
+        .store_telemetry(&t.ue_id, Telemetry { position, unix_ns })
+    {
+        Ok(StatusCode::NO_CONTENT)
+    } else {
+        Err(ApiError::UnknownUe(t.ue_id))
+    }
+}
+
+async fn get_uavs(State(st): State<AppState>) -> impl IntoResponse {
+    axum::Json(st.shared.session_views())
+}
+
+async fn get_uav(
+    State(st): State<AppState>,
+    Path(ue): Path<String>,
+) -> Result<impl IntoResponse, ApiError> {
+    st.shared
+        .session_view(&ue)
+        .map(axum::Json)
+        .ok_or(ApiError::UnknownUe(ue))
+}
+
+async fn get_cells(State(st): State<AppState>) -> impl IntoResponse {
+    let nodes = st.shared.nodes();
+    let cells: Vec<_> = st
+        .shared
+        .scenario
+        .cells
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let node = nodes.iter().find(|n| n.served.contains(&i));
+            json!({
+                "index": i,
+                "name": c.name,
+                "nr_cgi": crate::e2::cell_cgi(i).to_string(),
+                "x_m": c.x_m,
+                "y_m": c.y_m,
+                "tx_power_dbm": c.tx_power_dbm,
+                "served_by": node.map(|n| n.global_e2_node_id.clone()),
+                "connected": node.is_some(),
+            })
+        })
+        .collect();
+    axum::Json(json!({"cells": cells, "e2_nodes": nodes}))
+}
+
+async fn ready(State(st): State<AppState>) -> impl IntoResponse {
+    if st.ready.load(Ordering::Acquire) {
+        (StatusCode::OK, "ready\n")
+    } else {
+        (StatusCode::SERVICE_UNAVAILABLE, "starting\n")
+    }
+}
+
+async fn get_config(State(st): State<AppState>) -> impl IntoResponse {
+    let sh = &st.shared;
+    axum::Json(json!({
+        "xapp": sh.config,
+        "policy": sh.policy,
+        "model": sh.model.as_ref().map(|m| json!({"label": m.label(), "algo": m.algo()})),
+        "scenario": {
+            "preset": sh.scenario.radio.preset,
+            "network_hash": sh.scenario.network_hash(),
+            "cells": sh.scenario.cells.len(),
+            "sinr_threshold_db": sh.params.sinr_threshold_db,
+        },
+    }))
+}
+
+async fn metrics(State(st): State<AppState>) -> impl IntoResponse {
+    (
+        [(
+            header::CONTENT_TYPE,
+            "application/openmetrics-text; version=1.0.0; charset=utf-8",
+        )],
+        crate::xapp::metrics::render(&st.shared.registry),
+    )
+}

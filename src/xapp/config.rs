@@ -1,0 +1,212 @@
+//! The xApp's configuration: each key beside its default and the reason for it.
+//!
+//! Layers, later wins: the defaults below, `--config FILE` (TOML), the `controls` object of the
+//! O-RAN SC descriptor configuration named by `CONFIG_FILE` (JSON, as the platform mounts it),
+//! environment variables `UAV_HANDOVER_<KEY>` (e.g. `UAV_HANDOVER_POLICY=a3`), then command-line
+//! flags. Every problem is reported at once, each naming its key.
+
+use std::net::SocketAddr;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::scenario::Preset;
+
+/// The policies the xApp can run (the oracle needs the future and is refused).
+pub const POLICIES: [&str; 6] = ["ddqn", "dqn", "a3", "greedy", "mop", "planner"];
+
+/// What to do with reports of UEs that have no flight plan.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum UnplannedUes {
+    /// Count them as unknown UEs and skip them: not UAVs this xApp manages (the node's own
+    /// mobility handles them).
+    Ignore,
+    /// Manage them with A3, counting each decision as a fallback (`no-flight-plan`).
+    A3,
+}
+
+/// The xApp's settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct XappConfig {
+    /// Scenario TOML (network, radio, thresholds). Unset: the embedded `config/default.toml`,
+    /// the network the shipped models were trained for.
+    pub scenario: Option<PathBuf>,
+    /// Channel preset override; unset: the scenario's.
+    pub preset: Option<Preset>,
+    /// Handover policy. `ddqn` (default): the paper's agent, the reason this xApp exists.
+    pub policy: String,
+    /// ONNX model for `ddqn`/`dqn`. Unset: the model shipped for the preset, embedded in the
+    /// binary, so the container needs no volume.
+    pub model: Option<PathBuf>,
+    /// E2 (gRPC) listen address. Port 36421 is E2AP's SCTP port (O-RAN.WG3.E2GAP): where an
+    /// operator looks for it. Port 0 picks a free port.
+    pub e2_listen: String,
+    /// HTTP listen address (A1-EI, REST, health, metrics). 8080 is the O-RAN SC xApp HTTP port.
+    pub http_listen: String,
+    /// KPM report period asked of each node, ms. 100 ms: the simulator's step and the paper's.
+    pub report_period_ms: u32,
+    /// A handover command not acknowledged within this time is counted failed (`timeout`) and
+    /// may be decided again. 2 s: well above an Xn handover's execution time (tens of ms).
+    pub control_timeout_ms: u64,
+    /// Largest accepted A1-EI job result, bytes; larger answers 413. 1 MiB holds a plan of
+    /// ~10,000 waypoints.
+    pub max_plan_bytes: usize,
+    /// Reports of UEs without a flight plan. `ignore` (default): not UAVs of ours.
+    pub unplanned_ues: UnplannedUes,
+    /// Telemetry older than this is ignored in favour of the plan, ms. 1 s: ten report periods.
+    pub telemetry_max_age_ms: u64,
+    /// RIC requestor id of this xApp in RIC request IDs.
+    pub requestor_id: u32,
+}
+
+impl Default for XappConfig {
+    fn default() -> Self {
+        XappConfig {
+            scenario: None,
+            preset: None,
+            policy: "ddqn".into(),
+            model: None,
+            e2_listen: "0.0.0.0:36421".into(),
+            http_listen: "0.0.0.0:8080".into(),
+            report_period_ms: 100,
+            control_timeout_ms: 2000,
+            max_plan_bytes: 1 << 20,
+            unplanned_ues: UnplannedUes::Ignore,
+            telemetry_max_age_ms: 1000,
+            requestor_id: 1,
+        }
+    }
+}
+
+/// A configuration that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// A source could not be read or parsed.
+    #[error("configuration: {0}")]
+    Source(String),
+    /// Values are out of range; each line names its key.
+    #[error("configuration has {} problem(s):\n  {}", .0.len(), .0.join("\n  "))]
+    Invalid(Vec<String>),
+}
+
+impl XappConfig {
+    /// Loads the layers up to the environment (flags are applied by the caller). `descriptor`
+    /// is the file named by `CONFIG_FILE`, if any.
+    pub fn load(file: Option<&Path>, descriptor: Option<&Path>) -> Result<Self, ConfigError> {
+        let mut b = config::Config::builder();
+        if let Some(f) = file {
+            let text = std::fs::read_to_string(f)
+                .map_err(|e| ConfigError::Source(format!("{}: {e}", f.display())))?;
+            b = b.add_source(config::File::from_str(&text, config::FileFormat::Toml));
+        }
+        if let Some(d) = descriptor {
+            let text = std::fs::read_to_string(d)
+                .map_err(|e| ConfigError::Source(format!("CONFIG_FILE {}: {e}", d.display())))?;
+            let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+                ConfigError::Source(format!("CONFIG_FILE {}: not JSON: {e}", d.display()))
+            })?;
+            if let Some(controls) = v.get("controls") {
+                b = b.add_source(config::File::from_str(
+                    &controls.to_string(),
+                    config::FileFormat::Json,
+                ));
+            }
+        }
+        b = b.add_source(config::Environment::with_prefix("UAV_HANDOVER").try_parsing(true));
+        let c: XappConfig = b
+            .build()
+            .map_err(src_err)?
+            .try_deserialize()
+            .map_err(src_err)?;
+        Ok(c)
+    }
+
+    /// Every problem with the values, each naming its key; empty when usable.
+    pub fn validate(&self) -> Vec<String> {
+        let mut p = Vec::new();
+        if !POLICIES.contains(&self.policy.as_str()) {
+            p.push(format!(
+                "policy: `{}` is not one of {} (the oracle needs the future and cannot run online)",
+                self.policy,
+                POLICIES.join(", ")
+            ));
+        }
+        for (k, v) in [
+            ("e2_listen", &self.e2_listen),
+            ("http_listen", &self.http_listen),
+        ] {
+            if v.parse::<SocketAddr>().is_err() {
+                p.push(format!(
+                    "{k}: `{v}` is not HOST:PORT (e.g. 0.0.0.0:8080, port 0 = any)"
+                ));
+            }
+        }
+        if self.report_period_ms == 0 {
+            p.push("report_period_ms: must be > 0".into());
+        }
+        if self.control_timeout_ms == 0 {
+            p.push("control_timeout_ms: must be > 0".into());
+        }
+        if self.max_plan_bytes < 1024 {
+            p.push("max_plan_bytes: must be at least 1024".into());
+        }
+        p
+    }
+}
+
+fn src_err(e: config::ConfigError) -> ConfigError {
+    ConfigError::Source(e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        assert!(XappConfig::default().validate().is_empty());
+    }
+
+    #[test]
+    fn a_bad_value_is_reported_with_its_key() {
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("x.toml");
+        std::fs::write(&f, "report_period_ms = \"often\"\n").unwrap();
+        let e = XappConfig::load(Some(&f), None).unwrap_err().to_string();
+        assert!(e.contains("report_period_ms"), "{e}");
+        std::fs::write(&f, "polcy = \"a3\"\n").unwrap();
+        let e = XappConfig::load(Some(&f), None).unwrap_err().to_string();
+        assert!(e.contains("polcy"), "{e}");
+    }
+
+    #[test]
+    fn all_range_problems_are_reported_at_once() {
+        let c = XappConfig {
+            policy: "oracle".into(),
+            e2_listen: "nowhere".into(),
+            report_period_ms: 0,
+            ..XappConfig::default()
+        };
+        let p = c.validate();
+        assert_eq!(p.len(), 3, "{p:?}");
+        assert!(p[0].starts_with("policy:") && p[1].starts_with("e2_listen:"));
+    }
+
+    #[test]
+    fn descriptor_controls_override_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("x.toml");
+        std::fs::write(&f, "policy = \"greedy\"\nreport_period_ms = 200\n").unwrap();
+        let d = dir.path().join("config-file.json");
+        std::fs::write(
+            &d,
+            r#"{"name": "uav-handover", "controls": {"policy": "a3"}}"#,
+        )
+        .unwrap();
+        let c = XappConfig::load(Some(&f), Some(&d)).unwrap();
+        assert_eq!(c.policy, "a3");
+        assert_eq!(c.report_period_ms, 200);
+    }
+}

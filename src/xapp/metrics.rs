@@ -1,0 +1,303 @@
+//! The xApp's Prometheus metrics, named once here (prefix `uav_handover_`, Prometheus naming:
+//! `_total` counters, `_seconds` histograms, base units). `docs/metrics.md` lists them for
+//! operators.
+
+use prometheus_client::encoding::EncodeLabelSet;
+use prometheus_client::metrics::counter::Counter;
+use prometheus_client::metrics::family::Family;
+use prometheus_client::metrics::gauge::Gauge;
+use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
+use prometheus_client::registry::Registry;
+
+/// A `cause` label (`group/value`, see [`crate::e2::cause_label`]).
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub struct CauseLabel {
+    /// The cause.
+    pub cause: String,
+}
+
+/// A `reason` label.
+#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
+pub struct ReasonLabel {
+    /// The reason.
+    pub reason: String,
+}
+
+/// Every metric the xApp exports.
+#[derive(Debug)]
+pub struct Metrics {
+    /// RIC control requests (handover commands) sent.
+    pub handover_commands_sent: Counter,
+    /// Handover commands acknowledged by the node (the handover happened).
+    pub handover_commands_acknowledged: Counter,
+    /// Handover commands that failed, by cause (the node's cause, or `xapp/timeout`).
+    pub handover_commands_failed: Family<CauseLabel, Counter>,
+    /// UE reports whose serving-cell SINR is below the outage threshold.
+    pub outage_reports: Counter,
+    /// RIC indications received.
+    pub indications_received: Counter,
+    /// UE reports received (inside indications).
+    pub ue_reports_received: Counter,
+    /// UE reports decided on (one policy decision each).
+    pub ue_decisions: Counter,
+    /// Reports of UEs the xApp does not manage (no flight plan), skipped.
+    pub unknown_ue_reports: Counter,
+    /// UE reports that could not be used (bad NR CGI, cell not declared by the node), by reason.
+    pub invalid_ue_reports: Family<ReasonLabel, Counter>,
+    /// Decisions taken by the A3 fallback instead of the configured policy, by reason
+    /// (`inference-error`, `no-flight-plan`, `outside-plan`).
+    pub fallback_decisions: Family<ReasonLabel, Counter>,
+    /// Handovers a policy decided but the xApp did not command, by reason
+    /// (`pending`, `target-not-declared`, `target-is-serving`).
+    pub handover_decisions_suppressed: Family<ReasonLabel, Counter>,
+    /// E2 protocol errors, by reason; each closes the offending stream only.
+    pub protocol_errors: Family<ReasonLabel, Counter>,
+    /// Indication received to the last control request it caused sent, seconds (one
+    /// observation per indication).
+    pub decision_latency_seconds: Histogram,
+    /// One batched inference call, seconds.
+    pub inference_latency_seconds: Histogram,
+    /// UAV sessions (UEs with a flight plan that have reported).
+    pub active_uavs: Gauge,
+    /// E2 nodes with a completed setup and an open stream.
+    pub connected_e2_nodes: Gauge,
+    /// Flight plans held.
+    pub flight_plans: Gauge,
+}
+
+impl Metrics {
+    /// Creates the metrics and registers them under `uav_handover_`.
+    pub fn new() -> (Self, Registry) {
+        // 10 us to ~2.5 s in 25 % steps: fine enough to read p50/p99 to within a bucket.
+        let buckets = || exponential_buckets(1e-5, 1.25, 57);
+        let m = Metrics {
+            handover_commands_sent: Counter::default(),
+            handover_commands_acknowledged: Counter::default(),
+            handover_commands_failed: Family::default(),
+            outage_reports: Counter::default(),
+            indications_received: Counter::default(),
+            ue_reports_received: Counter::default(),
+            ue_decisions: Counter::default(),
+            unknown_ue_reports: Counter::default(),
+            invalid_ue_reports: Family::default(),
+            fallback_decisions: Family::default(),
+            handover_decisions_suppressed: Family::default(),
+            protocol_errors: Family::default(),
+            decision_latency_seconds: Histogram::new(buckets()),
+            inference_latency_seconds: Histogram::new(buckets()),
+            active_uavs: Gauge::default(),
+            connected_e2_nodes: Gauge::default(),
+            flight_plans: Gauge::default(),
+        };
+        let mut r = Registry::with_prefix("uav_handover");
+        r.register(
+            "handover_commands_sent",
+            "RIC control requests (handover commands) sent",
+            m.handover_commands_sent.clone(),
+        );
+        r.register(
+            "handover_commands_acknowledged",
+            "Handover commands acknowledged by the E2 node",
+            m.handover_commands_acknowledged.clone(),
+        );
+        r.register(
+            "handover_commands_failed",
+            "Handover commands that failed, by cause",
+            m.handover_commands_failed.clone(),
+        );
+        r.register(
+            "outage_reports",
+            "UE reports with the serving cell's SINR below the outage threshold",
+            m.outage_reports.clone(),
+        );
+        r.register(
+            "indications_received",
+            "RIC indications received",
+            m.indications_received.clone(),
+        );
+        r.register(
+            "ue_reports_received",
+            "UE reports received in RIC indications",
+            m.ue_reports_received.clone(),
+        );
+        r.register(
+            "ue_decisions",
+            "UE reports decided on by a policy",
+            m.ue_decisions.clone(),
+        );
+        r.register(
+            "unknown_ue_reports",
+            "Reports of UEs without a flight plan, skipped",
+            m.unknown_ue_reports.clone(),
+        );
+        r.register(
+            "invalid_ue_reports",
+            "UE reports that could not be used, by reason",
+            m.invalid_ue_reports.clone(),
+        );
+        r.register(
+            "fallback_decisions",
+            "Decisions taken by the A3 fallback, by reason",
+            m.fallback_decisions.clone(),
+        );
+        r.register(
+            "handover_decisions_suppressed",
+            "Handovers decided but not commanded, by reason",
+            m.handover_decisions_suppressed.clone(),
+        );
+        r.register(
+            "protocol_errors",
+            "E2 protocol errors, by reason (each closes its stream)",
+            m.protocol_errors.clone(),
+        );
+        r.register_with_unit(
+            "decision_latency",
+            "RIC indication received to its last control request sent",
+            prometheus_client::registry::Unit::Seconds,
+            m.decision_latency_seconds.clone(),
+        );
+        r.register_with_unit(
+            "inference_latency",
+            "One batched inference call",
+            prometheus_client::registry::Unit::Seconds,
+            m.inference_latency_seconds.clone(),
+        );
+        r.register("active_uavs", "UAV sessions", m.active_uavs.clone());
+        r.register(
+            "connected_e2_nodes",
+            "E2 nodes with a completed setup and an open stream",
+            m.connected_e2_nodes.clone(),
+        );
+        r.register("flight_plans", "Flight plans held", m.flight_plans.clone());
+        (m, r)
+    }
+
+    /// Counts one failed command.
+    pub fn failed(&self, cause: String) {
+        self.handover_commands_failed
+            .get_or_create(&CauseLabel { cause })
+            .inc();
+    }
+
+    /// Counts one event of a labelled family.
+    pub fn reason(family: &Family<ReasonLabel, Counter>, reason: &str) {
+        family
+            .get_or_create(&ReasonLabel {
+                reason: reason.into(),
+            })
+            .inc();
+    }
+}
+
+/// Renders `registry` in the Prometheus text format (with `# EOF`, which Prometheus accepts).
+pub fn render(registry: &Registry) -> String {
+    let mut s = String::new();
+    // Writing into a String cannot fail.
+    let _ = prometheus_client::encoding::text::encode(&mut s, registry);
+    s
+}
+
+/// Reads a sample's value from Prometheus text (`name` with its label set as written, e.g.
+/// `uav_handover_handover_commands_acknowledged_total`); sums every series of `name` when
+/// `name` has no labels.
+pub fn sample(text: &str, name: &str) -> Option<f64> {
+    let mut total = None;
+    for line in text.lines() {
+        if line.starts_with('#') {
+            continue;
+        }
+        let Some((key, value)) = line.rsplit_once(' ') else {
+            continue;
+        };
+        let base = key.split('{').next().unwrap_or(key);
+        if key == name || (!name.contains('{') && base == name) {
+            if let Ok(v) = value.parse::<f64>() {
+                *total.get_or_insert(0.0) += v;
+            }
+        }
+    }
+    total
+}
+
+/// A quantile of a Prometheus histogram in `text` (linear within the bucket, as PromQL's
+/// `histogram_quantile`), in the histogram's unit.
+pub fn histogram_quantile(text: &str, name: &str, q: f64) -> Option<f64> {
+    let prefix = format!("{name}_bucket{{le=\"");
+    let mut buckets: Vec<(f64, f64)> = Vec::new();
+    for line in text.lines() {
+        if let Some(rest) = line.strip_prefix(&prefix) {
+            let (le, count) = rest.split_once("\"} ")?;
+            let le = if le == "+Inf" {
+                f64::INFINITY
+            } else {
+                le.parse().ok()?
+            };
+            buckets.push((le, count.trim().parse().ok()?));
+        }
+    }
+    let total = buckets.last()?.1;
+    if total <= 0.0 {
+        return None;
+    }
+    let rank = q * total;
+    let (mut lo, mut below) = (0.0, 0.0);
+    for &(le, count) in &buckets {
+        if count >= rank {
+            if le.is_infinite() {
+                return Some(lo);
+            }
+            let frac = if count > below {
+                (rank - below) / (count - below)
+            } else {
+                0.0
+            };
+            return Some(lo + (le - lo) * frac);
+        }
+        lo = le;
+        below = count;
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exposition_uses_the_prefix_and_prometheus_suffixes() {
+        let (m, r) = Metrics::new();
+        m.handover_commands_sent.inc();
+        m.failed("ric-request/unknown-ue".into());
+        m.decision_latency_seconds.observe(0.002);
+        let t = render(&r);
+        assert_eq!(
+            sample(&t, "uav_handover_handover_commands_sent_total"),
+            Some(1.0)
+        );
+        assert_eq!(
+            sample(
+                &t,
+                "uav_handover_handover_commands_failed_total{cause=\"ric-request/unknown-ue\"}"
+            ),
+            Some(1.0)
+        );
+        assert!(
+            t.contains("uav_handover_decision_latency_seconds_bucket"),
+            "{t}"
+        );
+        assert_eq!(sample(&t, "uav_handover_connected_e2_nodes"), Some(0.0));
+    }
+
+    #[test]
+    fn histogram_quantiles_interpolate_within_a_bucket() {
+        let (m, r) = Metrics::new();
+        for i in 0..1000 {
+            m.decision_latency_seconds.observe(1e-3 + 1e-6 * i as f64);
+        }
+        let t = render(&r);
+        let p50 = histogram_quantile(&t, "uav_handover_decision_latency_seconds", 0.5).unwrap();
+        assert!((p50 - 1.5e-3).abs() < 0.4e-3, "{p50}");
+        let p99 = histogram_quantile(&t, "uav_handover_decision_latency_seconds", 0.99).unwrap();
+        assert!(p99 >= p50 && p99 < 2.6e-3, "{p99}");
+    }
+}

@@ -1,0 +1,125 @@
+//! The xApp service: an E2 endpoint (tonic) where E2 nodes stream E2SM-KPM reports and receive
+//! E2SM-RC handover commands, and an HTTP endpoint (axum) for A1-EI flight plans, REST views,
+//! health and metrics.
+//!
+//! - [`config`]: the configuration and its layers.
+//! - [`sessions`]: per-UAV state and the A1-EI flight plan format.
+//! - [`control`]: the decision loop (network-free).
+//! - [`server`]: the E2 stream protocol.
+//! - [`a1`]: the HTTP routes.
+//! - [`metrics`]: the Prometheus metrics.
+//!
+//! [`run`] takes bound listeners and a cancellation token from its caller: the binary binds the
+//! configured addresses and cancels on Ctrl-C; tests bind port 0 and cancel when done.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+use tokio::net::TcpListener;
+use tokio_stream::wrappers::TcpListenerStream;
+use tokio_util::sync::CancellationToken;
+
+pub mod a1;
+pub mod config;
+pub mod control;
+pub mod metrics;
+pub mod server;
+pub mod sessions;
+
+pub use config::XappConfig;
+pub use control::{Shared, XappError};
+
+use crate::e2::pb;
+
+/// How long shutdown waits for the servers to drain.
+pub const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
+
+/// The two bound listeners.
+#[derive(Debug)]
+pub struct Listeners {
+    /// E2 (gRPC).
+    pub e2: TcpListener,
+    /// HTTP.
+    pub http: TcpListener,
+}
+
+/// Serves the xApp on `listeners` until `shutdown` is cancelled, then drains for at most
+/// [`SHUTDOWN_GRACE`].
+pub async fn run(
+    shared: Arc<Shared>,
+    listeners: Listeners,
+    shutdown: CancellationToken,
+) -> Result<(), XappError> {
+    let ready = Arc::new(AtomicBool::new(false));
+    let e2_addr = listeners
+        .e2
+        .local_addr()
+        .map_err(|e| XappError::Io(e.to_string()))?;
+    let http_addr = listeners
+        .http
+        .local_addr()
+        .map_err(|e| XappError::Io(e.to_string()))?;
+
+    let (health, health_service) = tonic_health::server::health_reporter();
+    health
+        .set_serving::<pb::e2_server::E2Server<server::E2Service>>()
+        .await;
+    let reflection = || {
+        tonic_reflection::server::Builder::configure()
+            .register_encoded_file_descriptor_set(crate::e2::FILE_DESCRIPTOR_SET)
+            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+    };
+    let reflection_v1 = reflection()
+        .build_v1()
+        .map_err(|e| XappError::Io(format!("reflection: {e}")))?;
+    let reflection_v1alpha = reflection()
+        .build_v1alpha()
+        .map_err(|e| XappError::Io(format!("reflection: {e}")))?;
+    let e2 = pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
+        .max_decoding_message_size(64 << 20);
+    let grpc = tonic::transport::Server::builder()
+        .tcp_nodelay(true)
+        .add_service(health_service)
+        .add_service(reflection_v1)
+        .add_service(reflection_v1alpha)
+        .add_service(e2)
+        .serve_with_incoming_shutdown(
+            TcpListenerStream::new(listeners.e2),
+            shutdown.clone().cancelled_owned(),
+        );
+    let app = a1::app(a1::AppState {
+        shared: shared.clone(),
+        ready: ready.clone(),
+    });
+    let http =
+        axum::serve(listeners.http, app).with_graceful_shutdown(shutdown.clone().cancelled_owned());
+    tracing::info!(
+        e2 = %e2_addr,
+        http = %http_addr,
+        policy = shared.policy,
+        model = shared.model.as_ref().map(|m| m.label()).unwrap_or("-"),
+        "uav-handover xApp serving"
+    );
+    ready.store(true, Ordering::Release);
+    let grpc = tokio::spawn(grpc);
+    let http = tokio::spawn(async move { http.await });
+    shutdown.cancelled().await;
+    let drain = async {
+        let g = grpc.await;
+        let h = http.await;
+        (g, h)
+    };
+    match tokio::time::timeout(SHUTDOWN_GRACE, drain).await {
+        Ok((g, h)) => {
+            if let Ok(Err(e)) = g {
+                return Err(XappError::Io(format!("E2 server: {e}")));
+            }
+            if let Ok(Err(e)) = h {
+                return Err(XappError::Io(format!("HTTP server: {e}")));
+            }
+        }
+        Err(_) => tracing::warn!("shutdown grace period over; stopping anyway"),
+    }
+    Ok(())
+}
