@@ -45,6 +45,8 @@ enum Command {
     Emulate(Box<cli::xapp::EmulateArgs>),
     /// The closed loop in one process on loopback: xApp + emulator, once per policy.
     Demo(Box<cli::xapp::DemoArgs>),
+    /// Load benchmark: many UAVs through xApp + emulator in one process; decisions/s, latency.
+    Bench(Box<cli::xapp::BenchArgs>),
 }
 
 /// Scenario selection shared by the subcommands.
@@ -153,6 +155,7 @@ fn main() -> ExitCode {
         Command::Train(a) => a.quiet,
         Command::Emulate(a) => a.flight.quiet,
         Command::Demo(a) => a.flight.quiet,
+        Command::Bench(a) => a.flight.quiet,
         Command::Paths(_) | Command::Inspect(_) | Command::Serve(_) => false,
     };
     init_logging(quiet);
@@ -164,6 +167,7 @@ fn main() -> ExitCode {
         Command::Serve(a) => cli::xapp::serve(*a),
         Command::Emulate(a) => cli::xapp::emulate(*a),
         Command::Demo(a) => cli::xapp::demo(*a),
+        Command::Bench(a) => cli::xapp::bench(*a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -495,3 +495,68 @@ fn offline_kpis(
     }
     Ok(out)
 }
+
+/// `bench` flags.
+#[derive(Args, Debug, Clone)]
+pub struct BenchArgs {
+    /// Policy the xApp runs.
+    #[arg(long, default_value = "ddqn")]
+    pub policy: String,
+    /// ONNX model for ddqn; default: the shipped one (embedded).
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Write `{"uavs", "ue_decisions_per_s", "decision_latency_p50_ms",
+    /// "decision_latency_p99_ms", "handovers", "ground_truth_match", ...}` here.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+}
+
+/// `uav-handover bench`: the xApp and the emulator in one process on loopback, many UAVs, as
+/// fast as the xApp keeps up; prints sustained UE decisions per second and the xApp's decision
+/// latency quantiles. A measurement, not a test: it fails only if the ground truth disagrees.
+pub fn bench(a: BenchArgs) -> Result<()> {
+    let s = a.flight.scenario()?;
+    let serve = ServeArgs {
+        scenario: a.flight.scenario.clone(),
+        preset: a.flight.preset,
+        model: a.model.clone(),
+        policy: Some(a.policy.clone()),
+        e2_listen: Some("127.0.0.1:0".into()),
+        http_listen: Some("127.0.0.1:0".into()),
+        config: None,
+    };
+    let r = runtime()?.block_on(async {
+        let (shared, listeners) = start(&serve).await?;
+        let e2 = listeners.e2.local_addr()?.to_string();
+        let http = listeners.http.local_addr()?.to_string();
+        let cancel = CancellationToken::new();
+        let server = tokio::spawn(xapp::run(shared, listeners, cancel.clone()));
+        let o = a.flight.options(&s, e2, http)?;
+        let r = fly(&s, o, a.flight.quiet).await;
+        cancel.cancel();
+        let _ = server.await;
+        r
+    })?;
+    println!(
+        "bench: policy {}, {} UAVs, {} steps, {:?} speed, {:?} E2 nodes",
+        a.policy, a.flight.uavs, r.steps, a.flight.speed, a.flight.e2_nodes
+    );
+    print!(
+        "{}",
+        summary(&r)
+            .lines()
+            .skip_while(|l| !l.starts_with("handovers applied"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    println!();
+    if let Some(p) = &a.json {
+        write_json(p, &r)?;
+    }
+    if !r.ground_truth_match {
+        bail!("the xApp's counters disagree with the emulator's ground truth");
+    }
+    Ok(())
+}

@@ -161,7 +161,6 @@ pub async fn connect(
     )))
     .await
     .map_err(|_| perr("stream closed after setup".into()))?;
-    drop(next);
     tokio::spawn(async move {
         loop {
             let ev = match inbound.message().await {

@@ -229,12 +229,28 @@ async fn get_config(State(st): State<AppState>) -> impl IntoResponse {
     }))
 }
 
-async fn metrics(State(st): State<AppState>) -> impl IntoResponse {
-    (
-        [(
-            header::CONTENT_TYPE,
-            "application/openmetrics-text; version=1.0.0; charset=utf-8",
-        )],
-        crate::xapp::metrics::render(&st.shared.registry),
-    )
+/// Prometheus text 0.0.4 by default; OpenMetrics when the scraper asks for it.
+async fn metrics(State(st): State<AppState>, headers: axum::http::HeaderMap) -> impl IntoResponse {
+    let openmetrics = headers
+        .get(header::ACCEPT)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|a| a.contains("application/openmetrics-text"));
+    let r = &st.shared.registry;
+    if openmetrics {
+        (
+            [(
+                header::CONTENT_TYPE,
+                "application/openmetrics-text; version=1.0.0; charset=utf-8",
+            )],
+            crate::xapp::metrics::render(r),
+        )
+    } else {
+        (
+            [(
+                header::CONTENT_TYPE,
+                "text/plain; version=0.0.4; charset=utf-8",
+            )],
+            crate::xapp::metrics::render_prometheus(r),
+        )
+    }
 }

@@ -197,6 +197,34 @@ pub fn render(registry: &Registry) -> String {
     s
 }
 
+/// Renders `registry` in the Prometheus text format 0.0.4 (`text/plain; version=0.0.4`), what
+/// `promtool check metrics` and older scrapers read: the OpenMetrics text with counter families
+/// named with their `_total` suffix and without the `# UNIT` and `# EOF` lines.
+pub fn render_prometheus(registry: &Registry) -> String {
+    let om = render(registry);
+    let counters: std::collections::HashSet<&str> = om
+        .lines()
+        .filter_map(|l| l.strip_prefix("# TYPE "))
+        .filter_map(|l| l.strip_suffix(" counter"))
+        .collect();
+    let mut out = String::with_capacity(om.len());
+    for line in om.lines() {
+        if line.starts_with("# UNIT ") || line == "# EOF" {
+            continue;
+        }
+        let renamed = ["# HELP ", "# TYPE "].iter().find_map(|p| {
+            let rest = line.strip_prefix(p)?;
+            let (name, tail) = rest.split_once(' ')?;
+            counters
+                .contains(name)
+                .then(|| format!("{p}{name}_total {tail}"))
+        });
+        out.push_str(renamed.as_deref().unwrap_or(line));
+        out.push('\n');
+    }
+    out
+}
+
 /// Reads a sample's value from Prometheus text (`name` with its label set as written, e.g.
 /// `uav_handover_handover_commands_acknowledged_total`); sums every series of `name` when
 /// `name` has no labels.
@@ -286,6 +314,16 @@ mod tests {
             "{t}"
         );
         assert_eq!(sample(&t, "uav_handover_connected_e2_nodes"), Some(0.0));
+        let p = render_prometheus(&r);
+        assert!(
+            p.contains("# TYPE uav_handover_handover_commands_sent_total counter"),
+            "{p}"
+        );
+        assert!(!p.contains("# EOF") && !p.contains("# UNIT"));
+        assert_eq!(
+            sample(&p, "uav_handover_handover_commands_sent_total"),
+            Some(1.0)
+        );
     }
 
     #[test]

@@ -12,7 +12,7 @@
 //! A waypoint is either WGS84 (`lat`, `lng` in degrees, `alt_m` above ground in metres) or in
 //! the scenario's local ENU frame (`x`, `y`, `z` in metres from the scenario's origin), with an
 //! RFC 3339 `time` (alias `t`); one plan uses one kind. Times strictly increase; positions lie in
-//! the scenario's area and below its maximum altitude.
+//! the scenario's area and at most [`MAX_HEIGHT_M`] above ground.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -24,6 +24,10 @@ use crate::flight::{FlightPlan, Mission, Waypoint};
 use crate::policy::{CellId, EpisodeContext, Policy, a3::A3};
 use crate::radio::{Position, Series};
 use crate::scenario::{HandoverParams, Scenario};
+
+/// Highest UAV height the channel models cover, m (TR 36.777 Table B-1: UMi-AV and UMa-AV are
+/// defined for 22.5 m < h_UT <= 300 m; below, TR 38.901 applies).
+pub const MAX_HEIGHT_M: f64 = 300.0;
 
 /// A flight plan as posted (`utm.flightplan.v1`).
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -163,11 +167,7 @@ pub fn validate(
         ));
     }
     let frame = LocalFrame::new(scenario.area.origin_lat_deg, scenario.area.origin_lon_deg);
-    let (w_m, h_m, z_max) = (
-        scenario.area.width_m,
-        scenario.area.height_m,
-        scenario.uav.max_altitude_m,
-    );
+    let (w_m, h_m, z_max) = (scenario.area.width_m, scenario.area.height_m, MAX_HEIGHT_M);
     let geo = msg.waypoints[0].lat.is_some();
     let mut times: Vec<i128> = Vec::with_capacity(msg.waypoints.len());
     let mut points: Vec<Position> = Vec::with_capacity(msg.waypoints.len());
@@ -496,7 +496,7 @@ mod tests {
                 "waypoints[1].z",
             ),
             (
-                format!(r#"{ok}, {{"x": 20, "y": 10, "z": 5000, "time": "2026-12-13T21:00:01Z"}}"#),
+                format!(r#"{ok}, {{"x": 20, "y": 10, "z": 500, "time": "2026-12-13T21:00:01Z"}}"#),
                 "waypoints[1].z",
             ),
             (
@@ -517,7 +517,7 @@ mod tests {
                 format!(
                     r#"{ok}, {{"x": 1, "y": 10, "z": 50, "speed": 3, "time": "2026-12-13T21:00:01Z"}}"#
                 ),
-                "waypoints[1]",
+                "waypoints[1].speed",
             ),
             (ok.to_string(), "waypoints"),
         ];

@@ -1,0 +1,23 @@
+# uav-handover xApp image. Build: docker build -t uav-handover:0.1.0 .
+# No system protoc is needed: build.rs compiles proto/ with protox. The shipped models are
+# embedded in the binary, so the image needs no model volume.
+FROM rust:1.95-slim-bookworm AS build
+WORKDIR /src
+COPY Cargo.toml Cargo.lock build.rs ./
+COPY proto proto
+COPY src src
+COPY benches benches
+COPY config config
+COPY models models
+RUN cargo build --release --locked --bin uav-handover
+
+FROM debian:bookworm-slim
+RUN useradd --system --uid 10001 xapp
+COPY --from=build /src/target/release/uav-handover /usr/local/bin/uav-handover
+COPY config /etc/uav-handover/
+USER 10001
+# E2 over gRPC, and HTTP (A1-EI, REST, health, metrics).
+EXPOSE 36421 8080
+ENV RUST_LOG=info
+ENTRYPOINT ["/usr/local/bin/uav-handover"]
+CMD ["serve", "--config", "/etc/uav-handover/xapp.toml"]

@@ -1,0 +1,52 @@
+//! The deployment artefacts: the O-RAN SC descriptor validates against the onboarder's schema
+//! (with our controls schema in place of its placeholder, as the onboarder does), and its
+//! `controls` are a configuration the xApp accepts.
+
+use std::path::Path;
+
+fn json(path: &str) -> serde_json::Value {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join(path)).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+fn onboarder_schema() -> serde_json::Value {
+    // Vendored unchanged from shared/vendor/o-ran-sc (O-RAN SC ric-plt-appmgr, Apache-2.0).
+    let mut schema = json("deploy/vendor/xapp-descriptor-schema.json");
+    schema["properties"]["controls"] = json("deploy/controls-schema.json");
+    schema
+}
+
+#[test]
+fn descriptor_validates_against_the_onboarder_schema() {
+    let schema = onboarder_schema();
+    let validator = jsonschema::draft7::new(&schema).expect("schema compiles");
+    let descriptor = json("xapp-descriptor.json");
+    let errors: Vec<String> = validator
+        .iter_errors(&descriptor)
+        .map(|e| format!("{}: {e}", e.instance_path()))
+        .collect();
+    assert!(errors.is_empty(), "{errors:#?}");
+}
+
+#[test]
+fn schema_rejects_a_descriptor_with_a_bad_version_or_control() {
+    let schema = onboarder_schema();
+    let validator = jsonschema::draft7::new(&schema).expect("schema compiles");
+    let mut d = json("xapp-descriptor.json");
+    d["version"] = "one".into();
+    assert!(!validator.is_valid(&d));
+    let mut d = json("xapp-descriptor.json");
+    d["controls"]["policy"] = "oracle".into();
+    assert!(!validator.is_valid(&d));
+}
+
+#[test]
+fn descriptor_controls_are_a_valid_xapp_configuration() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("config-file.json");
+    std::fs::write(&f, json("xapp-descriptor.json").to_string()).unwrap();
+    let c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
+    assert!(c.validate().is_empty(), "{:?}", c.validate());
+    assert_eq!(c.e2_listen, "0.0.0.0:36421");
+}

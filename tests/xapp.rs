@@ -1,0 +1,400 @@
+//! The xApp and the E2 node emulator over loopback: the closed loop, its ground truth, and the
+//! unhappy paths (a node that drops, bad flight plans, unknown UEs, refused commands, a
+//! protocol violation).
+
+use std::sync::Arc;
+
+use tokio_stream::wrappers::ReceiverStream;
+use tokio_util::sync::CancellationToken;
+use uav_handover::e2::{self, pb};
+use uav_handover::emulator::{
+    self, EmulatorOptions, EmulatorReport, Faults, NodeLayout, PlanFrame, Speed,
+};
+use uav_handover::policy::ddqn::QModel;
+use uav_handover::scenario::Scenario;
+use uav_handover::xapp::metrics::sample;
+use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
+
+struct Running {
+    shared: Arc<Shared>,
+    e2: String,
+    http: String,
+    cancel: CancellationToken,
+    task: tokio::task::JoinHandle<Result<(), xapp::XappError>>,
+}
+
+async fn start(policy: &str) -> Running {
+    let scenario = Scenario::default_scenario();
+    let model = matches!(policy, "ddqn" | "dqn").then(|| {
+        let (bytes, label) = uav_handover::models::embedded_ddqn(scenario.radio.preset).unwrap();
+        QModel::from_bytes(bytes, &scenario, label).unwrap()
+    });
+    let config = XappConfig {
+        policy: policy.into(),
+        ..XappConfig::default()
+    };
+    let shared = Shared::new(config, scenario, model).unwrap();
+    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let (e2a, httpa) = (
+        e2.local_addr().unwrap().to_string(),
+        http.local_addr().unwrap().to_string(),
+    );
+    let cancel = CancellationToken::new();
+    let task = tokio::spawn(xapp::run(
+        shared.clone(),
+        Listeners { e2, http },
+        cancel.clone(),
+    ));
+    Running {
+        shared,
+        e2: e2a,
+        http: httpa,
+        cancel,
+        task,
+    }
+}
+
+impl Running {
+    async fn stop(self) {
+        self.cancel.cancel();
+        self.task.await.unwrap().unwrap();
+    }
+    fn metric(&self, name: &str) -> f64 {
+        sample(&xapp::metrics::render(&self.shared.registry), name).unwrap_or(0.0)
+    }
+}
+
+fn options(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
+    let s = Scenario::default_scenario();
+    EmulatorOptions {
+        xapp_e2: x.e2.clone(),
+        xapp_http: x.http.clone(),
+        uavs: paths.len(),
+        paths,
+        speed: Speed::Max,
+        layout: NodeLayout::PerCell,
+        ho_delay_steps: 0,
+        max_steps: Some(max_steps),
+        episode: 0,
+        world_seed: s.seeds.world_seed,
+        seed: s.seeds.seed,
+        plan_frame: PlanFrame::Wgs84,
+        faults: Faults::default(),
+        ue_prefix: "uav-".into(),
+    }
+}
+
+async fn fly(o: EmulatorOptions) -> EmulatorReport {
+    emulator::run(
+        &Scenario::default_scenario(),
+        o,
+        CancellationToken::new(),
+        &|_, _| {},
+    )
+    .await
+    .unwrap()
+}
+
+/// The offline evaluator's handovers for UAV 0 of `o` under greedy.
+fn offline_greedy_handovers(o: &EmulatorOptions) -> u32 {
+    use uav_handover::radio::Channel;
+    use uav_handover::sim::{episode, prepared::PreparedPath};
+    let s = Scenario::default_scenario();
+    let params = s.handover_params();
+    let ch = Channel::new(&s, o.world_seed);
+    let plans = uav_handover::flight::generator::generate(&s, 0);
+    let mut pp = PreparedPath::new(&ch, &plans[o.paths[0]], params.step_s);
+    let m = o.max_steps.unwrap();
+    pp.world = pp.world.truncated(m);
+    pp.positions = pp.positions[..m.min(pp.positions.len())].into();
+    let real = pp.realise(&ch, o.seed, o.episode, 0);
+    let mut p = uav_handover::policy::build("greedy", &params).unwrap();
+    let ctx = pp.context(s.cells.len(), &params, None);
+    episode::run(
+        p.as_mut(),
+        &ctx,
+        &real.true_sinr_db,
+        &real.reported_sinr_db,
+        false,
+    )
+    .unwrap()
+    .kpis
+    .handovers
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn closed_loop_handovers_equal_metrics_and_the_offline_episode() {
+    let x = start("greedy").await;
+    let o = options(&x, vec![4], 1500);
+    let expected = offline_greedy_handovers(&o);
+    let r = fly(o).await;
+    assert!(
+        r.handovers_applied > 0,
+        "path 4 is a border run: greedy hands over"
+    );
+    assert!(r.ground_truth_match);
+    assert_eq!(r.xapp_acknowledged as u64, r.handovers_applied);
+    assert_eq!(
+        x.metric("uav_handover_handover_commands_acknowledged_total") as u64,
+        r.handovers_applied
+    );
+    assert_eq!(
+        r.uavs[0].kpis.handovers, expected,
+        "closed loop = offline evaluator"
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_shipped_ddqn_runs_in_the_loop_batched_through_tract() {
+    let x = start("ddqn").await;
+    let r = fly(options(&x, vec![0, 4], 600)).await;
+    assert!(r.ground_truth_match);
+    assert!(x.metric("uav_handover_inference_latency_seconds_count") > 0.0);
+    assert_eq!(x.metric("uav_handover_fallback_decisions_total"), 0.0);
+    assert_eq!(
+        x.metric("uav_handover_ue_decisions_total") as u64,
+        r.ue_reports_sent
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_node_that_drops_and_reconnects_keeps_the_uav_session() {
+    // First flight: which node serves the UAV at step 400 (paced runs are deterministic).
+    let probe = start("greedy").await;
+    let first = fly(options(&probe, vec![4], 1500)).await;
+    probe.stop().await;
+    let node = first.uavs[0].serving[400];
+    let x = start("greedy").await;
+    let mut o = options(&x, vec![4], 1500);
+    o.faults.drop_node_at = Some((node, 400));
+    let r = fly(o).await;
+    assert!(r.ground_truth_match);
+    assert_eq!(
+        r.uavs[0].kpis.handovers, first.uavs[0].kpis.handovers,
+        "the drop changed nothing"
+    );
+    assert_eq!(x.metric("uav_handover_protocol_errors_total"), 0.0);
+    let v = x
+        .shared
+        .session_view("uav-0000")
+        .expect("session survives the drop");
+    assert_eq!(
+        v.stats.reports, r.ue_reports_sent,
+        "every report after the reconnect reached the same session"
+    );
+    assert_eq!(v.stats.handovers, r.handovers_applied);
+    // The xApp notices the emulator's streams closing shortly after the run.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+    while x.metric("uav_handover_connected_e2_nodes") > 0.0 && std::time::Instant::now() < deadline
+    {
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    assert_eq!(
+        x.metric("uav_handover_connected_e2_nodes"),
+        0.0,
+        "all nodes gone after the run"
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn refused_commands_are_counted_by_cause_and_ground_truth_still_matches() {
+    let x = start("greedy").await;
+    let mut o = options(&x, vec![4, 6], 1500);
+    o.faults.reject_every = Some(2);
+    let r = fly(o).await;
+    let refused = r
+        .commands_refused
+        .get("e2-node/control-processing-overload")
+        .copied()
+        .unwrap_or(0);
+    assert!(refused > 0);
+    assert!(r.ground_truth_match);
+    assert_eq!(
+        x.metric("uav_handover_handover_commands_failed_total{cause=\"e2-node/control-processing-overload\"}") as u64,
+        refused
+    );
+    assert_eq!(
+        x.metric("uav_handover_handover_commands_sent_total") as u64,
+        r.handovers_applied + r.commands_refused.values().sum::<u64>()
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_indication_for_an_unknown_ue_is_counted_and_ignored() {
+    let x = start("greedy").await;
+    let mut o = options(&x, vec![0], 50);
+    o.faults.unknown_ue = Some("phone-42".into());
+    let r = fly(o).await;
+    assert!(r.ground_truth_match);
+    assert_eq!(x.metric("uav_handover_unknown_ue_reports_total"), 1.0);
+    assert!(x.shared.session_view("phone-42").is_none());
+    // Its strong neighbour would have made greedy hand over: nothing was commanded for it.
+    assert_eq!(
+        x.metric("uav_handover_handover_commands_sent_total") as u64,
+        r.handovers_applied
+    );
+    x.stop().await;
+}
+
+async fn post(http: &str, path: &str, body: Vec<u8>) -> (u16, serde_json::Value) {
+    use http_body_util::{BodyExt, Full};
+    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
+        .build_http::<Full<hyper::body::Bytes>>();
+    let req = hyper::Request::post(format!("http://{http}{path}"))
+        .header("content-type", "application/json")
+        .body(Full::new(body.into()))
+        .unwrap();
+    let resp = client.request(req).await.unwrap();
+    let code = resp.status().as_u16();
+    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
+    (
+        code,
+        serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null),
+    )
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn malformed_plans_get_400_naming_the_field_and_oversized_ones_413() {
+    let x = start("a3").await;
+    let path = "/a1-ei/v1/ei-jobs/job-1/results";
+    let bad = br#"{"ue_id": "uav-1", "waypoints": [
+        {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
+        {"x": 200, "y": 100, "z": 40, "time": "21:00:10"}]}"#;
+    let (code, body) = post(&x.http, path, bad.to_vec()).await;
+    assert_eq!(code, 400);
+    assert_eq!(body["field"], "waypoints[1].time", "{body}");
+    let (code, body) = post(&x.http, path, br#"{"waypoints": []}"#.to_vec()).await;
+    assert_eq!(code, 400);
+    assert!(body["error"].as_str().unwrap().contains("ue_id"), "{body}");
+    let big = vec![b' '; (1 << 20) + 10];
+    let (code, _) = post(&x.http, path, big).await;
+    assert_eq!(code, 413);
+    assert!(
+        x.shared.session_views().is_empty(),
+        "nothing stored from bad requests"
+    );
+    let good = br#"{"ue_id": "uav-1", "waypoints": [
+        {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
+        {"x": 200, "y": 100, "z": 40, "time": "2026-12-13T21:00:10Z"}]}"#;
+    let (code, _) = post(&x.http, path, good.to_vec()).await;
+    assert_eq!(code, 204);
+    assert_eq!(x.metric("uav_handover_flight_plans"), 1.0);
+    x.stop().await;
+}
+
+fn node_msg(m: pb::e2_node_message::Msg) -> pb::E2NodeMessage {
+    pb::E2NodeMessage { msg: Some(m) }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_protocol_violation_closes_that_stream_only() {
+    let x = start("greedy").await;
+    // A healthy node, set up through the emulator's own client.
+    let (ev_tx, mut ev_rx) = tokio::sync::mpsc::unbounded_channel();
+    let good = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1, 2, 3, 4], true, ev_tx)
+        .await
+        .unwrap();
+    // A rogue stream: an indication before E2 SETUP.
+    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
+        .await
+        .unwrap();
+    let (tx, rx) = tokio::sync::mpsc::channel(4);
+    tx.send(node_msg(pb::e2_node_message::Msg::Indication(
+        pb::RicIndication::default(),
+    )))
+    .await
+    .unwrap();
+    let mut inbound = client
+        .session(ReceiverStream::new(rx))
+        .await
+        .unwrap()
+        .into_inner();
+    let first = inbound.message().await.unwrap().unwrap();
+    assert!(
+        matches!(first.msg, Some(pb::ric_message::Msg::ErrorIndication(_))),
+        "{first:?}"
+    );
+    let end = inbound.message().await;
+    assert_eq!(end.unwrap_err().code(), tonic::Code::FailedPrecondition);
+    assert_eq!(
+        x.metric("uav_handover_protocol_errors_total{reason=\"message-not-compatible-with-receiver-state\"}"),
+        1.0
+    );
+    // The healthy node still gets answers.
+    let ind = pb::RicIndication {
+        ric_request_id: Some(good.subscription),
+        ran_function_id: e2::KPM_FUNCTION_ID,
+        sequence_number: 1,
+        collection_time_ms: 0,
+        ue_reports: vec![],
+    };
+    assert!(good.send(pb::e2_node_message::Msg::Indication(ind)).await);
+    let (_, _, ev) = ev_rx.recv().await.unwrap();
+    assert!(
+        matches!(
+            ev,
+            emulator::node::NodeEvent::Message(pb::RicMessage {
+                msg: Some(pb::ric_message::Msg::IndicationProcessed(_))
+            })
+        ),
+        "{ev:?}"
+    );
+    assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 1.0);
+    drop(good);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn grpc_health_and_reflection_are_served() {
+    let x = start("a3").await;
+    let channel = tonic::transport::Endpoint::from_shared(format!("http://{}", x.e2))
+        .unwrap()
+        .connect()
+        .await
+        .unwrap();
+    let mut health = tonic_health::pb::health_client::HealthClient::new(channel.clone());
+    let r = health
+        .check(tonic_health::pb::HealthCheckRequest {
+            service: "uav_handover.e2.v1.E2".into(),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(
+        r.status,
+        tonic_health::pb::health_check_response::ServingStatus::Serving as i32
+    );
+    use tonic_reflection::pb::v1::{
+        ServerReflectionRequest, server_reflection_client::ServerReflectionClient,
+        server_reflection_request::MessageRequest, server_reflection_response::MessageResponse,
+    };
+    let mut refl = ServerReflectionClient::new(channel);
+    let req = ServerReflectionRequest {
+        host: String::new(),
+        message_request: Some(MessageRequest::ListServices(String::new())),
+    };
+    let mut stream = refl
+        .server_reflection_info(tokio_stream::iter(vec![req]))
+        .await
+        .unwrap()
+        .into_inner();
+    let resp = stream.message().await.unwrap().unwrap();
+    let Some(MessageResponse::ListServicesResponse(list)) = resp.message_response else {
+        panic!("{resp:?}");
+    };
+    let names: Vec<String> = list.service.into_iter().map(|s| s.name).collect();
+    assert!(
+        names.contains(&"uav_handover.e2.v1.E2".to_string()),
+        "{names:?}"
+    );
+    assert!(
+        names.contains(&"grpc.health.v1.Health".to_string()),
+        "{names:?}"
+    );
+    x.stop().await;
+}
