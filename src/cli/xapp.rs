@@ -195,6 +195,10 @@ pub struct FlightArgs {
     /// Fault: drop node N's stream at step S and reconnect it, `N@S`.
     #[arg(long, value_name = "N@S")]
     pub drop_node: Option<String>,
+    /// Split each node's reports of a step into indications of at most N UEs (0: one
+    /// indication per node and step).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub ues_per_indication: usize,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -248,6 +252,7 @@ impl FlightArgs {
                 unknown_ue: None,
             },
             ue_prefix: "uav-".into(),
+            ues_per_indication: self.ues_per_indication,
         })
     }
 }

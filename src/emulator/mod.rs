@@ -101,6 +101,9 @@ pub struct EmulatorOptions {
     pub faults: Faults,
     /// UE id prefix (`uav-0000`, ...).
     pub ue_prefix: String,
+    /// Split a node's reports of one step into indications of at most this many UEs (0: one
+    /// indication per node and step).
+    pub ues_per_indication: usize,
 }
 
 /// Why the emulation failed.
@@ -510,26 +513,36 @@ pub async fn run(
             });
         }
         let mut sent_to = Vec::new();
+        let chunk = if o.ues_per_indication == 0 {
+            usize::MAX
+        } else {
+            o.ues_per_indication
+        };
         for (n, reports) in by_node.iter_mut().enumerate() {
-            if reports.is_empty() {
-                continue;
-            }
             let h = &mut nodes[n];
-            h.sequence += 1;
             reports_sent += reports.len() as u64;
-            let ind = pb::RicIndication {
-                ric_request_id: Some(h.subscription),
-                ran_function_id: e2::KPM_FUNCTION_ID,
-                sequence_number: h.sequence,
-                collection_time_ms: epoch_ms + t as i64 * step_ms,
-                ue_reports: std::mem::take(reports),
-            };
-            if !h.send(pb::e2_node_message::Msg::Indication(ind)).await {
-                return Err(EmulatorError::Stalled(format!(
-                    "node {n}: the xApp closed the stream"
-                )));
+            let mut rest = std::mem::take(reports);
+            while !rest.is_empty() {
+                let tail = if rest.len() > chunk {
+                    rest.split_off(chunk)
+                } else {
+                    Vec::new()
+                };
+                h.sequence += 1;
+                let ind = pb::RicIndication {
+                    ric_request_id: Some(h.subscription),
+                    ran_function_id: e2::KPM_FUNCTION_ID,
+                    sequence_number: h.sequence,
+                    collection_time_ms: epoch_ms + t as i64 * step_ms,
+                    ue_reports: std::mem::replace(&mut rest, tail),
+                };
+                if !h.send(pb::e2_node_message::Msg::Indication(ind)).await {
+                    return Err(EmulatorError::Stalled(format!(
+                        "node {n}: the xApp closed the stream"
+                    )));
+                }
+                sent_to.push(n);
             }
-            sent_to.push(n);
         }
         tally.processed.clear();
         if pace {
@@ -677,7 +690,8 @@ async fn wait_processed(
     tally: &mut Tally,
 ) -> Result<(), EmulatorError> {
     let mut outbox: Vec<(usize, pb::e2_node_message::Msg)> = Vec::new();
-    while !sent_to.iter().all(|n| tally.processed.contains(n)) {
+    // One IndicationProcessed per indication sent since the last clear.
+    while tally.processed.len() < sent_to.len() {
         let ev = tokio::time::timeout(Duration::from_secs(30), ev_rx.recv())
             .await
             .map_err(|_| {

@@ -87,7 +87,7 @@ pub struct Shared {
     /// The channel model, for policies that need a prediction along the plan.
     predictor: Option<Channel>,
     /// Sessions by UE id.
-    sessions: Mutex<HashMap<String, UavSession>>,
+    sessions: Sessions,
     /// Connected nodes by connection id.
     nodes: Mutex<HashMap<u64, NodeInfo>>,
     /// Metrics.
@@ -98,6 +98,8 @@ pub struct Shared {
     next_instance: AtomicU32,
     /// NR CGI to scenario cell index.
     cgi_index: HashMap<Cgi, CellId>,
+    /// NR CGI of every scenario cell, by index.
+    cgi_list: Vec<Cgi>,
 }
 
 impl std::fmt::Debug for Shared {
@@ -105,6 +107,37 @@ impl std::fmt::Debug for Shared {
         f.debug_struct("Shared")
             .field("policy", &self.policy)
             .finish_non_exhaustive()
+    }
+}
+
+/// Shards of the session map: enough that five to a few dozen node streams rarely meet.
+const SESSION_SHARDS: usize = 64;
+
+/// UAV sessions by UE id, sharded so that the streams of different nodes, each locking the
+/// sessions of its own UEs one at a time, rarely wait for each other.
+struct Sessions {
+    shards: Box<[Mutex<HashMap<String, UavSession>>]>,
+}
+
+impl Sessions {
+    fn new(n: usize) -> Self {
+        Sessions {
+            shards: (0..n).map(|_| Mutex::new(HashMap::new())).collect(),
+        }
+    }
+
+    /// The locked shard holding `ue` (FNV-1a of the id).
+    fn shard(&self, ue: &str) -> MutexGuard<'_, HashMap<String, UavSession>> {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in ue.bytes() {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+        lock(&self.shards[(h % self.shards.len() as u64) as usize])
+    }
+
+    /// Every shard, locked one after the other.
+    fn each(&self) -> impl Iterator<Item = MutexGuard<'_, HashMap<String, UavSession>>> {
+        self.shards.iter().map(lock)
     }
 }
 
@@ -176,19 +209,24 @@ impl Shared {
             policy,
             model,
             predictor,
-            sessions: Mutex::new(HashMap::new()),
+            sessions: Sessions::new(SESSION_SHARDS),
             nodes: Mutex::new(HashMap::new()),
             metrics,
             registry,
             next_instance: AtomicU32::new(1),
             cgi_index,
+            cgi_list: (0..scenario.cells.len()).map(e2::cell_cgi).collect(),
             scenario,
         }))
     }
 
-    /// The scenario cell of `cgi`.
+    /// The scenario cell of `cgi` (a scan for small networks: cheaper than hashing).
     pub fn cell_of(&self, cgi: Cgi) -> Option<CellId> {
-        self.cgi_index.get(&cgi).copied()
+        if self.cgi_list.len() <= 32 {
+            self.cgi_list.iter().position(|&c| c == cgi)
+        } else {
+            self.cgi_index.get(&cgi).copied()
+        }
     }
 
     fn a3(&self) -> A3 {
@@ -227,10 +265,10 @@ impl Shared {
     /// Stores flight plans (A1-EI job results); a new plan for a known UE replaces its plan and
     /// resets its policy, keeping its serving cell and counters.
     pub fn store_plans(&self, plans: Vec<PlanRecord>) {
-        let mut sessions = lock(&self.sessions);
         for p in plans {
             let ue = p.ue_id.clone();
             let mut s = self.new_session(&ue, Some(Arc::new(p)));
+            let mut sessions = self.sessions.shard(&ue);
             if let Some(old) = sessions.remove(&ue) {
                 s.serving = old.serving;
                 s.stats = old.stats;
@@ -239,15 +277,18 @@ impl Shared {
             }
             sessions.insert(ue, s);
         }
-        let planned = sessions.values().filter(|s| s.plan.is_some()).count();
-        let active = sessions.values().filter(|s| s.serving.is_some()).count();
+        let (mut planned, mut active) = (0, 0);
+        for shard in self.sessions.each() {
+            planned += shard.values().filter(|s| s.plan.is_some()).count();
+            active += shard.values().filter(|s| s.serving.is_some()).count();
+        }
         self.metrics.flight_plans.set(planned as i64);
         self.metrics.active_uavs.set(active as i64);
     }
 
     /// Records telemetry for a UAV with a session; false if the UE is unknown.
     pub fn store_telemetry(&self, ue_id: &str, t: Telemetry) -> bool {
-        match lock(&self.sessions).get_mut(ue_id) {
+        match self.sessions.shard(ue_id).get_mut(ue_id) {
             Some(s) => {
                 s.telemetry = Some(t);
                 true
@@ -258,15 +299,17 @@ impl Shared {
 
     /// JSON views of every session, sorted by UE id.
     pub fn session_views(&self) -> Vec<crate::xapp::sessions::SessionView> {
-        let sessions = lock(&self.sessions);
-        let mut v: Vec<_> = sessions.values().map(|s| s.view(false)).collect();
+        let mut v: Vec<_> = Vec::new();
+        for shard in self.sessions.each() {
+            v.extend(shard.values().map(|s| s.view(false)));
+        }
         v.sort_by(|a, b| a.ue_id.cmp(&b.ue_id));
         v
     }
 
     /// One session's view, with its plan.
     pub fn session_view(&self, ue_id: &str) -> Option<crate::xapp::sessions::SessionView> {
-        lock(&self.sessions).get(ue_id).map(|s| s.view(true))
+        self.sessions.shard(ue_id).get(ue_id).map(|s| s.view(true))
     }
 
     /// The connected nodes.
@@ -360,12 +403,13 @@ impl NodeWorker {
         }
         let step_ns = (sh.params.step_s * 1e9).round() as i128;
         let report_ns = ind.collection_time_ms as i128 * 1_000_000;
-        let mut sessions = lock(&sh.sessions);
         let mut decided: Vec<(usize, CellId, Decision)> = Vec::with_capacity(ind.ue_reports.len());
         let mut queued: Vec<Queued> = Vec::new();
         self.features.clear();
+        // Counted locally and added once: thousands of UEs share one indication.
+        let (mut n_decisions, mut n_outage, mut n_unknown) = (0u64, 0u64, 0u64);
+        m.ue_reports_received.inc_by(ind.ue_reports.len() as u64);
         for (i, r) in ind.ue_reports.iter().enumerate() {
-            m.ue_reports_received.inc();
             let serving = match Cgi::from_pb(r.serving.as_ref(), "serving")
                 .ok()
                 .and_then(|c| sh.cell_of(c))
@@ -398,20 +442,23 @@ impl NodeWorker {
                 Metrics::reason(&m.invalid_ue_reports, "serving-cell-not-measured");
                 continue;
             }
-            if !sessions.contains_key(&r.ue_id) {
-                if sh.config.unplanned_ues == UnplannedUes::Ignore {
-                    m.unknown_ue_reports.inc();
-                    continue;
+            let mut shard = sh.sessions.shard(&r.ue_id);
+            let s = if sh.config.unplanned_ues == UnplannedUes::Ignore {
+                match shard.get_mut(&r.ue_id) {
+                    Some(s) => s,
+                    None => {
+                        n_unknown += 1;
+                        continue;
+                    }
                 }
-                let s = sh.new_session(&r.ue_id, None);
-                sessions.insert(r.ue_id.clone(), s);
-            }
-            let Some(s) = sessions.get_mut(&r.ue_id) else {
-                continue;
+            } else {
+                shard
+                    .entry(r.ue_id.clone())
+                    .or_insert_with(|| sh.new_session(&r.ue_id, None))
             };
             s.stats.reports += 1;
             if self.row[serving] < sh.params.sinr_threshold_db {
-                m.outage_reports.inc();
+                n_outage += 1;
                 s.stats.outage_reports += 1;
             }
             // The node says who serves the UE: a command whose target now serves is done.
@@ -473,7 +520,7 @@ impl NodeWorker {
                 next_position: next,
             };
             let a3 = s.fallback.decide(&meas, &sc);
-            m.ue_decisions.inc();
+            n_decisions += 1;
             let d = if s.plan.is_none() {
                 s.stats.fallbacks += 1;
                 Metrics::reason(&m.fallback_decisions, "no-flight-plan");
@@ -498,8 +545,17 @@ impl NodeWorker {
             };
             decided.push((i, serving, d));
         }
+        m.ue_decisions.inc_by(n_decisions);
+        m.outage_reports.inc_by(n_outage);
+        m.unknown_ue_reports.inc_by(n_unknown);
         if !queued.is_empty() {
-            self.infer(&queued, &mut decided, &mut sessions, ind);
+            let failed = self.infer(&queued, &mut decided);
+            for &ue in &failed {
+                let id = &ind.ue_reports[ue].ue_id;
+                if let Some(s) = sh.sessions.shard(id).get_mut(id) {
+                    s.stats.fallbacks += 1;
+                }
+            }
         }
         let mut controls = Vec::new();
         for (i, serving, d) in decided {
@@ -507,7 +563,8 @@ impl NodeWorker {
                 continue;
             };
             let ue = &ind.ue_reports[i].ue_id;
-            let Some(s) = sessions.get_mut(ue) else {
+            let mut shard = sh.sessions.shard(ue);
+            let Some(s) = shard.get_mut(ue) else {
                 continue;
             };
             let reason = if target == serving {
@@ -542,24 +599,23 @@ impl NodeWorker {
                 ack_requested: true,
             });
         }
-        drop(sessions);
         m.handover_commands_sent.inc_by(controls.len() as u64);
         m.decision_latency_seconds
             .observe(received.elapsed().as_secs_f64());
         controls
     }
 
-    /// One tract call for every queued learned decision; A3 decides for all of them if it fails.
+    /// One tract call for every queued learned decision; A3 decides for all of them if it fails
+    /// (their report indices are returned).
     fn infer(
         &mut self,
         queued: &[Queued],
         decided: &mut Vec<(usize, CellId, Decision)>,
-        sessions: &mut HashMap<String, UavSession>,
-        ind: &pb::RicIndication,
-    ) {
+    ) -> Vec<usize> {
         let m = &self.shared.metrics;
+        let mut failed = Vec::new();
         let Some(q) = self.session.as_mut() else {
-            return;
+            return failed;
         };
         let t = Instant::now();
         let result = q.q_values(&self.features, queued.len(), &mut self.q);
@@ -574,9 +630,7 @@ impl NodeWorker {
                 ),
                 Err(_) => {
                     Metrics::reason(&m.fallback_decisions, "inference-error");
-                    if let Some(s) = sessions.get_mut(&ind.ue_reports[item.ue].ue_id) {
-                        s.stats.fallbacks += 1;
-                    }
+                    failed.push(item.ue);
                     item.fallback
                 }
             };
@@ -585,14 +639,15 @@ impl NodeWorker {
         if let Err(e) = result {
             tracing::warn!("inference failed for {} UEs, a3 decided: {e}", queued.len());
         }
+        failed
     }
 
     /// Handles a control acknowledgement: the handover happened.
     pub fn on_control_ack(&mut self, ack: &pb::RicControlAcknowledge) {
         let sh = &self.shared;
         let instance = ack.ric_request_id.map(|r| r.instance_id);
-        let mut sessions = lock(&sh.sessions);
-        let Some(s) = sessions.get_mut(&ack.ue_id) else {
+        let mut shard = sh.sessions.shard(&ack.ue_id);
+        let Some(s) = shard.get_mut(&ack.ue_id) else {
             Metrics::reason(&sh.metrics.protocol_errors, "ack-for-unknown-ue");
             return;
         };
@@ -617,8 +672,7 @@ impl NodeWorker {
     pub fn on_control_failure(&mut self, f: &pb::RicControlFailure) {
         let sh = &self.shared;
         let instance = f.ric_request_id.map(|r| r.instance_id);
-        let mut sessions = lock(&sh.sessions);
-        if let Some(s) = sessions.get_mut(&f.ue_id) {
+        if let Some(s) = sh.sessions.shard(&f.ue_id).get_mut(&f.ue_id) {
             if s.pending.is_some_and(|p| Some(p.instance) == instance) {
                 s.pending = None;
             }
