@@ -254,3 +254,112 @@ async fn metrics(State(st): State<AppState>, headers: axum::http::HeaderMap) -> 
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use axum::body::Body;
+    use axum::http::Request;
+    use http_body_util::BodyExt;
+    use tower::ServiceExt;
+
+    fn state(ready: bool) -> AppState {
+        let config = crate::xapp::XappConfig {
+            policy: "a3".into(),
+            ..Default::default()
+        };
+        AppState {
+            shared: Shared::new(config, crate::scenario::Scenario::default_scenario(), None)
+                .unwrap(),
+            ready: Arc::new(AtomicBool::new(ready)),
+        }
+    }
+
+    async fn call(st: &AppState, req: Request<Body>) -> (StatusCode, String, String) {
+        let r = app(st.clone()).oneshot(req).await.unwrap();
+        let status = r.status();
+        let ct = r
+            .headers()
+            .get(header::CONTENT_TYPE)
+            .map(|v| v.to_str().unwrap_or("").to_string())
+            .unwrap_or_default();
+        let body = r.into_body().collect().await.unwrap().to_bytes();
+        (status, ct, String::from_utf8_lossy(&body).into_owned())
+    }
+
+    fn get(uri: &str) -> Request<Body> {
+        Request::get(uri).body(Body::empty()).unwrap()
+    }
+
+    #[tokio::test]
+    async fn readiness_follows_the_e2_endpoint() {
+        let (code, _, _) = call(&state(false), get("/ric/v1/health/ready")).await;
+        assert_eq!(code, StatusCode::SERVICE_UNAVAILABLE);
+        let (code, _, _) = call(&state(true), get("/ric/v1/health/ready")).await;
+        assert_eq!(code, StatusCode::OK);
+        let (code, _, _) = call(&state(false), get("/ric/v1/health/alive")).await;
+        assert_eq!(code, StatusCode::OK);
+    }
+
+    #[tokio::test]
+    async fn telemetry_for_an_unknown_uav_is_404_and_a_bad_one_400() {
+        let st = state(true);
+        let post = |body: &str| {
+            Request::post("/a1-ei/v1/ei-jobs/j/telemetry")
+                .body(Body::from(body.to_string()))
+                .unwrap()
+        };
+        let (code, _, body) = call(
+            &st,
+            post(r#"{"ue_id": "nobody", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": 30}"#),
+        )
+        .await;
+        assert_eq!(code, StatusCode::NOT_FOUND, "{body}");
+        let (code, _, body) = call(
+            &st,
+            post(r#"{"ue_id": "u", "time": "2026-12-13T21:00:00Z", "x": 1}"#),
+        )
+        .await;
+        assert_eq!(code, StatusCode::BAD_REQUEST, "{body}");
+        let (code, _, body) = call(
+            &st,
+            post(r#"{"ue_id": "u", "time": "noon", "x": 1, "y": 2, "z": 3}"#),
+        )
+        .await;
+        assert_eq!(code, StatusCode::BAD_REQUEST);
+        assert!(body.contains(r#""field":"time""#), "{body}");
+    }
+
+    #[tokio::test]
+    async fn metrics_are_prometheus_text_unless_openmetrics_is_asked_for() {
+        let st = state(true);
+        let (code, ct, body) = call(&st, get("/metrics")).await;
+        assert_eq!(code, StatusCode::OK);
+        assert!(ct.starts_with("text/plain; version=0.0.4"), "{ct}");
+        assert!(!body.contains("# EOF"));
+        let req = Request::get("/ric/v1/metrics")
+            .header(
+                header::ACCEPT,
+                "application/openmetrics-text; version=1.0.0",
+            )
+            .body(Body::empty())
+            .unwrap();
+        let (_, ct, body) = call(&st, req).await;
+        assert!(ct.starts_with("application/openmetrics-text"), "{ct}");
+        assert!(body.ends_with("# EOF\n"));
+    }
+
+    #[tokio::test]
+    async fn config_and_views_are_json() {
+        let st = state(true);
+        let (_, _, body) = call(&st, get("/ric/v1/config")).await;
+        let v: serde_json::Value = serde_json::from_str(&body).unwrap();
+        assert_eq!(v["policy"], "a3");
+        assert_eq!(v["scenario"]["cells"], 5);
+        let (_, _, body) = call(&st, get("/v1/cells")).await;
+        let v: serde_json::Value = serde_json::from_str(&body).unwrap();
+        assert_eq!(v["cells"][0]["nr_cgi"], "001-01-0x000004001");
+        let (code, _, _) = call(&st, get("/v1/uavs/nobody")).await;
+        assert_eq!(code, StatusCode::NOT_FOUND);
+    }
+}
