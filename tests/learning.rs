@@ -33,6 +33,7 @@ fn options(algo: Algo) -> TrainOptions {
         flight_seed: 0,
         seed: 3,
         sync_every: 0,
+        select_every: 0,
     }
 }
 

@@ -59,6 +59,11 @@ pub struct TrainArgs {
     /// (multi-round FedAvg); 0 averages once at the end, as the paper does.
     #[arg(long, default_value_t = 0)]
     sync_every: usize,
+    /// Checkpoint selection every N episodes (a multiple of --sync-every): keep the averaged
+    /// model that acts best greedily on validation flights of the training paths, and the
+    /// fine-tuned model that acts best on validation flights of the fine-tuning paths. 0: off.
+    #[arg(long, default_value_t = 0)]
+    select_every: usize,
     /// Training flights per path whose reports build the rem-planner's radio map.
     #[arg(long, default_value_t = 50)]
     map_flights: usize,
@@ -147,6 +152,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         flight_seed: a.scenario.flight_seed,
         seed: a.seed,
         sync_every: a.sync_every,
+        select_every: a.select_every,
     };
     let map = pipeline::build_radio_map(&base, a.map_flights);
     write_file(
@@ -244,6 +250,8 @@ pub fn run(a: TrainArgs) -> Result<()> {
             "fine_tune_lr_factor": a.fine_tune_lr_factor,
             "frozen_layers": a.frozen,
             "sync_every": a.sync_every,
+            "select_every": a.select_every,
+            "checkpoints": out.checkpoints,
             "world_seed": opts.world_seed,
             "flight_seed": opts.flight_seed,
             "seed": a.seed,

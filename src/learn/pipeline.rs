@@ -19,7 +19,7 @@ use serde::Serialize;
 use super::averaging::{average, cosine_similarity, euclidean_distance};
 use super::env::{Env, RewardConfig, RewardKind};
 use super::qnet::QNet;
-use super::trainer::{EpisodeLog, Hyper, RunSpec, Trainer, train};
+use super::trainer::{EpisodeLog, Hyper, RunSpec, Trainer, greedy_cost, train};
 use crate::flight;
 use crate::policy::observation::Normalisation;
 use crate::radio::Channel;
@@ -30,6 +30,11 @@ use crate::sim::PreparedPath;
 pub const TRAIN_EPISODE_OFFSET: u64 = 1_000_000;
 /// Fine-tuning flights use episode indices from here on.
 pub const FINE_TUNE_EPISODE_OFFSET: u64 = 2_000_000;
+/// First episode index of the validation flights checkpoint selection scores on (never a
+/// training or an evaluation flight).
+pub const VALIDATION_EPISODE_OFFSET: u64 = 3_000_000;
+/// Validation flights per path and checkpoint.
+pub const VALIDATION_FLIGHTS: u64 = 2;
 
 /// What to train.
 #[derive(Debug, Clone)]
@@ -59,6 +64,24 @@ pub struct TrainOptions {
     /// Average the individual models every this many episodes and restart each from the
     /// average (multi-round FedAvg); 0 averages once at the end (the paper's single round).
     pub sync_every: usize,
+    /// Checkpoint selection: every this many episodes (a multiple of `sync_every`), score the
+    /// averaged model greedily on validation flights of the *training* paths and keep the best
+    /// as the global model; while fine-tuning, score on validation flights of the fine-tuning
+    /// paths. 0: off (the last model is kept).
+    pub select_every: usize,
+}
+
+/// One scored checkpoint.
+#[derive(Debug, Clone, Serialize)]
+pub struct Checkpoint {
+    /// `global` or `finetune`.
+    pub phase: &'static str,
+    /// Episodes per path (global) or fine-tuning episodes in all so far.
+    pub episode: usize,
+    /// Mean greedy episode cost over the validation flights.
+    pub cost: f64,
+    /// Whether this checkpoint was kept.
+    pub kept: bool,
 }
 
 /// Similarity of one individual model to the global model.
@@ -89,6 +112,8 @@ pub struct TrainOutput {
     pub similarity: Vec<Similarity>,
     /// Wall time of each phase, seconds: individual, fine-tune.
     pub wall_s: (f64, f64),
+    /// Checkpoints scored by selection (empty when off).
+    pub checkpoints: Vec<Checkpoint>,
 }
 
 /// The radio map (for `rem-planner`) from the reports of `flights` training flights per
@@ -161,6 +186,24 @@ pub fn run(
         )
     }
 
+    anyhow::ensure!(
+        o.select_every == 0 || (o.sync_every > 0 && o.select_every % o.sync_every == 0),
+        "--select-every needs --sync-every and must be a multiple of it"
+    );
+    // Greedy mean cost of `net` over the validation flights of `envs`.
+    let score = |net: &QNet, envs: &mut [Env<'_>]| -> f64 {
+        let costs: Vec<f64> = envs
+            .par_iter_mut()
+            .map(|e| {
+                (0..VALIDATION_FLIGHTS)
+                    .map(|k| greedy_cost(net, e, VALIDATION_EPISODE_OFFSET + k))
+                    .sum::<f64>()
+            })
+            .collect();
+        costs.iter().sum::<f64>() / (envs.len().max(1) as u64 * VALIDATION_FLIGHTS) as f64
+    };
+    let mut checkpoints: Vec<Checkpoint> = Vec::new();
+    let mut best_global: Option<(f64, QNet)> = None;
     let t0 = std::time::Instant::now();
     let individual: Vec<(usize, QNet, Vec<EpisodeLog>)> = if o.sync_every == 0 {
         train_paths
@@ -192,6 +235,11 @@ pub fn run(
                 )
             })
             .collect();
+        let mut val: Vec<Env<'_>> = if o.select_every > 0 {
+            train_paths.iter().map(|p| env(&channel, p, o, reward)).collect()
+        } else {
+            Vec::new()
+        };
         let mut done = 0;
         while done < o.hyper.episodes {
             let n = o.sync_every.min(o.hyper.episodes - done);
@@ -201,10 +249,19 @@ pub fn run(
                 }
             });
             done += n;
+            let models: Vec<QNet> = runs.iter().map(|(_, t, _)| t.online().clone()).collect();
+            let avg = average(&models)
+                .ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?;
+            if o.select_every > 0 && (done % o.select_every == 0 || done == o.hyper.episodes) {
+                let cost = score(&avg, &mut val);
+                let kept = best_global.as_ref().is_none_or(|(c, _)| cost < *c);
+                if kept {
+                    best_global = Some((cost, avg.clone()));
+                    checkpoints.iter_mut().filter(|c| c.phase == "global").for_each(|c| c.kept = false);
+                }
+                checkpoints.push(Checkpoint { phase: "global", episode: done, cost, kept });
+            }
             if done < o.hyper.episodes {
-                let models: Vec<QNet> = runs.iter().map(|(_, t, _)| t.online().clone()).collect();
-                let avg = average(&models)
-                    .ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?;
                 for (_, t, _) in &mut runs {
                     t.set_weights(&avg);
                 }
@@ -219,8 +276,11 @@ pub fn run(
     };
     let wall_individual = t0.elapsed().as_secs_f64();
     let models: Vec<QNet> = individual.iter().map(|(_, n, _)| n.clone()).collect();
-    let global =
-        average(&models).ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?;
+    let global = match best_global {
+        Some((_, net)) => net,
+        None => average(&models)
+            .ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?,
+    };
 
     let t1 = std::time::Instant::now();
     let finetuned = if tune_paths.is_empty() || o.fine_tune_episodes == 0 {
@@ -242,7 +302,34 @@ pub fn run(
             .iter()
             .map(|p| env(&channel, p, o, reward))
             .collect();
-        Some(train(&mut envs, &o.fine_tune, &h, &spec, on_episode))
+        if o.select_every == 0 {
+            Some(train(&mut envs, &o.fine_tune, &h, &spec, on_episode))
+        } else {
+            // The same loop as `train`, scoring the online model every `select_every` episodes
+            // (the global model itself is checkpoint 0).
+            let mut val: Vec<Env<'_>> = tune_paths.iter().map(|p| env(&channel, p, o, reward)).collect();
+            let total_steps: usize = (0..h.episodes)
+                .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
+                .sum();
+            let mut t = Trainer::new(&h, &spec, total_steps);
+            let mut best = (score(&global, &mut val), global.clone());
+            checkpoints.push(Checkpoint { phase: "finetune", episode: 0, cost: best.0, kept: true });
+            for e in 0..h.episodes {
+                let which = e % envs.len();
+                t.run_episode(&mut envs[which], o.fine_tune[which], on_episode);
+                if (e + 1) % o.select_every == 0 || e + 1 == h.episodes {
+                    let cost = score(t.online(), &mut val);
+                    let kept = cost < best.0;
+                    if kept {
+                        best = (cost, t.online().clone());
+                        checkpoints.iter_mut().filter(|c| c.phase == "finetune").for_each(|c| c.kept = false);
+                    }
+                    checkpoints.push(Checkpoint { phase: "finetune", episode: e + 1, cost, kept });
+                }
+            }
+            let (_, curve) = t.finish();
+            Some((best.1, curve))
+        }
     };
     let wall_tune = t1.elapsed().as_secs_f64();
     let similarity = individual
@@ -260,6 +347,7 @@ pub fn run(
         global,
         finetuned,
         similarity,
+        checkpoints,
         wall_s: (wall_individual, wall_tune),
     })
 }

@@ -345,6 +345,24 @@ pub fn train(
     t.finish()
 }
 
+/// The episode cost of `net` acting greedily (no exploration, no learning) on `env`'s flight
+/// `episode`: what checkpoint selection compares.
+pub fn greedy_cost(net: &QNet, env: &mut Env<'_>, episode: u64) -> f64 {
+    let mut ws = Workspace::default();
+    let mut obs = env.reset(episode);
+    if env.steps() >= 2 {
+        loop {
+            let a = argmax(&net.q_values(&obs.features, &mut ws));
+            let r = env.step(&obs, a);
+            obs = r.obs;
+            if r.done {
+                break;
+            }
+        }
+    }
+    env.kpis().cost
+}
+
 /// The TD targets of a minibatch: DQN maximises the target network over `s'`; DDQN evaluates
 /// the target network at the online network's argmax.
 fn td_targets(
