@@ -230,11 +230,12 @@ impl Http {
             .header("content-type", "application/json")
             .body(Full::new(Bytes::from(body)))
             .map_err(|e| err(e.to_string()))?;
-        let resp = self
-            .client
-            .request(req)
-            .await
-            .map_err(|e| err(format!("{path}: {e}")))?;
+        let resp = self.client.request(req).await.map_err(|e| {
+            err(format!(
+                "{path}: {e} (is the xApp running? start it with `uav-handover serve`, \
+                     or run both with `uav-handover demo`)"
+            ))
+        })?;
         let status = resp.status().as_u16();
         let bytes = resp
             .into_body()
@@ -416,6 +417,17 @@ pub async fn run(
             .await?,
         );
     }
+    // Report at the period the xApp subscribed to, in whole simulation steps.
+    let period_ms = nodes.first().map_or(step_ms, |n| n.report_period_ms as i64);
+    let report_every = ((period_ms as f64 / step_ms as f64).round() as usize).max(1);
+    if period_ms != step_ms * report_every as i64 {
+        tracing::warn!(
+            period_ms,
+            step_ms,
+            "report period rounded to {} steps",
+            report_every
+        );
+    }
     let before = http.metrics().await?;
     let decisions_before = sample(&before, "uav_handover_ue_decisions_total").unwrap_or(0.0);
 
@@ -494,7 +506,7 @@ pub async fn run(
             }
             u.kpi.step(u.real.true_sinr_db.at(t, u.serving));
             u.trace.push(u.serving);
-            if t + 1 == u.len {
+            if t + 1 == u.len || t % report_every != 0 {
                 continue;
             }
             let node = node_of_cell[u.serving];

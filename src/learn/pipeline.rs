@@ -236,7 +236,10 @@ pub fn run(
             })
             .collect();
         let mut val: Vec<Env<'_>> = if o.select_every > 0 {
-            train_paths.iter().map(|p| env(&channel, p, o, reward)).collect()
+            train_paths
+                .iter()
+                .map(|p| env(&channel, p, o, reward))
+                .collect()
         } else {
             Vec::new()
         };
@@ -257,9 +260,17 @@ pub fn run(
                 let kept = best_global.as_ref().is_none_or(|(c, _)| cost < *c);
                 if kept {
                     best_global = Some((cost, avg.clone()));
-                    checkpoints.iter_mut().filter(|c| c.phase == "global").for_each(|c| c.kept = false);
+                    checkpoints
+                        .iter_mut()
+                        .filter(|c| c.phase == "global")
+                        .for_each(|c| c.kept = false);
                 }
-                checkpoints.push(Checkpoint { phase: "global", episode: done, cost, kept });
+                checkpoints.push(Checkpoint {
+                    phase: "global",
+                    episode: done,
+                    cost,
+                    kept,
+                });
             }
             if done < o.hyper.episodes {
                 for (_, t, _) in &mut runs {
@@ -278,8 +289,9 @@ pub fn run(
     let models: Vec<QNet> = individual.iter().map(|(_, n, _)| n.clone()).collect();
     let global = match best_global {
         Some((_, net)) => net,
-        None => average(&models)
-            .ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?,
+        None => {
+            average(&models).ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?
+        }
     };
 
     let t1 = std::time::Instant::now();
@@ -307,13 +319,21 @@ pub fn run(
         } else {
             // The same loop as `train`, scoring the online model every `select_every` episodes
             // (the global model itself is checkpoint 0).
-            let mut val: Vec<Env<'_>> = tune_paths.iter().map(|p| env(&channel, p, o, reward)).collect();
+            let mut val: Vec<Env<'_>> = tune_paths
+                .iter()
+                .map(|p| env(&channel, p, o, reward))
+                .collect();
             let total_steps: usize = (0..h.episodes)
                 .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
                 .sum();
             let mut t = Trainer::new(&h, &spec, total_steps);
             let mut best = (score(&global, &mut val), global.clone());
-            checkpoints.push(Checkpoint { phase: "finetune", episode: 0, cost: best.0, kept: true });
+            checkpoints.push(Checkpoint {
+                phase: "finetune",
+                episode: 0,
+                cost: best.0,
+                kept: true,
+            });
             for e in 0..h.episodes {
                 let which = e % envs.len();
                 t.run_episode(&mut envs[which], o.fine_tune[which], on_episode);
@@ -322,9 +342,17 @@ pub fn run(
                     let kept = cost < best.0;
                     if kept {
                         best = (cost, t.online().clone());
-                        checkpoints.iter_mut().filter(|c| c.phase == "finetune").for_each(|c| c.kept = false);
+                        checkpoints
+                            .iter_mut()
+                            .filter(|c| c.phase == "finetune")
+                            .for_each(|c| c.kept = false);
                     }
-                    checkpoints.push(Checkpoint { phase: "finetune", episode: e + 1, cost, kept });
+                    checkpoints.push(Checkpoint {
+                        phase: "finetune",
+                        episode: e + 1,
+                        cost,
+                        kept,
+                    });
                 }
             }
             let (_, curve) = t.finish();
