@@ -399,3 +399,18 @@ async fn grpc_health_and_reflection_are_served() {
     );
     x.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn realtime_speed_without_pacing_still_matches_ground_truth() {
+    let x = start("greedy").await;
+    let mut o = options(&x, vec![4], 25);
+    o.speed = Speed::Realtime;
+    o.ho_delay_steps = 1;
+    let started = std::time::Instant::now();
+    let r = fly(o).await;
+    // 25 steps of 100 ms of wall time each.
+    assert!(started.elapsed() >= std::time::Duration::from_millis(2400));
+    assert!(r.ground_truth_match);
+    assert_eq!(x.metric("uav_handover_ue_reports_received_total") as u64, r.ue_reports_sent);
+    x.stop().await;
+}
