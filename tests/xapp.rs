@@ -411,6 +411,9 @@ async fn realtime_speed_without_pacing_still_matches_ground_truth() {
     // 25 steps of 100 ms of wall time each.
     assert!(started.elapsed() >= std::time::Duration::from_millis(2400));
     assert!(r.ground_truth_match);
-    assert_eq!(x.metric("uav_handover_ue_reports_received_total") as u64, r.ue_reports_sent);
+    assert_eq!(
+        x.metric("uav_handover_ue_reports_received_total") as u64,
+        r.ue_reports_sent
+    );
     x.stop().await;
 }

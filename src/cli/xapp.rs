@@ -16,6 +16,7 @@ use uav_handover::policy::ddqn::{QModel, QPolicy};
 use uav_handover::policy::{self, Policy};
 use uav_handover::radio::Channel;
 use uav_handover::scenario::{Preset, Scenario};
+use uav_handover::sim::kpis::Kpis;
 use uav_handover::sim::{episode, prepared::PreparedPath};
 use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
 
@@ -392,22 +393,15 @@ pub fn demo(a: DemoArgs) -> Result<()> {
                 u.kpis.handovers == k.handovers && u.kpis.outage_steps == k.outage_steps
             })
             .count();
-        let n = report.uavs.len().max(1) as f64;
-        let mean =
-            |f: &dyn Fn(&uav_handover::sim::kpis::Kpis) -> f64,
-             ks: &mut dyn Iterator<Item = &uav_handover::sim::kpis::Kpis>| {
-                ks.map(f).sum::<f64>() / n
-            };
+        let closed: Vec<&Kpis> = report.uavs.iter().map(|u| &u.kpis).collect();
+        let open: Vec<&Kpis> = offline.iter().collect();
         rows.push(format!(
             "{p:<8} {:>9.2} {:>9.2} {:>9.1} | {:>9.2} {:>9.1} | {:>3}/{:<3} | {}",
-            mean(
-                &|k| k.handovers as f64,
-                &mut report.uavs.iter().map(|u| &u.kpis)
-            ),
-            mean(&|k| k.outage_pct, &mut report.uavs.iter().map(|u| &u.kpis)),
-            mean(&|k| k.cost, &mut report.uavs.iter().map(|u| &u.kpis)),
-            mean(&|k| k.handovers as f64, &mut offline.iter()),
-            mean(&|k| k.cost, &mut offline.iter()),
+            mean(&closed, |k| k.handovers as f64),
+            mean(&closed, |k| k.outage_pct),
+            mean(&closed, |k| k.cost),
+            mean(&open, |k| k.handovers as f64),
+            mean(&open, |k| k.cost),
             agree,
             report.uavs.len(),
             if report.ground_truth_match {
@@ -452,13 +446,18 @@ pub fn demo(a: DemoArgs) -> Result<()> {
     Ok(())
 }
 
+/// The mean of `f` over `ks`.
+fn mean(ks: &[&Kpis], f: impl Fn(&Kpis) -> f64) -> f64 {
+    ks.iter().map(|k| f(k)).sum::<f64>() / ks.len().max(1) as f64
+}
+
 /// The offline evaluator's KPIs for every UAV of `o`, with the same policy and realisation.
 fn offline_kpis(
     s: &Scenario,
     o: &EmulatorOptions,
     name: &str,
     model: Option<Arc<QModel>>,
-) -> Result<Vec<uav_handover::sim::kpis::Kpis>> {
+) -> Result<Vec<Kpis>> {
     let params = s.handover_params();
     let channel = Channel::new(s, o.world_seed);
     let plans = uav_handover::flight::generator::generate(s, 0);
