@@ -54,11 +54,11 @@ enum Command {
 pub(crate) struct ScenarioArgs {
     /// Scenario TOML overriding the embedded `config/default.toml` key by key.
     #[arg(long, value_name = "FILE")]
-    scenario: Option<PathBuf>,
+    pub(crate) scenario: Option<PathBuf>,
     /// Channel preset: paper (deterministic, the paper's equations), 3gpp-umi (default) or
     /// 3gpp-uma.
     #[arg(long)]
-    preset: Option<Preset>,
+    pub(crate) preset: Option<Preset>,
     /// Seed of the flight-plan generator.
     #[arg(long, default_value_t = 0)]
     pub(crate) flight_seed: u64,

@@ -82,6 +82,7 @@ fn options(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions 
         plan_frame: PlanFrame::Wgs84,
         faults: Faults::default(),
         ue_prefix: "uav-".into(),
+        flight_seed: 0,
         ues_per_indication: 0,
     }
 }

@@ -154,12 +154,9 @@ pub struct EmulateArgs {
 /// What to fly, shared by `emulate` and `demo`.
 #[derive(Args, Debug, Clone)]
 pub struct FlightArgs {
-    /// Scenario TOML (must match the xApp's).
-    #[arg(long, value_name = "FILE")]
-    pub scenario: Option<PathBuf>,
-    /// Channel preset override (must match the xApp's).
-    #[arg(long)]
-    pub preset: Option<Preset>,
+    /// Scenario, preset and flight-plan seed (must match the xApp's network).
+    #[command(flatten)]
+    pub scenario: crate::ScenarioArgs,
     /// Number of UAVs; UAV u flies path u mod (number of paths).
     #[arg(long, default_value_t = 10)]
     pub uavs: usize,
@@ -207,14 +204,7 @@ pub struct FlightArgs {
 
 impl FlightArgs {
     fn scenario(&self) -> Result<Scenario> {
-        let mut s = match &self.scenario {
-            Some(p) => Scenario::load(p)?,
-            None => Scenario::default_scenario(),
-        };
-        if let Some(p) = self.preset {
-            s.radio.preset = p;
-        }
-        Ok(s)
+        self.scenario.load()
     }
 
     fn options(&self, s: &Scenario, xapp_e2: String, xapp_http: String) -> Result<EmulatorOptions> {
@@ -253,6 +243,7 @@ impl FlightArgs {
                 unknown_ue: None,
             },
             ue_prefix: "uav-".into(),
+            flight_seed: self.scenario.flight_seed,
             ues_per_indication: self.ues_per_indication,
         })
     }
@@ -364,8 +355,8 @@ pub fn demo(a: DemoArgs) -> Result<()> {
     let mut all_ok = true;
     for p in &a.policies {
         let serve = ServeArgs {
-            scenario: a.flight.scenario.clone(),
-            preset: a.flight.preset,
+            scenario: a.flight.scenario.scenario.clone(),
+            preset: a.flight.scenario.preset,
             model: a.model.clone(),
             policy: Some(p.clone()),
             e2_listen: Some("127.0.0.1:0".into()),
@@ -460,7 +451,7 @@ fn offline_kpis(
 ) -> Result<Vec<Kpis>> {
     let params = s.handover_params();
     let channel = Channel::new(s, o.world_seed);
-    let plans = uav_handover::flight::generator::generate(s, 0);
+    let plans = uav_handover::flight::generator::generate(s, o.flight_seed);
     let mut prepared: HashMap<usize, PreparedPath> = HashMap::new();
     let mut out = Vec::with_capacity(o.uavs);
     for u in 0..o.uavs {
@@ -523,8 +514,8 @@ pub struct BenchArgs {
 pub fn bench(a: BenchArgs) -> Result<()> {
     let s = a.flight.scenario()?;
     let serve = ServeArgs {
-        scenario: a.flight.scenario.clone(),
-        preset: a.flight.preset,
+        scenario: a.flight.scenario.scenario.clone(),
+        preset: a.flight.scenario.preset,
         model: a.model.clone(),
         policy: Some(a.policy.clone()),
         e2_listen: Some("127.0.0.1:0".into()),

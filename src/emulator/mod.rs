@@ -101,6 +101,8 @@ pub struct EmulatorOptions {
     pub faults: Faults,
     /// UE id prefix (`uav-0000`, ...).
     pub ue_prefix: String,
+    /// Seed of the flight-plan generator (the evaluator's `--flight-seed`).
+    pub flight_seed: u64,
     /// Split a node's reports of one step into indications of at most this many UEs (0: one
     /// indication per node and step).
     pub ues_per_indication: usize,
@@ -305,7 +307,7 @@ pub async fn run(
             "at least one UAV and one path are needed".into(),
         ));
     }
-    let plans = flight::generator::generate(scenario, 0);
+    let plans = flight::generator::generate(scenario, o.flight_seed);
     for &p in &o.paths {
         if p >= plans.len() {
             return Err(EmulatorError::Options(format!(
