@@ -42,6 +42,9 @@ spec:
         prometheus.io/port: "8080"
     spec:
       securityContext: {runAsNonRoot: true, runAsUser: 10001}
+      # Service links would add UAV_HANDOVER_*-like variables; the xApp refuses unknown
+      # UAV_HANDOVER_<KEY> variables (a typo must not pass silently), so keep them out.
+      enableServiceLinks: false
       containers:
         - name: uav-handover
           image: ghcr.io/uav-handover/uav-handover:0.1.0

@@ -163,6 +163,16 @@ async fn the_shipped_ddqn_runs_in_the_loop_batched_through_tract() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_second_emulation_against_the_same_xapp_compares_only_its_own_counters() {
+    let x = start("greedy").await;
+    let first = fly(options(&x, vec![4], 600)).await;
+    let second = fly(options(&x, vec![4], 600)).await;
+    assert!(first.ground_truth_match && second.ground_truth_match);
+    assert_eq!(second.xapp_acknowledged as u64, second.handovers_applied);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_node_that_drops_and_reconnects_keeps_the_uav_session() {
     // First flight: which node serves the UAV at step 400 (paced runs are deterministic).
     let probe = start("greedy").await;
@@ -412,6 +422,7 @@ async fn realtime_speed_without_pacing_still_matches_ground_truth() {
     // 25 steps of 100 ms of wall time each.
     assert!(started.elapsed() >= std::time::Duration::from_millis(2400));
     assert!(r.ground_truth_match);
+    assert_eq!(r.ue_reports_sent, 24, "one report per step but the last");
     assert_eq!(
         x.metric("uav_handover_ue_reports_received_total") as u64,
         r.ue_reports_sent

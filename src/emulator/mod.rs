@@ -163,7 +163,7 @@ pub struct EmulatorReport {
     pub ue_reports_sent: u64,
     /// Wall time of the flight loop, s.
     pub flight_wall_s: f64,
-    /// The xApp's `uav_handover_handover_commands_acknowledged_total`.
+    /// The xApp's `uav_handover_handover_commands_acknowledged_total` gained during the run.
     pub xapp_acknowledged: f64,
     /// The xApp's failed commands (all causes).
     pub xapp_failed: f64,
@@ -171,7 +171,7 @@ pub struct EmulatorReport {
     pub xapp_ue_decisions: f64,
     /// UE decisions per second of flight wall time.
     pub ue_decisions_per_s: f64,
-    /// Decision latency p50 from the xApp's histogram, ms.
+    /// Decision latency p50 from the xApp's histogram (over the xApp's lifetime), ms.
     pub decision_latency_p50_ms: Option<f64>,
     /// Decision latency p99, ms.
     pub decision_latency_p99_ms: Option<f64>,
@@ -316,8 +316,15 @@ pub async fn run(
             )));
         }
     }
+    if o.faults.reject_every == Some(0) {
+        return Err(EmulatorError::Options(
+            "--reject-every 0: give N >= 1 (every N-th command is refused)".into(),
+        ));
+    }
     let params = scenario.handover_params();
     let step_ms = (params.step_s * 1000.0).round() as i64;
+    // Collection time of step t, ms after take-off (rounded per step: no drift).
+    let at_ms = |t: usize| (t as f64 * params.step_s * 1000.0).round() as i64;
 
     // The world along every path, once; then each UAV's realisation.
     let channel = Channel::new(scenario, o.world_seed);
@@ -404,6 +411,15 @@ pub async fn run(
         .collect();
     let pace = o.speed == Speed::Max;
     let (ev_tx, mut ev_rx) = mpsc::unbounded_channel();
+    if let Some((n, at)) = o.faults.drop_node_at {
+        if n >= node_cells.len() || at >= total_steps {
+            return Err(EmulatorError::Options(format!(
+                "--drop-node {n}@{at}: there are {} E2 nodes (0-{}) and {total_steps} steps",
+                node_cells.len(),
+                node_cells.len() - 1
+            )));
+        }
+    }
     let mut nodes: Vec<NodeHandle> = Vec::with_capacity(node_cells.len());
     for (i, (served, neigh)) in node_cells.iter().enumerate() {
         nodes.push(
@@ -431,7 +447,16 @@ pub async fn run(
         );
     }
     let before = http.metrics().await?;
-    let decisions_before = sample(&before, "uav_handover_ue_decisions_total").unwrap_or(0.0);
+    // The xApp's counters live as long as it does: compare what changed during this run.
+    let count = |text: &str, name: &str| sample(text, name).unwrap_or(0.0);
+    const ACKED: &str = "uav_handover_handover_commands_acknowledged_total";
+    const FAILED: &str = "uav_handover_handover_commands_failed_total";
+    const DECISIONS: &str = "uav_handover_ue_decisions_total";
+    let (acked_before, failed_before, decisions_before) = (
+        count(&before, ACKED),
+        count(&before, FAILED),
+        count(&before, DECISIONS),
+    );
 
     if let Some(ue) = &o.faults.unknown_ue {
         let n = &mut nodes[0];
@@ -547,7 +572,7 @@ pub async fn run(
                     ric_request_id: Some(h.subscription),
                     ran_function_id: e2::KPM_FUNCTION_ID,
                     sequence_number: h.sequence,
-                    collection_time_ms: epoch_ms + t as i64 * step_ms,
+                    collection_time_ms: epoch_ms + at_ms(t),
                     ue_reports: std::mem::replace(&mut rest, tail),
                 };
                 if !h.send(pb::e2_node_message::Msg::Indication(ind)).await {
@@ -573,7 +598,7 @@ pub async fn run(
             )
             .await?;
         } else {
-            let due = start + Duration::from_millis(((t + 1) as i64 * step_ms) as u64);
+            let due = start + Duration::from_millis(at_ms(t + 1) as u64);
             loop {
                 tokio::select! {
                     _ = tokio::time::sleep_until(due.into()) => break,
@@ -633,9 +658,8 @@ pub async fn run(
     let deadline = Instant::now() + Duration::from_secs(10);
     let text = loop {
         let text = http.metrics().await?;
-        let acked =
-            sample(&text, "uav_handover_handover_commands_acknowledged_total").unwrap_or(0.0);
-        let failed = sample(&text, "uav_handover_handover_commands_failed_total").unwrap_or(0.0);
+        let acked = count(&text, ACKED) - acked_before;
+        let failed = count(&text, FAILED) - failed_before;
         if (acked as u64 == handovers_applied && failed as u64 >= refused_total)
             || Instant::now() > deadline
         {
@@ -643,11 +667,9 @@ pub async fn run(
         }
         tokio::time::sleep(Duration::from_millis(20)).await;
     };
-    let xapp_acknowledged =
-        sample(&text, "uav_handover_handover_commands_acknowledged_total").unwrap_or(0.0);
-    let xapp_failed = sample(&text, "uav_handover_handover_commands_failed_total").unwrap_or(0.0);
-    let xapp_ue_decisions =
-        sample(&text, "uav_handover_ue_decisions_total").unwrap_or(0.0) - decisions_before;
+    let xapp_acknowledged = count(&text, ACKED) - acked_before;
+    let xapp_failed = count(&text, FAILED) - failed_before;
+    let xapp_ue_decisions = count(&text, DECISIONS) - decisions_before;
     let q =
         |p| histogram_quantile(&text, "uav_handover_decision_latency_seconds", p).map(|s| s * 1e3);
     drop(nodes);

@@ -55,7 +55,8 @@ impl Policy for A3 {
             return Decision::Stay;
         };
         let since = match self.timer {
-            Some((cell, since)) if cell == target => since,
+            // A report older than the timer's start (a node's clock went back) restarts it.
+            Some((cell, since)) if cell == target && since <= m.step => since,
             _ => {
                 self.timer = Some((target, m.step));
                 m.step
@@ -148,5 +149,25 @@ mod tests {
         let mut a3 = A3::new(0.0, 3.0, 0);
         let mut g = crate::policy::greedy::Greedy::new(3.0);
         assert_eq!(drive(&mut a3, &s, 0), drive(&mut g, &s, 0));
+    }
+
+    #[test]
+    fn a_report_from_before_the_timer_started_restarts_it_instead_of_underflowing() {
+        let mut a3 = A3::new(0.0, 3.0, 2);
+        let sinr = [0.0, 10.0, -5.0];
+        let at = |step| Measurement {
+            step,
+            serving: 0,
+            sinr_db: &sinr,
+        };
+        let ctx = crate::policy::testutil::step(0);
+        assert_eq!(a3.decide(&at(10), &ctx), Decision::Stay);
+        assert_eq!(
+            a3.decide(&at(3), &ctx),
+            Decision::Stay,
+            "timer restarted at 3"
+        );
+        assert_eq!(a3.decide(&at(4), &ctx), Decision::Stay);
+        assert_eq!(a3.decide(&at(5), &ctx), Decision::HandoverTo(1));
     }
 }

@@ -179,7 +179,8 @@ impl Shared {
                 return Err(crate::policy::PolicyError::BadContext {
                     policy,
                     message: format!(
-                        "model trained for {n} cells, scenario has {}",
+                        "model trained for {n} cells, scenario has {}: pass --model trained \
+                         for this scenario, or the --scenario the model was trained for",
                         scenario.cells.len()
                     ),
                 }
@@ -274,6 +275,7 @@ impl Shared {
                 s.stats = old.stats;
                 s.pending = old.pending;
                 s.awaiting_ack = old.awaiting_ack;
+                s.telemetry = old.telemetry;
             }
             sessions.insert(ue, s);
         }
@@ -472,13 +474,18 @@ impl NodeWorker {
                 }
                 s.serving = Some(serving);
             }
+            let timeout = Duration::from_millis(sh.config.control_timeout_ms);
             if let Some(p) = s.pending {
-                if p.sent.elapsed() > Duration::from_millis(sh.config.control_timeout_ms) {
+                if p.sent.elapsed() > timeout {
                     m.failed("xapp/timeout".into());
                     s.stats.commands_failed += 1;
                     s.pending = None;
+                    // A late acknowledgement still means the handover happened: keep it matchable.
+                    s.awaiting_ack.push(p);
                 }
             }
+            // Forget answers that will not come (e.g. the node dropped).
+            s.awaiting_ack.retain(|p| p.sent.elapsed() < timeout * 10);
             // Step and position from the plan at the collection time.
             let located = s.plan.as_ref().and_then(|p| {
                 let dt_ns = report_ns - p.t0_unix_ns;
@@ -519,7 +526,14 @@ impl NodeWorker {
                 position: here,
                 next_position: next,
             };
-            let a3 = s.fallback.decide(&meas, &sc);
+            // The fallback runs on the session's own report count, which only grows: the plan's
+            // step when inside the plan would do too, but outside it (or without one) there is
+            // none, and a peer's clock must not be able to stall or rewind the timer.
+            let fallback_meas = Measurement {
+                step: s.stats.reports as usize,
+                ..meas
+            };
+            let a3 = s.fallback.decide(&fallback_meas, &sc);
             n_decisions += 1;
             let d = if s.plan.is_none() {
                 s.stats.fallbacks += 1;
@@ -569,6 +583,9 @@ impl NodeWorker {
             };
             let reason = if target == serving {
                 Some("target-is-serving")
+            } else if s.serving != Some(serving) {
+                // An acknowledgement on another stream moved the UE while this one was in tract.
+                Some("serving-changed")
             } else if target >= self.targets.len() || !self.targets[target] {
                 Some("target-not-declared")
             } else if s.pending.is_some() {
@@ -672,12 +689,26 @@ impl NodeWorker {
     pub fn on_control_failure(&mut self, f: &pb::RicControlFailure) {
         let sh = &self.shared;
         let instance = f.ric_request_id.map(|r| r.instance_id);
-        if let Some(s) = sh.sessions.shard(&f.ue_id).get_mut(&f.ue_id) {
-            if s.pending.is_some_and(|p| Some(p.instance) == instance) {
-                s.pending = None;
-            }
-            s.stats.commands_failed += 1;
+        let mut shard = sh.sessions.shard(&f.ue_id);
+        let Some(s) = shard.get_mut(&f.ue_id) else {
+            Metrics::reason(&sh.metrics.protocol_errors, "failure-for-unknown-ue");
+            return;
+        };
+        if s.pending.is_some_and(|p| Some(p.instance) == instance) {
+            s.pending = None;
+        } else if let Some(pos) = s
+            .awaiting_ack
+            .iter()
+            .position(|p| Some(p.instance) == instance)
+        {
+            // Already counted as timed out; the node's answer settles it.
+            s.awaiting_ack.swap_remove(pos);
+            return;
+        } else {
+            Metrics::reason(&sh.metrics.protocol_errors, "failure-for-unknown-control");
+            return;
         }
+        s.stats.commands_failed += 1;
         sh.metrics.failed(e2::cause_label(f.cause.as_ref()));
     }
 }

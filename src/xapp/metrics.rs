@@ -50,7 +50,8 @@ pub struct Metrics {
     /// Handovers a policy decided but the xApp did not command, by reason
     /// (`pending`, `target-not-declared`, `target-is-serving`).
     pub handover_decisions_suppressed: Family<ReasonLabel, Counter>,
-    /// E2 protocol errors, by reason; each closes the offending stream only.
+    /// E2 protocol errors and stray answers, by reason. Violations of the procedure close the
+    /// offending stream only; stray answers (`ack-for-unknown-control`, ...) are just counted.
     pub protocol_errors: Family<ReasonLabel, Counter>,
     /// Indication received to the last control request it caused sent, seconds (one
     /// observation per indication).
@@ -147,7 +148,7 @@ impl Metrics {
         );
         r.register(
             "protocol_errors",
-            "E2 protocol errors, by reason (each closes its stream)",
+            "E2 protocol errors and stray answers, by reason",
             m.protocol_errors.clone(),
         );
         r.register_with_unit(

@@ -102,24 +102,40 @@ pub async fn run(
         "uav-handover xApp serving"
     );
     ready.store(true, Ordering::Release);
-    let grpc = tokio::spawn(grpc);
-    let http = tokio::spawn(async move { http.await });
-    shutdown.cancelled().await;
+    let mut grpc = tokio::spawn(grpc);
+    let mut http = tokio::spawn(async move { http.await });
+    type Done = Result<Result<(), String>, tokio::task::JoinError>;
+    let (mut grpc_done, mut http_done): (Option<Done>, Option<Done>) = (None, None);
+    // Either server ending first ends the xApp (readiness must not lie); so does the token.
+    tokio::select! {
+        biased;
+        _ = shutdown.cancelled() => {}
+        r = &mut grpc => grpc_done = Some(r.map(|x| x.map_err(|e| e.to_string()))),
+        r = &mut http => http_done = Some(r.map(|x| x.map_err(|e| e.to_string()))),
+    }
+    let by_caller = shutdown.is_cancelled();
+    ready.store(false, Ordering::Release);
+    shutdown.cancel();
     let drain = async {
-        let g = grpc.await;
-        let h = http.await;
-        (g, h)
-    };
-    match tokio::time::timeout(SHUTDOWN_GRACE, drain).await {
-        Ok((g, h)) => {
-            if let Ok(Err(e)) = g {
-                return Err(XappError::Io(format!("E2 server: {e}")));
-            }
-            if let Ok(Err(e)) = h {
-                return Err(XappError::Io(format!("HTTP server: {e}")));
-            }
+        if grpc_done.is_none() {
+            grpc_done = Some(grpc.await.map(|x| x.map_err(|e| e.to_string())));
         }
-        Err(_) => tracing::warn!("shutdown grace period over; stopping anyway"),
+        if http_done.is_none() {
+            http_done = Some(http.await.map(|x| x.map_err(|e| e.to_string())));
+        }
+    };
+    if tokio::time::timeout(SHUTDOWN_GRACE, drain).await.is_err() {
+        tracing::warn!("shutdown grace period over; stopping anyway");
+    }
+    for (which, done) in [("E2 (gRPC) server", grpc_done), ("HTTP server", http_done)] {
+        match done {
+            Some(Ok(Err(e))) => return Err(XappError::Io(format!("{which}: {e}"))),
+            Some(Err(e)) => return Err(XappError::Io(format!("{which}: task failed: {e}"))),
+            Some(Ok(Ok(()))) if !by_caller => {
+                return Err(XappError::Io(format!("{which} stopped before shutdown")));
+            }
+            _ => {}
+        }
     }
     Ok(())
 }

@@ -65,7 +65,9 @@ impl pb::e2_server::E2 for E2Service {
             }
             match end {
                 Ok(()) => tracing::info!(connection, "E2 stream ended"),
-                Err(StreamEnd::PeerGone) => tracing::info!(connection, "E2 node went away"),
+                Err(StreamEnd::PeerGone(why)) => {
+                    tracing::info!(connection, "E2 node went away: {why}")
+                }
                 Err(StreamEnd::Protocol { reason, detail }) => {
                     tracing::warn!(
                         connection,
@@ -98,8 +100,8 @@ impl pb::e2_server::E2 for E2Service {
 
 /// How a stream ended other than by a clean close.
 enum StreamEnd {
-    /// The node closed or broke the stream, or stopped reading.
-    PeerGone,
+    /// The node closed or broke the stream, or stopped reading (with the transport's reason).
+    PeerGone(String),
     /// The node broke the protocol.
     Protocol {
         /// Stable reason (metric label, cause value).
@@ -139,7 +141,25 @@ impl NodeStream {
         self.tx
             .send(Ok(msg(m)))
             .await
-            .map_err(|_| StreamEnd::PeerGone)
+            .map_err(|_| StreamEnd::PeerGone("it stopped reading".into()))
+    }
+
+    /// Sends the KPM subscription (UE-level reports at the configured period); returns its id.
+    async fn subscribe(&self) -> Result<pb::RicRequestId, StreamEnd> {
+        let id = pb::RicRequestId {
+            requestor_id: self.shared.config.requestor_id,
+            instance_id: self.connection as u32,
+        };
+        self.send(pb::ric_message::Msg::SubscriptionRequest(
+            pb::RicSubscriptionRequest {
+                ric_request_id: Some(id),
+                ran_function_id: e2::KPM_FUNCTION_ID,
+                report_period_ms: self.shared.config.report_period_ms,
+                measurements: e2::KPM_MEASUREMENTS.iter().map(|s| s.to_string()).collect(),
+            },
+        ))
+        .await?;
+        Ok(id)
     }
 
     async fn run(
@@ -159,7 +179,7 @@ impl NodeStream {
             let m = match next {
                 Ok(Some(m)) => m,
                 Ok(None) => return Ok(()),
-                Err(_) => return Err(StreamEnd::PeerGone),
+                Err(status) => return Err(StreamEnd::PeerGone(status.to_string())),
             };
             let Some(m) = m.msg else {
                 return Err(protocol("empty-message", "E2NodeMessage without a message"));
@@ -182,22 +202,7 @@ impl NodeStream {
                             accepted_ran_functions: vec![e2::KPM_FUNCTION_ID, e2::RC_FUNCTION_ID],
                         }))
                         .await?;
-                        let id = pb::RicRequestId {
-                            requestor_id: self.shared.config.requestor_id,
-                            instance_id: self.connection as u32,
-                        };
-                        self.send(pb::ric_message::Msg::SubscriptionRequest(
-                            pb::RicSubscriptionRequest {
-                                ric_request_id: Some(id),
-                                ran_function_id: e2::KPM_FUNCTION_ID,
-                                report_period_ms: self.shared.config.report_period_ms,
-                                measurements: e2::KPM_MEASUREMENTS
-                                    .iter()
-                                    .map(|s| s.to_string())
-                                    .collect(),
-                            },
-                        ))
-                        .await?;
+                        let id = self.subscribe().await?;
                         phase = Phase::AwaitSubscription(id);
                     }
                     Err(cause) => {
@@ -282,13 +287,19 @@ impl NodeStream {
                 }
                 (_, In::SubscriptionDeleteResponse(_)) => {}
                 (_, In::Reset(r)) if worker.is_some() => {
-                    tracing::info!(connection = self.connection, "E2 reset by node");
+                    // E2AP 8.3.3: every subscription of the node is gone; subscribe again.
+                    tracing::info!(
+                        connection = self.connection,
+                        "E2 reset by node, subscribing again"
+                    );
                     self.send(pb::ric_message::Msg::ResetResponse(
                         pb::E2NodeResetResponse {
                             transaction_id: r.transaction_id,
                         },
                     ))
                     .await?;
+                    let id = self.subscribe().await?;
+                    phase = Phase::AwaitSubscription(id);
                 }
                 (_, other) => {
                     return Err(protocol(
@@ -340,7 +351,13 @@ impl NodeStream {
                         e2::cause(
                             Group::Misc,
                             "cell-not-in-scenario",
-                            format!("{field}: cell {cgi} is not in the xApp's scenario"),
+                            format!(
+                                "{field}: cell {cgi} is not one of the xApp's {} scenario cells \
+                                 ({} .. {}); start the xApp with the node's --scenario",
+                                sh.scenario.cells.len(),
+                                e2::cell_cgi(0),
+                                e2::cell_cgi(sh.scenario.cells.len().saturating_sub(1))
+                            ),
                         )
                     })
                 })

@@ -29,6 +29,10 @@ use crate::scenario::{HandoverParams, Scenario};
 /// defined for 22.5 m < h_UT <= 300 m; below, TR 38.901 applies).
 pub const MAX_HEIGHT_M: f64 = 300.0;
 
+/// Longest accepted plan, seconds (24 h): a plan is sampled at every report period, so its
+/// duration bounds the memory it takes (24 h at 100 ms: 864,000 positions, ~20 MB).
+pub const MAX_DURATION_S: f64 = 86_400.0;
+
 /// A flight plan as posted (`utm.flightplan.v1`).
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -255,6 +259,14 @@ pub fn validate(
         if let Some(&prev) = times.last() {
             if t <= prev {
                 return Err(field_err(f("time"), "times must strictly increase"));
+            }
+        }
+        if let Some(&first) = times.first() {
+            if (t - first) as f64 * 1e-9 > MAX_DURATION_S {
+                return Err(field_err(
+                    f("time"),
+                    format!("the plan would last more than {MAX_DURATION_S} s (24 h); split it"),
+                ));
             }
         }
         times.push(t);
@@ -520,6 +532,10 @@ mod tests {
                 "waypoints[1].speed",
             ),
             (ok.to_string(), "waypoints"),
+            (
+                format!(r#"{ok}, {{"x": 20, "y": 10, "z": 50, "time": "9999-12-31T00:00:00Z"}}"#),
+                "waypoints[1].time",
+            ),
         ];
         for (wps, field) in cases {
             let e = parse_plans(&body(&wps), &s, "job").unwrap_err();
