@@ -482,18 +482,14 @@ pub async fn run(
         };
         n.send(pb::e2_node_message::Msg::Indication(ind)).await;
         if pace {
-            wait_processed(
-                &mut ev_rx,
-                &[0],
-                &mut nodes,
-                &mut uavs,
-                &ue_index,
-                &o,
-                &node_of_cell,
-                0,
-                &mut Default::default(),
-            )
-            .await?;
+            let mut fleet = Fleet {
+                nodes: &mut nodes,
+                uavs: &mut uavs,
+                ue_index: &ue_index,
+                o: &o,
+                node_of_cell: &node_of_cell,
+            };
+            wait_processed(&mut ev_rx, &[0], &mut fleet, 0, &mut Default::default()).await?;
         }
     }
 
@@ -584,26 +580,22 @@ pub async fn run(
             }
         }
         tally.processed.clear();
+        let mut fleet = Fleet {
+            nodes: &mut nodes,
+            uavs: &mut uavs,
+            ue_index: &ue_index,
+            o: &o,
+            node_of_cell: &node_of_cell,
+        };
         if pace {
-            wait_processed(
-                &mut ev_rx,
-                &sent_to,
-                &mut nodes,
-                &mut uavs,
-                &ue_index,
-                &o,
-                &node_of_cell,
-                t,
-                &mut tally,
-            )
-            .await?;
+            wait_processed(&mut ev_rx, &sent_to, &mut fleet, t, &mut tally).await?;
         } else {
             let due = start + Duration::from_millis(at_ms(t + 1) as u64);
             loop {
                 tokio::select! {
                     _ = tokio::time::sleep_until(due.into()) => break,
                     ev = ev_rx.recv() => match ev {
-                        Some((n, g, ev)) => handle_event(n, g, ev, &mut nodes, &mut uavs, &ue_index, &o, &node_of_cell, t, &mut tally, None),
+                        Some((n, g, ev)) => handle_event(&mut fleet, n, g, ev, t, &mut tally, None),
                         None => break,
                     },
                 }
@@ -713,15 +705,20 @@ struct Tally {
     valid_seen: u64,
 }
 
-#[allow(clippy::too_many_arguments)]
+/// What the handlers of the xApp's messages act on.
+struct Fleet<'a> {
+    nodes: &'a mut [NodeHandle],
+    uavs: &'a mut [Uav],
+    ue_index: &'a HashMap<String, usize>,
+    o: &'a EmulatorOptions,
+    node_of_cell: &'a [usize],
+}
+
+/// Handles the xApp's messages until it has processed every indication in `sent_to`.
 async fn wait_processed(
     ev_rx: &mut mpsc::UnboundedReceiver<(usize, u32, NodeEvent)>,
     sent_to: &[usize],
-    nodes: &mut [NodeHandle],
-    uavs: &mut [Uav],
-    ue_index: &HashMap<String, usize>,
-    o: &EmulatorOptions,
-    node_of_cell: &[usize],
+    fleet: &mut Fleet<'_>,
     t: usize,
     tally: &mut Tally,
 ) -> Result<(), EmulatorError> {
@@ -739,48 +736,38 @@ async fn wait_processed(
             return Err(EmulatorError::Stalled("every node stream ended".into()));
         };
         if let NodeEvent::Closed(why) = &ev {
-            if nodes.get(n).is_some_and(|h| h.generation == g) && sent_to.contains(&n) {
+            if fleet.nodes.get(n).is_some_and(|h| h.generation == g) && sent_to.contains(&n) {
                 return Err(EmulatorError::Stalled(format!(
                     "node {n}: stream ended: {why}"
                 )));
             }
         }
-        handle_event(
-            n,
-            g,
-            ev,
-            nodes,
-            uavs,
-            ue_index,
-            o,
-            node_of_cell,
-            t,
-            tally,
-            Some(&mut outbox),
-        );
+        handle_event(fleet, n, g, ev, t, tally, Some(&mut outbox));
         for (n, m) in outbox.drain(..) {
-            nodes[n].send(m).await;
+            fleet.nodes[n].send(m).await;
         }
     }
     Ok(())
 }
 
 /// Handles one message from the xApp. Failures to send are left to the caller's next send.
-#[allow(clippy::too_many_arguments)]
 fn handle_event(
+    fleet: &mut Fleet<'_>,
     n: usize,
     generation: u32,
     ev: NodeEvent,
-    nodes: &mut [NodeHandle],
-    uavs: &mut [Uav],
-    ue_index: &HashMap<String, usize>,
-    o: &EmulatorOptions,
-    node_of_cell: &[usize],
     t: usize,
     tally: &mut Tally,
     outbox: Option<&mut Vec<(usize, pb::e2_node_message::Msg)>>,
 ) {
     use pb::ric_message::Msg;
+    let Fleet {
+        nodes,
+        uavs,
+        ue_index,
+        o,
+        node_of_cell,
+    } = fleet;
     let NodeEvent::Message(m) = ev else {
         return;
     };
@@ -789,7 +776,7 @@ fn handle_event(
     }
     let mut local = Vec::new();
     let out = match outbox {
-        Some(o) => o,
+        Some(b) => b,
         None => &mut local,
     };
     match m.msg {

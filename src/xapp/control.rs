@@ -717,6 +717,11 @@ impl NodeWorker {
 mod tests {
     use super::*;
 
+    /// The value of one metric sample of `sh`.
+    fn metric(sh: &Shared, name: &str) -> Option<f64> {
+        crate::xapp::metrics::sample(&crate::xapp::metrics::render(&sh.registry), name)
+    }
+
     fn shared(policy: &str) -> Arc<Shared> {
         let config = XappConfig {
             policy: policy.into(),
@@ -787,18 +792,16 @@ mod tests {
             ue_id: "u1".into(),
         });
         assert_eq!(sh.session_view("u1").unwrap().serving_cell, Some(1));
-        let t = crate::xapp::metrics::render(&sh.registry);
-        use crate::xapp::metrics::sample;
         assert_eq!(
-            sample(&t, "uav_handover_handover_commands_sent_total"),
+            metric(&sh, "uav_handover_handover_commands_sent_total"),
             Some(1.0)
         );
         assert_eq!(
-            sample(&t, "uav_handover_handover_commands_acknowledged_total"),
+            metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
             Some(1.0)
         );
         assert_eq!(
-            sample(&t, "uav_handover_handover_decisions_suppressed_total"),
+            metric(&sh, "uav_handover_handover_decisions_suppressed_total"),
             Some(1.0)
         );
     }
@@ -812,9 +815,8 @@ mod tests {
             vec![report("stranger", 0, &[0.0, 10.0, 0.0, 0.0, 0.0])],
         ));
         assert!(c.is_empty());
-        let t = crate::xapp::metrics::render(&sh.registry);
         assert_eq!(
-            crate::xapp::metrics::sample(&t, "uav_handover_unknown_ue_reports_total"),
+            metric(&sh, "uav_handover_unknown_ue_reports_total"),
             Some(1.0)
         );
         assert!(sh.session_views().is_empty());
@@ -831,10 +833,9 @@ mod tests {
             vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
         ));
         assert!(c.is_empty());
-        let t = crate::xapp::metrics::render(&sh.registry);
         assert_eq!(
-            crate::xapp::metrics::sample(
-                &t,
+            metric(
+                &sh,
                 "uav_handover_handover_decisions_suppressed_total{reason=\"target-not-declared\"}"
             ),
             Some(1.0)
@@ -850,10 +851,9 @@ mod tests {
             T0_MS + 3_600_000,
             vec![report("u1", 0, &[0.0, 1.0, -5.0, -5.0, -5.0])],
         ));
-        let t = crate::xapp::metrics::render(&sh.registry);
         assert_eq!(
-            crate::xapp::metrics::sample(
-                &t,
+            metric(
+                &sh,
                 "uav_handover_fallback_decisions_total{reason=\"outside-plan\"}"
             ),
             Some(1.0)
@@ -879,10 +879,9 @@ mod tests {
         });
         let c2 = w.on_indication(&indication(T0_MS + 100, r()));
         assert_eq!(c2.len(), 1, "retried after the failure");
-        let t = crate::xapp::metrics::render(&sh.registry);
         assert_eq!(
-            crate::xapp::metrics::sample(
-                &t,
+            metric(
+                &sh,
                 "uav_handover_handover_commands_failed_total{cause=\"e2-node/control-processing-overload\"}"
             ),
             Some(1.0)
