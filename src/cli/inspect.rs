@@ -9,7 +9,7 @@ use clap::Args;
 use rand::Rng;
 use serde_json::json;
 
-use uav_handover::policy::observation::{N_ACTIONS, OBS_DIM};
+use uav_handover::policy::observation::N_ACTIONS;
 use uav_handover::rng::{Purpose, stream};
 
 use crate::{ScenarioArgs, load_model, write_file};
@@ -40,18 +40,19 @@ pub fn run(a: InspectArgs) -> Result<()> {
         model.algo()
     );
     for (k, v) in model.metadata() {
-        let v = if v.len() > 120 {
-            format!("{}...", &v[..117])
+        let v = if v.chars().count() > 120 {
+            format!("{}...", v.chars().take(117).collect::<String>())
         } else {
             v.clone()
         };
         println!("  {k} = {v}");
     }
+    let dim = model.normalisation().dim();
     let mut states = Vec::new();
     let mut q = Vec::new();
     if a.qvalues > 0 {
         let mut rng = stream(Purpose::Other, &[0x696e_7370]);
-        states = (0..a.qvalues * OBS_DIM)
+        states = (0..a.qvalues * dim)
             .map(|_| rng.random_range(-1.5f32..1.5))
             .collect();
         model
@@ -68,7 +69,7 @@ pub fn run(a: InspectArgs) -> Result<()> {
         let doc = json!({
             "model": a.model,
             "metadata": model.metadata().iter().map(|(k, v)| (k.clone(), v.clone())).collect::<std::collections::BTreeMap<_, _>>(),
-            "states": states.chunks(OBS_DIM).collect::<Vec<_>>(),
+            "states": states.chunks(dim).collect::<Vec<_>>(),
             "q_values": q.chunks(N_ACTIONS).collect::<Vec<_>>(),
         });
         write_file(p, serde_json::to_string(&doc)?.as_bytes())?;

@@ -14,6 +14,7 @@ use uav_handover::learn::pipeline::{self, TrainOptions, TrainOutput};
 use uav_handover::learn::qnet::QNet;
 use uav_handover::learn::trainer::{Algo, EpisodeLog, Hyper};
 use uav_handover::plot;
+use uav_handover::policy::observation::Layout;
 
 use crate::{ScenarioArgs, parse_paths, progress_bar, write_file};
 
@@ -64,6 +65,14 @@ pub struct TrainArgs {
     /// fine-tuned model that acts best on validation flights of the fine-tuning paths. 0: off.
     #[arg(long, default_value_t = 0)]
     select_every: usize,
+    /// The observation: `paper` (the paper's 13-float state) or `predicted` (plus, per
+    /// candidate, the predicted good run and next-step SINR along the flight plan; see
+    /// `policy::observation`).
+    #[arg(long, default_value = "paper")]
+    observation: String,
+    /// Look-ahead horizon of `--observation predicted`, steps.
+    #[arg(long, default_value_t = uav_handover::policy::observation::DEFAULT_HORIZON_STEPS)]
+    horizon_steps: usize,
     /// Training flights per path whose reports build the rem-planner's radio map.
     #[arg(long, default_value_t = 50)]
     map_flights: usize,
@@ -125,6 +134,17 @@ pub fn run(a: TrainArgs) -> Result<()> {
         parse_paths(&a.fine_tune).context("--fine-tune")?
     };
     anyhow::ensure!(a.train_freq >= 1, "--train-freq: must be at least 1");
+    let observation: Layout = a
+        .observation
+        .parse()
+        .map_err(anyhow::Error::msg)
+        .context("--observation")?;
+    let max_h = uav_handover::policy::observation::MAX_HORIZON_STEPS;
+    anyhow::ensure!(
+        (1..=max_h).contains(&a.horizon_steps),
+        "--horizon-steps: {} is not 1..{max_h}",
+        a.horizon_steps
+    );
     let dir = a.out.join(scenario.radio.preset.as_str());
     std::fs::create_dir_all(dir.join("per-path"))
         .with_context(|| format!("creating {}", dir.display()))?;
@@ -169,6 +189,8 @@ pub fn run(a: TrainArgs) -> Result<()> {
         hyper.episodes = a.episodes;
         hyper.seed = a.seed;
         hyper.train_freq = a.train_freq;
+        hyper.observation = observation;
+        hyper.horizon_steps = a.horizon_steps;
         let opts = TrainOptions {
             hyper: hyper.clone(),
             ..base.clone()

@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::policy::observation::{self, Normalisation, Observation};
+use crate::policy::observation::{self, Lookahead, Normalisation, Observation};
 use crate::policy::{CellId, Decision, Measurement, StepContext};
 use crate::radio::{Channel, Realisation};
 use crate::scenario::{HandoverParams, Scenario};
@@ -75,6 +75,7 @@ pub struct Env<'a> {
     params: HandoverParams,
     reward: RewardConfig,
     norm: Normalisation,
+    ahead: Option<Lookahead>,
     seed: u64,
     real: Option<Realisation>,
     t: usize,
@@ -93,12 +94,17 @@ impl<'a> Env<'a> {
         seed: u64,
     ) -> Self {
         let kpis = KpiCounter::new(&params);
+        let ahead = norm
+            .layout
+            .needs_prediction()
+            .then(|| Lookahead::new(path.predicted.clone(), &norm));
         Env {
             channel,
             path,
             params,
             reward,
             norm,
+            ahead,
             seed,
             real: None,
             t: 0,
@@ -125,7 +131,7 @@ impl<'a> Env<'a> {
             position: pos[self.t],
             next_position: pos[(self.t + 1).min(pos.len() - 1)],
         };
-        observation::observe(&m, &ctx, &self.norm)
+        observation::observe(&m, &ctx, &self.norm, self.ahead.as_ref())
     }
 
     /// Starts episode `episode` (the flight `(seed, path, episode, 0)`).

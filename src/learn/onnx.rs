@@ -190,7 +190,7 @@ pub fn metadata(
     commit: &str,
 ) -> Vec<(String, String)> {
     use crate::policy::ddqn::{KEY_ALGO, KEY_NETWORK_HASH};
-    let mut md = crate::policy::observation::Normalisation::for_scenario(scenario).to_metadata();
+    let mut md = hyper.normalisation(scenario).to_metadata();
     md.push((KEY_NETWORK_HASH.into(), scenario.network_hash()));
     md.push((KEY_ALGO.into(), algo.as_str().into()));
     md.push((

@@ -21,7 +21,6 @@ use super::env::{Env, RewardConfig, RewardKind};
 use super::qnet::QNet;
 use super::trainer::{EpisodeLog, Hyper, RunSpec, Trainer, greedy_cost, train};
 use crate::flight;
-use crate::policy::observation::Normalisation;
 use crate::radio::Channel;
 use crate::scenario::Scenario;
 use crate::sim::PreparedPath;
@@ -181,7 +180,7 @@ pub fn run(
             p,
             s.handover_params(),
             reward,
-            Normalisation::for_scenario(s),
+            o.hyper.normalisation(s),
             o.seed,
         )
     }

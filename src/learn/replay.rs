@@ -2,9 +2,7 @@
 
 use rand::Rng;
 
-use crate::policy::observation::OBS_DIM;
-
-/// A minibatch, laid out for the network: `[batch, OBS_DIM]` states.
+/// A minibatch, laid out for the network: `[batch, dim]` states.
 #[derive(Debug, Clone, Default)]
 pub struct Batch {
     /// States `s`.
@@ -23,6 +21,7 @@ pub struct Batch {
 #[derive(Debug, Clone)]
 pub struct Replay {
     capacity: usize,
+    dim: usize,
     len: usize,
     next: usize,
     s: Vec<f32>,
@@ -33,17 +32,19 @@ pub struct Replay {
 }
 
 impl Replay {
-    /// An empty buffer holding at most `capacity` transitions (paper: 10,000).
-    pub fn new(capacity: usize) -> Self {
+    /// An empty buffer holding at most `capacity` transitions (paper: 10,000) of states of
+    /// `dim` features.
+    pub fn new(capacity: usize, dim: usize) -> Self {
         let capacity = capacity.max(1);
         Replay {
             capacity,
+            dim,
             len: 0,
             next: 0,
-            s: vec![0.0; capacity * OBS_DIM],
+            s: vec![0.0; capacity * dim],
             a: vec![0; capacity],
             r: vec![0.0; capacity],
-            s2: vec![0.0; capacity * OBS_DIM],
+            s2: vec![0.0; capacity * dim],
             terminal: vec![false; capacity],
         }
     }
@@ -59,18 +60,11 @@ impl Replay {
     }
 
     /// Stores a transition, overwriting the oldest when full. `terminal` is true only for a
-    /// real end of the episode, not a time limit.
-    pub fn push(
-        &mut self,
-        s: &[f32; OBS_DIM],
-        a: usize,
-        r: f32,
-        s2: &[f32; OBS_DIM],
-        terminal: bool,
-    ) {
-        let i = self.next;
-        self.s[i * OBS_DIM..(i + 1) * OBS_DIM].copy_from_slice(s);
-        self.s2[i * OBS_DIM..(i + 1) * OBS_DIM].copy_from_slice(s2);
+    /// real end of the episode, not a time limit. `s` and `s2` hold `dim` features each.
+    pub fn push(&mut self, s: &[f32], a: usize, r: f32, s2: &[f32], terminal: bool) {
+        let (i, d) = (self.next, self.dim);
+        self.s[i * d..(i + 1) * d].copy_from_slice(s);
+        self.s2[i * d..(i + 1) * d].copy_from_slice(s2);
         self.a[i] = a as u8;
         self.r[i] = r;
         self.terminal[i] = terminal;
@@ -85,12 +79,11 @@ impl Replay {
         out.r.clear();
         out.s2.clear();
         out.terminal.clear();
+        let d = self.dim;
         for _ in 0..n {
             let i = rng.random_range(0..self.len.max(1));
-            out.s
-                .extend_from_slice(&self.s[i * OBS_DIM..(i + 1) * OBS_DIM]);
-            out.s2
-                .extend_from_slice(&self.s2[i * OBS_DIM..(i + 1) * OBS_DIM]);
+            out.s.extend_from_slice(&self.s[i * d..(i + 1) * d]);
+            out.s2.extend_from_slice(&self.s2[i * d..(i + 1) * d]);
             out.a.push(self.a[i] as usize);
             out.r.push(self.r[i]);
             out.terminal.push(if self.terminal[i] { 1.0 } else { 0.0 });
@@ -104,15 +97,9 @@ mod tests {
 
     #[test]
     fn ring_buffer_keeps_the_newest_transitions() {
-        let mut b = Replay::new(3);
+        let mut b = Replay::new(3, 13);
         for k in 0..5 {
-            b.push(
-                &[k as f32; OBS_DIM],
-                k % 3,
-                k as f32,
-                &[0.0; OBS_DIM],
-                k == 4,
-            );
+            b.push(&[k as f32; 13], k % 3, k as f32, &[0.0; 13], k == 4);
         }
         assert_eq!(b.len(), 3);
         let mut rng = crate::rng::stream(crate::rng::Purpose::Other, &[1]);

@@ -17,7 +17,9 @@ use serde::{Deserialize, Serialize};
 use super::env::Env;
 use super::qnet::{Adam, Grads, QNet, Workspace, huber};
 use super::replay::{Batch, Replay};
-use crate::policy::observation::{N_ACTIONS, OBS_DIM, argmax};
+#[cfg(test)]
+use crate::policy::observation::OBS_DIM;
+use crate::policy::observation::{DEFAULT_HORIZON_STEPS, Layout, N_ACTIONS, Normalisation, argmax};
 use crate::rng::{Purpose, stream};
 
 /// The algorithm.
@@ -84,6 +86,16 @@ pub struct Hyper {
     pub episodes: usize,
     /// Seed of initialisation, exploration and replay sampling.
     pub seed: u64,
+    /// The observation the network reads (paper: [`Layout::Paper`]).
+    #[serde(default)]
+    pub observation: Layout,
+    /// Look-ahead horizon of [`Layout::Predicted`], steps (ours: 300, 30 s).
+    #[serde(default = "default_horizon")]
+    pub horizon_steps: usize,
+}
+
+fn default_horizon() -> usize {
+    DEFAULT_HORIZON_STEPS
 }
 
 impl Hyper {
@@ -105,12 +117,21 @@ impl Hyper {
             max_grad_norm: 10.0,
             episodes: 500,
             seed: 0,
+            observation: Layout::Paper,
+            horizon_steps: DEFAULT_HORIZON_STEPS,
         }
+    }
+
+    /// The observation's constants for `scenario` under these hyperparameters.
+    pub fn normalisation(&self, scenario: &crate::scenario::Scenario) -> Normalisation {
+        let mut n = Normalisation::for_scenario(scenario, self.observation);
+        n.horizon_steps = self.horizon_steps;
+        n
     }
 
     /// Layer widths of the network, input to output.
     pub fn sizes(&self) -> Vec<usize> {
-        let mut s = vec![OBS_DIM];
+        let mut s = vec![self.observation.dim()];
         s.extend(&self.hidden);
         s.push(N_ACTIONS);
         s
@@ -194,7 +215,7 @@ impl Trainer {
             target: online.clone(),
             adam: Adam::new(&online, h.lr),
             online,
-            replay: Replay::new(h.buffer),
+            replay: Replay::new(h.buffer, h.observation.dim()),
             step: 0,
             episode: 0,
             decay_steps: ((total_steps as f32) * h.exploration_fraction).max(1.0),
@@ -239,16 +260,11 @@ impl Trainer {
             let action = if self.rng.random::<f32>() < self.epsilon() {
                 self.rng.random_range(0..N_ACTIONS)
             } else {
-                argmax(&self.online.q_values(&obs.features, &mut self.ws))
+                argmax(&self.online.q_values(obs.state(), &mut self.ws))
             };
             let res = env.step(&obs, action);
-            self.replay.push(
-                &obs.features,
-                action,
-                res.reward,
-                &res.obs.features,
-                res.done,
-            );
+            self.replay
+                .push(obs.state(), action, res.reward, res.obs.state(), res.done);
             ret += res.reward as f64;
             obs = res.obs;
             self.step += 1;
@@ -352,7 +368,7 @@ pub fn greedy_cost(net: &QNet, env: &mut Env<'_>, episode: u64) -> f64 {
     let mut obs = env.reset(episode);
     if env.steps() >= 2 {
         loop {
-            let a = argmax(&net.q_values(&obs.features, &mut ws));
+            let a = argmax(&net.q_values(obs.state(), &mut ws));
             let r = env.step(&obs, a);
             obs = r.obs;
             if r.done {

@@ -13,7 +13,7 @@ use tract_onnx::pb;
 use tract_onnx::prelude::*;
 
 use super::a3::A3;
-use super::observation::{self, N_ACTIONS, Normalisation, OBS_DIM};
+use super::observation::{self, Lookahead, N_ACTIONS, Normalisation};
 use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext};
 use crate::scenario::Scenario;
 
@@ -90,6 +90,18 @@ impl QModel {
         }
         let norm =
             Normalisation::from_metadata(get).map_err(|e| ModelError::Invalid(label.into(), e))?;
+        let threshold = scenario.handover.sinr_threshold_db;
+        if norm.layout.needs_prediction() && norm.threshold_db != threshold {
+            return Err(ModelError::Invalid(
+                label.into(),
+                format!(
+                    "the model's observation judges predicted outage against {} dB \
+                     (obs.threshold_db), the scenario's handover.sinr_threshold_db is {threshold} \
+                     dB: train a model for this threshold or run with the model's",
+                    norm.threshold_db
+                ),
+            ));
+        }
         let algo = get(KEY_ALGO).unwrap_or_else(|| "unknown".into());
         let tract_err = |e: TractError| ModelError::Tract(label.into(), format!("{e:#}"));
         let plan = tract_onnx::onnx()
@@ -146,7 +158,8 @@ pub struct QSession {
 }
 
 impl QSession {
-    /// Q-values of `batch` states (`[batch, 13]` row-major) into `out` (`[batch, 3]`).
+    /// Q-values of `batch` states (`[batch, dim]` row-major, `dim` the model's observation
+    /// width) into `out` (`[batch, 3]`).
     pub fn q_values(
         &mut self,
         states: &[f32],
@@ -155,7 +168,7 @@ impl QSession {
     ) -> Result<(), ModelError> {
         let label = &self.model.label;
         let err = |e: TractError| ModelError::Tract(label.clone(), format!("{e:#}"));
-        let input = Tensor::from_shape(&[batch, OBS_DIM], states).map_err(err)?;
+        let input = Tensor::from_shape(&[batch, self.model.norm.dim()], states).map_err(err)?;
         let result = self.state.run(tvec!(input.into())).map_err(err)?;
         let view = result[0].to_plain_array_view::<f32>().map_err(err)?;
         out.clear();
@@ -188,6 +201,7 @@ pub struct QPolicy {
     fallback: A3,
     fallbacks: u64,
     q: Vec<f32>,
+    ahead: Option<Lookahead>,
 }
 
 impl QPolicy {
@@ -199,6 +213,7 @@ impl QPolicy {
             fallback,
             fallbacks: 0,
             q: Vec::with_capacity(N_ACTIONS),
+            ahead: None,
         })
     }
 
@@ -212,20 +227,50 @@ impl Policy for QPolicy {
     fn name(&self) -> &'static str {
         self.name
     }
+    fn needs_prediction(&self) -> bool {
+        self.session
+            .model()
+            .normalisation()
+            .layout
+            .needs_prediction()
+    }
     fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError> {
-        let n = self.session.model().normalisation().n_cells;
+        let norm = self.session.model().normalisation();
+        let n = norm.n_cells;
         if n != ctx.n_cells {
             return Err(PolicyError::BadContext {
                 policy: self.name,
                 message: format!("model trained for {n} cells, scenario has {}", ctx.n_cells),
             });
         }
+        self.ahead = None;
+        if norm.layout.needs_prediction() {
+            let p = &ctx.predicted_sinr_db;
+            if p.steps() != ctx.plan.len() || p.n_cells() != n {
+                return Err(PolicyError::BadContext {
+                    policy: self.name,
+                    message: format!(
+                        "the model reads the prediction along the plan, which has {} steps x {} \
+                         cells for a plan of {} steps",
+                        p.steps(),
+                        p.n_cells(),
+                        ctx.plan.len()
+                    ),
+                });
+            }
+            self.ahead = Some(Lookahead::new(p.clone(), norm));
+        }
         self.fallback.reset(ctx)
     }
     fn decide(&mut self, m: &Measurement<'_>, ctx: &StepContext) -> Decision {
         let fallback = self.fallback.decide(m, ctx);
-        let obs = observation::observe(m, ctx, self.session.model().normalisation());
-        match self.session.q_values(&obs.features, 1, &mut self.q) {
+        let obs = observation::observe(
+            m,
+            ctx,
+            self.session.model().normalisation(),
+            self.ahead.as_ref(),
+        );
+        match self.session.q_values(obs.state(), 1, &mut self.q) {
             Ok(()) => observation::decision(observation::argmax(&self.q), &obs),
             Err(e) => {
                 if self.fallbacks == 0 {

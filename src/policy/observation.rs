@@ -14,18 +14,87 @@
 //! Candidates: the serving cell first, then the two strongest other cells (ties: lowest index).
 //! Actions: 0 stay, 1 hand over to the strongest other cell, 2 to the second strongest.
 //! The constants travel in the ONNX model's metadata ([`Normalisation::to_metadata`]).
+//!
+//! An optional variant, [`Layout::Predicted`] (not the paper's; the issue invites observation
+//! variants "such as predicted SINR along the flight plan"), appends six features read from
+//! the channel model's *expected* SINR along the filed plan (what MOP and the planner know, no
+//! knowledge of the city's shadowing nor of the flight's noise):
+//!
+//! | index | feature | normalisation |
+//! |---|---|---|
+//! | 13-15 | predicted good run of each candidate: the steps from `t + 1` on, up to the horizon `H`, before its expected SINR first falls below the outage threshold (steps past the plan's end count as good) | `run / H` |
+//! | 16-18 | expected SINR of each candidate at `t + 1` | as the reports |
+//!
+//! The runs are what makes the flight-plan planner optimal when the model is exact (the
+//! `paper` preset): covering the plan with cells that stay above the threshold, the fewest
+//! handovers come from switching, when the serving cell is about to fail, to the cell that
+//! lasts longest.
 
 use serde::{Deserialize, Serialize};
 
 use super::{CellId, Decision, Measurement, StepContext};
 use crate::scenario::Scenario;
 
-/// Width of the observation.
+/// Width of the paper's observation ([`Layout::Paper`]).
 pub const OBS_DIM: usize = 13;
+/// Width of the widest layout ([`Layout::Predicted`]).
+pub const MAX_OBS_DIM: usize = 19;
 /// Number of actions.
 pub const N_ACTIONS: usize = 3;
-/// Version of the layout above; stored in every exported model and checked at load.
+/// Version of the paper's layout; stored in every exported model and checked at load.
 pub const LAYOUT_VERSION: &str = "uav-handover.observation.v1";
+/// Version of the predicted layout.
+pub const PREDICTED_LAYOUT_VERSION: &str = "uav-handover.observation.predicted.v1";
+/// Default look-ahead horizon of [`Layout::Predicted`], steps (30 s at 100 ms).
+pub const DEFAULT_HORIZON_STEPS: usize = 300;
+/// Longest look-ahead horizon, steps (runs are stored as `u16`).
+pub const MAX_HORIZON_STEPS: usize = 60_000;
+
+/// Which observation a model reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Layout {
+    /// The paper's State equation (13 features).
+    #[default]
+    Paper,
+    /// The paper's state plus the predicted good runs and next-step SINR of the candidates
+    /// along the flight plan (19 features).
+    Predicted,
+}
+
+impl Layout {
+    /// Number of features.
+    pub fn dim(self) -> usize {
+        match self {
+            Layout::Paper => OBS_DIM,
+            Layout::Predicted => MAX_OBS_DIM,
+        }
+    }
+    /// The version string stored in a model's metadata.
+    pub fn version(self) -> &'static str {
+        match self {
+            Layout::Paper => LAYOUT_VERSION,
+            Layout::Predicted => PREDICTED_LAYOUT_VERSION,
+        }
+    }
+    /// Whether the layout reads the prediction along the plan ([`Lookahead`]).
+    pub fn needs_prediction(self) -> bool {
+        self == Layout::Predicted
+    }
+}
+
+impl std::str::FromStr for Layout {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "paper" => Ok(Layout::Paper),
+            "predicted" => Ok(Layout::Predicted),
+            _ => Err(format!(
+                "unknown observation `{s}`: expected paper or predicted"
+            )),
+        }
+    }
+}
 
 /// Normalisation constants of the observation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -42,12 +111,20 @@ pub struct Normalisation {
     pub sinr_scale_db: f64,
     /// Number of cells.
     pub n_cells: usize,
+    /// Which layout.
+    pub layout: Layout,
+    /// Look-ahead horizon of [`Layout::Predicted`], steps.
+    pub horizon_steps: usize,
+    /// Outage threshold the predicted runs are judged against, dB (the paper layout does not
+    /// store it: read back from its metadata, it is NaN).
+    pub threshold_db: f64,
 }
 
 impl Normalisation {
     /// The constants for a scenario: the area, the maximum altitude, SINR centred on 0 dB and
-    /// scaled by 20 dB.
-    pub fn for_scenario(s: &Scenario) -> Self {
+    /// scaled by 20 dB; for [`Layout::Predicted`], the scenario's outage threshold and a 30 s
+    /// horizon.
+    pub fn for_scenario(s: &Scenario, layout: Layout) -> Self {
         Normalisation {
             width_m: s.area.width_m,
             height_m: s.area.height_m,
@@ -55,35 +132,65 @@ impl Normalisation {
             sinr_offset_db: 0.0,
             sinr_scale_db: 20.0,
             n_cells: s.cells.len(),
+            layout,
+            horizon_steps: DEFAULT_HORIZON_STEPS,
+            threshold_db: s.handover.sinr_threshold_db,
         }
     }
 
-    /// As `(key, value)` pairs for ONNX `metadata_props`.
+    /// Number of features.
+    pub fn dim(&self) -> usize {
+        self.layout.dim()
+    }
+
+    /// As `(key, value)` pairs for ONNX `metadata_props` (the paper's layout writes exactly the
+    /// keys it always has).
     pub fn to_metadata(&self) -> Vec<(String, String)> {
-        vec![
-            ("obs.layout".into(), LAYOUT_VERSION.into()),
+        let mut md = vec![
+            ("obs.layout".into(), self.layout.version().into()),
             ("obs.width_m".into(), self.width_m.to_string()),
             ("obs.height_m".into(), self.height_m.to_string()),
             ("obs.z_scale_m".into(), self.z_scale_m.to_string()),
             ("obs.sinr_offset_db".into(), self.sinr_offset_db.to_string()),
             ("obs.sinr_scale_db".into(), self.sinr_scale_db.to_string()),
             ("obs.n_cells".into(), self.n_cells.to_string()),
-        ]
+        ];
+        if self.layout == Layout::Predicted {
+            md.push(("obs.horizon_steps".into(), self.horizon_steps.to_string()));
+            md.push(("obs.threshold_db".into(), self.threshold_db.to_string()));
+        }
+        md
     }
 
     /// Reads the constants back from metadata, naming the missing or bad key.
     pub fn from_metadata(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
-        let layout = get("obs.layout").ok_or("missing metadata key obs.layout")?;
-        if layout != LAYOUT_VERSION {
-            return Err(format!(
-                "observation layout `{layout}` is not `{LAYOUT_VERSION}`"
-            ));
-        }
+        let version = get("obs.layout").ok_or("missing metadata key obs.layout")?;
+        let layout = [Layout::Paper, Layout::Predicted]
+            .into_iter()
+            .find(|l| l.version() == version)
+            .ok_or_else(|| {
+                format!(
+                    "observation layout `{version}` is neither `{LAYOUT_VERSION}` nor \
+                     `{PREDICTED_LAYOUT_VERSION}`"
+                )
+            })?;
         let num = |k: &str| -> Result<f64, String> {
             get(k)
                 .ok_or_else(|| format!("missing metadata key {k}"))?
                 .parse::<f64>()
                 .map_err(|e| format!("metadata key {k}: {e}"))
+        };
+        let (horizon_steps, threshold_db) = match layout {
+            Layout::Paper => (DEFAULT_HORIZON_STEPS, f64::NAN),
+            Layout::Predicted => {
+                let h = num("obs.horizon_steps")?;
+                if !(1.0..=MAX_HORIZON_STEPS as f64).contains(&h) {
+                    return Err(format!(
+                        "metadata key obs.horizon_steps: {h} is not 1..{MAX_HORIZON_STEPS}"
+                    ));
+                }
+                (h as usize, num("obs.threshold_db")?)
+            }
         };
         Ok(Normalisation {
             width_m: num("obs.width_m")?,
@@ -92,17 +199,83 @@ impl Normalisation {
             sinr_offset_db: num("obs.sinr_offset_db")?,
             sinr_scale_db: num("obs.sinr_scale_db")?,
             n_cells: num("obs.n_cells")? as usize,
+            layout,
+            horizon_steps,
+            threshold_db,
         })
+    }
+}
+
+/// What [`Layout::Predicted`] reads about a flight's future: the channel model's expected SINR
+/// along the plan and, per step and cell, its good run (computed once per plan, backwards:
+/// `O(steps x cells)`), so an observation costs the same as the paper's.
+#[derive(Debug, Clone)]
+pub struct Lookahead {
+    predicted: std::sync::Arc<crate::radio::Series>,
+    /// `run[t * cells + k]`: steps from `t` on whose expected SINR of `k` is at or above the
+    /// threshold, capped at the horizon + 1.
+    run: Vec<u16>,
+    cells: usize,
+}
+
+impl Lookahead {
+    /// The look-ahead of `predicted` (steps x cells, dB) under `n`'s threshold and horizon.
+    pub fn new(predicted: std::sync::Arc<crate::radio::Series>, n: &Normalisation) -> Self {
+        let (steps, cells) = (predicted.steps(), predicted.n_cells());
+        let cap = n.horizon_steps.clamp(1, MAX_HORIZON_STEPS) as u16 + 1;
+        let mut run = vec![0u16; steps * cells];
+        for t in (0..steps).rev() {
+            for k in 0..cells {
+                // Past the plan's end the flight is over: count it as good.
+                let after = if t + 1 < steps {
+                    run[(t + 1) * cells + k]
+                } else {
+                    cap
+                };
+                run[t * cells + k] = if predicted.at(t, k) >= n.threshold_db {
+                    (after + 1).min(cap)
+                } else {
+                    0
+                };
+            }
+        }
+        Lookahead {
+            predicted,
+            run,
+            cells,
+        }
+    }
+
+    /// Steps of the plan.
+    pub fn steps(&self) -> usize {
+        self.predicted.steps()
+    }
+
+    /// The good run of cell `k` from step `t` on (steps past the plan's end are good).
+    fn run_from(&self, t: usize, k: CellId, cap: u32) -> u32 {
+        if t >= self.steps() || k >= self.cells {
+            return cap;
+        }
+        u32::from(self.run[t * self.cells + k])
     }
 }
 
 /// One observation and the cells its actions refer to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Observation {
-    /// The 13 normalised features.
-    pub features: [f32; OBS_DIM],
+    /// The normalised features; only the first [`Layout::dim`] are used (the rest are 0).
+    pub features: [f32; MAX_OBS_DIM],
+    /// How many features the layout has.
+    pub dim: usize,
     /// Serving cell, strongest other, second strongest other.
     pub candidates: [CellId; 3],
+}
+
+impl Observation {
+    /// The features the network reads.
+    pub fn state(&self) -> &[f32] {
+        &self.features[..self.dim]
+    }
 }
 
 /// The candidates of a report: serving first, then the two strongest others.
@@ -123,30 +296,60 @@ pub fn candidates(sinr_db: &[f64], serving: CellId) -> [CellId; 3] {
     [serving, first, second.unwrap_or(first)]
 }
 
-/// Computes the observation of report `m` at `ctx`.
-pub fn observe(m: &Measurement<'_>, ctx: &StepContext, n: &Normalisation) -> Observation {
+/// Computes the observation of report `m` at `ctx`. `ahead` is read only by
+/// [`Layout::Predicted`], at the plan step `ctx.step`; without one (no plan) its features take
+/// the neutral values "no outage predicted" and "the next SINR equals the report".
+pub fn observe(
+    m: &Measurement<'_>,
+    ctx: &StepContext,
+    n: &Normalisation,
+    ahead: Option<&Lookahead>,
+) -> Observation {
     let c = candidates(m.sinr_db, m.serving);
     let cell = |k: CellId| (k as f64 / (n.n_cells.max(2) - 1) as f64) as f32;
-    let sinr =
-        |k: CellId| ((m.sinr_db[k].clamp(-40.0, 40.0) - n.sinr_offset_db) / n.sinr_scale_db) as f32;
+    let norm_sinr = |v: f64| ((v.clamp(-40.0, 40.0) - n.sinr_offset_db) / n.sinr_scale_db) as f32;
+    let sinr = |k: CellId| norm_sinr(m.sinr_db[k]);
     let px = |v: f64, s: f64| (2.0 * v / s - 1.0) as f32;
     let (p, q) = (ctx.position, ctx.next_position);
+    let mut features = [0.0f32; MAX_OBS_DIM];
+    let paper = [
+        px(p.x, n.width_m),
+        px(p.y, n.height_m),
+        (p.z / n.z_scale_m) as f32,
+        px(q.x, n.width_m),
+        px(q.y, n.height_m),
+        (q.z / n.z_scale_m) as f32,
+        sinr(c[0]),
+        sinr(c[1]),
+        sinr(c[2]),
+        cell(c[0]),
+        cell(c[1]),
+        cell(c[2]),
+        cell(m.serving),
+    ];
+    features[..OBS_DIM].copy_from_slice(&paper);
+    if n.layout == Layout::Predicted {
+        let h = n.horizon_steps.clamp(1, MAX_HORIZON_STEPS) as u32;
+        for (j, &k) in c.iter().enumerate() {
+            let (run, next) = match ahead {
+                Some(a) => {
+                    let next_step = (ctx.step + 1).min(a.steps().saturating_sub(1));
+                    let next = if a.steps() > 0 && k < a.cells {
+                        norm_sinr(a.predicted.at(next_step, k))
+                    } else {
+                        sinr(k)
+                    };
+                    (a.run_from(ctx.step + 1, k, h + 1).min(h), next)
+                }
+                None => (h, sinr(k)),
+            };
+            features[OBS_DIM + j] = run as f32 / h as f32;
+            features[OBS_DIM + 3 + j] = next;
+        }
+    }
     Observation {
-        features: [
-            px(p.x, n.width_m),
-            px(p.y, n.height_m),
-            (p.z / n.z_scale_m) as f32,
-            px(q.x, n.width_m),
-            px(q.y, n.height_m),
-            (q.z / n.z_scale_m) as f32,
-            sinr(c[0]),
-            sinr(c[1]),
-            sinr(c[2]),
-            cell(c[0]),
-            cell(c[1]),
-            cell(c[2]),
-            cell(m.serving),
-        ],
+        features,
+        dim: n.dim(),
         candidates: c,
     }
 }
@@ -175,8 +378,10 @@ pub fn argmax(q: &[f32]) -> usize {
 
 #[cfg(test)]
 mod tests {
+    use std::sync::Arc;
+
     use super::*;
-    use crate::radio::Position;
+    use crate::radio::{Position, Series};
 
     #[test]
     fn candidates_are_serving_then_the_two_strongest_others() {
@@ -187,7 +392,7 @@ mod tests {
     #[test]
     fn observation_is_normalised_as_documented() {
         let s = Scenario::default_scenario();
-        let n = Normalisation::for_scenario(&s);
+        let n = Normalisation::for_scenario(&s, Layout::Paper);
         let sinr = [0.0, 5.0, -3.0, 7.0, 1.0];
         let m = Measurement {
             step: 0,
@@ -199,7 +404,8 @@ mod tests {
             position: Position::new(1000.0, 500.0, 15.0),
             next_position: Position::new(1001.0, 500.0, 15.0),
         };
-        let o = observe(&m, &ctx, &n);
+        let o = observe(&m, &ctx, &n, None);
+        assert_eq!(o.state().len(), OBS_DIM);
         assert_eq!(o.features[0], 0.0);
         assert_eq!(o.features[1], -0.5);
         assert_eq!(o.features[2], 0.5);
@@ -211,11 +417,70 @@ mod tests {
     }
 
     #[test]
+    fn predicted_runs_count_good_steps_ahead_up_to_the_horizon_and_past_the_plan_end() {
+        let s = Scenario::default_scenario();
+        let mut n = Normalisation::for_scenario(&s, Layout::Predicted);
+        n.threshold_db = 0.0;
+        n.horizon_steps = 4;
+        // Cell 0 fails at step 3; cell 1 is good throughout; cell 2 fails at 1 and recovers.
+        let pred = Series::from_rows(
+            3,
+            vec![
+                vec![5.0, 1.0, 2.0],
+                vec![5.0, 1.0, -1.0],
+                vec![5.0, 1.0, 3.0],
+                vec![-5.0, 1.0, 3.0],
+                vec![5.0, 1.0, 3.0],
+                vec![5.0, 1.0, 3.0],
+            ],
+        );
+        let ahead = Lookahead::new(Arc::new(pred), &n);
+        let sinr = [4.0, 2.0, 0.0];
+        let obs_at = |t: usize| {
+            let m = Measurement {
+                step: t,
+                serving: 0,
+                sinr_db: &sinr,
+            };
+            let ctx = StepContext {
+                step: t,
+                position: Position::new(0.0, 0.0, 15.0),
+                next_position: Position::new(1.0, 0.0, 15.0),
+            };
+            observe(&m, &ctx, &n, Some(&ahead))
+        };
+        let o = obs_at(0);
+        assert_eq!(o.state().len(), MAX_OBS_DIM);
+        assert_eq!(o.candidates, [0, 1, 2]);
+        // From step 1: cell 0 good at 1, 2 then fails (2 of 4); cell 1 good for the whole
+        // horizon; cell 2 fails at once.
+        assert_eq!(&o.features[13..16], &[0.5, 1.0, 0.0]);
+        assert_eq!(&o.features[16..19], &[0.25, 0.05, -0.05]);
+        // From step 4 on only two plan steps remain; past the end counts as good.
+        let o = obs_at(3);
+        assert_eq!(&o.features[13..16], &[1.0, 1.0, 1.0]);
+        // Without a plan: neutral values.
+        let m = Measurement {
+            step: 0,
+            serving: 0,
+            sinr_db: &sinr,
+        };
+        let o = observe(&m, &crate::policy::testutil::step(0), &n, None);
+        assert_eq!(&o.features[13..19], &[1.0, 1.0, 1.0, 0.2, 0.1, 0.0]);
+    }
+
+    #[test]
     fn metadata_round_trips_and_rejects_another_layout() {
-        let n = Normalisation::for_scenario(&Scenario::default_scenario());
+        let n = Normalisation::for_scenario(&Scenario::default_scenario(), Layout::Paper);
         let md = n.to_metadata();
+        assert!(md.iter().all(|(k, _)| k != "obs.horizon_steps"));
         let get = |k: &str| md.iter().find(|(a, _)| a == k).map(|(_, v)| v.clone());
-        assert_eq!(Normalisation::from_metadata(get).unwrap(), n);
+        let back = Normalisation::from_metadata(get).unwrap();
+        assert_eq!((back.layout, back.width_m), (Layout::Paper, n.width_m));
+        let p = Normalisation::for_scenario(&Scenario::default_scenario(), Layout::Predicted);
+        let md = p.to_metadata();
+        let get = |k: &str| md.iter().find(|(a, _)| a == k).map(|(_, v)| v.clone());
+        assert_eq!(Normalisation::from_metadata(get).unwrap(), p);
         let bad = |k: &str| {
             if k == "obs.layout" {
                 Some("v0".to_string())

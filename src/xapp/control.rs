@@ -18,7 +18,7 @@ use std::time::{Duration, Instant};
 
 use crate::e2::{self, Cgi, pb};
 use crate::policy::ddqn::{QModel, QSession};
-use crate::policy::observation::{self, N_ACTIONS, Observation};
+use crate::policy::observation::{self, Lookahead, N_ACTIONS, Observation};
 use crate::policy::{self, CellId, Decision, Measurement, Policy, StepContext, a3::A3};
 use crate::radio::{Channel, Position};
 use crate::scenario::{HandoverParams, Scenario};
@@ -196,10 +196,11 @@ impl Shared {
         if probe.as_ref().is_some_and(|p| p.needs_future()) {
             return Err(crate::policy::PolicyError::NeedsFuture(policy).into());
         }
-        let predictor = probe
+        let model_predicts = model
             .as_ref()
-            .filter(|p| p.needs_prediction())
-            .map(|_| Channel::new(&scenario, scenario.seeds.world_seed));
+            .is_some_and(|m| m.normalisation().layout.needs_prediction());
+        let predictor = (model_predicts || probe.as_ref().is_some_and(|p| p.needs_prediction()))
+            .then(|| Channel::new(&scenario, scenario.seeds.world_seed));
         let cgi_index = (0..scenario.cells.len())
             .map(|i| (e2::cell_cgi(i), i))
             .collect();
@@ -260,7 +261,15 @@ impl Shared {
             }
         }
         let _ = fallback.reset(&ctx);
-        UavSession::new(ue_id, plan, policy, fallback, ctx)
+        let ahead = self
+            .model
+            .as_ref()
+            .map(|m| m.normalisation())
+            .filter(|n| n.layout.needs_prediction() && ctx.predicted_sinr_db.steps() > 0)
+            .map(|n| Lookahead::new(ctx.predicted_sinr_db.clone(), n));
+        let mut s = UavSession::new(ue_id, plan, policy, fallback, ctx);
+        s.ahead = ahead;
+        s
     }
 
     /// Stores flight plans (A1-EI job results); a new plan for a known UE replaces its plan and
@@ -546,8 +555,9 @@ impl NodeWorker {
             } else if let Some(p) = s.policy.as_mut() {
                 p.decide(&meas, &sc)
             } else if let Some(q) = self.session.as_ref() {
-                let obs = observation::observe(&meas, &sc, q.model().normalisation());
-                self.features.extend_from_slice(&obs.features);
+                let obs =
+                    observation::observe(&meas, &sc, q.model().normalisation(), s.ahead.as_ref());
+                self.features.extend_from_slice(obs.state());
                 queued.push(Queued {
                     ue: i,
                     obs,

@@ -367,6 +367,8 @@ pub struct UavSession {
     pub stats: SessionStats,
     /// Last telemetry, overriding the plan's position while fresh.
     pub telemetry: Option<Telemetry>,
+    /// What a learned model with the predicted observation reads along the plan.
+    pub ahead: Option<crate::policy::observation::Lookahead>,
 }
 
 impl UavSession {
@@ -384,6 +386,7 @@ impl UavSession {
             ctx,
             policy,
             fallback,
+            ahead: None,
             serving: None,
             pending: None,
             awaiting_ack: Vec::new(),
