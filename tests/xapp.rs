@@ -29,6 +29,11 @@ async fn start(policy: &str) -> Running {
         let (bytes, label) = uav_handover::models::embedded_ddqn(scenario.radio.preset).unwrap();
         QModel::from_bytes(bytes, &scenario, label).unwrap()
     });
+    start_with(policy, model).await
+}
+
+async fn start_with(policy: &str, model: Option<QModel>) -> Running {
+    let scenario = Scenario::default_scenario();
     let config = XappConfig {
         policy: policy.into(),
         ..XappConfig::default()
@@ -100,6 +105,13 @@ async fn fly(o: EmulatorOptions) -> EmulatorReport {
 
 /// The offline evaluator's handovers for UAV 0 of `o` under greedy.
 fn offline_greedy_handovers(o: &EmulatorOptions) -> u32 {
+    let params = Scenario::default_scenario().handover_params();
+    let mut p = uav_handover::policy::build("greedy", &params).unwrap();
+    offline_handovers(o, p.as_mut())
+}
+
+/// The offline evaluator's handovers for UAV 0 of `o` under `p`.
+fn offline_handovers(o: &EmulatorOptions, p: &mut dyn uav_handover::policy::Policy) -> u32 {
     use uav_handover::radio::Channel;
     use uav_handover::sim::{episode, prepared::PreparedPath};
     let s = Scenario::default_scenario();
@@ -108,21 +120,15 @@ fn offline_greedy_handovers(o: &EmulatorOptions) -> u32 {
     let plans = uav_handover::flight::generator::generate(&s, 0);
     let mut pp = PreparedPath::new(&ch, &plans[o.paths[0]], params.step_s);
     let m = o.max_steps.unwrap();
+    // The flight stops after `m` steps; the xApp was sent the whole plan, and so is the policy.
+    let ctx = pp.context(s.cells.len(), &params, None);
     pp.world = pp.world.truncated(m);
     pp.positions = pp.positions[..m.min(pp.positions.len())].into();
     let real = pp.realise(&ch, o.seed, o.episode, 0);
-    let mut p = uav_handover::policy::build("greedy", &params).unwrap();
-    let ctx = pp.context(s.cells.len(), &params, None);
-    episode::run(
-        p.as_mut(),
-        &ctx,
-        &real.true_sinr_db,
-        &real.reported_sinr_db,
-        false,
-    )
-    .unwrap()
-    .kpis
-    .handovers
+    episode::run(p, &ctx, &real.true_sinr_db, &real.reported_sinr_db, false)
+        .unwrap()
+        .kpis
+        .handovers
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -158,6 +164,65 @@ async fn the_shipped_ddqn_runs_in_the_loop_batched_through_tract() {
     assert_eq!(
         x.metric("uav_handover_ue_decisions_total") as u64,
         r.ue_reports_sent
+    );
+    x.stop().await;
+}
+
+/// A hand-built network over the predicted layout: each candidate's Q-value is its predicted
+/// good run plus its expected SINR at the next step (features 13-15 and 16-18, shifted by 2 to
+/// stay positive through two ReLU layers); staying gets a bonus of 0.15 (3 dB). It hands over
+/// when the prediction along the plan favours another candidate: a readable, deterministic
+/// model to test the predicted path with.
+fn predicted_rule_model(s: &Scenario) -> Vec<u8> {
+    use uav_handover::learn::qnet::{Dense, QNet};
+    use uav_handover::learn::trainer::{Algo, Hyper};
+    use uav_handover::policy::observation::{Layout, MAX_OBS_DIM, OBS_DIM};
+    let layer = |in_dim: usize, out_dim: usize, w: Vec<f32>, b: Vec<f32>| Dense {
+        in_dim,
+        out_dim,
+        w,
+        b,
+    };
+    let mut w0 = vec![0.0; 3 * MAX_OBS_DIM];
+    for j in 0..3 {
+        w0[j * MAX_OBS_DIM + OBS_DIM + j] = 1.0;
+        w0[j * MAX_OBS_DIM + OBS_DIM + 3 + j] = 1.0;
+    }
+    let eye = vec![1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let net = QNet {
+        layers: vec![
+            layer(MAX_OBS_DIM, 3, w0, vec![2.0; 3]),
+            layer(3, 3, eye.clone(), vec![0.0; 3]),
+            layer(3, 3, eye, vec![0.15, 0.0, 0.0]),
+        ],
+    };
+    let mut h = Hyper::paper(Algo::Ddqn);
+    h.observation = Layout::Predicted;
+    let md = uav_handover::learn::onnx::metadata(s, Algo::Ddqn, "test", &h, "test", "none");
+    uav_handover::learn::onnx::to_onnx_bytes(&net, &md)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_model_reading_the_predicted_observation_matches_the_offline_episode_in_the_loop() {
+    use uav_handover::policy::a3::A3;
+    use uav_handover::policy::ddqn::QPolicy;
+    let s = Scenario::default_scenario();
+    let bytes = predicted_rule_model(&s);
+    let model = QModel::from_bytes(&bytes, &s, "predicted-rule").unwrap();
+    let offline_model = Arc::new(QModel::from_bytes(&bytes, &s, "predicted-rule").unwrap());
+    let x = start_with("ddqn", Some(model)).await;
+    let o = options(&x, vec![4], 1500);
+    let p = s.handover_params();
+    let a3 = A3::new(p.a3_offset_db, p.margin_db, p.timer_steps(p.ttt_s));
+    let mut q = QPolicy::new("ddqn", &offline_model, a3).unwrap();
+    let expected = offline_handovers(&o, &mut q);
+    let r = fly(o).await;
+    assert!(expected > 0, "the predicted rule hands over on path 4");
+    assert!(r.ground_truth_match);
+    assert_eq!(x.metric("uav_handover_fallback_decisions_total"), 0.0);
+    assert_eq!(
+        r.uavs[0].kpis.handovers, expected,
+        "closed loop = offline evaluator with the predicted observation"
     );
     x.stop().await;
 }

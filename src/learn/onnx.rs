@@ -296,4 +296,19 @@ mod tests {
             "{text}"
         );
     }
+
+    #[test]
+    fn a_predicted_model_is_refused_under_another_outage_threshold() {
+        let s = Scenario::default_scenario();
+        let mut h = Hyper::paper(Algo::Ddqn);
+        h.observation = crate::policy::observation::Layout::Predicted;
+        let n = QNet::new(&h.sizes(), &mut stream(Purpose::Other, &[13]));
+        let bytes = to_onnx_bytes(&n, &metadata(&s, Algo::Ddqn, "global", &h, "cmd", "abc"));
+        let model = QModel::from_bytes(&bytes, &s, "m.onnx").unwrap();
+        assert_eq!(model.normalisation().dim(), 19);
+        let mut other = s.clone();
+        other.handover.sinr_threshold_db -= 2.0;
+        let err = QModel::from_bytes(&bytes, &other, "m.onnx").unwrap_err();
+        assert!(err.to_string().contains("obs.threshold_db"), "{err}");
+    }
 }
