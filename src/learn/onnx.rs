@@ -1,9 +1,10 @@
 //! ONNX export of a [`QNet`], written as the prost types `tract-onnx` exposes (`tract_onnx::pb`).
 //!
-//! The graph: `state [batch, 13]` -> (`Gemm(transB = 1)` -> `Relu`) x 3 -> `Gemm(transB = 1)` ->
-//! `q_values [batch, 3]`, weights stored `[out, in]` as float initialisers, IR version 8, opset
-//! 17, a symbolic batch dimension. `metadata_props` carry what a loader must check (the
-//! observation layout and normalisation, the network hash) and how the model was made.
+//! The graph: `state [batch, 13]` (19 with the predicted observation) -> (`Gemm(transB = 1)`
+//! -> `Relu`) x 3 -> `Gemm(transB = 1)` -> `q_values [batch, 3]`, weights stored `[out, in]`
+//! as float initialisers, IR version 8, opset 17, a symbolic batch dimension. `metadata_props`
+//! carry what a loader must check (the observation layout and normalisation, the network hash)
+//! and how the model was made.
 
 use prost::Message;
 use tract_onnx::pb;
@@ -103,7 +104,11 @@ pub fn model_proto(net: &QNet, metadata: &[(String, String)]) -> pb::ModelProto 
         }],
         producer_name: "uav-handover".into(),
         producer_version: env!("CARGO_PKG_VERSION").into(),
-        doc_string: "Q-network for UAV handover: state [batch, 13] -> q_values [batch, 3]".into(),
+        doc_string: format!(
+            "Q-network for UAV handover: state [batch, {}] -> q_values [batch, {}]",
+            net.in_dim(),
+            net.out_dim()
+        ),
         graph: Some(pb::GraphProto {
             node: nodes,
             name: "qnet".into(),
