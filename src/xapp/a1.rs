@@ -46,6 +46,9 @@ pub enum ApiError {
     /// The named UE has no session.
     #[error("no UAV `{0}`: post its flight plan first")]
     UnknownUe(String),
+    /// The xApp failed while handling a valid request.
+    #[error("internal error: {0}")]
+    Internal(String),
 }
 
 impl IntoResponse for ApiError {
@@ -53,6 +56,7 @@ impl IntoResponse for ApiError {
         let (code, field) = match &self {
             ApiError::BadField(e) => (StatusCode::BAD_REQUEST, Some(e.field.clone())),
             ApiError::UnknownUe(_) => (StatusCode::NOT_FOUND, None),
+            ApiError::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, None),
         };
         tracing::debug!("{code}: {self}");
         (
@@ -94,7 +98,13 @@ async fn post_results(
 ) -> Result<StatusCode, ApiError> {
     let plans = parse_plans(&body, &st.shared.scenario, &job)?;
     tracing::debug!(job, n = plans.len(), "flight plans received");
-    st.shared.store_plans(plans);
+    // Sampling a plan and predicting the SINR along it (MOP, the planners, a model on the
+    // predicted observation) is ~1 ms of CPU per plan: off the async workers, which carry the
+    // E2 streams.
+    let shared = st.shared.clone();
+    tokio::task::spawn_blocking(move || shared.store_plans(plans))
+        .await
+        .map_err(|e| ApiError::Internal(format!("storing flight plans: {e}")))?;
     Ok(StatusCode::NO_CONTENT)
 }
 
