@@ -1,6 +1,9 @@
 //! Criterion benchmark of the xApp's control loop without the network: one RIC indication of
 //! 500 UE reports through `NodeWorker::on_indication` (cell lookup, session, plan position,
-//! observation, policy, commands), for A3 and for the shipped DDQN (one batched tract call).
+//! observation, policy, commands), for A3, for the shipped `3gpp-umi` DDQN (the paper's
+//! observation, one batched tract call) and for the shipped `paper` DDQN (the predicted
+//! observation); and storing 500 flight plans, which for the predicted observation includes the
+//! channel model's prediction along each plan and its good runs.
 //!
 //! Run: `cargo bench --bench control_loop`.
 
@@ -9,7 +12,7 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use uav_handover::e2::{self, pb};
 use uav_handover::policy::ddqn::QModel;
-use uav_handover::scenario::Scenario;
+use uav_handover::scenario::{Preset, Scenario};
 use uav_handover::xapp::XappConfig;
 use uav_handover::xapp::control::{NodeWorker, Shared};
 use uav_handover::xapp::sessions::parse_plans;
@@ -17,8 +20,10 @@ use uav_handover::xapp::sessions::parse_plans;
 const UES: usize = 500;
 const T0_MS: i64 = 1_797_195_600_000; // 2026-12-13T21:00:00Z
 
-fn worker(policy: &str) -> NodeWorker {
-    let s = Scenario::default_scenario();
+/// The xApp's shared state for `policy` under `preset` (learned: the model shipped for it).
+fn shared(policy: &str, preset: Preset) -> std::sync::Arc<Shared> {
+    let mut s = Scenario::default_scenario();
+    s.radio.preset = preset;
     let model = (policy == "ddqn").then(|| {
         let (b, l) = uav_handover::models::embedded_ddqn(s.radio.preset).unwrap();
         QModel::from_bytes(b, &s, l).unwrap()
@@ -27,7 +32,11 @@ fn worker(policy: &str) -> NodeWorker {
         policy: policy.into(),
         ..XappConfig::default()
     };
-    let shared = Shared::new(cfg, s.clone(), model).unwrap();
+    Shared::new(cfg, s, model).unwrap()
+}
+
+/// 500 three-minute plans across the area, as one A1-EI job result.
+fn plans_body() -> String {
     let plans: Vec<String> = (0..UES)
         .map(|u| {
             format!(
@@ -38,8 +47,13 @@ fn worker(policy: &str) -> NodeWorker {
             )
         })
         .collect();
-    let body = format!("[{}]", plans.join(","));
-    shared.store_plans(parse_plans(body.as_bytes(), &s, "bench").unwrap());
+    format!("[{}]", plans.join(","))
+}
+
+fn worker(policy: &str, preset: Preset) -> NodeWorker {
+    let shared = shared(policy, preset);
+    let plans = parse_plans(plans_body().as_bytes(), &shared.scenario, "bench").unwrap();
+    shared.store_plans(plans);
     NodeWorker::new(shared, 1, &[0], &[1, 2, 3, 4]).unwrap()
 }
 
@@ -72,10 +86,25 @@ fn indication(step: i64) -> pb::RicIndication {
 
 fn control_loop(c: &mut Criterion) {
     let ind = indication(10);
-    for policy in ["a3", "ddqn"] {
-        let mut w = worker(policy);
-        c.bench_function(&format!("on_indication/{policy}/{UES}_ues"), |b| {
+    let cases = [
+        ("a3", "a3", Preset::ThreeGppUmi),
+        ("ddqn", "ddqn", Preset::ThreeGppUmi),
+        ("ddqn-predicted", "ddqn", Preset::Paper),
+    ];
+    for (label, policy, preset) in cases {
+        let mut w = worker(policy, preset);
+        c.bench_function(&format!("on_indication/{label}/{UES}_ues"), |b| {
             b.iter(|| black_box(w.on_indication(black_box(&ind))))
+        });
+    }
+    let body = plans_body();
+    for (label, policy, preset) in [cases[0], cases[2]] {
+        let sh = shared(policy, preset);
+        c.bench_function(&format!("store_plans/{label}/{UES}_plans"), |b| {
+            b.iter(|| {
+                let plans = parse_plans(body.as_bytes(), &sh.scenario, "bench").unwrap();
+                sh.store_plans(black_box(plans))
+            })
         });
     }
 }
