@@ -47,6 +47,9 @@ pub struct TrainArgs {
     /// Environment steps per gradient step (paper: 1).
     #[arg(long, default_value_t = 4)]
     train_freq: usize,
+    /// Replay buffer capacity, transitions (paper: 10 000).
+    #[arg(long, default_value_t = 10_000)]
+    buffer: usize,
     /// Handover penalty of the reward: paper (Eq. soft_HO) or cost (beta per handover).
     #[arg(long, default_value = "paper")]
     reward: String,
@@ -134,6 +137,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
         parse_paths(&a.fine_tune).context("--fine-tune")?
     };
     anyhow::ensure!(a.train_freq >= 1, "--train-freq: must be at least 1");
+    anyhow::ensure!(
+        (64..=10_000_000).contains(&a.buffer),
+        "--buffer: {} is not 64..10000000 (at least one minibatch)",
+        a.buffer
+    );
     let observation: Layout = a
         .observation
         .parse()
@@ -189,6 +197,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         hyper.episodes = a.episodes;
         hyper.seed = a.seed;
         hyper.train_freq = a.train_freq;
+        hyper.buffer = a.buffer;
         hyper.observation = observation;
         hyper.horizon_steps = a.horizon_steps;
         let opts = TrainOptions {
