@@ -101,6 +101,20 @@ impl PropagationModel for UmiAv {
         let pl = 32.4 + (43.2 - 7.6 * h.log10()) * l.d3d_m.log10() + 20.0 * fc_ghz.log10();
         pl.max(self.pl_los_db(l, fc_ghz))
     }
+    /// The trait's `P_LOS PL_LOS + (1 - P_LOS) PL_NLOS` with the three logarithms it repeats
+    /// (`log10 h`, `log10 d3D`, `log10 fc`: 15 calls in the composed form) taken once, the same
+    /// expressions in the same order, so the result is bit-identical (a unit test checks). It is
+    /// what the xApp evaluates at every step of every plan it predicts along.
+    fn pl_expected_db(&self, l: &Link, fc_ghz: f64) -> f64 {
+        let (lh, ld, lf) = (l.h_ut_m.log10(), l.d3d_m.log10(), fc_ghz.log10());
+        let p1 = 233.98 * lh - 0.95;
+        let d1 = (294.05 * lh - 432.94).max(18.0);
+        let p = los_36777(l.d2d_m, d1, p1);
+        let free_space = 32.44 + 20.0 * lf + 20.0 * ld;
+        let los = (30.9 + (22.25 - 0.5 * lh) * ld + 20.0 * lf).max(free_space);
+        let nlos = (32.4 + (43.2 - 7.6 * lh) * ld + 20.0 * lf).max(los);
+        p * los + (1.0 - p) * nlos
+    }
     /// TR 36.777 Table B-2: `max(5 exp(-0.01 h), 2)` dB.
     fn sigma_los_db(&self, h_ut_m: f64) -> f64 {
         (5.0 * (-0.01 * h_ut_m).exp()).max(2.0)
@@ -310,6 +324,9 @@ impl<L: PropagationModel, H: PropagationModel> PropagationModel for HeightSplit<
     fn pl_nlos_db(&self, l: &Link, fc_ghz: f64) -> f64 {
         self.pick(l.h_ut_m).pl_nlos_db(l, fc_ghz)
     }
+    fn pl_expected_db(&self, l: &Link, fc_ghz: f64) -> f64 {
+        self.pick(l.h_ut_m).pl_expected_db(l, fc_ghz)
+    }
     fn sigma_los_db(&self, h_ut_m: f64) -> f64 {
         self.pick(h_ut_m).sigma_los_db(h_ut_m)
     }
@@ -404,6 +421,27 @@ mod tests {
         let l = Link::new(200.0, 1.5, 10.0);
         let p = UmiAv.p_los(&l);
         assert!((0.0..=1.0).contains(&p));
+    }
+
+    #[test]
+    fn umi_av_fused_expected_loss_is_bit_identical_to_the_composed_formula() {
+        let mut n = 0;
+        for d2d in [0.0, 5.0, 17.9, 18.0, 40.0, 123.4, 500.0, 1999.0, 5000.0] {
+            for h in [1.5, 10.0, 22.5, 22.6, 30.0, 75.0, 150.0, 300.0] {
+                for h_bs in [10.0, 25.0] {
+                    for fc in [2.0, 3.5, 28.0] {
+                        let l = Link::new(d2d, h, h_bs);
+                        let p = UmiAv.p_los(&l);
+                        let composed =
+                            p * UmiAv.pl_los_db(&l, fc) + (1.0 - p) * UmiAv.pl_nlos_db(&l, fc);
+                        let fused = UmiAv.pl_expected_db(&l, fc);
+                        assert_eq!(fused.to_bits(), composed.to_bits(), "{l:?} at {fc} GHz");
+                        n += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(n, 9 * 8 * 2 * 3);
     }
 
     #[test]
