@@ -94,10 +94,7 @@ impl<'a> Env<'a> {
         seed: u64,
     ) -> Self {
         let kpis = KpiCounter::new(&params);
-        let ahead = norm
-            .layout
-            .needs_prediction()
-            .then(|| Lookahead::new(path.predicted.clone(), &norm));
+        let ahead = Lookahead::when_needed(&path.predicted, &norm);
         Env {
             channel,
             path,

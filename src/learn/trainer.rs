@@ -17,8 +17,6 @@ use serde::{Deserialize, Serialize};
 use super::env::Env;
 use super::qnet::{Adam, Grads, QNet, Workspace, huber};
 use super::replay::{Batch, Replay};
-#[cfg(test)]
-use crate::policy::observation::OBS_DIM;
 use crate::policy::observation::{DEFAULT_HORIZON_STEPS, Layout, N_ACTIONS, Normalisation, argmax};
 use crate::rng::{Purpose, stream};
 
@@ -410,6 +408,7 @@ fn td_targets(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::policy::observation::OBS_DIM;
 
     #[test]
     fn ddqn_and_dqn_targets_differ_only_in_action_selection() {

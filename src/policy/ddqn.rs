@@ -258,7 +258,7 @@ impl Policy for QPolicy {
                     ),
                 });
             }
-            self.ahead = Some(Lookahead::new(p.clone(), norm));
+            self.ahead = Lookahead::when_needed(p, norm);
         }
         self.fallback.reset(ctx)
     }

@@ -246,6 +246,16 @@ impl Lookahead {
         }
     }
 
+    /// The look-ahead `n`'s layout reads, if it reads one (only [`Layout::Predicted`]), over a
+    /// non-empty prediction.
+    pub fn when_needed(
+        predicted: &std::sync::Arc<crate::radio::Series>,
+        n: &Normalisation,
+    ) -> Option<Self> {
+        (n.layout.needs_prediction() && predicted.steps() > 0)
+            .then(|| Lookahead::new(predicted.clone(), n))
+    }
+
     /// Steps of the plan.
     pub fn steps(&self) -> usize {
         self.predicted.steps()

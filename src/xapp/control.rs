@@ -264,9 +264,7 @@ impl Shared {
         let ahead = self
             .model
             .as_ref()
-            .map(|m| m.normalisation())
-            .filter(|n| n.layout.needs_prediction() && ctx.predicted_sinr_db.steps() > 0)
-            .map(|n| Lookahead::new(ctx.predicted_sinr_db.clone(), n));
+            .and_then(|m| Lookahead::when_needed(&ctx.predicted_sinr_db, m.normalisation()));
         let mut s = UavSession::new(ue_id, plan, policy, fallback, ctx);
         s.ahead = ahead;
         s
