@@ -13,9 +13,10 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use uav_handover::e2::{self, pb};
 use uav_handover::policy::ddqn::QModel;
 use uav_handover::scenario::{Preset, Scenario};
+use uav_handover::wire::plan::parse_plans;
+use uav_handover::xapp::Shared;
 use uav_handover::xapp::XappConfig;
-use uav_handover::xapp::control::{NodeWorker, Shared};
-use uav_handover::xapp::sessions::parse_plans;
+use uav_handover::xapp::control::NodeWorker;
 
 const UES: usize = 500;
 const T0_MS: i64 = 1_797_195_600_000; // 2026-12-13T21:00:00Z

@@ -9,7 +9,7 @@ use std::hint::black_box;
 use std::sync::Arc;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use uav_handover::policy::{self, EpisodeContext, Measurement, NAMES, StepContext};
+use uav_handover::policy::{self, Artefacts, EpisodeContext, Measurement, PolicyKind, StepContext};
 use uav_handover::radio::{Channel, Position, sinr_db};
 use uav_handover::scenario::{Cell, Scenario};
 
@@ -80,8 +80,9 @@ fn policy_decision(c: &mut Criterion) {
         realised_sinr_db: Some(Arc::new(real.true_sinr_db.clone())),
     };
     let steps = positions.len();
-    for name in NAMES {
-        let mut p = policy::build(name, &ctx.params).expect("known policy");
+    for kind in PolicyKind::baselines() {
+        let name = kind.as_str();
+        let mut p = policy::build(kind, &ctx.params, &Artefacts::none()).expect("known policy");
         p.reset(&ctx).expect("context fits");
         let mut t = 0usize;
         c.bench_function(&format!("decide/{name}"), |b| {
@@ -102,7 +103,7 @@ fn policy_decision(c: &mut Criterion) {
         });
     }
     c.bench_function("reset/planner_dp_path_8", |b| {
-        let mut p = policy::build("planner", &ctx.params).expect("known policy");
+        let mut p = policy::build_named("planner", &ctx.params).expect("known policy");
         b.iter(|| p.reset(black_box(&ctx)))
     });
 }

@@ -20,6 +20,8 @@
 //! - [`plot`]: PNG rendering helpers shared by the evaluator and the CLI.
 //! - [`models`]: the shipped DDQN models, embedded.
 //! - [`e2`]: the E2 protocol (generated from `proto/`) and NR CGI handling.
+//! - [`wire`]: the A1-EI messages (flight plans, telemetry) with their validation, metric
+//!   names, and the Prometheus text reader: what the xApp and the emulator share.
 //! - [`xapp`]: the xApp service (E2 over gRPC, A1-EI and REST over HTTP, metrics).
 //! - [`emulator`]: E2 nodes and a UTM feeder flying UAVs through the channel, with ground truth.
 
@@ -37,4 +39,5 @@ pub mod radio;
 pub mod rng;
 pub mod scenario;
 pub mod sim;
+pub mod wire;
 pub mod xapp;

@@ -1,8 +1,54 @@
-//! The shipped DDQN models, embedded in the binary so that `serve`, `demo` and the container
-//! work with no model file on disk (`models/<preset>/ddqn-global.onnx`, see
-//! `models/MODEL_CARD.md`).
+//! The learned artefacts on disk: one place for their file names (what `train` writes and
+//! `evaluate`/`serve` look for under `models/<preset>/`), and the shipped global DDQN models,
+//! embedded in the binary so that `serve`, `demo` and the container work with no model file on
+//! disk (see `models/MODEL_CARD.md`).
 
+use std::path::{Path, PathBuf};
+
+use crate::policy::PolicyKind;
 use crate::scenario::Preset;
+
+/// The directory of the shipped artefacts, relative to the repository root.
+pub const MODELS_DIR: &str = "models";
+/// The radio map of `rem-planner`, in a preset's directory.
+pub const RADIO_MAP_FILE: &str = "radio_map.json";
+
+/// The weight-averaged model of `algo` (`ddqn`, `dqn`).
+pub fn global_model_file(algo: &str) -> String {
+    format!("{algo}-global.onnx")
+}
+
+/// The model of `algo` fine-tuned on the held-out paths.
+pub fn finetuned_model_file(algo: &str) -> String {
+    format!("{algo}-finetuned.onnx")
+}
+
+/// The individual model of `algo` trained on path `path`, under `per-path/`.
+pub fn per_path_model_file(algo: &str, path: usize) -> PathBuf {
+    Path::new("per-path").join(format!("{algo}-path-{path}.onnx"))
+}
+
+/// The training summary of `algo` (hyperparameters, checkpoints, similarity), JSON.
+pub fn training_summary_file(algo: &str) -> String {
+    format!("{algo}-train.json")
+}
+
+/// The per-episode training log of `algo`, CSV.
+pub fn training_log_file(algo: &str) -> String {
+    format!("{algo}-training.csv")
+}
+
+/// The artefact file `kind` is served from, in a preset's directory (none for the baselines).
+pub fn artefact_file(kind: PolicyKind) -> Option<String> {
+    Some(match kind {
+        PolicyKind::RemPlanner => RADIO_MAP_FILE.to_string(),
+        PolicyKind::Ddqn => global_model_file("ddqn"),
+        PolicyKind::Dqn => global_model_file("dqn"),
+        PolicyKind::DdqnFt => finetuned_model_file("ddqn"),
+        PolicyKind::DqnFt => finetuned_model_file("dqn"),
+        _ => return None,
+    })
+}
 
 /// The global DDQN shipped for `paper`.
 const PAPER_DDQN_GLOBAL: &[u8] = include_bytes!("../models/paper/ddqn-global.onnx");
@@ -15,5 +61,33 @@ pub fn embedded_ddqn(preset: Preset) -> Option<(&'static [u8], &'static str)> {
         Preset::Paper => Some((PAPER_DDQN_GLOBAL, "embedded models/paper/ddqn-global.onnx")),
         Preset::ThreeGppUmi => Some((UMI_DDQN_GLOBAL, "embedded models/3gpp-umi/ddqn-global.onnx")),
         _ => None,
+    }
+}
+
+/// The embedded model `kind` is served from under `preset`, if one is shipped in the binary
+/// (only the global DDQN is; the others are files under `models/`).
+pub fn embedded(kind: PolicyKind, preset: Preset) -> Option<(&'static [u8], &'static str)> {
+    match kind {
+        PolicyKind::Ddqn => embedded_ddqn(preset),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_learned_kind_has_an_artefact_and_no_baseline_has_one() {
+        for k in PolicyKind::ALL {
+            assert_eq!(artefact_file(k).is_some(), k.learned(), "{k}");
+        }
+    }
+
+    #[test]
+    fn only_the_ddqn_is_embedded_so_dqn_never_serves_ddqn_weights() {
+        assert!(embedded(PolicyKind::Ddqn, Preset::Paper).is_some());
+        assert!(embedded(PolicyKind::Dqn, Preset::Paper).is_none());
+        assert!(embedded(PolicyKind::DdqnFt, Preset::ThreeGppUmi).is_none());
     }
 }

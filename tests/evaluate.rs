@@ -4,6 +4,7 @@
 use std::process::Command;
 
 use uav_handover::eval::{self, EvalOptions, Report};
+use uav_handover::policy::PolicyKind;
 use uav_handover::scenario::{Preset, Scenario};
 
 fn bin() -> Command {
@@ -21,9 +22,7 @@ fn options(preset: Preset, paths: Vec<usize>, episodes: usize) -> EvalOptions {
         flight_seed: 0,
         paths,
         episodes,
-        policies: ["greedy", "a3", "mop", "planner", "oracle"]
-            .map(String::from)
-            .to_vec(),
+        policies: PolicyKind::baselines().collect(),
         sweep_threshold_db: vec![],
         sweep_margin_db: vec![],
         sweep_ttt_ms: vec![],
@@ -105,12 +104,12 @@ fn planner_equals_oracle_on_the_deterministic_paper_preset() {
     let planner = run
         .variants
         .iter()
-        .position(|v| v.policy == "planner")
+        .position(|v| v.policy == PolicyKind::Planner)
         .unwrap();
     let oracle = run
         .variants
         .iter()
-        .position(|v| v.policy == "oracle")
+        .position(|v| v.policy == PolicyKind::Oracle)
         .unwrap();
     for (task, k) in run.kpis.iter().enumerate() {
         assert_eq!(
@@ -147,7 +146,7 @@ fn oracle_is_the_lowest_cost_on_every_realisation_of_the_3gpp_world() {
     let oracle = run
         .variants
         .iter()
-        .position(|v| v.policy == "oracle")
+        .position(|v| v.policy == PolicyKind::Oracle)
         .unwrap();
     for k in &run.kpis {
         for (i, x) in k.iter().enumerate() {

@@ -7,12 +7,12 @@ use std::sync::Arc;
 use tokio_stream::wrappers::ReceiverStream;
 use tokio_util::sync::CancellationToken;
 use uav_handover::e2::{self, pb};
-use uav_handover::emulator::{
-    self, EmulatorOptions, EmulatorReport, Faults, NodeLayout, PlanFrame, Speed,
-};
+use uav_handover::emulator::{self, EmulatorOptions, EmulatorReport, Faults, NodeLayout, Speed};
 use uav_handover::policy::ddqn::QModel;
+use uav_handover::policy::{Artefacts, PolicyKind};
 use uav_handover::scenario::Scenario;
-use uav_handover::xapp::metrics::sample;
+use uav_handover::wire::plan::PlanFrame;
+use uav_handover::wire::prometheus::sample;
 use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
 
 struct Running {
@@ -103,39 +103,17 @@ async fn fly(o: EmulatorOptions) -> EmulatorReport {
     .unwrap()
 }
 
-/// The offline evaluator's handovers for UAV 0 of `o` under greedy.
-fn offline_greedy_handovers(o: &EmulatorOptions) -> u32 {
-    let params = Scenario::default_scenario().handover_params();
-    let mut p = uav_handover::policy::build("greedy", &params).unwrap();
-    offline_handovers(o, p.as_mut())
-}
-
-/// The offline evaluator's handovers for UAV 0 of `o` under `p`.
-fn offline_handovers(o: &EmulatorOptions, p: &mut dyn uav_handover::policy::Policy) -> u32 {
-    use uav_handover::radio::Channel;
-    use uav_handover::sim::{episode, prepared::PreparedPath};
-    let s = Scenario::default_scenario();
-    let params = s.handover_params();
-    let ch = Channel::new(&s, o.world_seed);
-    let plans = uav_handover::flight::generator::generate(&s, 0);
-    let mut pp = PreparedPath::new(&ch, &plans[o.paths[0]], params.step_s);
-    let m = o.max_steps.unwrap();
-    // The flight stops after `m` steps; the xApp was sent the whole plan, and so is the policy.
-    let ctx = pp.context(s.cells.len(), &params, None);
-    pp.world = pp.world.truncated(m);
-    pp.positions = pp.positions[..m.min(pp.positions.len())].into();
-    let real = pp.realise(&ch, o.seed, o.episode, 0);
-    episode::run(p, &ctx, &real.true_sinr_db, &real.reported_sinr_db, false)
-        .unwrap()
-        .kpis
-        .handovers
+/// The offline evaluator's handovers for UAV 0 of `o` under `kind` (the library's offline twin
+/// of the emulator's fleet: the same assignment, realisation and truncation).
+fn offline_handovers(o: &EmulatorOptions, kind: PolicyKind, artefacts: &Artefacts) -> u32 {
+    emulator::offline_kpis(&Scenario::default_scenario(), o, kind, artefacts).unwrap()[0].handovers
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn closed_loop_handovers_equal_metrics_and_the_offline_episode() {
     let x = start("greedy").await;
     let o = options(&x, vec![4], 1500);
-    let expected = offline_greedy_handovers(&o);
+    let expected = offline_handovers(&o, PolicyKind::Greedy, &Artefacts::none());
     let r = fly(o).await;
     assert!(
         r.handovers_applied > 0,
@@ -204,18 +182,17 @@ fn predicted_rule_model(s: &Scenario) -> Vec<u8> {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_model_reading_the_predicted_observation_matches_the_offline_episode_in_the_loop() {
-    use uav_handover::policy::a3::A3;
-    use uav_handover::policy::ddqn::QPolicy;
     let s = Scenario::default_scenario();
     let bytes = predicted_rule_model(&s);
     let model = QModel::from_bytes(&bytes, &s, "predicted-rule").unwrap();
     let offline_model = Arc::new(QModel::from_bytes(&bytes, &s, "predicted-rule").unwrap());
     let x = start_with("ddqn", Some(model)).await;
     let o = options(&x, vec![4], 1500);
-    let p = s.handover_params();
-    let a3 = A3::new(p.a3_offset_db, p.margin_db, p.timer_steps(p.ttt_s));
-    let mut q = QPolicy::new("ddqn", &offline_model, a3).unwrap();
-    let expected = offline_handovers(&o, &mut q);
+    let expected = offline_handovers(
+        &o,
+        PolicyKind::Ddqn,
+        &Artefacts::with_model(PolicyKind::Ddqn, offline_model),
+    );
     let r = fly(o).await;
     assert!(expected > 0, "the predicted rule hands over on path 4");
     assert!(r.ground_truth_match);

@@ -12,7 +12,7 @@ use serde_json::json;
 use uav_handover::policy::observation::N_ACTIONS;
 use uav_handover::rng::{Purpose, stream};
 
-use crate::{ScenarioArgs, load_model, write_file};
+use super::common::{ScenarioArgs, load_model, write_file};
 
 /// Flags of `inspect`.
 #[derive(Args, Debug)]

@@ -1,5 +1,10 @@
-//! Subcommands of the binary that grew past a few lines.
+//! The subcommands, one file each, and what they share ([`common`]).
 
+pub mod common;
+pub mod demo;
+pub mod emulate;
+pub mod evaluate;
 pub mod inspect;
+pub mod paths;
+pub mod serve;
 pub mod train;
-pub mod xapp;

@@ -13,10 +13,10 @@ use uav_handover::learn::onnx;
 use uav_handover::learn::pipeline::{self, TrainOptions, TrainOutput};
 use uav_handover::learn::qnet::QNet;
 use uav_handover::learn::trainer::{Algo, EpisodeLog, Hyper};
-use uav_handover::plot;
 use uav_handover::policy::observation::Layout;
+use uav_handover::{models, plot};
 
-use crate::{ScenarioArgs, parse_paths, progress_bar, write_file};
+use super::common::{ScenarioArgs, parse_paths, progress_bar, write_file};
 
 /// Flags of `train`.
 #[derive(Args, Debug)]
@@ -184,7 +184,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
     };
     let map = pipeline::build_radio_map(&base, a.map_flights);
     write_file(
-        &dir.join("radio_map.json"),
+        &dir.join(models::RADIO_MAP_FILE),
         serde_json::to_string(&map)?.as_bytes(),
     )?;
     tracing::info!(
@@ -239,16 +239,20 @@ pub fn run(a: TrainArgs) -> Result<()> {
         save(
             &out.global,
             "global",
-            dir.join(format!("{name}-global.onnx")),
+            dir.join(models::global_model_file(name)),
         )?;
         if let Some((ft, _)) = &out.finetuned {
-            save(ft, "finetuned", dir.join(format!("{name}-finetuned.onnx")))?;
+            save(
+                ft,
+                "finetuned",
+                dir.join(models::finetuned_model_file(name)),
+            )?;
         }
         for (p, net, _) in &out.individual {
             save(
                 net,
                 &format!("path-{p}"),
-                dir.join("per-path").join(format!("{name}-path-{p}.onnx")),
+                dir.join(models::per_path_model_file(name, *p)),
             )?;
         }
         let mut csv =
@@ -268,7 +272,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
                 l.path, l.episode, l.reward, l.handovers, l.outage_pct, l.epsilon, l.td_loss
             ));
         }
-        write_file(&dir.join(format!("{name}-training.csv")), csv.as_bytes())?;
+        write_file(&dir.join(models::training_log_file(name)), csv.as_bytes())?;
         let summary = json!({
             "algo": name,
             "preset": scenario.radio.preset.as_str(),
@@ -293,7 +297,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             "git_commit": commit,
         });
         write_file(
-            &dir.join(format!("{name}-train.json")),
+            &dir.join(models::training_summary_file(name)),
             serde_json::to_string_pretty(&summary)?.as_bytes(),
         )?;
         results.push((algo, out));

@@ -169,9 +169,12 @@ pub fn cell_cgi(index: usize) -> Cgi {
     }
 }
 
-/// The scenario cell index of `cgi`, if it is one of the first `n_cells`.
+/// The scenario cell index of `cgi`, if it is one of the first `n_cells`: the inverse of
+/// [`cell_cgi`], read off the gNB id (no table to keep in step).
 pub fn cell_index(cgi: Cgi, n_cells: usize) -> Option<usize> {
-    (0..n_cells).find(|&i| cell_cgi(i) == cgi)
+    let gnb_id = cgi.nci >> (NCI_BITS - GNB_ID_BITS);
+    let index = usize::try_from(gnb_id.checked_sub(1)?).ok()?;
+    (index < n_cells && cell_cgi(index) == cgi).then_some(index)
 }
 
 /// A cause (E2AP section 9.2.1).
@@ -215,6 +218,28 @@ mod tests {
             assert_eq!(c.gnb_id() as usize, i + 1);
         }
         assert_eq!(cell_cgi(0).to_string(), "001-01-0x000004001");
+        // Outside the network, another PLMN, another cell of the gNB: not a scenario cell.
+        assert_eq!(cell_index(cell_cgi(5), 5), None);
+        let other_plmn = Cgi {
+            plmn: [0x21, 0xf3, 0x54],
+            ..cell_cgi(1)
+        };
+        assert_eq!(cell_index(other_plmn, 5), None);
+        let other_cell = Cgi {
+            nci: cell_cgi(1).nci + 1,
+            ..cell_cgi(1)
+        };
+        assert_eq!(cell_index(other_cell, 5), None);
+        assert_eq!(
+            cell_index(
+                Cgi {
+                    nci: 0,
+                    ..cell_cgi(0)
+                },
+                5
+            ),
+            None
+        );
     }
 
     #[test]

@@ -56,7 +56,7 @@ fn main_columns(run: &EvalRun) -> Vec<(String, Vec<f64>)> {
         .filter(|(_, v)| v.group == Group::Main)
         .map(|(i, v)| {
             (
-                v.policy.clone(),
+                v.policy.to_string(),
                 run.kpis.iter().map(|k| k[i].handovers as f64).collect(),
             )
         })

@@ -157,11 +157,9 @@ impl Report {
         for (vi, v) in run.variants.iter().enumerate() {
             match &v.group {
                 Group::Main => {
-                    let deployable = crate::policy::build(&v.policy, &v.params)
-                        .map(|p| !p.needs_future())
-                        .unwrap_or(true);
+                    let deployable = v.policy.deployable();
                     results.push(ResultRow {
-                        policy: v.policy.clone(),
+                        policy: v.policy.to_string(),
                         deployable,
                         stats: PolicyStats::of(&column(vi, None)),
                         ho_reduction_vs_greedy_pct: None,
@@ -169,7 +167,7 @@ impl Report {
                     for &p in &o.paths {
                         per_path.push(PathRow {
                             path: p,
-                            policy: v.policy.clone(),
+                            policy: v.policy.to_string(),
                             stats: PolicyStats::of(&column(vi, Some(p))),
                         });
                     }
@@ -178,7 +176,7 @@ impl Report {
                     let s = PolicyStats::of(&column(vi, None));
                     sweep.push(SweepRow {
                         sinr_threshold_db: *th,
-                        policy: v.policy.clone(),
+                        policy: v.policy.to_string(),
                         handovers: s.handovers,
                         outage_pct: s.outage_pct,
                         cost: s.cost,
@@ -187,7 +185,7 @@ impl Report {
                 Group::Frontier(param, value) => {
                     let s = PolicyStats::of(&column(vi, None));
                     frontier.push(FrontierRow {
-                        policy: v.policy.clone(),
+                        policy: v.policy.to_string(),
                         param: param.to_string(),
                         value: *value,
                         handovers: s.handovers,

@@ -15,49 +15,10 @@ use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
 
 use crate::flight::{self, FlightPlan};
-use crate::policy::a3::A3;
-use crate::policy::ddqn::{QModel, QPolicy};
-use crate::policy::rem_planner::{RadioMap, RemPlanner};
-use crate::policy::{self, CellId, Policy};
+use crate::policy::{self, Artefacts, CellId, PolicyKind};
 use crate::radio::{Channel, Position, Series};
 use crate::scenario::{HandoverParams, Scenario};
 use crate::sim::{self, Kpis, PreparedPath};
-
-/// Learned artefacts the learned policies need.
-#[derive(Debug, Clone, Default)]
-pub struct Learned {
-    /// ONNX models by policy name (`ddqn`, `dqn`, `ddqn-ft`, `dqn-ft`).
-    pub models: Vec<(String, Arc<QModel>)>,
-    /// The radio map of `rem-planner`.
-    pub radio_map: Option<Arc<RadioMap>>,
-}
-
-impl Learned {
-    /// Builds the policy `name`: a baseline by name, or a learned one from its artefact.
-    pub fn build(&self, name: &str, params: &HandoverParams) -> Result<Box<dyn Policy>> {
-        let Some(learned) = policy::learned_name(name) else {
-            return Ok(policy::build(name, params)?);
-        };
-        if learned == "rem-planner" {
-            let map = self.radio_map.as_ref().with_context(
-                || "rem-planner needs a radio map (--radio-map, written by `uav-handover train`)",
-            )?;
-            return Ok(Box::new(RemPlanner::new(map.clone())));
-        }
-        let model = self
-            .models
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, m)| m)
-            .with_context(|| format!("policy {name} needs a model (--model {name}=FILE)"))?;
-        let a3 = A3::new(
-            params.a3_offset_db,
-            params.margin_db,
-            params.timer_steps(params.ttt_s),
-        );
-        Ok(Box::new(QPolicy::new(learned, model, a3)?))
-    }
-}
 
 /// What to evaluate.
 #[derive(Debug, Clone)]
@@ -76,8 +37,8 @@ pub struct EvalOptions {
     pub paths: Vec<usize>,
     /// Episodes per path and world.
     pub episodes: usize,
-    /// Policies of the main table, by name.
-    pub policies: Vec<String>,
+    /// Policies of the main table.
+    pub policies: Vec<PolicyKind>,
     /// SINR thresholds to sweep (outage vs threshold), dB.
     pub sweep_threshold_db: Vec<f64>,
     /// Greedy margins to sweep (frontier), dB.
@@ -87,7 +48,7 @@ pub struct EvalOptions {
     /// Path whose first episode in the first world is recorded for plots.
     pub plot_path: Option<usize>,
     /// Models and radio map of the learned policies.
-    pub learned: Learned,
+    pub learned: Artefacts,
 }
 
 /// Which part of the report a variant feeds.
@@ -104,8 +65,8 @@ pub enum Group {
 /// One policy variant run on every realisation.
 #[derive(Debug, Clone)]
 pub struct Variant {
-    /// Policy name.
-    pub policy: String,
+    /// The policy.
+    pub policy: PolicyKind,
     /// Its parameters.
     pub params: HandoverParams,
     /// Where its numbers go.
@@ -148,20 +109,20 @@ pub struct EvalRun {
 pub fn variants(o: &EvalOptions) -> Result<Vec<Variant>> {
     let base = o.scenario.handover_params();
     let mut out = Vec::new();
-    for p in &o.policies {
-        o.learned.build(p, &base)?;
+    for &p in &o.policies {
+        policy::build(p, &base, &o.learned)?;
         out.push(Variant {
-            policy: p.clone(),
+            policy: p,
             params: base.clone(),
             group: Group::Main,
         });
     }
     for &th in &o.sweep_threshold_db {
-        for p in &o.policies {
+        for &p in &o.policies {
             let mut params = base.clone();
             params.sinr_threshold_db = th;
             out.push(Variant {
-                policy: p.clone(),
+                policy: p,
                 params,
                 group: Group::Threshold(th),
             });
@@ -171,7 +132,7 @@ pub fn variants(o: &EvalOptions) -> Result<Vec<Variant>> {
         let mut params = base.clone();
         params.margin_db = m;
         out.push(Variant {
-            policy: "greedy".into(),
+            policy: PolicyKind::Greedy,
             params,
             group: Group::Frontier("margin_db", m),
         });
@@ -180,7 +141,7 @@ pub fn variants(o: &EvalOptions) -> Result<Vec<Variant>> {
         let mut params = base.clone();
         params.ttt_s = ms / 1000.0;
         out.push(Variant {
-            policy: "a3".into(),
+            policy: PolicyKind::A3,
             params,
             group: Group::Frontier("ttt_ms", ms),
         });
@@ -234,7 +195,7 @@ pub fn run(options: &EvalOptions, progress: &(dyn Fn(u64) + Sync)) -> Result<Eva
             let mut kpis = Vec::with_capacity(variants.len());
             let mut serving = Vec::new();
             for v in &variants {
-                let mut pol = o.learned.build(&v.policy, &v.params)?;
+                let mut pol = policy::build(v.policy, &v.params, &o.learned)?;
                 let future = pol.needs_future().then(|| truth.clone());
                 let ctx = prep.context(channels[w].n_cells(), &v.params, future);
                 let rec = record && v.group == Group::Main;
@@ -243,7 +204,7 @@ pub fn run(options: &EvalOptions, progress: &(dyn Fn(u64) + Sync)) -> Result<Eva
                         format!("path {path_id}, episode {episode}, policy {}", v.policy)
                     })?;
                 if let Some(s) = out.serving {
-                    serving.push((v.policy.clone(), s));
+                    serving.push((v.policy.to_string(), s));
                 }
                 kpis.push(out.kpis);
             }

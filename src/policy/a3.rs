@@ -36,6 +36,12 @@ impl A3 {
             timer: None,
         }
     }
+
+    /// A3 as the scenario configures it: `a3-Offset`, the margin as hysteresis, and the
+    /// time-to-trigger rounded up to whole steps.
+    pub fn from_params(p: &crate::scenario::HandoverParams) -> Self {
+        A3::new(p.a3_offset_db, p.margin_db, p.timer_steps(p.ttt_s))
+    }
 }
 
 impl Policy for A3 {

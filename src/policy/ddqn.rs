@@ -13,8 +13,8 @@ use tract_onnx::pb;
 use tract_onnx::prelude::*;
 
 use super::a3::A3;
-use super::observation::{self, Lookahead, N_ACTIONS, Normalisation};
-use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext};
+use super::observation::{self, Lookahead, N_ACTIONS, Normalisation, Observation};
+use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, Proposal, StepContext};
 use crate::scenario::Scenario;
 
 /// Metadata key of the network hash.
@@ -192,34 +192,130 @@ impl QSession {
     }
 }
 
+/// Many learned decisions, one tract call: observations are pushed with the decision to take
+/// if inference fails (the caller's fallback), then [`QBatch::decide`] runs the model once over
+/// all of them. [`QPolicy::decide`] is a batch of one; the xApp fills one per indication.
+#[derive(Debug)]
+pub struct QBatch {
+    session: QSession,
+    features: Vec<f32>,
+    queued: Vec<(Observation, Decision)>,
+    q: Vec<f32>,
+}
+
+impl QBatch {
+    /// An empty batch over its own tract state of `model`.
+    pub fn new(model: &Arc<QModel>) -> Result<Self, ModelError> {
+        Ok(QBatch {
+            session: model.session()?,
+            features: Vec::new(),
+            queued: Vec::new(),
+            q: Vec::with_capacity(N_ACTIONS),
+        })
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Arc<QModel> {
+        self.session.model()
+    }
+
+    /// Queues `obs`, with `fallback` as its decision should inference fail.
+    pub fn push(&mut self, obs: Observation, fallback: Decision) {
+        self.features.extend_from_slice(obs.state());
+        self.queued.push((obs, fallback));
+    }
+
+    /// Observations queued.
+    pub fn len(&self) -> usize {
+        self.queued.len()
+    }
+
+    /// Whether nothing is queued.
+    pub fn is_empty(&self) -> bool {
+        self.queued.is_empty()
+    }
+
+    /// Decides every queued observation, in order, into `out` (cleared first), with one model
+    /// call, and empties the batch. On an inference error every decision is its fallback and
+    /// the error is returned beside them.
+    pub fn decide(&mut self, out: &mut Vec<Decision>) -> Result<(), ModelError> {
+        out.clear();
+        if self.queued.is_empty() {
+            return Ok(());
+        }
+        let result = self
+            .session
+            .q_values(&self.features, self.queued.len(), &mut self.q);
+        out.extend(
+            self.queued
+                .iter()
+                .enumerate()
+                .map(|(j, (obs, fallback))| match &result {
+                    Ok(()) => observation::decision(
+                        observation::argmax(&self.q[j * N_ACTIONS..(j + 1) * N_ACTIONS]),
+                        obs,
+                    ),
+                    Err(_) => *fallback,
+                }),
+        );
+        self.features.clear();
+        self.queued.clear();
+        result
+    }
+}
+
 /// A learned policy: greedy in the model's Q-values, with A3 as the fallback when inference
-/// fails (counted in [`QPolicy::fallbacks`]).
+/// fails (counted in [`QPolicy::fallbacks`]). Its per-flight state is the look-ahead along the
+/// plan and the fallback's timer; its tract state is made on the first [`Policy::decide`], so
+/// a caller that only batches ([`Policy::propose`], the xApp) holds none per UAV.
 #[derive(Debug)]
 pub struct QPolicy {
     name: &'static str,
-    session: QSession,
+    model: Arc<QModel>,
+    batch: Option<QBatch>,
     fallback: A3,
     fallbacks: u64,
-    q: Vec<f32>,
+    decided: Vec<Decision>,
     ahead: Option<Lookahead>,
 }
 
 impl QPolicy {
     /// A policy named `name` (`ddqn`, `dqn`, ...) over `model`, with A3 as fallback.
-    pub fn new(name: &'static str, model: &Arc<QModel>, fallback: A3) -> Result<Self, ModelError> {
-        Ok(QPolicy {
+    pub fn new(name: &'static str, model: &Arc<QModel>, fallback: A3) -> Self {
+        QPolicy {
             name,
-            session: model.session()?,
+            model: model.clone(),
+            batch: None,
             fallback,
             fallbacks: 0,
-            q: Vec::with_capacity(N_ACTIONS),
+            decided: Vec::with_capacity(1),
             ahead: None,
-        })
+        }
     }
 
     /// Decisions that fell back to A3 so far.
     pub fn fallbacks(&self) -> u64 {
         self.fallbacks
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Arc<QModel> {
+        &self.model
+    }
+
+    fn observe(&self, m: &Measurement<'_>, ctx: &StepContext) -> Observation {
+        observation::observe(m, ctx, self.model.normalisation(), self.ahead.as_ref())
+    }
+
+    /// One decision through a batch of one.
+    fn infer(&mut self, obs: Observation, fallback: Decision) -> Result<Decision, ModelError> {
+        if self.batch.is_none() {
+            self.batch = Some(QBatch::new(&self.model)?);
+        }
+        let batch = self.batch.as_mut().expect("made above");
+        batch.push(obs, fallback);
+        batch.decide(&mut self.decided)?;
+        Ok(self.decided.first().copied().unwrap_or(fallback))
     }
 }
 
@@ -228,14 +324,10 @@ impl Policy for QPolicy {
         self.name
     }
     fn needs_prediction(&self) -> bool {
-        self.session
-            .model()
-            .normalisation()
-            .layout
-            .needs_prediction()
+        self.model.normalisation().layout.needs_prediction()
     }
     fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError> {
-        let norm = self.session.model().normalisation();
+        let norm = self.model.normalisation();
         let n = norm.n_cells;
         if n != ctx.n_cells {
             return Err(PolicyError::BadContext {
@@ -264,14 +356,9 @@ impl Policy for QPolicy {
     }
     fn decide(&mut self, m: &Measurement<'_>, ctx: &StepContext) -> Decision {
         let fallback = self.fallback.decide(m, ctx);
-        let obs = observation::observe(
-            m,
-            ctx,
-            self.session.model().normalisation(),
-            self.ahead.as_ref(),
-        );
-        match self.session.q_values(obs.state(), 1, &mut self.q) {
-            Ok(()) => observation::decision(observation::argmax(&self.q), &obs),
+        let obs = self.observe(m, ctx);
+        match self.infer(obs, fallback) {
+            Ok(d) => d,
             Err(e) => {
                 if self.fallbacks == 0 {
                     tracing::warn!("{}: inference failed, falling back to a3: {e}", self.name);
@@ -280,5 +367,10 @@ impl Policy for QPolicy {
                 fallback
             }
         }
+    }
+    /// The observation, for the caller's batch; the caller brings the fallback (the xApp runs
+    /// A3 on every report of every UAV, planned or not).
+    fn propose(&mut self, m: &Measurement<'_>, ctx: &StepContext) -> Proposal {
+        Proposal::Infer(self.observe(m, ctx))
     }
 }

@@ -1,4 +1,7 @@
-//! Handover policies behind one trait, used unchanged by the evaluator and (later) the xApp.
+//! Handover policies behind one trait, used unchanged by the evaluator, the demo and the xApp.
+//!
+//! Where to add a policy: its own file here, and one row in [`registry`] (its [`PolicyKind`],
+//! its name, what it needs, and its line in [`registry::build`]). Nothing else names policies.
 //!
 //! - [`greedy`]: hand over as soon as a neighbour beats the serving cell by the margin (paper).
 //! - [`a3`]: TS 38.331 event A3 with hysteresis, offset and time-to-trigger (paper: 3 dB, 2 s).
@@ -24,7 +27,10 @@ pub mod mop;
 pub mod observation;
 pub mod oracle;
 pub mod planner;
+pub mod registry;
 pub mod rem_planner;
+
+pub use registry::{Artefacts, PolicyKind, build, build_named};
 
 /// A cell, by its index in the scenario's cell list.
 pub type CellId = usize;
@@ -82,9 +88,8 @@ pub struct StepContext {
 pub enum PolicyError {
     /// No policy by that name.
     #[error(
-        "unknown policy `{0}`: expected one of {names}, {learned}",
-        names = NAMES.join(", "),
-        learned = LEARNED.join(", ")
+        "unknown policy `{0}`: expected one of {names}",
+        names = PolicyKind::all_names()
     )]
     Unknown(String),
     /// The policy needs the realised future, which this context does not give.
@@ -104,7 +109,7 @@ pub enum PolicyError {
 
 /// A handover scheme.
 pub trait Policy: Send {
-    /// The policy's name, as in [`NAMES`].
+    /// The policy's name, as [`PolicyKind::as_str`] spells it.
     fn name(&self) -> &'static str;
     /// Whether the policy needs the realised future (only the oracle). Such a policy is an
     /// offline bound; the xApp refuses it.
@@ -120,42 +125,21 @@ pub trait Policy: Send {
     fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError>;
     /// Decides, from the report of step `m.step`, what happens from the next step.
     fn decide(&mut self, m: &Measurement<'_>, ctx: &StepContext) -> Decision;
+    /// The batched form of [`Policy::decide`], for a caller deciding many UEs at once (the
+    /// xApp, one indication at a time): a rule decides at once; a learned policy returns its
+    /// observation, for one model call over the batch ([`ddqn::QBatch`]). The default decides.
+    fn propose(&mut self, m: &Measurement<'_>, ctx: &StepContext) -> Proposal {
+        Proposal::Decided(self.decide(m, ctx))
+    }
 }
 
-/// The names [`build`] knows, in the evaluator's default order.
-pub const NAMES: [&str; 5] = ["greedy", "a3", "mop", "planner", "oracle"];
-
-/// Policies that need a learned artefact: the radio map (`rem-planner`) or an ONNX model
-/// (global DDQN and DQN, and the models fine-tuned on the held-out paths).
-pub const LEARNED: [&str; 5] = ["rem-planner", "ddqn", "dqn", "ddqn-ft", "dqn-ft"];
-
-/// The `&'static` name of a learned policy, if `name` is one.
-pub fn learned_name(name: &str) -> Option<&'static str> {
-    LEARNED.iter().copied().find(|n| *n == name)
-}
-
-/// Builds the policy called `name` with `params`.
-pub fn build(name: &str, params: &HandoverParams) -> Result<Box<dyn Policy>, PolicyError> {
-    Ok(match name {
-        "greedy" => Box::new(greedy::Greedy::new(params.margin_db)),
-        "a3" => Box::new(a3::A3::new(
-            params.a3_offset_db,
-            params.margin_db,
-            params.timer_steps(params.ttt_s),
-        )),
-        "mop" => Box::new(mop::Mop::new()),
-        "planner" => Box::new(planner::Planner::new()),
-        "oracle" => Box::new(oracle::Oracle::new()),
-        other => {
-            return Err(match learned_name(other) {
-                Some(n) => PolicyError::BadContext {
-                    policy: n,
-                    message: "needs a learned model or radio map (see `uav-handover train`)".into(),
-                },
-                None => PolicyError::Unknown(other.to_string()),
-            });
-        }
-    })
+/// What [`Policy::propose`] made of one report.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Proposal {
+    /// Decided already.
+    Decided(Decision),
+    /// To be decided by the model from this observation, in a batch ([`ddqn::QBatch`]).
+    Infer(observation::Observation),
 }
 
 /// The strongest cell other than `serving` in `sinr_db`, if any (ties: lowest index).

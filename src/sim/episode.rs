@@ -122,7 +122,7 @@ pub fn run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::policy::{self, NAMES, testutil};
+    use crate::policy::{self, PolicyKind, testutil};
     use proptest::prelude::*;
     use std::sync::Arc;
 
@@ -155,12 +155,12 @@ mod tests {
         fn oracle_cost_is_never_above_any_other_policy(seed in 0u64..10_000, cells in 2usize..6) {
             let (truth, rep) = random_trace(seed, 400, cells);
             let ctx = ctx_for(&truth, &rep);
-            let mut oracle = policy::build("oracle", &ctx.params).unwrap();
+            let mut oracle = policy::build_named("oracle", &ctx.params).unwrap();
             let best = run(oracle.as_mut(), &ctx, &truth, &rep, false).unwrap().kpis.cost;
-            for name in NAMES {
-                let mut p = policy::build(name, &ctx.params).unwrap();
+            for kind in PolicyKind::baselines() {
+                let mut p = policy::build(kind, &ctx.params, &policy::Artefacts::none()).unwrap();
                 let c = run(p.as_mut(), &ctx, &truth, &rep, false).unwrap().kpis.cost;
-                prop_assert!(best <= c + 1e-9, "oracle {best} > {name} {c}");
+                prop_assert!(best <= c + 1e-9, "oracle {best} > {kind} {c}");
             }
         }
 
@@ -168,9 +168,9 @@ mod tests {
         fn no_policy_ever_hands_over_to_its_serving_cell(seed in 0u64..10_000, cells in 2usize..6) {
             let (truth, rep) = random_trace(seed, 300, cells);
             let ctx = ctx_for(&truth, &rep);
-            for name in NAMES {
-                let mut p = policy::build(name, &ctx.params).unwrap();
-                prop_assert!(run(p.as_mut(), &ctx, &truth, &rep, false).is_ok(), "{name}");
+            for kind in PolicyKind::baselines() {
+                let mut p = policy::build(kind, &ctx.params, &policy::Artefacts::none()).unwrap();
+                prop_assert!(run(p.as_mut(), &ctx, &truth, &rep, false).is_ok(), "{kind}");
             }
         }
     }
@@ -180,7 +180,7 @@ mod tests {
         let (truth, rep) = random_trace(1, 50, 3);
         let mut ctx = ctx_for(&truth, &rep);
         ctx.realised_sinr_db = None;
-        let mut o = policy::build("oracle", &ctx.params).unwrap();
+        let mut o = policy::build_named("oracle", &ctx.params).unwrap();
         assert!(matches!(
             run(o.as_mut(), &ctx, &truth, &rep, false),
             Err(SimError::Policy(PolicyError::NeedsFuture(_)))
@@ -194,7 +194,7 @@ mod tests {
         let s0 = initial_cell(&rep);
         let p = &ctx.params;
         let dp = policy::dp::CostToGo::solve(&truth, p.sinr_threshold_db, p.alpha, p.beta);
-        let mut o = policy::build("oracle", p).unwrap();
+        let mut o = policy::build_named("oracle", p).unwrap();
         let k = run(o.as_mut(), &ctx, &truth, &rep, false).unwrap().kpis;
         assert_eq!(k.cost, dp.cost_from(0, s0));
     }

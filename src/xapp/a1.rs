@@ -20,13 +20,11 @@ use axum::extract::{DefaultBodyLimit, Path, State};
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
-use serde::Deserialize;
 use serde_json::json;
 
-use crate::flight::geo::LocalFrame;
-use crate::radio::Position;
-use crate::xapp::control::Shared;
-use crate::xapp::sessions::{PlanFieldError, Telemetry, parse_plans};
+use crate::wire::plan::{PlanFieldError, parse_plans};
+use crate::wire::telemetry::parse_telemetry;
+use crate::xapp::state::Shared;
 
 /// The HTTP side's state.
 #[derive(Debug, Clone)]
@@ -108,72 +106,16 @@ async fn post_results(
     Ok(StatusCode::NO_CONTENT)
 }
 
-/// A telemetry report: where a UAV is, overriding its plan while fresh.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct TelemetryMessage {
-    ue_id: String,
-    time: String,
-    #[serde(default)]
-    lat: Option<f64>,
-    #[serde(default)]
-    lng: Option<f64>,
-    #[serde(default)]
-    alt_m: Option<f64>,
-    #[serde(default)]
-    x: Option<f64>,
-    #[serde(default)]
-    y: Option<f64>,
-    #[serde(default)]
-    z: Option<f64>,
-}
-
 async fn post_telemetry(
     State(st): State<AppState>,
     Path(_job): Path<String>,
     body: Bytes,
 ) -> Result<StatusCode, ApiError> {
-    let bad = |field: &str, message: String| {
-        ApiError::BadField(PlanFieldError {
-            field: field.into(),
-            message,
-        })
-    };
-    let de = &mut serde_json::Deserializer::from_slice(&body);
-    let t: TelemetryMessage = serde_path_to_error::deserialize(de).map_err(|e| {
-        let p = e.path().to_string();
-        bad(if p == "." { "$" } else { &p }, e.into_inner().to_string())
-    })?;
-    let unix_ns =
-        time::OffsetDateTime::parse(&t.time, &time::format_description::well_known::Rfc3339)
-            .map_err(|e| {
-                bad(
-                    "time",
-                    format!("`{}` is not an RFC 3339 time ({e})", t.time),
-                )
-            })?
-            .unix_timestamp_nanos();
-    let s = &st.shared.scenario;
-    let position = match (t.lat, t.lng, t.alt_m, t.x, t.y, t.z) {
-        (Some(lat), Some(lng), Some(alt), None, None, None) => {
-            LocalFrame::new(s.area.origin_lat_deg, s.area.origin_lon_deg).to_local(lat, lng, alt)
-        }
-        (None, None, None, Some(x), Some(y), Some(z)) => Position::new(x, y, z),
-        _ => return Err(bad("$", "give lat, lng and alt_m, or x, y and z".into())),
-    };
-    if ![position.x, position.y, position.z]
-        .iter()
-        .all(|v| v.is_finite())
-    {
-        return Err(bad("$", "coordinates must be finite numbers".into()));
-    }
-    if st
-        .shared
-        .store_telemetry(&t.ue_id, Telemetry { position, unix_ns })
-    {
+    let (ue, fix) = parse_telemetry(&body, &st.shared.scenario).map_err(ApiError::BadField)?;
+    if st.shared.store_telemetry(&ue, fix) {
         Ok(StatusCode::NO_CONTENT)
     } else {
-        Err(ApiError::UnknownUe(t.ue_id))
+        Err(ApiError::UnknownUe(ue))
     }
 }
 
@@ -228,8 +170,8 @@ async fn get_config(State(st): State<AppState>) -> impl IntoResponse {
     let sh = &st.shared;
     axum::Json(json!({
         "xapp": sh.config,
-        "policy": sh.policy,
-        "model": sh.model.as_ref().map(|m| json!({"label": m.label(), "algo": m.algo()})),
+        "policy": sh.policy.as_str(),
+        "model": sh.model().map(|m| json!({"label": m.label(), "algo": m.algo()})),
         "scenario": {
             "preset": sh.scenario.radio.preset,
             "network_hash": sh.scenario.network_hash(),

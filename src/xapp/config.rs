@@ -10,10 +10,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use crate::policy::PolicyKind;
 use crate::scenario::Preset;
-
-/// The policies the xApp can run (the oracle needs the future and is refused).
-pub const POLICIES: [&str; 6] = ["ddqn", "dqn", "a3", "greedy", "mop", "planner"];
 
 /// What to do with reports of UEs that have no flight plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -123,14 +121,22 @@ impl XappConfig {
         Ok(c)
     }
 
+    /// The configured policy, if it is one the xApp runs.
+    pub fn policy_kind(&self) -> Option<PolicyKind> {
+        self.policy
+            .parse::<PolicyKind>()
+            .ok()
+            .filter(|k| k.online())
+    }
+
     /// Every problem with the values, each naming its key; empty when usable.
     pub fn validate(&self) -> Vec<String> {
         let mut p = Vec::new();
-        if !POLICIES.contains(&self.policy.as_str()) {
+        if self.policy_kind().is_none() {
             p.push(format!(
                 "policy: `{}` is not one of {} (the oracle needs the future and cannot run online)",
                 self.policy,
-                POLICIES.join(", ")
+                PolicyKind::online_names().join(", ")
             ));
         }
         for (k, v) in [

@@ -5,366 +5,47 @@
 //! Per UE report: the serving cell must be one the reporting node serves; the session is the
 //! UE's (a UE without a flight plan is unknown and skipped, or handled by A3 per
 //! `unplanned_ues`); the step index and position come from the plan at the report's collection
-//! time (fresh telemetry overrides the position); the policy decides. All learned decisions of
-//! one indication go through one batched tract call. A handover is commanded only to a cell the
-//! serving node declared (served or neighbour), only when no command is in flight for the UE,
-//! and never to the serving cell; the session's serving cell changes on acknowledgement (or when
-//! a report from the target shows it done first).
+//! time (fresh telemetry overrides the position); the policy decides through the
+//! [`crate::policy::Policy`] trait, and every learned decision of one indication goes through
+//! one batched tract call ([`QBatch`]). A handover is commanded only to a cell the serving node
+//! declared (served or neighbour), only when no command is in flight for the UE, and never to
+//! the serving cell; the session's serving cell changes on acknowledgement (or when a report
+//! from the target shows it done first).
 
-use std::collections::HashMap;
-use std::sync::atomic::{AtomicU32, Ordering};
-use std::sync::{Arc, Mutex, MutexGuard};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::e2::{self, Cgi, pb};
-use crate::policy::ddqn::{QModel, QSession};
-use crate::policy::observation::{self, Lookahead, N_ACTIONS, Observation};
-use crate::policy::{self, CellId, Decision, Measurement, Policy, StepContext, a3::A3};
-use crate::radio::{Channel, Position};
-use crate::scenario::{HandoverParams, Scenario};
-use crate::xapp::config::{UnplannedUes, XappConfig};
+use crate::policy::ddqn::QBatch;
+use crate::policy::{CellId, Decision, Measurement, Policy, Proposal, StepContext};
+use crate::xapp::config::UnplannedUes;
+use crate::xapp::error::XappError;
 use crate::xapp::metrics::Metrics;
-use crate::xapp::sessions::{Pending, PlanRecord, Telemetry, UavSession, plan_context};
+use crate::xapp::sessions::Pending;
+use crate::xapp::state::Shared;
 
 /// SINR given to a cell a report does not measure, dB: below anything real, so no policy picks
 /// it and the observation clamps it to its floor.
 pub const NOT_MEASURED_DB: f64 = -200.0;
 
-/// Why the xApp cannot start.
-#[derive(Debug, thiserror::Error)]
-pub enum XappError {
-    /// The configuration is not usable.
-    #[error(transparent)]
-    Config(#[from] crate::xapp::config::ConfigError),
-    /// The model is not usable.
-    #[error(transparent)]
-    Model(#[from] crate::policy::ddqn::ModelError),
-    /// The policy cannot run online.
-    #[error(transparent)]
-    Policy(#[from] crate::policy::PolicyError),
-    /// No model is shipped for this preset and none was given.
-    #[error(
-        "policy `{policy}` needs a model: none is shipped for preset `{preset}`; pass --model FILE (see `uav-handover train`)"
-    )]
-    NoModel {
-        /// The policy.
-        policy: String,
-        /// The preset.
-        preset: String,
-    },
-    /// A listener or server failed.
-    #[error("{0}")]
-    Io(String),
-}
-
-/// One connected E2 node, as the registry shows it.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct NodeInfo {
-    /// Connection id (unique per xApp run).
-    pub connection: u64,
-    /// Global E2 node id, `PLMN-gNB`.
-    pub global_e2_node_id: String,
-    /// Cells served, scenario indices.
-    pub served: Vec<CellId>,
-    /// Neighbour cells declared, scenario indices.
-    pub neighbours: Vec<CellId>,
-    /// Indications received from it.
-    pub indications: u64,
-}
-
-/// State shared by every stream and handler.
-pub struct Shared {
-    /// The scenario (network the xApp manages).
-    pub scenario: Scenario,
-    /// Thresholds, timers.
-    pub params: HandoverParams,
-    /// The effective configuration.
-    pub config: XappConfig,
-    /// The policy's name.
-    pub policy: &'static str,
-    /// The model, for `ddqn`/`dqn`.
-    pub model: Option<Arc<QModel>>,
-    /// The channel model, for policies that need a prediction along the plan.
-    predictor: Option<Channel>,
-    /// Sessions by UE id.
-    sessions: Sessions,
-    /// Connected nodes by connection id.
-    nodes: Mutex<HashMap<u64, NodeInfo>>,
-    /// Metrics.
-    pub metrics: Metrics,
-    /// Their registry.
-    pub registry: prometheus_client::registry::Registry,
-    /// Next RIC request instance id for control requests.
-    next_instance: AtomicU32,
-    /// NR CGI to scenario cell index.
-    cgi_index: HashMap<Cgi, CellId>,
-    /// NR CGI of every scenario cell, by index.
-    cgi_list: Vec<Cgi>,
-}
-
-impl std::fmt::Debug for Shared {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Shared")
-            .field("policy", &self.policy)
-            .finish_non_exhaustive()
-    }
-}
-
-/// Shards of the session map: enough that five to a few dozen node streams rarely meet.
-const SESSION_SHARDS: usize = 64;
-
-/// UAV sessions by UE id, sharded so that the streams of different nodes, each locking the
-/// sessions of its own UEs one at a time, rarely wait for each other.
-struct Sessions {
-    shards: Box<[Mutex<HashMap<String, UavSession>>]>,
-}
-
-impl Sessions {
-    fn new(n: usize) -> Self {
-        Sessions {
-            shards: (0..n).map(|_| Mutex::new(HashMap::new())).collect(),
-        }
-    }
-
-    /// The locked shard holding `ue` (FNV-1a of the id).
-    fn shard(&self, ue: &str) -> MutexGuard<'_, HashMap<String, UavSession>> {
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        for b in ue.bytes() {
-            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
-        }
-        lock(&self.shards[(h % self.shards.len() as u64) as usize])
-    }
-
-    /// Every shard, locked one after the other.
-    fn each(&self) -> impl Iterator<Item = MutexGuard<'_, HashMap<String, UavSession>>> {
-        self.shards.iter().map(lock)
-    }
-}
-
-fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
-    // A panic while holding a lock is a bug; the data (counters, sessions) stays usable.
-    m.lock().unwrap_or_else(|p| p.into_inner())
-}
-
-impl Shared {
-    /// Builds the shared state. `model` is required for `ddqn`/`dqn`.
-    pub fn new(
-        config: XappConfig,
-        scenario: Scenario,
-        model: Option<QModel>,
-    ) -> Result<Arc<Self>, XappError> {
-        let problems = config.validate();
-        if !problems.is_empty() {
-            return Err(crate::xapp::config::ConfigError::Invalid(problems).into());
-        }
-        let policy: &'static str = crate::xapp::config::POLICIES
-            .iter()
-            .copied()
-            .find(|p| *p == config.policy)
-            .unwrap_or("a3");
-        let learned = matches!(policy, "ddqn" | "dqn");
-        let model = match (learned, model) {
-            (true, Some(m)) => Some(Arc::new(m)),
-            (true, None) => {
-                return Err(XappError::NoModel {
-                    policy: policy.into(),
-                    preset: scenario.radio.preset.to_string(),
-                });
-            }
-            (false, _) => None,
-        };
-        if let Some(m) = &model {
-            let n = m.normalisation().n_cells;
-            if n != scenario.cells.len() {
-                return Err(crate::policy::PolicyError::BadContext {
-                    policy,
-                    message: format!(
-                        "model trained for {n} cells, scenario has {}: pass --model trained \
-                         for this scenario, or the --scenario the model was trained for",
-                        scenario.cells.len()
-                    ),
-                }
-                .into());
-            }
-        }
-        let params = scenario.handover_params();
-        let probe = if learned {
-            None
-        } else {
-            Some(policy::build(policy, &params)?)
-        };
-        if probe.as_ref().is_some_and(|p| p.needs_future()) {
-            return Err(crate::policy::PolicyError::NeedsFuture(policy).into());
-        }
-        let model_predicts = model
-            .as_ref()
-            .is_some_and(|m| m.normalisation().layout.needs_prediction());
-        let predictor = (model_predicts || probe.as_ref().is_some_and(|p| p.needs_prediction()))
-            .then(|| Channel::new(&scenario, scenario.seeds.world_seed));
-        let cgi_index = (0..scenario.cells.len())
-            .map(|i| (e2::cell_cgi(i), i))
-            .collect();
-        let (metrics, registry) = Metrics::new();
-        Ok(Arc::new(Shared {
-            params,
-            config,
-            policy,
-            model,
-            predictor,
-            sessions: Sessions::new(SESSION_SHARDS),
-            nodes: Mutex::new(HashMap::new()),
-            metrics,
-            registry,
-            next_instance: AtomicU32::new(1),
-            cgi_index,
-            cgi_list: (0..scenario.cells.len()).map(e2::cell_cgi).collect(),
-            scenario,
-        }))
-    }
-
-    /// The scenario cell of `cgi` (a scan for small networks: cheaper than hashing).
-    pub fn cell_of(&self, cgi: Cgi) -> Option<CellId> {
-        if self.cgi_list.len() <= 32 {
-            self.cgi_list.iter().position(|&c| c == cgi)
-        } else {
-            self.cgi_index.get(&cgi).copied()
-        }
-    }
-
-    fn a3(&self) -> A3 {
-        A3::new(
-            self.params.a3_offset_db,
-            self.params.margin_db,
-            self.params.timer_steps(self.params.ttt_s),
-        )
-    }
-
-    fn new_session(&self, ue_id: &str, plan: Option<Arc<PlanRecord>>) -> UavSession {
-        let learned = self.model.is_some();
-        let ctx = plan_context(
-            plan.as_deref(),
-            self.scenario.cells.len(),
-            &self.params,
-            self.predictor.as_ref(),
-        );
-        let mut fallback = self.a3();
-        // Built from a validated name at start-up, so this cannot fail; fall back to A3 if it did.
-        let mut policy: Option<Box<dyn Policy>> = if learned || plan.is_none() {
-            None
-        } else {
-            policy::build(self.policy, &self.params).ok()
-        };
-        if let Some(p) = policy.as_mut() {
-            if let Err(e) = p.reset(&ctx) {
-                tracing::warn!(ue = ue_id, "policy refused the plan, using a3: {e}");
-                policy = None;
-            }
-        }
-        let _ = fallback.reset(&ctx);
-        let ahead = self
-            .model
-            .as_ref()
-            .and_then(|m| Lookahead::when_needed(&ctx.predicted_sinr_db, m.normalisation()));
-        let mut s = UavSession::new(ue_id, plan, policy, fallback, ctx);
-        s.ahead = ahead;
-        s
-    }
-
-    /// Stores flight plans (A1-EI job results); a new plan for a known UE replaces its plan and
-    /// resets its policy, keeping its serving cell and counters.
-    pub fn store_plans(&self, plans: Vec<PlanRecord>) {
-        for p in plans {
-            let ue = p.ue_id.clone();
-            let mut s = self.new_session(&ue, Some(Arc::new(p)));
-            let mut sessions = self.sessions.shard(&ue);
-            if let Some(old) = sessions.remove(&ue) {
-                s.serving = old.serving;
-                s.stats = old.stats;
-                s.pending = old.pending;
-                s.awaiting_ack = old.awaiting_ack;
-                s.telemetry = old.telemetry;
-            }
-            sessions.insert(ue, s);
-        }
-        let (mut planned, mut active) = (0, 0);
-        for shard in self.sessions.each() {
-            planned += shard.values().filter(|s| s.plan.is_some()).count();
-            active += shard.values().filter(|s| s.serving.is_some()).count();
-        }
-        self.metrics.flight_plans.set(planned as i64);
-        self.metrics.active_uavs.set(active as i64);
-    }
-
-    /// Records telemetry for a UAV with a session; false if the UE is unknown.
-    pub fn store_telemetry(&self, ue_id: &str, t: Telemetry) -> bool {
-        match self.sessions.shard(ue_id).get_mut(ue_id) {
-            Some(s) => {
-                s.telemetry = Some(t);
-                true
-            }
-            None => false,
-        }
-    }
-
-    /// JSON views of every session, sorted by UE id.
-    pub fn session_views(&self) -> Vec<crate::xapp::sessions::SessionView> {
-        let mut v: Vec<_> = Vec::new();
-        for shard in self.sessions.each() {
-            v.extend(shard.values().map(|s| s.view(false)));
-        }
-        v.sort_by(|a, b| a.ue_id.cmp(&b.ue_id));
-        v
-    }
-
-    /// One session's view, with its plan.
-    pub fn session_view(&self, ue_id: &str) -> Option<crate::xapp::sessions::SessionView> {
-        self.sessions.shard(ue_id).get(ue_id).map(|s| s.view(true))
-    }
-
-    /// The connected nodes.
-    pub fn nodes(&self) -> Vec<NodeInfo> {
-        let mut v: Vec<_> = lock(&self.nodes).values().cloned().collect();
-        v.sort_by_key(|n| n.connection);
-        v
-    }
-
-    /// Registers a node after a successful setup.
-    pub fn node_connected(&self, info: NodeInfo) {
-        let mut nodes = lock(&self.nodes);
-        nodes.insert(info.connection, info);
-        self.metrics.connected_e2_nodes.set(nodes.len() as i64);
-    }
-
-    /// Forgets a node whose stream ended. Its UAVs' sessions stay: they continue when the node
-    /// (or another) reports them again.
-    pub fn node_disconnected(&self, connection: u64) {
-        let mut nodes = lock(&self.nodes);
-        nodes.remove(&connection);
-        self.metrics.connected_e2_nodes.set(nodes.len() as i64);
-    }
-
-    fn next_instance(&self) -> u32 {
-        self.next_instance.fetch_add(1, Ordering::Relaxed)
-    }
-}
-
 /// The per-stream side of the loop: one per connected node, owning its tract state and buffers.
 pub struct NodeWorker {
+    /// The xApp.
     shared: Arc<Shared>,
+    /// The node's connection id.
     connection: u64,
+    /// Cells the node serves (by scenario index).
     served: Vec<bool>,
+    /// Cells a command may target: served and declared neighbours.
     targets: Vec<bool>,
-    session: Option<QSession>,
-    features: Vec<f32>,
-    q: Vec<f32>,
+    /// The learned decisions of one indication, for one model call (learned policies only).
+    batch: Option<QBatch>,
+    /// Their decisions.
+    batched: Vec<Decision>,
+    /// Report index and serving cell of each batched decision.
+    queued: Vec<(usize, CellId)>,
+    /// One report's SINR per cell, dB.
     row: Vec<f64>,
-}
-
-/// A learned decision awaiting its batched inference.
-struct Queued {
-    ue: usize,
-    obs: Observation,
-    fallback: Decision,
 }
 
 impl NodeWorker {
@@ -385,8 +66,8 @@ impl NodeWorker {
         for &c in neighbours {
             t[c] = true;
         }
-        let session = match &shared.model {
-            Some(m) => Some(m.session()?),
+        let batch = match shared.model() {
+            Some(m) => Some(QBatch::new(m)?),
             None => None,
         };
         Ok(NodeWorker {
@@ -394,11 +75,51 @@ impl NodeWorker {
             connection,
             served: s,
             targets: t,
-            session,
-            features: Vec::new(),
-            q: Vec::new(),
+            batch,
+            batched: Vec::new(),
+            queued: Vec::new(),
             row: vec![NOT_MEASURED_DB; n],
         })
+    }
+
+    /// Reads report `r` into `self.row`; its serving cell, or `None` (counted) when the report
+    /// cannot be used.
+    fn read_report(&mut self, r: &pb::UeReport) -> Option<CellId> {
+        let sh = &self.shared;
+        let m = &sh.metrics;
+        let serving = match Cgi::from_pb(r.serving.as_ref(), "serving")
+            .ok()
+            .and_then(|c| sh.cell_of(c))
+        {
+            Some(c) if self.served[c] => c,
+            Some(_) => {
+                Metrics::reason(&m.invalid_ue_reports, "serving-cell-not-served-by-node");
+                return None;
+            }
+            None => {
+                Metrics::reason(&m.invalid_ue_reports, "bad-serving-nr-cgi");
+                return None;
+            }
+        };
+        self.row.fill(NOT_MEASURED_DB);
+        let mut bad = false;
+        for c in &r.cells {
+            match Cgi::from_pb(c.cgi.as_ref(), "cells.cgi")
+                .ok()
+                .and_then(|g| sh.cell_of(g))
+            {
+                Some(k) if c.ss_sinr_db.is_finite() => self.row[k] = c.ss_sinr_db,
+                _ => bad = true,
+            }
+        }
+        if bad {
+            Metrics::reason(&m.invalid_ue_reports, "bad-cell-measurement");
+        }
+        if self.row[serving] == NOT_MEASURED_DB {
+            Metrics::reason(&m.invalid_ue_reports, "serving-cell-not-measured");
+            return None;
+        }
+        Some(serving)
     }
 
     /// Handles one indication; returns the control requests to send to this node.
@@ -407,51 +128,20 @@ impl NodeWorker {
         let sh = self.shared.clone();
         let m = &sh.metrics;
         m.indications_received.inc();
-        if let Some(n) = lock(&sh.nodes).get_mut(&self.connection) {
-            n.indications += 1;
-        }
-        let step_ns = (sh.params.step_s * 1e9).round() as i128;
+        sh.node_indication(self.connection);
         let report_ns = ind.collection_time_ms as i128 * 1_000_000;
+        let max_age_ns = sh.config.telemetry_max_age_ms as i128 * 1_000_000;
+        let timeout = Duration::from_millis(sh.config.control_timeout_ms);
         let mut decided: Vec<(usize, CellId, Decision)> = Vec::with_capacity(ind.ue_reports.len());
-        let mut queued: Vec<Queued> = Vec::new();
-        self.features.clear();
+        self.queued.clear();
         // Counted locally and added once: thousands of UEs share one indication.
         let (mut n_decisions, mut n_outage, mut n_unknown) = (0u64, 0u64, 0u64);
         m.ue_reports_received.inc_by(ind.ue_reports.len() as u64);
         for (i, r) in ind.ue_reports.iter().enumerate() {
-            let serving = match Cgi::from_pb(r.serving.as_ref(), "serving")
-                .ok()
-                .and_then(|c| sh.cell_of(c))
-            {
-                Some(c) if self.served[c] => c,
-                Some(_) => {
-                    Metrics::reason(&m.invalid_ue_reports, "serving-cell-not-served-by-node");
-                    continue;
-                }
-                None => {
-                    Metrics::reason(&m.invalid_ue_reports, "bad-serving-nr-cgi");
-                    continue;
-                }
-            };
-            self.row.fill(NOT_MEASURED_DB);
-            let mut bad = false;
-            for c in &r.cells {
-                match Cgi::from_pb(c.cgi.as_ref(), "cells.cgi")
-                    .ok()
-                    .and_then(|g| sh.cell_of(g))
-                {
-                    Some(k) if c.ss_sinr_db.is_finite() => self.row[k] = c.ss_sinr_db,
-                    _ => bad = true,
-                }
-            }
-            if bad {
-                Metrics::reason(&m.invalid_ue_reports, "bad-cell-measurement");
-            }
-            if self.row[serving] == NOT_MEASURED_DB {
-                Metrics::reason(&m.invalid_ue_reports, "serving-cell-not-measured");
+            let Some(serving) = self.read_report(r) else {
                 continue;
-            }
-            let mut shard = sh.sessions.shard(&r.ue_id);
+            };
+            let mut shard = sh.sessions().shard(&r.ue_id);
             let s = if sh.config.unplanned_ues == UnplannedUes::Ignore {
                 match shard.get_mut(&r.ue_id) {
                     Some(s) => s,
@@ -470,59 +160,21 @@ impl NodeWorker {
                 n_outage += 1;
                 s.stats.outage_reports += 1;
             }
-            // The node says who serves the UE: a command whose target now serves is done.
-            if s.serving != Some(serving) {
-                if s.serving.is_none() {
-                    m.active_uavs.inc();
-                }
-                if let Some(p) = s.pending.filter(|p| p.target == serving) {
-                    s.awaiting_ack.push(p);
-                    s.pending = None;
-                }
-                s.serving = Some(serving);
+            if s.note_serving(serving) {
+                m.active_uavs.inc();
             }
-            let timeout = Duration::from_millis(sh.config.control_timeout_ms);
-            if let Some(p) = s.pending {
-                if p.sent.elapsed() > timeout {
-                    m.failed("xapp/timeout".into());
-                    s.stats.commands_failed += 1;
-                    s.pending = None;
-                    // A late acknowledgement still means the handover happened: keep it matchable.
-                    s.awaiting_ack.push(p);
-                }
+            if s.expire_pending(timeout) {
+                m.failed("xapp/timeout".into());
             }
-            // Forget answers that will not come (e.g. the node dropped).
-            s.awaiting_ack.retain(|p| p.sent.elapsed() < timeout * 10);
-            // Step and position from the plan at the collection time.
-            let located = s.plan.as_ref().and_then(|p| {
-                let dt_ns = report_ns - p.t0_unix_ns;
-                let k = (dt_ns as f64 / step_ns as f64).round();
-                if k < 0.0 || k as usize >= s.ctx.plan.len() {
-                    return None;
-                }
-                let k = k as usize;
-                let on_grid = (dt_ns - k as i128 * step_ns).abs() < 1_000_000;
-                let t_s = dt_ns as f64 * 1e-9;
-                let (here, next) = if on_grid {
-                    let here = s.ctx.plan[k];
-                    (here, s.ctx.plan.get(k + 1).copied().unwrap_or(here))
-                } else {
-                    (
-                        p.plan.position_at(t_s),
-                        p.plan.position_at(t_s + sh.params.step_s),
-                    )
-                };
-                Some((k, here, next))
-            });
-            let (step, mut here, next) =
-                located.unwrap_or((0, Position::origin(), Position::origin()));
-            if let Some(t) = s.telemetry {
-                if (report_ns - t.unix_ns).abs()
-                    <= sh.config.telemetry_max_age_ms as i128 * 1_000_000
-                {
-                    here = t.position;
-                }
-            }
+            let located = s.locate(report_ns, sh.params.step_s, max_age_ns);
+            let (step, here, next) = located.map_or(
+                (
+                    0,
+                    crate::radio::Position::origin(),
+                    crate::radio::Position::origin(),
+                ),
+                |l| (l.step, l.here, l.next),
+            );
             let meas = Measurement {
                 step,
                 serving,
@@ -542,50 +194,88 @@ impl NodeWorker {
             };
             let a3 = s.fallback.decide(&fallback_meas, &sc);
             n_decisions += 1;
-            let d = if s.plan.is_none() {
-                s.stats.fallbacks += 1;
-                Metrics::reason(&m.fallback_decisions, "no-flight-plan");
-                a3
+            let reason = if s.plan.is_none() {
+                Some("no-flight-plan")
             } else if located.is_none() {
-                s.stats.fallbacks += 1;
-                Metrics::reason(&m.fallback_decisions, "outside-plan");
-                a3
-            } else if let Some(p) = s.policy.as_mut() {
-                p.decide(&meas, &sc)
-            } else if let Some(q) = self.session.as_ref() {
-                let obs =
-                    observation::observe(&meas, &sc, q.model().normalisation(), s.ahead.as_ref());
-                self.features.extend_from_slice(obs.state());
-                queued.push(Queued {
-                    ue: i,
-                    obs,
-                    fallback: a3,
-                });
-                continue;
+                Some("outside-plan")
+            } else if s.policy.is_none() {
+                Some("plan-refused")
             } else {
-                a3
+                None
             };
-            decided.push((i, serving, d));
+            let proposal = match (reason, s.policy.as_mut()) {
+                (None, Some(p)) => p.propose(&meas, &sc),
+                (r, _) => {
+                    s.stats.fallbacks += 1;
+                    Metrics::reason(&m.fallback_decisions, r.unwrap_or("plan-refused"));
+                    Proposal::Decided(a3)
+                }
+            };
+            match (proposal, self.batch.as_mut()) {
+                (Proposal::Decided(d), _) => decided.push((i, serving, d)),
+                (Proposal::Infer(obs), Some(b)) => {
+                    b.push(obs, a3);
+                    self.queued.push((i, serving));
+                }
+                // A learned policy without a model cannot be built; A3 decides if it was.
+                (Proposal::Infer(_), None) => decided.push((i, serving, a3)),
+            }
         }
         m.ue_decisions.inc_by(n_decisions);
         m.outage_reports.inc_by(n_outage);
         m.unknown_ue_reports.inc_by(n_unknown);
-        if !queued.is_empty() {
-            let failed = self.infer(&queued, &mut decided);
-            for &ue in &failed {
-                let id = &ind.ue_reports[ue].ue_id;
-                if let Some(s) = sh.sessions.shard(id).get_mut(id) {
+        self.infer(ind, &mut decided);
+        let controls = self.commands(ind, decided);
+        m.handover_commands_sent.inc_by(controls.len() as u64);
+        m.decision_latency_seconds
+            .observe(received.elapsed().as_secs_f64());
+        controls
+    }
+
+    /// One tract call for every batched decision of `ind`, appended to `decided`; A3 decides
+    /// for all of them if it fails (counted per UE).
+    fn infer(&mut self, ind: &pb::RicIndication, decided: &mut Vec<(usize, CellId, Decision)>) {
+        let Some(batch) = self.batch.as_mut().filter(|b| !b.is_empty()) else {
+            return;
+        };
+        let sh = &self.shared;
+        let n = batch.len();
+        let t = Instant::now();
+        let result = batch.decide(&mut self.batched);
+        sh.metrics
+            .inference_latency_seconds
+            .observe(t.elapsed().as_secs_f64());
+        if let Err(e) = &result {
+            tracing::warn!("inference failed for {n} UEs, a3 decided: {e}");
+        }
+        for (&(i, serving), &d) in self.queued.iter().zip(&self.batched) {
+            if result.is_err() {
+                Metrics::reason(&sh.metrics.fallback_decisions, "inference-error");
+                let id = &ind.ue_reports[i].ue_id;
+                if let Some(s) = sh.sessions().shard(id).get_mut(id) {
                     s.stats.fallbacks += 1;
                 }
             }
+            decided.push((i, serving, d));
         }
+    }
+
+    /// The control requests for the handovers in `decided`, each checked (target declared and
+    /// not serving, serving cell unchanged, none in flight) and recorded as pending.
+    fn commands(
+        &self,
+        ind: &pb::RicIndication,
+        decided: Vec<(usize, CellId, Decision)>,
+    ) -> Vec<pb::RicControlRequest> {
+        let sh = &self.shared;
+        let m = &sh.metrics;
         let mut controls = Vec::new();
         for (i, serving, d) in decided {
             let Decision::HandoverTo(target) = d else {
                 continue;
             };
             let ue = &ind.ue_reports[i].ue_id;
-            let mut shard = sh.sessions.shard(ue);
+            let mut shard = sh.sessions().shard(ue);
             let Some(s) = shard.get_mut(ue) else {
                 continue;
             };
@@ -624,54 +314,14 @@ impl NodeWorker {
                 ack_requested: true,
             });
         }
-        m.handover_commands_sent.inc_by(controls.len() as u64);
-        m.decision_latency_seconds
-            .observe(received.elapsed().as_secs_f64());
         controls
-    }
-
-    /// One tract call for every queued learned decision; A3 decides for all of them if it fails
-    /// (their report indices are returned).
-    fn infer(
-        &mut self,
-        queued: &[Queued],
-        decided: &mut Vec<(usize, CellId, Decision)>,
-    ) -> Vec<usize> {
-        let m = &self.shared.metrics;
-        let mut failed = Vec::new();
-        let Some(q) = self.session.as_mut() else {
-            return failed;
-        };
-        let t = Instant::now();
-        let result = q.q_values(&self.features, queued.len(), &mut self.q);
-        m.inference_latency_seconds
-            .observe(t.elapsed().as_secs_f64());
-        for (j, item) in queued.iter().enumerate() {
-            let serving = item.obs.candidates[0];
-            let d = match &result {
-                Ok(()) => observation::decision(
-                    observation::argmax(&self.q[j * N_ACTIONS..(j + 1) * N_ACTIONS]),
-                    &item.obs,
-                ),
-                Err(_) => {
-                    Metrics::reason(&m.fallback_decisions, "inference-error");
-                    failed.push(item.ue);
-                    item.fallback
-                }
-            };
-            decided.push((item.ue, serving, d));
-        }
-        if let Err(e) = result {
-            tracing::warn!("inference failed for {} UEs, a3 decided: {e}", queued.len());
-        }
-        failed
     }
 
     /// Handles a control acknowledgement: the handover happened.
     pub fn on_control_ack(&mut self, ack: &pb::RicControlAcknowledge) {
         let sh = &self.shared;
         let instance = ack.ric_request_id.map(|r| r.instance_id);
-        let mut shard = sh.sessions.shard(&ack.ue_id);
+        let mut shard = sh.sessions().shard(&ack.ue_id);
         let Some(s) = shard.get_mut(&ack.ue_id) else {
             Metrics::reason(&sh.metrics.protocol_errors, "ack-for-unknown-ue");
             return;
@@ -697,7 +347,7 @@ impl NodeWorker {
     pub fn on_control_failure(&mut self, f: &pb::RicControlFailure) {
         let sh = &self.shared;
         let instance = f.ric_request_id.map(|r| r.instance_id);
-        let mut shard = sh.sessions.shard(&f.ue_id);
+        let mut shard = sh.sessions().shard(&f.ue_id);
         let Some(s) = shard.get_mut(&f.ue_id) else {
             Metrics::reason(&sh.metrics.protocol_errors, "failure-for-unknown-ue");
             return;
@@ -724,10 +374,13 @@ impl NodeWorker {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenario::Scenario;
+    use crate::wire::plan::PlanRecord;
+    use crate::xapp::config::XappConfig;
 
     /// The value of one metric sample of `sh`.
     fn metric(sh: &Shared, name: &str) -> Option<f64> {
-        crate::xapp::metrics::sample(&crate::xapp::metrics::render(&sh.registry), name)
+        crate::wire::prometheus::sample(&crate::xapp::metrics::render(&sh.registry), name)
     }
 
     fn shared(policy: &str) -> Arc<Shared> {
@@ -760,7 +413,7 @@ mod tests {
                 {{"x": 100, "y": 100, "z": 50, "time": "2026-12-13T21:00:00Z"}},
                 {{"x": 900, "y": 100, "z": 50, "time": "2026-12-13T21:01:20Z"}}]}}"#
         );
-        crate::xapp::sessions::parse_plans(body.as_bytes(), &Scenario::default_scenario(), "j")
+        crate::wire::plan::parse_plans(body.as_bytes(), &Scenario::default_scenario(), "j")
             .unwrap()
             .remove(0)
     }

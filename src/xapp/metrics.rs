@@ -9,6 +9,8 @@ use prometheus_client::metrics::gauge::Gauge;
 use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
 use prometheus_client::registry::Registry;
 
+use crate::wire::metric_names as names;
+
 /// A `cause` label (`group/value`, see [`crate::e2::cause_label`]).
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
 pub struct CauseLabel {
@@ -90,86 +92,90 @@ impl Metrics {
             connected_e2_nodes: Gauge::default(),
             flight_plans: Gauge::default(),
         };
-        let mut r = Registry::with_prefix("uav_handover");
+        let mut r = Registry::with_prefix(names::PREFIX);
         r.register(
-            "handover_commands_sent",
+            names::HANDOVER_COMMANDS_SENT,
             "RIC control requests (handover commands) sent",
             m.handover_commands_sent.clone(),
         );
         r.register(
-            "handover_commands_acknowledged",
+            names::HANDOVER_COMMANDS_ACKNOWLEDGED,
             "Handover commands acknowledged by the E2 node",
             m.handover_commands_acknowledged.clone(),
         );
         r.register(
-            "handover_commands_failed",
+            names::HANDOVER_COMMANDS_FAILED,
             "Handover commands that failed, by cause",
             m.handover_commands_failed.clone(),
         );
         r.register(
-            "outage_reports",
+            names::OUTAGE_REPORTS,
             "UE reports with the serving cell's SINR below the outage threshold",
             m.outage_reports.clone(),
         );
         r.register(
-            "indications_received",
+            names::INDICATIONS_RECEIVED,
             "RIC indications received",
             m.indications_received.clone(),
         );
         r.register(
-            "ue_reports_received",
+            names::UE_REPORTS_RECEIVED,
             "UE reports received in RIC indications",
             m.ue_reports_received.clone(),
         );
         r.register(
-            "ue_decisions",
+            names::UE_DECISIONS,
             "UE reports decided on by a policy",
             m.ue_decisions.clone(),
         );
         r.register(
-            "unknown_ue_reports",
+            names::UNKNOWN_UE_REPORTS,
             "Reports of UEs without a flight plan, skipped",
             m.unknown_ue_reports.clone(),
         );
         r.register(
-            "invalid_ue_reports",
+            names::INVALID_UE_REPORTS,
             "UE reports that could not be used, by reason",
             m.invalid_ue_reports.clone(),
         );
         r.register(
-            "fallback_decisions",
+            names::FALLBACK_DECISIONS,
             "Decisions taken by the A3 fallback, by reason",
             m.fallback_decisions.clone(),
         );
         r.register(
-            "handover_decisions_suppressed",
+            names::HANDOVER_DECISIONS_SUPPRESSED,
             "Handovers decided but not commanded, by reason",
             m.handover_decisions_suppressed.clone(),
         );
         r.register(
-            "protocol_errors",
+            names::PROTOCOL_ERRORS,
             "E2 protocol errors and stray answers, by reason",
             m.protocol_errors.clone(),
         );
         r.register_with_unit(
-            "decision_latency",
+            names::DECISION_LATENCY,
             "RIC indication received to its last control request sent",
             prometheus_client::registry::Unit::Seconds,
             m.decision_latency_seconds.clone(),
         );
         r.register_with_unit(
-            "inference_latency",
+            names::INFERENCE_LATENCY,
             "One batched inference call",
             prometheus_client::registry::Unit::Seconds,
             m.inference_latency_seconds.clone(),
         );
-        r.register("active_uavs", "UAV sessions", m.active_uavs.clone());
+        r.register(names::ACTIVE_UAVS, "UAV sessions", m.active_uavs.clone());
         r.register(
-            "connected_e2_nodes",
+            names::CONNECTED_E2_NODES,
             "E2 nodes with a completed setup and an open stream",
             m.connected_e2_nodes.clone(),
         );
-        r.register("flight_plans", "Flight plans held", m.flight_plans.clone());
+        r.register(
+            names::FLIGHT_PLANS,
+            "Flight plans held",
+            m.flight_plans.clone(),
+        );
         (m, r)
     }
 
@@ -226,71 +232,33 @@ pub fn render_prometheus(registry: &Registry) -> String {
     out
 }
 
-/// Reads a sample's value from Prometheus text (`name` with its label set as written, e.g.
-/// `uav_handover_handover_commands_acknowledged_total`); sums every series of `name` when
-/// `name` has no labels.
-pub fn sample(text: &str, name: &str) -> Option<f64> {
-    let mut total = None;
-    for line in text.lines() {
-        if line.starts_with('#') {
-            continue;
-        }
-        let Some((key, value)) = line.rsplit_once(' ') else {
-            continue;
-        };
-        let base = key.split('{').next().unwrap_or(key);
-        if key == name || (!name.contains('{') && base == name) {
-            if let Ok(v) = value.parse::<f64>() {
-                *total.get_or_insert(0.0) += v;
-            }
-        }
-    }
-    total
-}
-
-/// A quantile of a Prometheus histogram in `text` (linear within the bucket, as PromQL's
-/// `histogram_quantile`), in the histogram's unit.
-pub fn histogram_quantile(text: &str, name: &str, q: f64) -> Option<f64> {
-    let prefix = format!("{name}_bucket{{le=\"");
-    let mut buckets: Vec<(f64, f64)> = Vec::new();
-    for line in text.lines() {
-        if let Some(rest) = line.strip_prefix(&prefix) {
-            let (le, count) = rest.split_once("\"} ")?;
-            let le = if le == "+Inf" {
-                f64::INFINITY
-            } else {
-                le.parse().ok()?
-            };
-            buckets.push((le, count.trim().parse().ok()?));
-        }
-    }
-    let total = buckets.last()?.1;
-    if total <= 0.0 {
-        return None;
-    }
-    let rank = q * total;
-    let (mut lo, mut below) = (0.0, 0.0);
-    for &(le, count) in &buckets {
-        if count >= rank {
-            if le.is_infinite() {
-                return Some(lo);
-            }
-            let frac = if count > below {
-                (rank - below) / (count - below)
-            } else {
-                0.0
-            };
-            return Some(lo + (le - lo) * frac);
-        }
-        lo = le;
-        below = count;
-    }
-    None
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::wire::prometheus::{histogram_quantile, sample};
+
+    #[test]
+    fn every_exported_name_is_the_registered_name_with_prefix_and_suffix() {
+        let (m, r) = Metrics::new();
+        m.failed("xapp/timeout".into());
+        Metrics::reason(&m.fallback_decisions, "outside-plan");
+        m.decision_latency_seconds.observe(0.001);
+        let t = render(&r);
+        for (registered, exported, suffix) in names::EXPORTED {
+            assert_eq!(*exported, format!("{}_{registered}{suffix}", names::PREFIX));
+            assert!(
+                sample(&t, exported).is_some() || t.contains(&format!("{exported}_bucket")),
+                "{exported} not in the exposition"
+            );
+        }
+        let docs = include_str!("../../docs/metrics.md");
+        for (_, exported, _) in names::EXPORTED {
+            assert!(
+                docs.contains(exported),
+                "{exported} is not in docs/metrics.md"
+            );
+        }
+    }
 
     #[test]
     fn exposition_uses_the_prefix_and_prometheus_suffixes() {
@@ -334,9 +302,9 @@ mod tests {
             m.decision_latency_seconds.observe(1e-3 + 1e-6 * i as f64);
         }
         let t = render(&r);
-        let p50 = histogram_quantile(&t, "uav_handover_decision_latency_seconds", 0.5).unwrap();
+        let p50 = histogram_quantile(&t, names::DECISION_LATENCY_SECONDS, 0.5).unwrap();
         assert!((p50 - 1.5e-3).abs() < 0.4e-3, "{p50}");
-        let p99 = histogram_quantile(&t, "uav_handover_decision_latency_seconds", 0.99).unwrap();
+        let p99 = histogram_quantile(&t, names::DECISION_LATENCY_SECONDS, 0.99).unwrap();
         assert!(p99 >= p50 && p99 < 2.6e-3, "{p99}");
     }
 }

@@ -3,8 +3,10 @@
 //! health and metrics.
 //!
 //! - [`config`]: the configuration and its layers.
-//! - [`sessions`]: per-UAV state and the A1-EI flight plan format.
-//! - [`control`]: the decision loop (network-free).
+//! - [`state`]: the shared state: the policy and its artefacts, the session store, the nodes.
+//! - [`sessions`]: per-UAV state and its operations (locate on the plan, expire a command).
+//! - [`control`]: the decision loop, one worker per E2 node (network-free).
+//! - [`error`]: why the xApp cannot start.
 //! - [`server`]: the E2 stream protocol.
 //! - [`a1`]: the HTTP routes.
 //! - [`metrics`]: the Prometheus metrics.
@@ -23,12 +25,15 @@ use tokio_util::sync::CancellationToken;
 pub mod a1;
 pub mod config;
 pub mod control;
+pub mod error;
 pub mod metrics;
 pub mod server;
 pub mod sessions;
+pub mod state;
 
 pub use config::XappConfig;
-pub use control::{Shared, XappError};
+pub use error::XappError;
+pub use state::{NodeInfo, Shared};
 
 use crate::e2::pb;
 
@@ -97,8 +102,8 @@ pub async fn run(
     tracing::info!(
         e2 = %e2_addr,
         http = %http_addr,
-        policy = shared.policy,
-        model = shared.model.as_ref().map(|m| m.label()).unwrap_or("-"),
+        policy = shared.policy.as_str(),
+        model = shared.model().map(|m| m.label()).unwrap_or("-"),
         "uav-handover xApp serving"
     );
     ready.store(true, Ordering::Release);

@@ -13,8 +13,9 @@ use tokio_util::sync::CancellationToken;
 use tonic::{Request, Response, Status, Streaming};
 
 use crate::e2::{self, Cgi, pb};
-use crate::xapp::control::{NodeInfo, NodeWorker, Shared};
+use crate::xapp::control::NodeWorker;
 use crate::xapp::metrics::Metrics;
+use crate::xapp::state::{NodeInfo, Shared};
 
 /// The tonic service.
 #[derive(Debug, Clone)]

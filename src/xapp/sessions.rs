@@ -1,313 +1,17 @@
 //! UAV sessions: what the xApp holds per UAV (its flight plan, serving cell, policy state,
-//! pending command, counters), and the A1-EI flight plan it is built from.
-//!
-//! EI type `utm.flightplan.v1` (one object, or an array of them, per job result):
-//!
-//! ```json
-//! {"ue_id": "uav-0001", "flight_id": "F-0001",
-//!  "waypoints": [{"lat": 53.7950, "lng": -1.5650, "alt_m": 60.0, "time": "2026-12-13T21:00:00Z"},
-//!                {"lat": 53.7960, "lng": -1.5600, "alt_m": 60.0, "time": "2026-12-13T21:00:40.5Z"}]}
-//! ```
-//!
-//! A waypoint is either WGS84 (`lat`, `lng` in degrees, `alt_m` above ground in metres) or in
-//! the scenario's local ENU frame (`x`, `y`, `z` in metres from the scenario's origin), with an
-//! RFC 3339 `time` (alias `t`); one plan uses one kind. Times strictly increase; positions lie in
-//! the scenario's area and at most [`MAX_HEIGHT_M`] above ground.
+//! pending command, counters). The flight plan's wire format is [`crate::wire::plan`].
 
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use crate::flight::geo::LocalFrame;
-use crate::flight::{FlightPlan, Mission, Waypoint};
+use crate::flight::Waypoint;
 use crate::policy::{CellId, EpisodeContext, Policy, a3::A3};
 use crate::radio::{Position, Series};
-use crate::scenario::{HandoverParams, Scenario};
-
-/// Highest UAV height the channel models cover, m (TR 36.777 Table B-1: UMi-AV and UMa-AV are
-/// defined for 22.5 m < h_UT <= 300 m; below, TR 38.901 applies).
-pub const MAX_HEIGHT_M: f64 = 300.0;
-
-/// Longest accepted plan, seconds (24 h): a plan is sampled at every report period, so its
-/// duration bounds the memory it takes (24 h at 100 ms: 864,000 positions, ~20 MB).
-pub const MAX_DURATION_S: f64 = 86_400.0;
-
-/// A flight plan as posted (`utm.flightplan.v1`).
-#[derive(Debug, Clone, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct FlightPlanMessage {
-    /// The UE the plan is for (its E2 UE id).
-    pub ue_id: String,
-    /// UTM's flight id.
-    #[serde(default)]
-    pub flight_id: Option<String>,
-    /// The 4-D waypoints.
-    pub waypoints: Vec<WaypointMessage>,
-}
-
-/// One waypoint as posted.
-#[derive(Debug, Clone, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct WaypointMessage {
-    /// WGS84 latitude, degrees.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub lat: Option<f64>,
-    /// WGS84 longitude, degrees.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub lng: Option<f64>,
-    /// Height above ground, metres (with `lat`/`lng`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub alt_m: Option<f64>,
-    /// Local east, metres.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub x: Option<f64>,
-    /// Local north, metres.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub y: Option<f64>,
-    /// Local height above ground, metres.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub z: Option<f64>,
-    /// RFC 3339 time.
-    #[serde(alias = "t")]
-    pub time: String,
-}
-
-/// A bad flight plan: the field (JSON path) and what is wrong with it.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{field}: {message}")]
-pub struct PlanFieldError {
-    /// JSON path of the bad field, e.g. `waypoints[2].time`.
-    pub field: String,
-    /// What is wrong and what is expected.
-    pub message: String,
-}
-
-fn field_err(field: impl Into<String>, message: impl Into<String>) -> PlanFieldError {
-    PlanFieldError {
-        field: field.into(),
-        message: message.into(),
-    }
-}
-
-/// A validated plan in the local frame, times relative to its first waypoint.
-#[derive(Debug, Clone)]
-pub struct PlanRecord {
-    /// The UE.
-    pub ue_id: String,
-    /// UTM's flight id (or the EI job id when none was given).
-    pub flight_id: String,
-    /// Time of the first waypoint, ns since the Unix epoch.
-    pub t0_unix_ns: i128,
-    /// The plan (local frame, `t_s` from 0).
-    pub plan: FlightPlan,
-}
-
-/// Parses and validates one posted plan or an array of them; `job` names the EI job.
-pub fn parse_plans(
-    body: &[u8],
-    scenario: &Scenario,
-    job: &str,
-) -> Result<Vec<PlanRecord>, PlanFieldError> {
-    let value: serde_json::Value = serde_json::from_slice(body).map_err(|e| {
-        field_err(
-            "$",
-            format!("not JSON ({e}); expected a utm.flightplan.v1 object or an array of them"),
-        )
-    })?;
-    let (items, prefix): (Vec<serde_json::Value>, bool) = match value {
-        serde_json::Value::Array(a) => (a, true),
-        v => (vec![v], false),
-    };
-    if items.is_empty() {
-        return Err(field_err("$", "empty array: no flight plan given"));
-    }
-    let mut out = Vec::with_capacity(items.len());
-    for (i, item) in items.into_iter().enumerate() {
-        let at = |f: &str| {
-            if prefix {
-                format!("[{i}].{f}")
-            } else {
-                f.to_string()
-            }
-        };
-        let msg: FlightPlanMessage = serde_path_to_error::deserialize(item).map_err(|e| {
-            let path = e.path().to_string();
-            let path = if path == "." { String::new() } else { path };
-            field_err(
-                if path.is_empty() {
-                    if prefix { format!("[{i}]") } else { "$".into() }
-                } else {
-                    at(&path)
-                },
-                e.into_inner().to_string(),
-            )
-        })?;
-        out.push(validate(msg, scenario, job).map_err(|e| PlanFieldError {
-            field: at(&e.field),
-            message: e.message,
-        })?);
-    }
-    Ok(out)
-}
-
-/// Validates one plan.
-pub fn validate(
-    msg: FlightPlanMessage,
-    scenario: &Scenario,
-    job: &str,
-) -> Result<PlanRecord, PlanFieldError> {
-    let ue = msg.ue_id.trim();
-    if ue.is_empty() || ue.len() > 64 || ue.chars().any(|c| c.is_control()) {
-        return Err(field_err("ue_id", "must be 1 to 64 printable characters"));
-    }
-    if msg.waypoints.len() < 2 {
-        return Err(field_err(
-            "waypoints",
-            format!(
-                "a plan needs at least two waypoints, got {}",
-                msg.waypoints.len()
-            ),
-        ));
-    }
-    let frame = LocalFrame::new(scenario.area.origin_lat_deg, scenario.area.origin_lon_deg);
-    let (w_m, h_m, z_max) = (scenario.area.width_m, scenario.area.height_m, MAX_HEIGHT_M);
-    let geo = msg.waypoints[0].lat.is_some();
-    let mut times: Vec<i128> = Vec::with_capacity(msg.waypoints.len());
-    let mut points: Vec<Position> = Vec::with_capacity(msg.waypoints.len());
-    for (i, w) in msg.waypoints.iter().enumerate() {
-        let f = |name: &str| format!("waypoints[{i}].{name}");
-        let need = |v: Option<f64>, name: &str| -> Result<f64, PlanFieldError> {
-            let v = v.ok_or_else(|| {
-                field_err(
-                    f(name),
-                    if geo {
-                        "missing: a WGS84 plan gives lat, lng and alt_m on every waypoint"
-                    } else {
-                        "missing: give lat/lng/alt_m (WGS84) or x/y/z (local frame) on every waypoint"
-                    },
-                )
-            })?;
-            if !v.is_finite() {
-                return Err(field_err(f(name), "must be a finite number"));
-            }
-            Ok(v)
-        };
-        let p = if geo {
-            if w.x.is_some() || w.y.is_some() || w.z.is_some() {
-                return Err(field_err(
-                    f("x"),
-                    "a plan uses WGS84 (lat/lng/alt_m) or local (x/y/z) waypoints, not both",
-                ));
-            }
-            let lat = need(w.lat, "lat")?;
-            let lng = need(w.lng, "lng")?;
-            let alt = need(w.alt_m, "alt_m")?;
-            if !(-90.0..=90.0).contains(&lat) {
-                return Err(field_err(
-                    f("lat"),
-                    format!("{lat} is not in [-90, 90] degrees"),
-                ));
-            }
-            if !(-180.0..=180.0).contains(&lng) {
-                return Err(field_err(
-                    f("lng"),
-                    format!("{lng} is not in [-180, 180] degrees"),
-                ));
-            }
-            frame.to_local(lat, lng, alt)
-        } else {
-            if w.lat.is_some() || w.lng.is_some() || w.alt_m.is_some() {
-                return Err(field_err(
-                    f("lat"),
-                    "a plan uses WGS84 (lat/lng/alt_m) or local (x/y/z) waypoints, not both",
-                ));
-            }
-            Position::new(need(w.x, "x")?, need(w.y, "y")?, need(w.z, "z")?)
-        };
-        let (hname, xname) = if geo { ("alt_m", "lng") } else { ("z", "x") };
-        if !(0.0..=z_max).contains(&p.z) {
-            return Err(field_err(
-                f(hname),
-                format!(
-                    "{:.1} m is outside [0, {z_max}] m (the scenario's maximum altitude)",
-                    p.z
-                ),
-            ));
-        }
-        if !(0.0..=w_m).contains(&p.x) || !(0.0..=h_m).contains(&p.y) {
-            return Err(field_err(
-                f(xname),
-                format!(
-                    "position ({:.1}, {:.1}) m is outside the modelled area [0, {w_m}] x [0, {h_m}] m",
-                    p.x, p.y
-                ),
-            ));
-        }
-        let t =
-            time::OffsetDateTime::parse(&w.time, &time::format_description::well_known::Rfc3339)
-                .map_err(|e| {
-                    field_err(
-                        f("time"),
-                        format!(
-                            "`{}` is not an RFC 3339 time ({e}), e.g. 2026-12-13T21:00:00Z",
-                            w.time
-                        ),
-                    )
-                })?
-                .unix_timestamp_nanos();
-        if let Some(&prev) = times.last() {
-            if t <= prev {
-                return Err(field_err(f("time"), "times must strictly increase"));
-            }
-        }
-        if let Some(&first) = times.first() {
-            if (t - first) as f64 * 1e-9 > MAX_DURATION_S {
-                return Err(field_err(
-                    f("time"),
-                    format!("the plan would last more than {MAX_DURATION_S} s (24 h); split it"),
-                ));
-            }
-        }
-        times.push(t);
-        points.push(p);
-    }
-    let t0 = times[0];
-    let waypoints = points
-        .iter()
-        .zip(&times)
-        .map(|(p, &t)| Waypoint {
-            x_m: p.x,
-            y_m: p.y,
-            z_m: p.z,
-            t_s: (t - t0) as f64 * 1e-9,
-        })
-        .collect();
-    let flight_id = msg.flight_id.unwrap_or_else(|| job.to_string());
-    Ok(PlanRecord {
-        ue_id: ue.to_string(),
-        flight_id: flight_id.clone(),
-        t0_unix_ns: t0,
-        plan: FlightPlan {
-            id: usize::MAX,
-            name: flight_id,
-            mission: Mission::External,
-            held_out: true,
-            waypoints,
-        },
-    })
-}
-
-/// Formats ns since the Unix epoch as RFC 3339 (UTC).
-pub fn rfc3339(unix_ns: i128) -> String {
-    time::OffsetDateTime::from_unix_timestamp_nanos(unix_ns)
-        .ok()
-        .and_then(|t| {
-            t.format(&time::format_description::well_known::Rfc3339)
-                .ok()
-        })
-        .unwrap_or_else(|| unix_ns.to_string())
-}
+use crate::scenario::HandoverParams;
+use crate::wire::plan::{PlanRecord, rfc3339};
+use crate::wire::telemetry::Telemetry;
 
 /// A handover command sent and not yet answered.
 #[derive(Debug, Clone, Copy)]
@@ -335,15 +39,6 @@ pub struct SessionStats {
     pub commands_failed: u64,
 }
 
-/// Last telemetry of a UAV.
-#[derive(Debug, Clone, Copy)]
-pub struct Telemetry {
-    /// Position, local frame.
-    pub position: Position,
-    /// Time, ns since the Unix epoch.
-    pub unix_ns: i128,
-}
-
 /// Everything the xApp holds for one UAV.
 pub struct UavSession {
     /// The UE.
@@ -353,7 +48,8 @@ pub struct UavSession {
     /// The plan sampled at the report period, with the model's prediction when the policy
     /// needs it: what the policy was reset with.
     pub ctx: EpisodeContext,
-    /// The configured policy's state (`None` for the learned policies, which are batched).
+    /// The configured policy's state, reset with `ctx` (`None` without a plan, or when the
+    /// policy refused the plan: A3 decides).
     pub policy: Option<Box<dyn Policy>>,
     /// A3, stepped on every report, deciding when the configured policy cannot.
     pub fallback: A3,
@@ -367,8 +63,17 @@ pub struct UavSession {
     pub stats: SessionStats,
     /// Last telemetry, overriding the plan's position while fresh.
     pub telemetry: Option<Telemetry>,
-    /// What a learned model with the predicted observation reads along the plan.
-    pub ahead: Option<crate::policy::observation::Lookahead>,
+}
+
+/// Where a report puts the UAV on its plan: the plan step, the position then and next.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Located {
+    /// Plan step of the report's collection time.
+    pub step: usize,
+    /// Position at that time (the plan's, or fresh telemetry's).
+    pub here: Position,
+    /// Planned position one step later.
+    pub next: Position,
 }
 
 impl UavSession {
@@ -386,13 +91,85 @@ impl UavSession {
             ctx,
             policy,
             fallback,
-            ahead: None,
             serving: None,
             pending: None,
             awaiting_ack: Vec::new(),
             stats: SessionStats::default(),
             telemetry: None,
         }
+    }
+}
+
+impl UavSession {
+    /// The node reports `serving` as the UE's cell: a command whose target now serves is done
+    /// (it waits for its acknowledgement). True when the UE became active (first report).
+    pub fn note_serving(&mut self, serving: CellId) -> bool {
+        if self.serving == Some(serving) {
+            return false;
+        }
+        let first = self.serving.is_none();
+        if let Some(p) = self.pending.filter(|p| p.target == serving) {
+            self.awaiting_ack.push(p);
+            self.pending = None;
+        }
+        self.serving = Some(serving);
+        first
+    }
+
+    /// Expires the command in flight after `timeout` (true when it did: counted failed; a late
+    /// acknowledgement still means the handover happened, so it stays matchable), and forgets
+    /// answers that will not come (e.g. the node dropped).
+    pub fn expire_pending(&mut self, timeout: Duration) -> bool {
+        let mut expired = false;
+        if let Some(p) = self.pending {
+            if p.sent.elapsed() > timeout {
+                self.stats.commands_failed += 1;
+                self.pending = None;
+                self.awaiting_ack.push(p);
+                expired = true;
+            }
+        }
+        self.awaiting_ack
+            .retain(|p| p.sent.elapsed() < timeout * 10);
+        expired
+    }
+
+    /// The plan step and positions at collection time `report_ns` (ns since the Unix epoch),
+    /// `None` outside the plan (or without one). On the step grid the sampled plan is read;
+    /// off it, the plan is interpolated. Telemetry no older than `telemetry_max_age_ns`
+    /// overrides the position.
+    pub fn locate(
+        &self,
+        report_ns: i128,
+        step_s: f64,
+        telemetry_max_age_ns: i128,
+    ) -> Option<Located> {
+        let p = self.plan.as_ref()?;
+        let step_ns = (step_s * 1e9).round() as i128;
+        let dt_ns = report_ns - p.t0_unix_ns;
+        let k = (dt_ns as f64 / step_ns as f64).round();
+        if k < 0.0 || k as usize >= self.ctx.plan.len() {
+            return None;
+        }
+        let k = k as usize;
+        let on_grid = (dt_ns - k as i128 * step_ns).abs() < 1_000_000;
+        let t_s = dt_ns as f64 * 1e-9;
+        let (mut here, next) = if on_grid {
+            let here = self.ctx.plan[k];
+            (here, self.ctx.plan.get(k + 1).copied().unwrap_or(here))
+        } else {
+            (p.plan.position_at(t_s), p.plan.position_at(t_s + step_s))
+        };
+        if let Some(t) = self.telemetry {
+            if (report_ns - t.unix_ns).abs() <= telemetry_max_age_ns {
+                here = t.position;
+            }
+        }
+        Some(Located {
+            step: k,
+            here,
+            next,
+        })
     }
 }
 
@@ -463,104 +240,5 @@ impl UavSession {
                 None
             },
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn scenario() -> Scenario {
-        Scenario::default_scenario()
-    }
-
-    fn body(waypoints: &str) -> Vec<u8> {
-        format!(r#"{{"ue_id": "uav-1", "flight_id": "F1", "waypoints": [{waypoints}]}}"#)
-            .into_bytes()
-    }
-
-    #[test]
-    fn a_wgs84_plan_is_converted_to_the_local_frame() {
-        let s = scenario();
-        let frame = LocalFrame::new(s.area.origin_lat_deg, s.area.origin_lon_deg);
-        let (lat, lng, _) = frame.to_wgs84(&Position::new(100.0, 200.0, 0.0));
-        let (lat2, lng2, _) = frame.to_wgs84(&Position::new(300.0, 200.0, 0.0));
-        let b = body(&format!(
-            r#"{{"lat": {lat}, "lng": {lng}, "alt_m": 60, "time": "2026-12-13T21:00:00Z"}},
-               {{"lat": {lat2}, "lng": {lng2}, "alt_m": 60, "time": "2026-12-13T21:00:20.5Z"}}"#
-        ));
-        let p = parse_plans(&b, &s, "job").unwrap().remove(0);
-        assert_eq!(p.ue_id, "uav-1");
-        let w = &p.plan.waypoints;
-        assert!((w[0].x_m - 100.0).abs() < 1e-6 && (w[0].y_m - 200.0).abs() < 1e-6);
-        assert!((w[1].t_s - 20.5).abs() < 1e-9);
-        assert_eq!(rfc3339(p.t0_unix_ns), "2026-12-13T21:00:00Z");
-    }
-
-    #[test]
-    fn each_bad_field_is_named() {
-        let s = scenario();
-        let ok = r#"{"x": 10, "y": 10, "z": 50, "t": "2026-12-13T21:00:00Z"}"#;
-        let cases = [
-            (
-                format!(r#"{ok}, {{"x": 20, "y": 10, "z": 50, "time": "yesterday"}}"#),
-                "waypoints[1].time",
-            ),
-            (
-                format!(r#"{ok}, {{"x": 20, "y": 10, "time": "2026-12-13T21:00:01Z"}}"#),
-                "waypoints[1].z",
-            ),
-            (
-                format!(r#"{ok}, {{"x": 20, "y": 10, "z": 500, "time": "2026-12-13T21:00:01Z"}}"#),
-                "waypoints[1].z",
-            ),
-            (
-                format!(r#"{ok}, {{"x": -50, "y": 10, "z": 50, "time": "2026-12-13T21:00:01Z"}}"#),
-                "waypoints[1].x",
-            ),
-            (
-                format!(r#"{ok}, {{"x": 20, "y": 10, "z": 50, "time": "2026-12-13T20:00:01Z"}}"#),
-                "waypoints[1].time",
-            ),
-            (
-                format!(
-                    r#"{ok}, {{"x": "far", "y": 10, "z": 50, "time": "2026-12-13T21:00:01Z"}}"#
-                ),
-                "waypoints[1].x",
-            ),
-            (
-                format!(
-                    r#"{ok}, {{"x": 1, "y": 10, "z": 50, "speed": 3, "time": "2026-12-13T21:00:01Z"}}"#
-                ),
-                "waypoints[1].speed",
-            ),
-            (ok.to_string(), "waypoints"),
-            (
-                format!(r#"{ok}, {{"x": 20, "y": 10, "z": 50, "time": "9999-12-31T00:00:00Z"}}"#),
-                "waypoints[1].time",
-            ),
-        ];
-        for (wps, field) in cases {
-            let e = parse_plans(&body(&wps), &s, "job").unwrap_err();
-            assert_eq!(e.field, field, "{e}");
-        }
-        let e = parse_plans(br#"{"flight_id": "x", "waypoints": []}"#, &s, "j").unwrap_err();
-        assert!(e.to_string().contains("ue_id"), "{e}");
-        let e = parse_plans(b"{not json", &s, "j").unwrap_err();
-        assert_eq!(e.field, "$");
-        let e = parse_plans(
-            format!(
-                "[{}, 3]",
-                String::from_utf8(body(&format!("{ok}, {ok}"))).unwrap()
-            )
-            .as_bytes(),
-            &s,
-            "j",
-        )
-        .unwrap_err();
-        assert!(
-            e.field.starts_with("[0]") || e.field.starts_with("[1]"),
-            "{e}"
-        );
     }
 }

@@ -1,0 +1,260 @@
+//! `uav-handover demo` and `bench`: the xApp and the emulator in one process on loopback.
+//! `demo` runs each policy in turn and checks the closed loop against the emulator's ground
+//! truth and against the offline evaluator flying the same UAVs ([`emulator::offline_kpis`]);
+//! `bench` measures decisions per second and decision latency under load.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use serde::Serialize;
+use tokio_util::sync::CancellationToken;
+
+use uav_handover::emulator::{self, EmulatorReport, Speed};
+use uav_handover::scenario::Scenario;
+use uav_handover::sim::kpis::Kpis;
+use uav_handover::wire::metric_names as names;
+use uav_handover::xapp;
+
+use super::common::write_file;
+use super::emulate::{FlightArgs, fly, summary, write_json};
+use super::serve::{loopback, runtime, start};
+
+/// `demo` flags.
+#[derive(Args, Debug, Clone)]
+pub struct DemoArgs {
+    /// Policies to run the closed loop with, in turn.
+    #[arg(long, value_delimiter = ',', default_value = "ddqn,a3")]
+    pub policies: Vec<String>,
+    /// ONNX model for ddqn; default: the shipped one (embedded).
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Write the table (per policy: closed loop, offline evaluator, agreement) as JSON.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+}
+
+/// One policy's closed loop beside its offline twin.
+#[derive(Debug, Clone, Serialize)]
+pub struct DemoRow {
+    /// The policy.
+    pub policy: String,
+    /// Mean handovers per UAV, closed loop.
+    pub handovers: f64,
+    /// Mean outage, % of steps, closed loop.
+    pub outage_pct: f64,
+    /// Mean cost, closed loop.
+    pub cost: f64,
+    /// Mean handovers per UAV, offline evaluator.
+    pub offline_handovers: f64,
+    /// Mean cost, offline evaluator.
+    pub offline_cost: f64,
+    /// UAVs whose handovers and outage steps equal the offline evaluator's.
+    pub agreeing: usize,
+    /// UAVs flown.
+    pub uavs: usize,
+    /// Whether the xApp's acknowledged handovers equal the emulator's ground truth.
+    pub ground_truth_match: bool,
+}
+
+/// Runs `policy` in the closed loop, and its offline twin.
+fn closed_loop(
+    rt: &tokio::runtime::Runtime,
+    s: &Scenario,
+    a: &DemoArgs,
+    policy: &str,
+) -> Result<(EmulatorReport, Vec<Kpis>)> {
+    let serve = loopback(&a.flight, policy, a.model.clone());
+    rt.block_on(async {
+        let (shared, listeners) = start(&serve).await?;
+        let e2 = listeners.e2.local_addr()?.to_string();
+        let http = listeners.http.local_addr()?.to_string();
+        let cancel = CancellationToken::new();
+        let server = tokio::spawn(xapp::run(shared.clone(), listeners, cancel.clone()));
+        let o = a.flight.options(s, e2, http)?;
+        let offline = emulator::offline_kpis(s, &o, shared.policy, shared.artefacts())
+            .context("the offline evaluator's twin of the fleet")?;
+        let r = fly(s, o, a.flight.quiet).await;
+        cancel.cancel();
+        let _ = server.await;
+        anyhow::Ok((r?, offline))
+    })
+}
+
+/// `uav-handover demo`: the xApp and the emulator in one process on loopback, once per policy,
+/// each run checked against the emulator's ground truth and, where the loop is deterministic
+/// (`--speed max`, no handover delay), against the offline evaluator on the same realisations.
+pub fn demo(a: DemoArgs) -> Result<()> {
+    let s = a.flight.scenario()?;
+    let rt = runtime()?;
+    let mut rows = Vec::new();
+    let mut last_metrics = String::new();
+    for p in &a.policies {
+        let (report, offline) = closed_loop(&rt, &s, &a, p)?;
+        let closed: Vec<&Kpis> = report.uavs.iter().map(|u| &u.kpis).collect();
+        let open: Vec<&Kpis> = offline.iter().collect();
+        rows.push(DemoRow {
+            policy: p.clone(),
+            handovers: mean(&closed, |k| k.handovers as f64),
+            outage_pct: mean(&closed, |k| k.outage_pct),
+            cost: mean(&closed, |k| k.cost),
+            offline_handovers: mean(&open, |k| k.handovers as f64),
+            offline_cost: mean(&open, |k| k.cost),
+            agreeing: emulator::report::agreeing(&report.uavs, &offline),
+            uavs: report.uavs.len(),
+            ground_truth_match: report.ground_truth_match,
+        });
+        eprintln!("{p}: {}", summary(&report).lines().last().unwrap_or(""));
+        last_metrics = report.metrics_text.clone();
+    }
+    println!(
+        "closed loop over loopback gRPC/HTTP, preset {}, {} UAVs, paths {}, realisation {}:",
+        s.radio.preset, a.flight.uavs, a.flight.paths, a.flight.episode
+    );
+    println!(
+        "                    closed loop            |  offline evaluator  | UAVs    | xApp counters"
+    );
+    println!(
+        "policy   handovers  outage %      cost   | handovers      cost | agreeing| = ground truth"
+    );
+    for r in &rows {
+        println!(
+            "{:<8} {:>9.2} {:>9.2} {:>9.1} | {:>9.2} {:>9.1} | {:>3}/{:<3} | {}",
+            r.policy,
+            r.handovers,
+            r.outage_pct,
+            r.cost,
+            r.offline_handovers,
+            r.offline_cost,
+            r.agreeing,
+            r.uavs,
+            if r.ground_truth_match { "yes" } else { "NO" },
+        );
+    }
+    println!("\n/metrics excerpt (last run):");
+    let shown = [
+        names::HANDOVER_COMMANDS_SENT_TOTAL,
+        names::HANDOVER_COMMANDS_ACKNOWLEDGED_TOTAL,
+        names::HANDOVER_COMMANDS_FAILED_TOTAL,
+        names::OUTAGE_REPORTS_TOTAL,
+        names::FALLBACK_DECISIONS_TOTAL,
+        names::UE_DECISIONS_TOTAL,
+        names::CONNECTED_E2_NODES_SAMPLE,
+        names::ACTIVE_UAVS_SAMPLE,
+    ];
+    for line in last_metrics.lines().filter(|l| {
+        !l.starts_with('#') && shown.iter().any(|n| l.split([' ', '{']).next() == Some(n))
+    }) {
+        println!("  {line}");
+    }
+    if let Some(p) = &a.json {
+        write_file(p, serde_json::to_string_pretty(&rows)?.as_bytes())?;
+    }
+    if let Some(r) = rows.iter().find(|r| !r.ground_truth_match) {
+        bail!(
+            "{}: the xApp's counters disagree with the emulator's ground truth",
+            r.policy
+        );
+    }
+    let deterministic = a.flight.speed == Speed::Max && a.flight.ho_delay_steps == 0;
+    let faults = a.flight.reject_every.is_some() || a.flight.drop_node.is_some();
+    if deterministic && !faults {
+        if let Some(r) = rows.iter().find(|r| r.agreeing != r.uavs) {
+            bail!(
+                "{}: only {}/{} UAVs of the closed loop equal the offline evaluator's episode",
+                r.policy,
+                r.agreeing,
+                r.uavs
+            );
+        }
+    }
+    Ok(())
+}
+
+/// The mean of `f` over `ks`.
+fn mean(ks: &[&Kpis], f: impl Fn(&Kpis) -> f64) -> f64 {
+    ks.iter().map(|k| f(k)).sum::<f64>() / ks.len().max(1) as f64
+}
+
+/// `bench` flags.
+#[derive(Args, Debug, Clone)]
+pub struct BenchArgs {
+    /// Policy the xApp runs.
+    #[arg(long, default_value = "ddqn")]
+    pub policy: String,
+    /// Also fly every UAV through the offline evaluator and report how many agree with the
+    /// closed loop (off by default: at 10,000 UAVs it adds seconds before the flight).
+    #[arg(long)]
+    pub check_offline: bool,
+    /// ONNX model for ddqn; default: the shipped one (embedded).
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Write `{"uavs", "ue_decisions_per_s", "decision_latency_p50_ms",
+    /// "decision_latency_p99_ms", "handovers", "ground_truth_match", ...}` here.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+}
+
+/// `uav-handover bench`: the xApp and the emulator in one process on loopback, many UAVs, as
+/// fast as the xApp keeps up; prints sustained UE decisions per second and the xApp's decision
+/// latency quantiles. A measurement, not a test: it fails only if the ground truth disagrees.
+/// `uav-handover bench`: the xApp and the emulator in one process on loopback, many UAVs, as
+/// fast as the xApp keeps up; prints sustained UE decisions per second and the xApp's decision
+/// latency quantiles. A measurement, not a test: it fails only if the ground truth disagrees.
+pub fn bench(a: BenchArgs) -> Result<()> {
+    let s = a.flight.scenario()?;
+    let serve = loopback(&a.flight, &a.policy, a.model.clone());
+    let (r, offline) = runtime()?.block_on(async {
+        let (shared, listeners) = start(&serve).await?;
+        let e2 = listeners.e2.local_addr()?.to_string();
+        let http = listeners.http.local_addr()?.to_string();
+        let cancel = CancellationToken::new();
+        let server = tokio::spawn(xapp::run(shared.clone(), listeners, cancel.clone()));
+        let o = a.flight.options(&s, e2, http)?;
+        let offline = if a.check_offline {
+            Some(emulator::offline_kpis(
+                &s,
+                &o,
+                shared.policy,
+                shared.artefacts(),
+            )?)
+        } else {
+            None
+        };
+        let r = fly(&s, o, a.flight.quiet).await;
+        cancel.cancel();
+        let _ = server.await;
+        anyhow::Ok((r?, offline))
+    })?;
+    println!(
+        "bench: policy {}, {} UAVs, {} steps, {:?} speed, {:?} E2 nodes",
+        a.policy, a.flight.uavs, r.steps, a.flight.speed, a.flight.e2_nodes
+    );
+    print!(
+        "{}",
+        summary(&r)
+            .lines()
+            .skip_while(|l| !l.starts_with("handovers applied"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+    println!();
+    if let Some(k) = &offline {
+        println!(
+            "offline evaluator: {}/{} UAVs agree with the closed loop",
+            emulator::report::agreeing(&r.uavs, k),
+            r.uavs.len()
+        );
+    }
+    if let Some(p) = &a.json {
+        write_json(p, &r)?;
+    }
+    if !r.ground_truth_match {
+        bail!("the xApp's counters disagree with the emulator's ground truth");
+    }
+    Ok(())
+}

@@ -1,0 +1,220 @@
+//! `uav-handover emulate`: E2 nodes and UTM flying UAVs against a running xApp, and the flags
+//! `demo` and `bench` share with it.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use tokio_util::sync::CancellationToken;
+
+use uav_handover::emulator::{self, EmulatorOptions, EmulatorReport, Faults, NodeLayout, Speed};
+use uav_handover::scenario::Scenario;
+use uav_handover::wire::plan::PlanFrame;
+
+use super::common::{ScenarioArgs, parse_paths, progress_bar, write_file};
+
+/// `emulate` flags.
+#[derive(Args, Debug, Clone)]
+pub struct EmulateArgs {
+    /// The xApp's E2 endpoint.
+    #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:36421")]
+    pub xapp: String,
+    /// The xApp's HTTP (A1-EI, metrics) endpoint.
+    #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:8080")]
+    pub http: String,
+    #[command(flatten)]
+    pub flight: FlightArgs,
+    /// Write the report (figures, per-UAV ground truth) as JSON.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+}
+
+/// What to fly, shared by `emulate` and `demo`.
+#[derive(Args, Debug, Clone)]
+pub struct FlightArgs {
+    /// Scenario, preset and flight-plan seed (must match the xApp's network).
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Number of UAVs; UAV u flies path u mod (number of paths).
+    #[arg(long, default_value_t = 10)]
+    pub uavs: usize,
+    /// Paths: `all`, `8,9`, `0-7`.
+    #[arg(long, default_value = "all")]
+    pub paths: String,
+    /// realtime (one report period per step) or max (paced by the xApp, deterministic).
+    #[arg(long, value_enum, default_value_t = Speed::Max)]
+    pub speed: Speed,
+    /// One E2 node per cell, or one for all.
+    #[arg(long, value_enum, default_value_t = NodeLayout::PerCell)]
+    pub e2_nodes: NodeLayout,
+    /// Steps between a handover command and its execution (0: from the next step).
+    #[arg(long, default_value_t = 0)]
+    pub ho_delay_steps: usize,
+    /// Stop each flight after this many steps.
+    #[arg(long)]
+    pub max_steps: Option<usize>,
+    /// First realisation (episode) index.
+    #[arg(long, default_value_t = 0)]
+    pub episode: u64,
+    /// World seed; default: the scenario's.
+    #[arg(long)]
+    pub world_seed: Option<u64>,
+    /// Per-flight seed; default: the scenario's.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Frame of the posted flight plans.
+    #[arg(long, value_enum, default_value_t = PlanFrame::Wgs84)]
+    pub plan_frame: PlanFrame,
+    /// Fault: refuse every N-th valid handover command (E2 node overload).
+    #[arg(long, value_name = "N")]
+    pub reject_every: Option<u32>,
+    /// Fault: drop node N's stream at step S and reconnect it, `N@S`.
+    #[arg(long, value_name = "N@S")]
+    pub drop_node: Option<String>,
+    /// Split each node's reports of a step into indications of at most N UEs (0: one
+    /// indication per node and step).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub ues_per_indication: usize,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+impl FlightArgs {
+    /// The scenario the flights are flown in.
+    pub fn scenario(&self) -> Result<Scenario> {
+        self.scenario.load()
+    }
+
+    /// The emulator options, against the xApp at `xapp_e2` / `xapp_http`.
+    pub fn options(
+        &self,
+        s: &Scenario,
+        xapp_e2: String,
+        xapp_http: String,
+    ) -> Result<EmulatorOptions> {
+        let drop_node_at = match &self.drop_node {
+            None => None,
+            Some(v) => {
+                let (n, t) = v.split_once('@').with_context(|| {
+                    format!("--drop-node `{v}`: expected NODE@STEP, e.g. 0@100")
+                })?;
+                Some((
+                    n.trim()
+                        .parse()
+                        .with_context(|| format!("--drop-node `{v}`: bad node"))?,
+                    t.trim()
+                        .parse()
+                        .with_context(|| format!("--drop-node `{v}`: bad step"))?,
+                ))
+            }
+        };
+        Ok(EmulatorOptions {
+            xapp_e2,
+            xapp_http,
+            uavs: self.uavs,
+            paths: parse_paths(&self.paths)?,
+            speed: self.speed,
+            layout: self.e2_nodes,
+            ho_delay_steps: self.ho_delay_steps,
+            max_steps: self.max_steps,
+            episode: self.episode,
+            world_seed: self.world_seed.unwrap_or(s.seeds.world_seed),
+            seed: self.seed.unwrap_or(s.seeds.seed),
+            plan_frame: self.plan_frame,
+            faults: Faults {
+                reject_every: self.reject_every,
+                drop_node_at,
+                unknown_ue: None,
+            },
+            ue_prefix: "uav-".into(),
+            flight_seed: self.scenario.flight_seed,
+            ues_per_indication: self.ues_per_indication,
+        })
+    }
+}
+
+/// Flies `o` against the xApp, with a progress bar unless `quiet`.
+pub async fn fly(s: &Scenario, o: EmulatorOptions, quiet: bool) -> Result<EmulatorReport> {
+    let bar = progress_bar(
+        1,
+        quiet,
+        "{prefix} [{elapsed_precise}] {bar:30} step {pos}/{len} {per_sec}",
+    );
+    bar.set_prefix(format!("{} UAVs", o.uavs));
+    let b = bar.clone();
+    let progress = move |t: usize, total: usize| {
+        b.set_length(total as u64);
+        b.set_position(t as u64);
+    };
+    let r = emulator::run(s, o, CancellationToken::new(), &progress).await;
+    bar.finish_and_clear();
+    Ok(r?)
+}
+
+/// The ground-truth table and the run's figures.
+pub fn summary(r: &EmulatorReport) -> String {
+    let mut s = emulator::table(r);
+    let refused: u64 = r.commands_refused.values().sum();
+    s += &format!(
+        "handovers applied {} | xApp acknowledged {} | refused {} (xApp failed {}) | ground truth {}\n",
+        r.handovers_applied,
+        r.xapp_acknowledged,
+        refused,
+        r.xapp_failed,
+        if r.ground_truth_match {
+            "MATCHES"
+        } else {
+            "DOES NOT MATCH"
+        }
+    );
+    s += &format!(
+        "{} UE decisions in {:.2} s: {:.0} decisions/s; decision latency p50 {} ms, p99 {} ms\n",
+        r.xapp_ue_decisions,
+        r.flight_wall_s,
+        r.ue_decisions_per_s,
+        r.decision_latency_p50_ms
+            .map_or("-".into(), |v| format!("{v:.3}")),
+        r.decision_latency_p99_ms
+            .map_or("-".into(), |v| format!("{v:.3}")),
+    );
+    s
+}
+
+/// Writes the run's figures and per-UAV ground truth as JSON.
+pub fn write_json(path: &std::path::Path, r: &EmulatorReport) -> Result<()> {
+    let v = serde_json::json!({
+        "uavs": r.options.uavs,
+        "ue_decisions_per_s": r.ue_decisions_per_s,
+        "decision_latency_p50_ms": r.decision_latency_p50_ms,
+        "decision_latency_p99_ms": r.decision_latency_p99_ms,
+        "handovers": r.handovers_applied,
+        "ground_truth_match": r.ground_truth_match,
+        "steps": r.steps,
+        "flight_wall_s": r.flight_wall_s,
+        "xapp_acknowledged": r.xapp_acknowledged,
+        "commands_refused": r.commands_refused,
+        "options": r.options,
+        "per_uav": r.uavs,
+    });
+    write_file(path, serde_json::to_string_pretty(&v)?.as_bytes())
+}
+
+/// `uav-handover emulate`.
+pub fn run(a: EmulateArgs) -> Result<()> {
+    let s = a.flight.scenario()?;
+    let o = a.flight.options(&s, a.xapp.clone(), a.http.clone())?;
+    let r = super::serve::runtime()?.block_on(fly(&s, o, a.flight.quiet))?;
+    print!("{}", summary(&r));
+    if let Some(p) = &a.json {
+        write_json(p, &r)?;
+    }
+    if !r.ground_truth_match {
+        bail!(
+            "the xApp acknowledged {} handovers, the emulator executed {}",
+            r.xapp_acknowledged,
+            r.handovers_applied
+        );
+    }
+    Ok(())
+}

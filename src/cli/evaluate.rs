@@ -1,0 +1,301 @@
+//! `uav-handover evaluate`: paths x episodes x policies on shared realisations; the table,
+//! JSON, per-episode CSV and plots.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+
+use uav_handover::eval::{self, EvalOptions, Report};
+use uav_handover::models;
+use uav_handover::policy::ddqn::QModel;
+use uav_handover::policy::rem_planner::RadioMap;
+use uav_handover::policy::{self, Artefacts, PolicyKind};
+
+use super::common::{ScenarioArgs, load_model, parse_paths, parse_range, progress_bar, write_file};
+
+#[derive(Args, Debug)]
+pub struct EvaluateArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// First world seed (the city); default: the scenario's `seeds.world_seed`.
+    #[arg(long)]
+    world_seed: Option<u64>,
+    /// Number of worlds to average over: world_seed .. world_seed + N - 1.
+    #[arg(long, default_value_t = 1)]
+    worlds: u64,
+    /// Per-flight seed; default: the scenario's `seeds.seed`.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Paths to fly: `all`, a list `8,9`, a range `0-7`, or a mix `0-3,8`.
+    #[arg(long, default_value = "all")]
+    paths: String,
+    /// Episodes per path and world.
+    #[arg(long, default_value_t = 500)]
+    episodes: usize,
+    /// Policies, comma separated: greedy, a3, mop, planner, oracle, and the learned rem-planner,
+    /// ddqn, dqn, ddqn-ft, dqn-ft. Default: the five baselines, plus rem-planner and ddqn when
+    /// their radio map and model exist for the preset (or are given), plus any policy named by
+    /// --model.
+    #[arg(long, value_delimiter = ',')]
+    policies: Option<Vec<String>>,
+    /// A learned policy's ONNX model, `NAME=FILE` (repeatable) or just `FILE` for ddqn. Default:
+    /// `MODELS_DIR/<preset>/ddqn-global.onnx`, `dqn-global.onnx`, `ddqn-finetuned.onnx` (ddqn-ft),
+    /// `dqn-finetuned.onnx` (dqn-ft).
+    #[arg(long, value_name = "[NAME=]FILE")]
+    model: Vec<String>,
+    /// Where the shipped models and radio maps live. The default `models` is looked up in the
+    /// working directory, then in the source tree the binary was built from; the global DDQN
+    /// falls back to the one embedded in the binary.
+    #[arg(long, value_name = "DIR", default_value = models::MODELS_DIR)]
+    models_dir: PathBuf,
+    /// The rem-planner's radio map; default `MODELS_DIR/<preset>/radio_map.json`.
+    #[arg(long, value_name = "FILE")]
+    radio_map: Option<PathBuf>,
+    /// Outage threshold in dB; default: the scenario's `handover.sinr_threshold_db`.
+    #[arg(long, allow_hyphen_values = true)]
+    sinr_threshold: Option<f64>,
+    /// Sweep the outage threshold, `FROM:TO:STEP` in dB (e.g. -10:5:1).
+    #[arg(long, allow_hyphen_values = true, value_name = "FROM:TO:STEP")]
+    sweep_threshold: Option<String>,
+    /// Sweep the greedy margin, `FROM:TO:STEP` in dB (e.g. 0:6:1): a tuned-baseline frontier.
+    #[arg(long, allow_hyphen_values = true, value_name = "FROM:TO:STEP")]
+    sweep_margin: Option<String>,
+    /// Sweep the A3 time-to-trigger, a list in ms (e.g. 0,40,80,160,320,640,1280,2560).
+    #[arg(long, value_delimiter = ',', value_name = "MS,...")]
+    sweep_ttt: Vec<f64>,
+    /// Path recorded for the map and SINR-vs-time plots; default: the first path flown.
+    #[arg(long)]
+    plot_path: Option<usize>,
+    /// Write the report as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+    /// Write plots, `report.json` and `episodes.csv` into this directory.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// No progress bar and no log lines; only the table.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// `dir`, or, when it is the default and absent from the working directory, the `models`
+/// directory of the source tree this binary was built from (if it still exists).
+fn models_dir(dir: &Path) -> PathBuf {
+    if dir == Path::new(models::MODELS_DIR) && !dir.exists() {
+        let built = Path::new(env!("CARGO_MANIFEST_DIR")).join(models::MODELS_DIR);
+        if built.exists() {
+            return built;
+        }
+    }
+    dir.to_path_buf()
+}
+
+/// `uav-handover evaluate`.
+pub fn run(a: EvaluateArgs) -> Result<()> {
+    let mut scenario = a.scenario.load()?;
+    if let Some(th) = a.sinr_threshold {
+        scenario.handover.sinr_threshold_db = th;
+        let problems = scenario.validate();
+        if !problems.is_empty() {
+            bail!("--sinr-threshold: {}", problems.join("; "));
+        }
+    }
+    let preset_dir = models_dir(&a.models_dir).join(scenario.radio.preset.as_str());
+    let default_file = |k: PolicyKind| -> PathBuf {
+        preset_dir.join(models::artefact_file(k).unwrap_or_default())
+    };
+    let mut model_files: Vec<(PolicyKind, PathBuf)> = Vec::new();
+    for m in &a.model {
+        let (name, file) = m
+            .split_once('=')
+            .map_or(("ddqn", m.as_str()), |(n, f)| (n, f));
+        let kind = name
+            .parse::<PolicyKind>()
+            .ok()
+            .filter(|k| k.uses_model())
+            .with_context(|| {
+                format!("--model {m}: `{name}` is not a model policy (ddqn, dqn, ddqn-ft, dqn-ft)")
+            })?;
+        model_files.push((kind, PathBuf::from(file)));
+    }
+    let map_file = a
+        .radio_map
+        .clone()
+        .unwrap_or_else(|| default_file(PolicyKind::RemPlanner));
+    let policies: Vec<PolicyKind> = match &a.policies {
+        Some(p) => p
+            .iter()
+            .map(|n| n.parse::<PolicyKind>())
+            .collect::<Result<_, _>>()
+            .context("--policies")?,
+        None => {
+            let mut p: Vec<PolicyKind> = PolicyKind::baselines().collect();
+            for k in PolicyKind::ALL.into_iter().filter(|k| k.learned()) {
+                let given = model_files.iter().any(|(n, _)| *n == k)
+                    || (k == PolicyKind::RemPlanner && a.radio_map.is_some());
+                let shipped = matches!(k, PolicyKind::RemPlanner | PolicyKind::Ddqn)
+                    && (default_file(k).exists()
+                        || models::embedded(k, scenario.radio.preset).is_some());
+                if given || shipped {
+                    p.push(k);
+                }
+            }
+            p
+        }
+    };
+    let mut learned = Artefacts::none();
+    for &kind in policies.iter().filter(|k| k.learned()) {
+        if kind == PolicyKind::RemPlanner {
+            if !map_file.exists() {
+                bail!(
+                    "rem-planner: no radio map at {} (train one with `uav-handover train`, or \
+                     pass --radio-map FILE, or --models-dir DIR holding <preset>/{})",
+                    map_file.display(),
+                    models::RADIO_MAP_FILE
+                );
+            }
+            let text = std::fs::read_to_string(&map_file)
+                .with_context(|| format!("rem-planner: reading {}", map_file.display()))?;
+            let map = RadioMap::from_json(&text)
+                .with_context(|| format!("rem-planner: {}", map_file.display()))?;
+            if map.network_hash != scenario.network_hash() {
+                bail!(
+                    "rem-planner: {} was built for network {}, the scenario is {}",
+                    map_file.display(),
+                    map.network_hash,
+                    scenario.network_hash()
+                );
+            }
+            learned.radio_map = Some(Arc::new(map));
+        } else {
+            let given = model_files.iter().find(|(n, _)| *n == kind).map(|(_, f)| f);
+            let file = given.cloned().unwrap_or_else(|| default_file(kind));
+            let embedded = models::embedded(kind, scenario.radio.preset);
+            let model = match embedded {
+                Some((bytes, label)) if given.is_none() && !file.exists() => {
+                    QModel::from_bytes(bytes, &scenario, label)?
+                }
+                _ => load_model(&file, &scenario).with_context(|| {
+                    format!(
+                        "{kind}: loading the model (train one with `uav-handover train`, or pass \
+                         --model {kind}=FILE, or --models-dir DIR holding <preset>/{})",
+                        models::artefact_file(kind).unwrap_or_default()
+                    )
+                })?,
+            };
+            learned.models.push((kind, Arc::new(model)));
+        }
+    }
+    for &p in &policies {
+        policy::build(p, &scenario.handover_params(), &learned).context("--policies")?;
+    }
+    let paths = parse_paths(&a.paths).context("--paths")?;
+    let options = EvalOptions {
+        world_seed: a.world_seed.unwrap_or(scenario.seeds.world_seed),
+        seed: a.seed.unwrap_or(scenario.seeds.seed),
+        worlds: a.worlds,
+        flight_seed: a.scenario.flight_seed,
+        plot_path: Some(a.plot_path.unwrap_or(paths[0])),
+        paths,
+        episodes: a.episodes,
+        policies,
+        learned,
+        sweep_threshold_db: a
+            .sweep_threshold
+            .as_deref()
+            .map(parse_range)
+            .transpose()
+            .context("--sweep-threshold")?
+            .unwrap_or_default(),
+        sweep_margin_db: a
+            .sweep_margin
+            .as_deref()
+            .map(parse_range)
+            .transpose()
+            .context("--sweep-margin")?
+            .unwrap_or_default(),
+        sweep_ttt_ms: a.sweep_ttt.clone(),
+        scenario,
+    };
+    let total = options.worlds * options.paths.len() as u64 * options.episodes as u64;
+    let bar = progress_bar(
+        total,
+        a.quiet,
+        "{spinner} evaluate [{elapsed_precise}] {wide_bar} {pos}/{len} episodes ({per_sec}, eta {eta})",
+    );
+    let started = Instant::now();
+    let run = eval::run(&options, &|done| {
+        if done % 16 == 0 || done == total {
+            bar.set_position(done);
+        }
+    })?;
+    bar.finish_and_clear();
+    let elapsed = started.elapsed().as_secs_f64();
+    let report = Report::from_run(&run);
+    println!("{}", report.table());
+    if !a.quiet {
+        tracing::info!(
+            "{} episodes x {} policy variants in {:.1} s ({} threads)",
+            total,
+            run.variants.len(),
+            elapsed,
+            rayon::current_num_threads()
+        );
+    }
+    let json = serde_json::to_string_pretty(&report)?;
+    if let Some(p) = &a.json {
+        write_file(p, json.as_bytes())?;
+        if !a.quiet {
+            tracing::info!("wrote {}", p.display());
+        }
+    }
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        write_file(&dir.join("report.json"), json.as_bytes())?;
+        write_file(&dir.join("episodes.csv"), episodes_csv(&run).as_bytes())?;
+        let files = eval::plots::write_all(&run, &report, dir)?;
+        if !a.quiet {
+            tracing::info!(
+                "wrote report.json, episodes.csv and {} plots to {}",
+                files.len(),
+                dir.display()
+            );
+        }
+    }
+    Ok(())
+}
+
+fn episodes_csv(run: &eval::EvalRun) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from(
+        "world_seed,path,episode,policy,handovers,outage_steps,steps,outage_pct,ping_pongs,rlf,mean_serving_sinr_db,cost\n",
+    );
+    let eps = run.options.episodes;
+    for (ti, (k, (w, p))) in run.kpis.iter().zip(&run.tasks).enumerate() {
+        for (vi, v) in run.variants.iter().enumerate() {
+            if v.group != eval::runner::Group::Main {
+                continue;
+            }
+            let x = &k[vi];
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{},{},{:.4},{},{},{:.3},{}",
+                run.options.world_seed + w,
+                p,
+                ti % eps,
+                v.policy,
+                x.handovers,
+                x.outage_steps,
+                x.steps,
+                x.outage_pct,
+                x.ping_pongs,
+                x.rlf,
+                x.mean_serving_sinr_db,
+                x.cost
+            );
+        }
+    }
+    s
+}

@@ -1,0 +1,152 @@
+//! `uav-handover serve`: the xApp, configured from its layers and flags.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use tokio_util::sync::CancellationToken;
+
+use uav_handover::models;
+use uav_handover::policy::ddqn::QModel;
+use uav_handover::scenario::{Preset, Scenario};
+use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
+
+use super::common::load_model;
+
+/// `serve` flags; each overrides its configuration key.
+#[derive(Args, Debug, Default, Clone)]
+pub struct ServeArgs {
+    /// xApp configuration TOML (keys in `config/xapp.toml`); `UAV_HANDOVER_<KEY>` environment
+    /// variables and `CONFIG_FILE` (an O-RAN SC descriptor config with `controls`) also apply.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Scenario TOML (the network); default: the embedded `config/default.toml`.
+    #[arg(long, value_name = "FILE")]
+    pub scenario: Option<PathBuf>,
+    /// Channel preset override: paper, 3gpp-umi, 3gpp-uma.
+    #[arg(long)]
+    pub preset: Option<Preset>,
+    /// ONNX model for ddqn/dqn; default: the model shipped for the preset (embedded).
+    #[arg(long, value_name = "FILE")]
+    pub model: Option<PathBuf>,
+    /// Policy: ddqn, dqn, a3, greedy, mop, planner (the oracle needs the future).
+    #[arg(long)]
+    pub policy: Option<String>,
+    /// E2 (gRPC) listen address (default 0.0.0.0:36421; port 0 = any free port).
+    #[arg(long, value_name = "ADDR")]
+    pub e2_listen: Option<String>,
+    /// HTTP listen address (default 0.0.0.0:8080; port 0 = any free port).
+    #[arg(long, value_name = "ADDR")]
+    pub http_listen: Option<String>,
+}
+
+impl ServeArgs {
+    /// The effective configuration and scenario.
+    pub fn resolve(&self) -> Result<(XappConfig, Scenario)> {
+        let descriptor = std::env::var_os("CONFIG_FILE").map(PathBuf::from);
+        let mut c = XappConfig::load(self.config.as_deref(), descriptor.as_deref())?;
+        if let Some(v) = &self.scenario {
+            c.scenario = Some(v.clone());
+        }
+        if let Some(v) = self.preset {
+            c.preset = Some(v);
+        }
+        if let Some(v) = &self.model {
+            c.model = Some(v.clone());
+        }
+        if let Some(v) = &self.policy {
+            c.policy = v.clone();
+        }
+        if let Some(v) = &self.e2_listen {
+            c.e2_listen = v.clone();
+        }
+        if let Some(v) = &self.http_listen {
+            c.http_listen = v.clone();
+        }
+        let mut s = match &c.scenario {
+            Some(p) => Scenario::load(p)?,
+            None => Scenario::default_scenario(),
+        };
+        if let Some(p) = c.preset {
+            s.radio.preset = p;
+        }
+        Ok((c, s))
+    }
+}
+
+/// The model for `config` (its file, or the one embedded for the preset), when the policy is
+/// served from one.
+fn model_for(c: &XappConfig, s: &Scenario) -> Result<Option<QModel>> {
+    let Some(kind) = c.policy_kind().filter(|k| k.uses_model()) else {
+        return Ok(None);
+    };
+    if let Some(p) = &c.model {
+        return Ok(Some(load_model(p, s)?));
+    }
+    match models::embedded(kind, s.radio.preset) {
+        Some((bytes, label)) => Ok(Some(QModel::from_bytes(bytes, s, label)?)),
+        None => bail!(
+            "policy {kind}: no model is embedded for preset {} (only the global DDQN is): pass \
+             --model FILE (e.g. models/{}/{}, see `uav-handover train`)",
+            s.radio.preset,
+            s.radio.preset,
+            models::artefact_file(kind).unwrap_or_default()
+        ),
+    }
+}
+
+/// Builds the xApp's state and binds its listeners.
+pub async fn start(args: &ServeArgs) -> Result<(Arc<Shared>, Listeners)> {
+    let (c, s) = args.resolve()?;
+    let model = model_for(&c, &s)?;
+    let shared = Shared::new(c.clone(), s, model)?;
+    let e2 = tokio::net::TcpListener::bind(&c.e2_listen)
+        .await
+        .with_context(|| format!("e2_listen: cannot bind {}", c.e2_listen))?;
+    let http = tokio::net::TcpListener::bind(&c.http_listen)
+        .await
+        .with_context(|| format!("http_listen: cannot bind {}", c.http_listen))?;
+    Ok((shared, Listeners { e2, http }))
+}
+
+/// The multi-threaded async runtime the network subcommands run on.
+pub fn runtime() -> Result<tokio::runtime::Runtime> {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("starting the async runtime")
+}
+
+/// `uav-handover serve`.
+pub fn run(args: ServeArgs) -> Result<()> {
+    runtime()?.block_on(async {
+        let (shared, listeners) = start(&args).await?;
+        let cancel = CancellationToken::new();
+        let c = cancel.clone();
+        tokio::spawn(async move {
+            let _ = tokio::signal::ctrl_c().await;
+            tracing::info!("Ctrl-C: shutting down");
+            c.cancel();
+        });
+        xapp::run(shared, listeners, cancel).await?;
+        Ok(())
+    })
+}
+
+/// Serve flags for an xApp on ephemeral loopback ports, as `demo` and `bench` run it.
+pub fn loopback(
+    flight: &super::emulate::FlightArgs,
+    policy: &str,
+    model: Option<PathBuf>,
+) -> ServeArgs {
+    ServeArgs {
+        scenario: flight.scenario.scenario.clone(),
+        preset: flight.scenario.preset,
+        model,
+        policy: Some(policy.to_string()),
+        e2_listen: Some("127.0.0.1:0".into()),
+        http_listen: Some("127.0.0.1:0".into()),
+        config: None,
+    }
+}

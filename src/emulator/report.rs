@@ -1,0 +1,136 @@
+//! What an emulation reports: per-UAV ground truth, the xApp's counters read back and compared,
+//! throughput and latency, and the ground-truth table.
+
+use std::collections::HashMap;
+
+use serde::Serialize;
+
+use crate::sim::kpis::Kpis;
+use crate::wire::metric_names as names;
+use crate::wire::prometheus::sample;
+
+use super::options::EmulatorOptions;
+
+/// One UAV's ground truth.
+#[derive(Debug, Clone, Serialize)]
+pub struct UavOutcome {
+    /// UE id.
+    pub ue_id: String,
+    /// Path flown.
+    pub path: usize,
+    /// Realisation index.
+    pub episode: u64,
+    /// KPIs, as the evaluator counts them.
+    pub kpis: Kpis,
+    /// Serving cell at every step.
+    #[serde(skip)]
+    pub serving: Vec<usize>,
+}
+
+/// The run's result.
+#[derive(Debug, Clone, Serialize)]
+pub struct EmulatorReport {
+    /// The options.
+    pub options: EmulatorOptions,
+    /// Per UAV.
+    pub uavs: Vec<UavOutcome>,
+    /// Steps simulated.
+    pub steps: usize,
+    /// Handovers applied (sum over UAVs).
+    pub handovers_applied: u64,
+    /// Commands refused, by cause.
+    pub commands_refused: HashMap<String, u64>,
+    /// UE reports sent.
+    pub ue_reports_sent: u64,
+    /// Wall time of the flight loop, s.
+    pub flight_wall_s: f64,
+    /// The xApp's `uav_handover_handover_commands_acknowledged_total` gained during the run.
+    pub xapp_acknowledged: f64,
+    /// The xApp's failed commands (all causes).
+    pub xapp_failed: f64,
+    /// The xApp's UE decisions during the run.
+    pub xapp_ue_decisions: f64,
+    /// UE decisions per second of flight wall time.
+    pub ue_decisions_per_s: f64,
+    /// Decision latency p50 from the xApp's histogram (over the xApp's lifetime), ms.
+    pub decision_latency_p50_ms: Option<f64>,
+    /// Decision latency p99, ms.
+    pub decision_latency_p99_ms: Option<f64>,
+    /// Whether the xApp's counters equal the ground truth.
+    pub ground_truth_match: bool,
+    /// The `/metrics` text read at the end.
+    #[serde(skip)]
+    pub metrics_text: String,
+}
+
+/// The xApp's counters that the emulator compares, read from its `/metrics` text (they live as
+/// long as the xApp does: a run compares what changed during it).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Counters {
+    /// Handover commands acknowledged.
+    pub acknowledged: f64,
+    /// Handover commands failed, every cause.
+    pub failed: f64,
+    /// UE decisions.
+    pub decisions: f64,
+}
+
+impl Counters {
+    /// The counters in `text`.
+    pub fn read(text: &str) -> Self {
+        let count = |name: &str| sample(text, name).unwrap_or(0.0);
+        Counters {
+            acknowledged: count(names::HANDOVER_COMMANDS_ACKNOWLEDGED_TOTAL),
+            failed: count(names::HANDOVER_COMMANDS_FAILED_TOTAL),
+            decisions: count(names::UE_DECISIONS_TOTAL),
+        }
+    }
+
+    /// What changed since `before`.
+    pub fn since(self, before: Counters) -> Counters {
+        Counters {
+            acknowledged: self.acknowledged - before.acknowledged,
+            failed: self.failed - before.failed,
+            decisions: self.decisions - before.decisions,
+        }
+    }
+}
+
+/// Prints the ground-truth table (mean KPIs per path).
+pub fn table(report: &EmulatorReport) -> String {
+    let mut by_path: std::collections::BTreeMap<usize, Vec<&Kpis>> = Default::default();
+    for u in &report.uavs {
+        by_path.entry(u.path).or_default().push(&u.kpis);
+    }
+    let mut s = String::from("path  uavs  handovers  outage %  ping-pong  rlf      cost\n");
+    let mut all: Vec<&Kpis> = Vec::new();
+    for (p, ks) in &by_path {
+        all.extend(ks.iter().copied());
+        s += &row(&p.to_string(), ks);
+    }
+    s += &row("all", &all);
+    s
+}
+
+fn row(label: &str, ks: &[&Kpis]) -> String {
+    let n = ks.len().max(1) as f64;
+    let m = |f: &dyn Fn(&Kpis) -> f64| ks.iter().map(|k| f(k)).sum::<f64>() / n;
+    format!(
+        "{label:>4}  {:>4}  {:>9.2}  {:>8.2}  {:>9.2}  {:>3.2}  {:>8.1}\n",
+        ks.len(),
+        m(&|k| k.handovers as f64),
+        m(&|k| k.outage_pct),
+        m(&|k| k.ping_pongs as f64),
+        m(&|k| k.rlf as f64),
+        m(&|k| k.cost),
+    )
+}
+
+/// How many UAVs' ground truth equals `offline` (the offline evaluator's KPIs of the same
+/// UAVs, [`super::offline_kpis`]): same handovers and same outage steps.
+pub fn agreeing(uavs: &[UavOutcome], offline: &[Kpis]) -> usize {
+    uavs.iter()
+        .zip(offline)
+        .filter(|(u, k)| u.kpis.handovers == k.handovers && u.kpis.outage_steps == k.outage_steps)
+        .count()
+}

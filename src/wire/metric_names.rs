@@ -1,0 +1,115 @@
+//! The xApp's metric names, written once: the name each metric is registered under (without
+//! the [`PREFIX`]) and the sample name it is exported as, which the emulator, `demo`, the tests
+//! and `docs/metrics.md` read. Help texts stay beside the registration in
+//! [`crate::xapp::metrics`].
+
+/// The namespace of every metric.
+pub const PREFIX: &str = "uav_handover";
+
+/// Registered name of `uav_handover_handover_commands_sent_total`.
+pub const HANDOVER_COMMANDS_SENT: &str = "handover_commands_sent";
+/// `uav_handover_handover_commands_sent_total`, as exported.
+pub const HANDOVER_COMMANDS_SENT_TOTAL: &str = "uav_handover_handover_commands_sent_total";
+/// Registered name of `uav_handover_handover_commands_acknowledged_total`.
+pub const HANDOVER_COMMANDS_ACKNOWLEDGED: &str = "handover_commands_acknowledged";
+/// `uav_handover_handover_commands_acknowledged_total`, as exported.
+pub const HANDOVER_COMMANDS_ACKNOWLEDGED_TOTAL: &str =
+    "uav_handover_handover_commands_acknowledged_total";
+/// Registered name of `uav_handover_handover_commands_failed_total`.
+pub const HANDOVER_COMMANDS_FAILED: &str = "handover_commands_failed";
+/// `uav_handover_handover_commands_failed_total`, as exported.
+pub const HANDOVER_COMMANDS_FAILED_TOTAL: &str = "uav_handover_handover_commands_failed_total";
+/// Registered name of `uav_handover_outage_reports_total`.
+pub const OUTAGE_REPORTS: &str = "outage_reports";
+/// `uav_handover_outage_reports_total`, as exported.
+pub const OUTAGE_REPORTS_TOTAL: &str = "uav_handover_outage_reports_total";
+/// Registered name of `uav_handover_indications_received_total`.
+pub const INDICATIONS_RECEIVED: &str = "indications_received";
+/// `uav_handover_indications_received_total`, as exported.
+pub const INDICATIONS_RECEIVED_TOTAL: &str = "uav_handover_indications_received_total";
+/// Registered name of `uav_handover_ue_reports_received_total`.
+pub const UE_REPORTS_RECEIVED: &str = "ue_reports_received";
+/// `uav_handover_ue_reports_received_total`, as exported.
+pub const UE_REPORTS_RECEIVED_TOTAL: &str = "uav_handover_ue_reports_received_total";
+/// Registered name of `uav_handover_ue_decisions_total`.
+pub const UE_DECISIONS: &str = "ue_decisions";
+/// `uav_handover_ue_decisions_total`, as exported.
+pub const UE_DECISIONS_TOTAL: &str = "uav_handover_ue_decisions_total";
+/// Registered name of `uav_handover_unknown_ue_reports_total`.
+pub const UNKNOWN_UE_REPORTS: &str = "unknown_ue_reports";
+/// `uav_handover_unknown_ue_reports_total`, as exported.
+pub const UNKNOWN_UE_REPORTS_TOTAL: &str = "uav_handover_unknown_ue_reports_total";
+/// Registered name of `uav_handover_invalid_ue_reports_total`.
+pub const INVALID_UE_REPORTS: &str = "invalid_ue_reports";
+/// `uav_handover_invalid_ue_reports_total`, as exported.
+pub const INVALID_UE_REPORTS_TOTAL: &str = "uav_handover_invalid_ue_reports_total";
+/// Registered name of `uav_handover_fallback_decisions_total`.
+pub const FALLBACK_DECISIONS: &str = "fallback_decisions";
+/// `uav_handover_fallback_decisions_total`, as exported.
+pub const FALLBACK_DECISIONS_TOTAL: &str = "uav_handover_fallback_decisions_total";
+/// Registered name of `uav_handover_handover_decisions_suppressed_total`.
+pub const HANDOVER_DECISIONS_SUPPRESSED: &str = "handover_decisions_suppressed";
+/// `uav_handover_handover_decisions_suppressed_total`, as exported.
+pub const HANDOVER_DECISIONS_SUPPRESSED_TOTAL: &str =
+    "uav_handover_handover_decisions_suppressed_total";
+/// Registered name of `uav_handover_protocol_errors_total`.
+pub const PROTOCOL_ERRORS: &str = "protocol_errors";
+/// `uav_handover_protocol_errors_total`, as exported.
+pub const PROTOCOL_ERRORS_TOTAL: &str = "uav_handover_protocol_errors_total";
+/// Registered name of `uav_handover_decision_latency_seconds`.
+pub const DECISION_LATENCY: &str = "decision_latency";
+/// `uav_handover_decision_latency_seconds`, as exported.
+pub const DECISION_LATENCY_SECONDS: &str = "uav_handover_decision_latency_seconds";
+/// Registered name of `uav_handover_inference_latency_seconds`.
+pub const INFERENCE_LATENCY: &str = "inference_latency";
+/// `uav_handover_inference_latency_seconds`, as exported.
+pub const INFERENCE_LATENCY_SECONDS: &str = "uav_handover_inference_latency_seconds";
+/// Registered name of `uav_handover_active_uavs`.
+pub const ACTIVE_UAVS: &str = "active_uavs";
+/// `uav_handover_active_uavs`, as exported.
+pub const ACTIVE_UAVS_SAMPLE: &str = "uav_handover_active_uavs";
+/// Registered name of `uav_handover_connected_e2_nodes`.
+pub const CONNECTED_E2_NODES: &str = "connected_e2_nodes";
+/// `uav_handover_connected_e2_nodes`, as exported.
+pub const CONNECTED_E2_NODES_SAMPLE: &str = "uav_handover_connected_e2_nodes";
+/// Registered name of `uav_handover_flight_plans`.
+pub const FLIGHT_PLANS: &str = "flight_plans";
+/// `uav_handover_flight_plans`, as exported.
+pub const FLIGHT_PLANS_SAMPLE: &str = "uav_handover_flight_plans";
+
+/// Every metric: (registered name, exported name, suffix the exposition adds).
+pub const EXPORTED: &[(&str, &str, &str)] = &[
+    (
+        HANDOVER_COMMANDS_SENT,
+        HANDOVER_COMMANDS_SENT_TOTAL,
+        "_total",
+    ),
+    (
+        HANDOVER_COMMANDS_ACKNOWLEDGED,
+        HANDOVER_COMMANDS_ACKNOWLEDGED_TOTAL,
+        "_total",
+    ),
+    (
+        HANDOVER_COMMANDS_FAILED,
+        HANDOVER_COMMANDS_FAILED_TOTAL,
+        "_total",
+    ),
+    (OUTAGE_REPORTS, OUTAGE_REPORTS_TOTAL, "_total"),
+    (INDICATIONS_RECEIVED, INDICATIONS_RECEIVED_TOTAL, "_total"),
+    (UE_REPORTS_RECEIVED, UE_REPORTS_RECEIVED_TOTAL, "_total"),
+    (UE_DECISIONS, UE_DECISIONS_TOTAL, "_total"),
+    (UNKNOWN_UE_REPORTS, UNKNOWN_UE_REPORTS_TOTAL, "_total"),
+    (INVALID_UE_REPORTS, INVALID_UE_REPORTS_TOTAL, "_total"),
+    (FALLBACK_DECISIONS, FALLBACK_DECISIONS_TOTAL, "_total"),
+    (
+        HANDOVER_DECISIONS_SUPPRESSED,
+        HANDOVER_DECISIONS_SUPPRESSED_TOTAL,
+        "_total",
+    ),
+    (PROTOCOL_ERRORS, PROTOCOL_ERRORS_TOTAL, "_total"),
+    (DECISION_LATENCY, DECISION_LATENCY_SECONDS, "_seconds"),
+    (INFERENCE_LATENCY, INFERENCE_LATENCY_SECONDS, "_seconds"),
+    (ACTIVE_UAVS, ACTIVE_UAVS_SAMPLE, ""),
+    (CONNECTED_E2_NODES, CONNECTED_E2_NODES_SAMPLE, ""),
+    (FLIGHT_PLANS, FLIGHT_PLANS_SAMPLE, ""),
+];

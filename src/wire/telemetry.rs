@@ -1,0 +1,144 @@
+//! A1-EI telemetry: where a UAV is now, overriding its plan's position while fresh.
+//!
+//! `POST /a1-ei/v1/ei-jobs/{ei_job_id}/telemetry` with one object:
+//!
+//! ```json
+//! {"ue_id": "uav-0001", "time": "2026-12-13T21:00:05Z", "lat": 53.7951, "lng": -1.5648, "alt_m": 60.0}
+//! ```
+//!
+//! A position is WGS84 (`lat`, `lng`, `alt_m`) or local (`x`, `y`, `z`), with the same checks a
+//! flight plan's waypoint gets ([`crate::wire::plan::waypoint_position`]): inside the scenario's
+//! area, at most [`crate::wire::plan::MAX_HEIGHT_M`] above ground, finite.
+
+use serde::{Deserialize, Serialize};
+
+use crate::flight::geo::LocalFrame;
+use crate::radio::Position;
+use crate::scenario::Scenario;
+use crate::wire::plan::{
+    PlanFieldError, WaypointMessage, field_err, parse_time, waypoint_position,
+};
+
+/// A telemetry report as posted.
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct TelemetryMessage {
+    /// The UE (its E2 UE id).
+    pub ue_id: String,
+    /// RFC 3339 time of the fix.
+    pub time: String,
+    /// WGS84 latitude, degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lat: Option<f64>,
+    /// WGS84 longitude, degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lng: Option<f64>,
+    /// Height above ground, metres (with `lat`/`lng`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alt_m: Option<f64>,
+    /// Local east, metres.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub x: Option<f64>,
+    /// Local north, metres.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub y: Option<f64>,
+    /// Local height above ground, metres.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub z: Option<f64>,
+}
+
+/// A validated fix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Telemetry {
+    /// Position, local frame.
+    pub position: Position,
+    /// Time, ns since the Unix epoch.
+    pub unix_ns: i128,
+}
+
+/// Parses and validates one telemetry report: the UE id and its fix, or the bad field.
+pub fn parse_telemetry(
+    body: &[u8],
+    scenario: &Scenario,
+) -> Result<(String, Telemetry), PlanFieldError> {
+    let de = &mut serde_json::Deserializer::from_slice(body);
+    let t: TelemetryMessage = serde_path_to_error::deserialize(de).map_err(|e| {
+        let p = e.path().to_string();
+        field_err(if p == "." { "$" } else { &p }, e.into_inner().to_string())
+    })?;
+    let ue = t.ue_id.as_str();
+    if ue.is_empty() || ue.len() > 64 || ue.chars().any(|c| c.is_control()) {
+        return Err(field_err("ue_id", "must be 1 to 64 printable characters"));
+    }
+    let geo = t.lat.is_some() || t.lng.is_some() || t.alt_m.is_some();
+    let point = WaypointMessage {
+        lat: t.lat,
+        lng: t.lng,
+        alt_m: t.alt_m,
+        x: t.x,
+        y: t.y,
+        z: t.z,
+        time: t.time.clone(),
+    };
+    let frame = LocalFrame::new(scenario.area.origin_lat_deg, scenario.area.origin_lon_deg);
+    let position = waypoint_position(&point, geo, &frame, scenario, &|f| f.to_string())?;
+    let unix_ns = parse_time(&t.time, "time")?;
+    Ok((t.ue_id, Telemetry { position, unix_ns }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(body: &str) -> Result<(String, Telemetry), PlanFieldError> {
+        parse_telemetry(body.as_bytes(), &Scenario::default_scenario())
+    }
+
+    #[test]
+    fn a_local_fix_is_read() {
+        let (ue, t) =
+            parse(r#"{"ue_id": "u1", "time": "2026-12-13T21:00:00Z", "x": 10, "y": 20, "z": 50}"#)
+                .unwrap();
+        assert_eq!(ue, "u1");
+        assert_eq!(t.position, Position::new(10.0, 20.0, 50.0));
+    }
+
+    #[test]
+    fn telemetry_gets_the_checks_a_plan_gets() {
+        let cases = [
+            (
+                r#"{"ue_id": "u1", "time": "2026-12-13T21:00:00Z", "x": 1e300, "y": 20, "z": 50}"#,
+                "x",
+            ),
+            (
+                r#"{"ue_id": "u1", "time": "2026-12-13T21:00:00Z", "lat": 1000, "lng": 0, "alt_m": 50}"#,
+                "lat",
+            ),
+            (
+                r#"{"ue_id": "u1", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": -1e9}"#,
+                "z",
+            ),
+            (
+                r#"{"ue_id": "u1", "time": "noon", "x": 1, "y": 2, "z": 50}"#,
+                "time",
+            ),
+            (
+                r#"{"ue_id": "", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": 50}"#,
+                "ue_id",
+            ),
+            (
+                r#"{"ue_id": "u1", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2}"#,
+                "z",
+            ),
+            (
+                r#"{"ue_id": "u1", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": 5, "lat": 1}"#,
+                "x",
+            ),
+            (r#"{"ue_id": "u1", "when": "x"}"#, "when"),
+        ];
+        for (body, field) in cases {
+            let e = parse(body).unwrap_err();
+            assert_eq!(e.field, field, "{body}: {e}");
+        }
+    }
+}

@@ -1,0 +1,297 @@
+//! The xApp's shared state: built once at start-up ([`Shared::new`]: configuration, scenario,
+//! the policy and its artefacts), then shared by every E2 stream and HTTP handler: the sharded
+//! session store (flight plans in, views out), the node registry, the metrics.
+
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
+
+use crate::e2::{self, Cgi};
+use crate::policy::ddqn::QModel;
+use crate::policy::{self, Artefacts, CellId, Policy, PolicyError, PolicyKind, a3::A3};
+use crate::radio::Channel;
+use crate::scenario::{HandoverParams, Scenario};
+use crate::wire::plan::PlanRecord;
+use crate::wire::telemetry::Telemetry;
+use crate::xapp::config::{ConfigError, XappConfig};
+use crate::xapp::error::XappError;
+use crate::xapp::metrics::Metrics;
+use crate::xapp::sessions::{SessionView, UavSession, plan_context};
+
+/// One connected E2 node, as the registry shows it.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct NodeInfo {
+    /// Connection id (unique per xApp run).
+    pub connection: u64,
+    /// Global E2 node id, `PLMN-gNB`.
+    pub global_e2_node_id: String,
+    /// Cells served, scenario indices.
+    pub served: Vec<CellId>,
+    /// Neighbour cells declared, scenario indices.
+    pub neighbours: Vec<CellId>,
+    /// Indications received from it.
+    pub indications: u64,
+}
+
+/// State shared by every stream and handler.
+pub struct Shared {
+    /// The scenario (network the xApp manages).
+    pub scenario: Scenario,
+    /// Thresholds, timers.
+    pub params: HandoverParams,
+    /// The effective configuration.
+    pub config: XappConfig,
+    /// The policy every UAV session runs.
+    pub policy: PolicyKind,
+    /// What the policy is built from (the model, for `ddqn`/`dqn`).
+    artefacts: Artefacts,
+    /// The channel model, for policies that need a prediction along the plan.
+    predictor: Option<Channel>,
+    /// Sessions by UE id.
+    sessions: Sessions,
+    /// Connected nodes by connection id.
+    nodes: Mutex<HashMap<u64, NodeInfo>>,
+    /// Metrics.
+    pub metrics: Metrics,
+    /// Their registry.
+    pub registry: prometheus_client::registry::Registry,
+    /// Next RIC request instance id for control requests.
+    next_instance: AtomicU32,
+}
+
+impl std::fmt::Debug for Shared {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Shared")
+            .field("policy", &self.policy)
+            .finish_non_exhaustive()
+    }
+}
+
+/// Shards of the session map: enough that five to a few dozen node streams rarely meet.
+const SESSION_SHARDS: usize = 64;
+
+/// UAV sessions by UE id, sharded so that the streams of different nodes, each locking the
+/// sessions of its own UEs one at a time, rarely wait for each other.
+pub(crate) struct Sessions {
+    shards: Box<[Mutex<HashMap<String, UavSession>>]>,
+}
+
+impl Sessions {
+    fn new(n: usize) -> Self {
+        Sessions {
+            shards: (0..n).map(|_| Mutex::new(HashMap::new())).collect(),
+        }
+    }
+
+    /// The locked shard holding `ue` (FNV-1a of the id).
+    pub(crate) fn shard(&self, ue: &str) -> MutexGuard<'_, HashMap<String, UavSession>> {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in ue.bytes() {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+        lock(&self.shards[(h % self.shards.len() as u64) as usize])
+    }
+
+    /// Every shard, locked one after the other.
+    fn each(&self) -> impl Iterator<Item = MutexGuard<'_, HashMap<String, UavSession>>> {
+        self.shards.iter().map(lock)
+    }
+}
+
+/// Locks `m`. A panic while holding a lock is a bug; the data (counters, sessions) stays
+/// usable, so a poisoned lock is taken over.
+pub(crate) fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+impl Shared {
+    /// Builds the shared state. `model` is required for the policies served from a model
+    /// (`ddqn`, `dqn`).
+    pub fn new(
+        config: XappConfig,
+        scenario: Scenario,
+        model: Option<QModel>,
+    ) -> Result<Arc<Self>, XappError> {
+        let problems = config.validate();
+        let Some(policy) = config.policy_kind().filter(|_| problems.is_empty()) else {
+            return Err(ConfigError::Invalid(problems).into());
+        };
+        let artefacts = match (policy.uses_model(), model) {
+            (true, Some(m)) => Artefacts::with_model(policy, Arc::new(m)),
+            (true, None) => {
+                return Err(XappError::NoModel {
+                    policy: policy.to_string(),
+                    preset: scenario.radio.preset.to_string(),
+                });
+            }
+            (false, _) => Artefacts::none(),
+        };
+        if let Some(m) = artefacts.model(policy) {
+            let n = m.normalisation().n_cells;
+            if n != scenario.cells.len() {
+                return Err(PolicyError::BadContext {
+                    policy: policy.as_str(),
+                    message: format!(
+                        "model trained for {n} cells, scenario has {}: pass --model trained \
+                         for this scenario, or the --scenario the model was trained for",
+                        scenario.cells.len()
+                    ),
+                }
+                .into());
+            }
+        }
+        let params = scenario.handover_params();
+        let probe = policy::build(policy, &params, &artefacts)?;
+        if probe.needs_future() {
+            return Err(PolicyError::NeedsFuture(policy.as_str()).into());
+        }
+        let predictor = probe
+            .needs_prediction()
+            .then(|| Channel::new(&scenario, scenario.seeds.world_seed));
+        let (metrics, registry) = Metrics::new();
+        Ok(Arc::new(Shared {
+            params,
+            config,
+            policy,
+            artefacts,
+            predictor,
+            sessions: Sessions::new(SESSION_SHARDS),
+            nodes: Mutex::new(HashMap::new()),
+            metrics,
+            registry,
+            next_instance: AtomicU32::new(1),
+            scenario,
+        }))
+    }
+
+    /// The model the policy is served from, if it is a learned one.
+    pub fn model(&self) -> Option<&Arc<QModel>> {
+        self.artefacts.model(self.policy)
+    }
+
+    /// The policy's artefacts.
+    pub fn artefacts(&self) -> &Artefacts {
+        &self.artefacts
+    }
+
+    /// The scenario cell of `cgi`.
+    pub fn cell_of(&self, cgi: Cgi) -> Option<CellId> {
+        e2::cell_index(cgi, self.scenario.cells.len())
+    }
+
+    /// The sessions.
+    pub(crate) fn sessions(&self) -> &Sessions {
+        &self.sessions
+    }
+
+    /// A fresh session for `ue_id` with `plan` (or none): the policy built and reset on the
+    /// plan (A3 decides when it refuses it), and A3 as the fallback.
+    pub(crate) fn new_session(&self, ue_id: &str, plan: Option<Arc<PlanRecord>>) -> UavSession {
+        let ctx = plan_context(
+            plan.as_deref(),
+            self.scenario.cells.len(),
+            &self.params,
+            self.predictor.as_ref(),
+        );
+        let mut fallback = A3::from_params(&self.params);
+        // Built once at start-up from the same kind and artefacts, so this cannot fail; A3
+        // decides if it did.
+        let mut policy: Option<Box<dyn Policy>> = match plan {
+            None => None,
+            Some(_) => policy::build(self.policy, &self.params, &self.artefacts).ok(),
+        };
+        if let Some(p) = policy.as_mut() {
+            if let Err(e) = p.reset(&ctx) {
+                tracing::warn!(ue = ue_id, "policy refused the plan, using a3: {e}");
+                policy = None;
+            }
+        }
+        let _ = fallback.reset(&ctx);
+        UavSession::new(ue_id, plan, policy, fallback, ctx)
+    }
+
+    /// Stores flight plans (A1-EI job results); a new plan for a known UE replaces its plan and
+    /// resets its policy, keeping its serving cell and counters.
+    pub fn store_plans(&self, plans: Vec<PlanRecord>) {
+        for p in plans {
+            let ue = p.ue_id.clone();
+            let mut s = self.new_session(&ue, Some(Arc::new(p)));
+            let mut sessions = self.sessions.shard(&ue);
+            if let Some(old) = sessions.remove(&ue) {
+                s.serving = old.serving;
+                s.stats = old.stats;
+                s.pending = old.pending;
+                s.awaiting_ack = old.awaiting_ack;
+                s.telemetry = old.telemetry;
+            }
+            sessions.insert(ue, s);
+        }
+        let (mut planned, mut active) = (0, 0);
+        for shard in self.sessions.each() {
+            planned += shard.values().filter(|s| s.plan.is_some()).count();
+            active += shard.values().filter(|s| s.serving.is_some()).count();
+        }
+        self.metrics.flight_plans.set(planned as i64);
+        self.metrics.active_uavs.set(active as i64);
+    }
+
+    /// Records telemetry for a UAV with a session; false if the UE is unknown.
+    pub fn store_telemetry(&self, ue_id: &str, t: Telemetry) -> bool {
+        match self.sessions.shard(ue_id).get_mut(ue_id) {
+            Some(s) => {
+                s.telemetry = Some(t);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// JSON views of every session, sorted by UE id.
+    pub fn session_views(&self) -> Vec<SessionView> {
+        let mut v: Vec<_> = Vec::new();
+        for shard in self.sessions.each() {
+            v.extend(shard.values().map(|s| s.view(false)));
+        }
+        v.sort_by(|a, b| a.ue_id.cmp(&b.ue_id));
+        v
+    }
+
+    /// One session's view, with its plan.
+    pub fn session_view(&self, ue_id: &str) -> Option<SessionView> {
+        self.sessions.shard(ue_id).get(ue_id).map(|s| s.view(true))
+    }
+
+    /// The connected nodes.
+    pub fn nodes(&self) -> Vec<NodeInfo> {
+        let mut v: Vec<_> = lock(&self.nodes).values().cloned().collect();
+        v.sort_by_key(|n| n.connection);
+        v
+    }
+
+    /// Registers a node after a successful setup.
+    pub fn node_connected(&self, info: NodeInfo) {
+        let mut nodes = lock(&self.nodes);
+        nodes.insert(info.connection, info);
+        self.metrics.connected_e2_nodes.set(nodes.len() as i64);
+    }
+
+    /// Forgets a node whose stream ended. Its UAVs' sessions stay: they continue when the node
+    /// (or another) reports them again.
+    pub fn node_disconnected(&self, connection: u64) {
+        let mut nodes = lock(&self.nodes);
+        nodes.remove(&connection);
+        self.metrics.connected_e2_nodes.set(nodes.len() as i64);
+    }
+
+    /// Counts one indication from the node on `connection`.
+    pub(crate) fn node_indication(&self, connection: u64) {
+        if let Some(n) = lock(&self.nodes).get_mut(&connection) {
+            n.indications += 1;
+        }
+    }
+
+    /// The next RIC request instance id.
+    pub(crate) fn next_instance(&self) -> u32 {
+        self.next_instance.fetch_add(1, Ordering::Relaxed)
+    }
+}
