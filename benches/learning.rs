@@ -18,7 +18,7 @@ use uav_handover::rng::{Purpose, stream};
 use uav_handover::scenario::Scenario;
 
 fn training_step(c: &mut Criterion) {
-    let h = Hyper::paper(Algo::Ddqn);
+    let h = Hyper::defaults(Algo::Ddqn);
     let mut rng = stream(Purpose::Other, &[1]);
     let mut online = QNet::new(&h.sizes(), &mut rng);
     let target = online.clone();
@@ -67,7 +67,7 @@ fn training_step(c: &mut Criterion) {
 
 fn tract_decision(c: &mut Criterion) {
     let s = Scenario::default_scenario();
-    let h = Hyper::paper(Algo::Ddqn);
+    let h = Hyper::defaults(Algo::Ddqn);
     let net = QNet::new(&h.sizes(), &mut stream(Purpose::Other, &[2]));
     let md = onnx::metadata(&s, Algo::Ddqn, "bench", &h, "bench", "none");
     let model = Arc::new(

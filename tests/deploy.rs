@@ -50,3 +50,25 @@ fn descriptor_controls_are_a_valid_xapp_configuration() {
     assert!(c.validate().is_empty(), "{:?}", c.validate());
     assert_eq!(c.e2_listen, "0.0.0.0:36421");
 }
+
+#[test]
+fn the_controls_schema_offers_exactly_the_policies_the_xapp_runs() {
+    let schema = json("deploy/controls-schema.json");
+    let offered: Vec<String> = schema["properties"]["policy"]["enum"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .collect();
+    let runs: Vec<String> = uav_handover::policy::PolicyKind::online_names()
+        .into_iter()
+        .map(String::from)
+        .collect();
+    let (mut a, mut b) = (offered.clone(), runs.clone());
+    a.sort();
+    b.sort();
+    assert_eq!(
+        a, b,
+        "deploy/controls-schema.json policy enum vs PolicyKind::online()"
+    );
+}

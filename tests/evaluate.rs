@@ -268,7 +268,7 @@ fn evaluate_serves_a_learned_model_and_refuses_one_for_another_preset() {
     use uav_handover::learn::trainer::{Algo, Hyper};
     let dir = tempfile::tempdir().unwrap();
     let s = Scenario::default_scenario();
-    let h = Hyper::paper(Algo::Ddqn);
+    let h = Hyper::defaults(Algo::Ddqn);
     let net = QNet::new(
         &h.sizes(),
         &mut uav_handover::rng::stream(uav_handover::rng::Purpose::Other, &[9]),

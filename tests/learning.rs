@@ -7,7 +7,7 @@ use std::sync::Arc;
 use uav_handover::learn::averaging::average;
 use uav_handover::learn::env::RewardKind;
 use uav_handover::learn::onnx;
-use uav_handover::learn::pipeline::{self, TrainOptions};
+use uav_handover::learn::pipeline::{self, FineTune, TrainOptions};
 use uav_handover::learn::qnet::Workspace;
 use uav_handover::learn::trainer::{Algo, Hyper};
 use uav_handover::policy::ddqn::QModel;
@@ -16,7 +16,7 @@ use uav_handover::scenario::{Preset, Scenario};
 fn options(algo: Algo) -> TrainOptions {
     let mut scenario = Scenario::default_scenario();
     scenario.radio.preset = Preset::Paper;
-    let mut hyper = Hyper::paper(algo);
+    let mut hyper = Hyper::defaults(algo);
     hyper.episodes = 2;
     hyper.learning_starts = 200;
     hyper.train_freq = 8;
@@ -25,10 +25,7 @@ fn options(algo: Algo) -> TrainOptions {
         scenario,
         hyper,
         paths: vec![0, 1],
-        fine_tune: vec![8],
-        fine_tune_episodes: 1,
-        fine_tune_lr_factor: 0.1,
-        frozen: 2,
+        fine_tune: FineTune::new(vec![8], 1),
         reward: RewardKind::Cost,
         flight_seed: 0,
         seed: 3,
@@ -95,7 +92,7 @@ fn an_exported_global_model_serves_its_q_values_through_tract() {
 fn synchronised_averaging_is_reproducible_and_ends_in_the_average() {
     let mut o = options(Algo::Ddqn);
     o.sync_every = 1;
-    o.fine_tune.clear();
+    o.fine_tune = FineTune::none();
     let a = pipeline::run(&o, &|_| {}).unwrap();
     let b = pipeline::run(&o, &|_| {}).unwrap();
     assert_eq!(a.global, b.global);

@@ -174,7 +174,7 @@ fn predicted_rule_model(s: &Scenario) -> Vec<u8> {
             layer(3, 3, eye, vec![0.15, 0.0, 0.0]),
         ],
     };
-    let mut h = Hyper::paper(Algo::Ddqn);
+    let mut h = Hyper::defaults(Algo::Ddqn);
     h.observation = Layout::Predicted;
     let md = uav_handover::learn::onnx::metadata(s, Algo::Ddqn, "test", &h, "test", "none");
     uav_handover::learn::onnx::to_onnx_bytes(&net, &md)

@@ -10,7 +10,7 @@ use serde_json::json;
 
 use uav_handover::learn::env::RewardKind;
 use uav_handover::learn::onnx;
-use uav_handover::learn::pipeline::{self, TrainOptions, TrainOutput};
+use uav_handover::learn::pipeline::{self, FineTune, TrainOptions, TrainOutput};
 use uav_handover::learn::qnet::QNet;
 use uav_handover::learn::trainer::{Algo, EpisodeLog, Hyper};
 use uav_handover::policy::observation::Layout;
@@ -166,16 +166,20 @@ pub fn run(a: TrainArgs) -> Result<()> {
     let base = TrainOptions {
         world_seed: a.world_seed.unwrap_or(scenario.seeds.world_seed),
         scenario: scenario.clone(),
-        hyper: Hyper::paper(Algo::Ddqn),
+        hyper: Hyper::defaults(Algo::Ddqn),
         paths: paths.clone(),
-        fine_tune: fine_tune.clone(),
-        fine_tune_episodes: if fine_tune.is_empty() {
-            0
-        } else {
-            a.fine_tune_episodes
+        fine_tune: FineTune {
+            lr_factor: a.fine_tune_lr_factor,
+            frozen: a.frozen,
+            ..FineTune::new(
+                fine_tune.clone(),
+                if fine_tune.is_empty() {
+                    0
+                } else {
+                    a.fine_tune_episodes
+                },
+            )
         },
-        fine_tune_lr_factor: a.fine_tune_lr_factor,
-        frozen: a.frozen,
         reward,
         flight_seed: a.scenario.flight_seed,
         seed: a.seed,
@@ -193,7 +197,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         a.map_flights
     );
     for &algo in &algos {
-        let mut hyper = Hyper::paper(algo);
+        let mut hyper = Hyper::defaults(algo);
         hyper.episodes = a.episodes;
         hyper.seed = a.seed;
         hyper.train_freq = a.train_freq;
@@ -204,7 +208,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             hyper: hyper.clone(),
             ..base.clone()
         };
-        let total = (paths.len() * a.episodes + opts.fine_tune_episodes) as u64;
+        let total = (paths.len() * a.episodes + opts.fine_tune.episodes) as u64;
         let bar = progress_bar(
             total,
             a.quiet,
@@ -231,20 +235,22 @@ pub fn run(a: TrainArgs) -> Result<()> {
             out.wall_s.0,
             out.wall_s.1
         );
-        let save = |net: &QNet, kind: &str, file: PathBuf| -> Result<()> {
-            let md = onnx::metadata(&scenario, algo, kind, &hyper, &command, &commit);
+        let save = |net: &QNet, kind: &str, h: &Hyper, file: PathBuf| -> Result<()> {
+            let md = onnx::metadata(&scenario, algo, kind, h, &command, &commit);
             write_file(&file, &onnx::to_onnx_bytes(net, &md))
         };
         let name = algo.as_str();
         save(
             &out.global,
             "global",
+            &hyper,
             dir.join(models::global_model_file(name)),
         )?;
-        if let Some((ft, _)) = &out.finetuned {
+        if let (Some((ft, _)), Some(h)) = (&out.finetuned, &out.fine_tune_hyper) {
             save(
                 ft,
                 "finetuned",
+                h,
                 dir.join(models::finetuned_model_file(name)),
             )?;
         }
@@ -252,6 +258,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             save(
                 net,
                 &format!("path-{p}"),
+                &hyper,
                 dir.join(models::per_path_model_file(name, *p)),
             )?;
         }
@@ -281,7 +288,9 @@ pub fn run(a: TrainArgs) -> Result<()> {
             "reward": reward,
             "paths": paths,
             "fine_tune": fine_tune,
-            "fine_tune_episodes": opts.fine_tune_episodes,
+            "fine_tune_episodes": opts.fine_tune.episodes,
+            "fine_tune_settings": opts.fine_tune,
+            "fine_tune_hyperparameters": out.fine_tune_hyper,
             "fine_tune_lr_factor": a.fine_tune_lr_factor,
             "frozen_layers": a.frozen,
             "sync_every": a.sync_every,

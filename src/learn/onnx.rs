@@ -226,7 +226,7 @@ mod tests {
 
     fn net() -> QNet {
         QNet::new(
-            &Hyper::paper(Algo::Ddqn).sizes(),
+            &Hyper::defaults(Algo::Ddqn).sizes(),
             &mut stream(Purpose::Other, &[11]),
         )
     }
@@ -239,7 +239,7 @@ mod tests {
             &s,
             Algo::Ddqn,
             "test",
-            &Hyper::paper(Algo::Ddqn),
+            &Hyper::defaults(Algo::Ddqn),
             "test",
             "none",
         );
@@ -271,7 +271,7 @@ mod tests {
             &s,
             Algo::Dqn,
             "global",
-            &Hyper::paper(Algo::Dqn),
+            &Hyper::defaults(Algo::Dqn),
             "cmd",
             "abc",
         );
@@ -289,7 +289,7 @@ mod tests {
             &other,
             Algo::Ddqn,
             "global",
-            &Hyper::paper(Algo::Ddqn),
+            &Hyper::defaults(Algo::Ddqn),
             "cmd",
             "abc",
         );
@@ -305,7 +305,7 @@ mod tests {
     #[test]
     fn a_predicted_model_is_refused_under_another_outage_threshold() {
         let s = Scenario::default_scenario();
-        let mut h = Hyper::paper(Algo::Ddqn);
+        let mut h = Hyper::defaults(Algo::Ddqn);
         h.observation = crate::policy::observation::Layout::Predicted;
         let n = QNet::new(&h.sizes(), &mut stream(Purpose::Other, &[13]));
         let bytes = to_onnx_bytes(&n, &metadata(&s, Algo::Ddqn, "global", &h, "cmd", "abc"));

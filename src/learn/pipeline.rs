@@ -1,11 +1,16 @@
 //! The transfer-learning pipeline (paper Algorithm "Centralised Weight Averaging and Transfer
-//! Learning"), in the order it runs:
+//! Learning"), one function per phase, in the order [`run`] calls them:
 //!
-//! 1. **individual**: one model per training path, trained in parallel (rayon over paths), all
-//!    from the same initial weights;
-//! 2. **average**: the global model is their element-wise mean;
-//! 3. **fine-tune**: the global model trained further on the held-out paths with the lower
-//!    `frozen` layers fixed (default: the first two hidden layers) and a reduced learning rate;
+//! 1. **individual** ([`individual_and_average`]): one model per training path, trained in
+//!    parallel (rayon over paths), all from the same initial weights;
+//! 2. **averaging rounds** (same function): the global model is their element-wise mean, taken
+//!    once at the end (the paper) or every `sync_every` episodes and handed back to every path
+//!    (multi-round FedAvg); with **selection** (`select_every`), the average that acts best on
+//!    validation flights of the training paths is kept;
+//! 3. **fine-tune** ([`fine_tune`]): the global model trained further on the held-out paths
+//!    with the lower layers frozen and a reduced learning rate ([`FineTune`], every value
+//!    recorded with the model); with selection, the checkpoint best on validation flights of
+//!    the fine-tuning paths is kept;
 //! 4. **similarity**: cosine similarity and Euclidean distance between each individual model
 //!    and the global model, before and after fine-tuning (paper Fig. "Transfer Learning
 //!    Effectiveness Analysis").
@@ -19,7 +24,7 @@ use serde::Serialize;
 use super::averaging::{average, cosine_similarity, euclidean_distance};
 use super::env::{Env, RewardConfig, RewardKind};
 use super::qnet::QNet;
-use super::trainer::{EpisodeLog, Hyper, RunSpec, Trainer, greedy_cost, train};
+use super::trainer::{EpisodeLog, Hyper, RunSpec, Trainer, greedy_cost};
 use crate::flight;
 use crate::radio::Channel;
 use crate::scenario::Scenario;
@@ -44,14 +49,8 @@ pub struct TrainOptions {
     pub hyper: Hyper,
     /// Training paths (paper: 0-7).
     pub paths: Vec<usize>,
-    /// Held-out paths to fine-tune on (8, 9); empty: no fine-tuning.
-    pub fine_tune: Vec<usize>,
-    /// Fine-tuning episodes in all (cycling through `fine_tune`).
-    pub fine_tune_episodes: usize,
-    /// Learning-rate factor of fine-tuning (paper: "reduced").
-    pub fine_tune_lr_factor: f32,
-    /// Layers frozen during fine-tuning.
-    pub frozen: usize,
+    /// Fine-tuning on the held-out paths.
+    pub fine_tune: FineTune,
     /// The reward's handover penalty.
     pub reward: RewardKind,
     /// World the agents train in.
@@ -68,6 +67,59 @@ pub struct TrainOptions {
     /// as the global model; while fine-tuning, score on validation flights of the fine-tuning
     /// paths. 0: off (the last model is kept).
     pub select_every: usize,
+}
+
+/// Fine-tuning (paper Algorithm "Transfer Learning Adaptation"): the global model trained
+/// further on held-out paths. Every value here is saved with the fine-tuned model (its ONNX
+/// metadata carries [`FineTune::hyper`]) and in the training summary.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FineTune {
+    /// Held-out paths to fine-tune on (paper: two unseen paths; ours 8, 9); empty: none.
+    pub paths: Vec<usize>,
+    /// Episodes in all, cycling through `paths` (ours: 100).
+    pub episodes: usize,
+    /// Learning-rate factor (paper: "a reduced learning rate"; ours: 0.1).
+    pub lr_factor: f32,
+    /// Layers `0..frozen` fixed (paper: "lower-layer parameters"; ours: 2, the first two hidden
+    /// layers).
+    pub frozen: usize,
+    /// Initial exploration rate: the model starts trained, so it explores little (ours: 0.1).
+    pub eps_start: f32,
+    /// Warm-up cap in minibatches: learning starts after at most `warmup_batches x batch`
+    /// steps, not the fresh run's `learning_starts` (ours: 4).
+    pub warmup_batches: usize,
+    /// The run's random stream (individual runs use their path index; ours: 1000).
+    pub stream: u64,
+}
+
+impl FineTune {
+    /// Our defaults on `paths` for `episodes` episodes.
+    pub fn new(paths: Vec<usize>, episodes: usize) -> Self {
+        FineTune {
+            paths,
+            episodes,
+            lr_factor: 0.1,
+            frozen: 2,
+            eps_start: 0.1,
+            warmup_batches: 4,
+            stream: 1000,
+        }
+    }
+
+    /// No fine-tuning.
+    pub fn none() -> Self {
+        Self::new(Vec::new(), 0)
+    }
+
+    /// The hyperparameters of the fine-tuning run, from the individual runs' `base`.
+    pub fn hyper(&self, base: &Hyper) -> Hyper {
+        let mut h = base.clone();
+        h.episodes = self.episodes;
+        h.lr *= self.lr_factor;
+        h.eps_start = self.eps_start;
+        h.learning_starts = h.learning_starts.min(h.batch * self.warmup_batches);
+        h
+    }
 }
 
 /// One scored checkpoint.
@@ -107,6 +159,8 @@ pub struct TrainOutput {
     pub global: QNet,
     /// The fine-tuned global model and its curve.
     pub finetuned: Option<(QNet, Vec<EpisodeLog>)>,
+    /// The hyperparameters of the fine-tuning run (saved with the fine-tuned model).
+    pub fine_tune_hyper: Option<Hyper>,
     /// Similarities (paper Fig. "Transfer Learning Effectiveness Analysis").
     pub similarity: Vec<Similarity>,
     /// Wall time of each phase, seconds: individual, fine-tune.
@@ -141,17 +195,218 @@ fn individual_spec(id: usize) -> RunSpec {
     }
 }
 
-/// Runs the pipeline; `on_episode` is called after every training episode of every run.
+/// What every phase shares: the world, the prepared paths, the reward, the options.
+struct Setup<'a> {
+    o: &'a TrainOptions,
+    channel: Channel,
+    train_paths: Vec<PreparedPath>,
+    tune_paths: Vec<PreparedPath>,
+    reward: RewardConfig,
+}
+
+impl Setup<'_> {
+    /// A training environment on `p`.
+    fn env<'e>(&'e self, p: &'e PreparedPath) -> Env<'e> {
+        let s = &self.o.scenario;
+        Env::new(
+            &self.channel,
+            p,
+            s.handover_params(),
+            self.reward,
+            self.o.hyper.normalisation(s),
+            self.o.seed,
+        )
+    }
+
+    /// One environment per path of `paths`.
+    fn envs<'e>(&'e self, paths: &'e [PreparedPath]) -> Vec<Env<'e>> {
+        paths.iter().map(|p| self.env(p)).collect()
+    }
+}
+
+/// Greedy mean cost of `net` over the validation flights of `envs` (what checkpoint selection
+/// compares; the flights are never training or evaluation flights).
+fn validation_cost(net: &QNet, envs: &mut [Env<'_>]) -> f64 {
+    let costs: Vec<f64> = envs
+        .par_iter_mut()
+        .map(|e| {
+            (0..VALIDATION_FLIGHTS)
+                .map(|k| greedy_cost(net, e, VALIDATION_EPISODE_OFFSET + k))
+                .sum::<f64>()
+        })
+        .collect();
+    costs.iter().sum::<f64>() / (envs.len().max(1) as u64 * VALIDATION_FLIGHTS) as f64
+}
+
+/// The checkpoints of one phase and the best so far (lowest validation cost; ties keep the
+/// earlier).
+struct Selection {
+    phase: &'static str,
+    best: Option<(f64, QNet)>,
+}
+
+impl Selection {
+    fn new(phase: &'static str) -> Self {
+        Selection { phase, best: None }
+    }
+
+    /// Records `net`'s validation `cost` at `episode`, keeping it if it is the best so far.
+    fn offer(&mut self, net: &QNet, cost: f64, episode: usize, log: &mut Vec<Checkpoint>) {
+        let kept = self.best.as_ref().is_none_or(|(c, _)| cost < *c);
+        if kept {
+            self.best = Some((cost, net.clone()));
+            log.iter_mut()
+                .filter(|c| c.phase == self.phase)
+                .for_each(|c| c.kept = false);
+        }
+        log.push(Checkpoint {
+            phase: self.phase,
+            episode,
+            cost,
+            kept,
+        });
+    }
+}
+
+/// Phases 1 and 2, individual models and averaging rounds: every path trains `sync_every`
+/// episodes (all of them when 0, the paper's single round) from the current average, then the
+/// average is taken and handed back to all. With selection on, the average is scored every
+/// `select_every` episodes and the best one is the global model; otherwise the last average is.
+#[allow(clippy::type_complexity)]
+fn individual_and_average(
+    st: &Setup<'_>,
+    on_episode: &(dyn Fn(&EpisodeLog) + Sync),
+    checkpoints: &mut Vec<Checkpoint>,
+) -> anyhow::Result<(Vec<(usize, QNet, Vec<EpisodeLog>)>, QNet)> {
+    let o = st.o;
+    let episodes = o.hyper.episodes;
+    let round = if o.sync_every == 0 {
+        episodes.max(1)
+    } else {
+        o.sync_every
+    };
+    let mut runs: Vec<(usize, Trainer, Env<'_>)> = st
+        .train_paths
+        .iter()
+        .map(|p| {
+            let total = episodes * p.positions.len().saturating_sub(1);
+            (
+                p.id,
+                Trainer::new(&o.hyper, &individual_spec(p.id), total),
+                st.env(p),
+            )
+        })
+        .collect();
+    let mut val = if o.select_every > 0 {
+        st.envs(&st.train_paths)
+    } else {
+        Vec::new()
+    };
+    let mut selection = Selection::new("global");
+    let average_of = |runs: &[(usize, Trainer, Env<'_>)]| {
+        let models: Vec<QNet> = runs.iter().map(|(_, t, _)| t.online().clone()).collect();
+        average(&models).ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))
+    };
+    let mut done = 0;
+    while done < episodes {
+        let n = round.min(episodes - done);
+        runs.par_iter_mut().for_each(|(id, t, e)| {
+            for _ in 0..n {
+                t.run_episode(e, *id, on_episode);
+            }
+        });
+        done += n;
+        let due = o.select_every > 0 && (done % o.select_every == 0 || done == episodes);
+        if done < episodes || due {
+            let avg = average_of(&runs)?;
+            if due {
+                selection.offer(&avg, validation_cost(&avg, &mut val), done, checkpoints);
+            }
+            if done < episodes {
+                for (_, t, _) in &mut runs {
+                    t.set_weights(&avg);
+                }
+            }
+        }
+    }
+    let global = match selection.best {
+        Some((_, net)) => net,
+        None => average_of(&runs)?,
+    };
+    let individual = runs
+        .into_iter()
+        .map(|(id, t, _)| {
+            let (net, curve) = t.finish();
+            (id, net, curve)
+        })
+        .collect();
+    Ok((individual, global))
+}
+
+/// Phase 3, fine-tuning: `global` trained further on the held-out paths (cycling through
+/// them) with [`FineTune`]'s hyperparameters. With selection on, the online model is scored
+/// every `select_every` episodes on validation flights of the fine-tuning paths (the global
+/// model itself is checkpoint 0) and the best is kept; otherwise the last is.
+fn fine_tune(
+    st: &Setup<'_>,
+    global: &QNet,
+    on_episode: &(dyn Fn(&EpisodeLog) + Sync),
+    checkpoints: &mut Vec<Checkpoint>,
+) -> Option<(QNet, Vec<EpisodeLog>)> {
+    let o = st.o;
+    let ft = &o.fine_tune;
+    if st.tune_paths.is_empty() || ft.episodes == 0 {
+        return None;
+    }
+    let h = ft.hyper(&o.hyper);
+    let spec = RunSpec {
+        init: Some(global.clone()),
+        frozen: ft.frozen,
+        episode_offset: FINE_TUNE_EPISODE_OFFSET,
+        stream: ft.stream,
+    };
+    let mut envs = st.envs(&st.tune_paths);
+    let total_steps: usize = (0..h.episodes)
+        .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
+        .sum();
+    let mut t = Trainer::new(&h, &spec, total_steps);
+    let mut val = if o.select_every > 0 {
+        st.envs(&st.tune_paths)
+    } else {
+        Vec::new()
+    };
+    let mut selection = Selection::new("finetune");
+    if o.select_every > 0 {
+        selection.offer(global, validation_cost(global, &mut val), 0, checkpoints);
+    }
+    for e in 0..h.episodes {
+        let which = e % envs.len();
+        t.run_episode(&mut envs[which], ft.paths[which], on_episode);
+        if o.select_every > 0 && ((e + 1) % o.select_every == 0 || e + 1 == h.episodes) {
+            let cost = validation_cost(t.online(), &mut val);
+            selection.offer(t.online(), cost, e + 1, checkpoints);
+        }
+    }
+    let (last, curve) = t.finish();
+    Some((selection.best.map_or(last, |(_, net)| net), curve))
+}
+
+/// Runs the pipeline, phase by phase; `on_episode` is called after every training episode of
+/// every run.
 pub fn run(
     o: &TrainOptions,
     on_episode: &(dyn Fn(&EpisodeLog) + Sync),
 ) -> anyhow::Result<TrainOutput> {
     anyhow::ensure!(!o.paths.is_empty(), "--paths: nothing to train on");
-    if let Some(p) = o.paths.iter().find(|p| o.fine_tune.contains(p)) {
+    if let Some(p) = o.paths.iter().find(|p| o.fine_tune.paths.contains(p)) {
         anyhow::bail!("path {p} is both a training and a fine-tuning (held-out) path");
     }
+    anyhow::ensure!(
+        o.select_every == 0 || (o.sync_every > 0 && o.select_every % o.sync_every == 0),
+        "--select-every needs --sync-every and must be a multiple of it"
+    );
     let plans = flight::generate(&o.scenario, o.flight_seed);
-    for &p in o.paths.iter().chain(&o.fine_tune) {
+    for &p in o.paths.iter().chain(&o.fine_tune.paths) {
         anyhow::ensure!(
             p < plans.len(),
             "path {p} does not exist (paths are 0..{})",
@@ -165,200 +420,25 @@ pub fn run(
             .map(|&p| PreparedPath::new(&channel, &plans[p], step_s))
             .collect()
     };
-    let train_paths = prepare(&o.paths);
-    let tune_paths = prepare(&o.fine_tune);
-    let reward = RewardConfig::from_scenario(&o.scenario, o.reward);
-    fn env<'a>(
-        c: &'a Channel,
-        p: &'a PreparedPath,
-        o: &TrainOptions,
-        reward: RewardConfig,
-    ) -> Env<'a> {
-        let s = &o.scenario;
-        Env::new(
-            c,
-            p,
-            s.handover_params(),
-            reward,
-            o.hyper.normalisation(s),
-            o.seed,
-        )
-    }
+    let (train_paths, tune_paths) = (prepare(&o.paths), prepare(&o.fine_tune.paths));
+    let st = Setup {
+        o,
+        reward: RewardConfig::from_scenario(&o.scenario, o.reward),
+        channel,
+        train_paths,
+        tune_paths,
+    };
+    let mut checkpoints = Vec::new();
 
-    anyhow::ensure!(
-        o.select_every == 0 || (o.sync_every > 0 && o.select_every % o.sync_every == 0),
-        "--select-every needs --sync-every and must be a multiple of it"
-    );
-    // Greedy mean cost of `net` over the validation flights of `envs`.
-    let score = |net: &QNet, envs: &mut [Env<'_>]| -> f64 {
-        let costs: Vec<f64> = envs
-            .par_iter_mut()
-            .map(|e| {
-                (0..VALIDATION_FLIGHTS)
-                    .map(|k| greedy_cost(net, e, VALIDATION_EPISODE_OFFSET + k))
-                    .sum::<f64>()
-            })
-            .collect();
-        costs.iter().sum::<f64>() / (envs.len().max(1) as u64 * VALIDATION_FLIGHTS) as f64
-    };
-    let mut checkpoints: Vec<Checkpoint> = Vec::new();
-    let mut best_global: Option<(f64, QNet)> = None;
     let t0 = std::time::Instant::now();
-    let individual: Vec<(usize, QNet, Vec<EpisodeLog>)> = if o.sync_every == 0 {
-        train_paths
-            .par_iter()
-            .map(|p| {
-                let spec = individual_spec(p.id);
-                let (net, curve) = train(
-                    &mut [env(&channel, p, o, reward)],
-                    &[p.id],
-                    &o.hyper,
-                    &spec,
-                    on_episode,
-                );
-                (p.id, net, curve)
-            })
-            .collect()
-    } else {
-        // Synchronised rounds: every path trains `sync_every` episodes from the current
-        // average, then the average is taken again and handed back to all.
-        let mut runs: Vec<(usize, Trainer, Env<'_>)> = train_paths
-            .iter()
-            .map(|p| {
-                let spec = individual_spec(p.id);
-                let total = o.hyper.episodes * p.positions.len().saturating_sub(1);
-                (
-                    p.id,
-                    Trainer::new(&o.hyper, &spec, total),
-                    env(&channel, p, o, reward),
-                )
-            })
-            .collect();
-        let mut val: Vec<Env<'_>> = if o.select_every > 0 {
-            train_paths
-                .iter()
-                .map(|p| env(&channel, p, o, reward))
-                .collect()
-        } else {
-            Vec::new()
-        };
-        let mut done = 0;
-        while done < o.hyper.episodes {
-            let n = o.sync_every.min(o.hyper.episodes - done);
-            runs.par_iter_mut().for_each(|(id, t, e)| {
-                for _ in 0..n {
-                    t.run_episode(e, *id, on_episode);
-                }
-            });
-            done += n;
-            let models: Vec<QNet> = runs.iter().map(|(_, t, _)| t.online().clone()).collect();
-            let avg = average(&models)
-                .ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?;
-            if o.select_every > 0 && (done % o.select_every == 0 || done == o.hyper.episodes) {
-                let cost = score(&avg, &mut val);
-                let kept = best_global.as_ref().is_none_or(|(c, _)| cost < *c);
-                if kept {
-                    best_global = Some((cost, avg.clone()));
-                    checkpoints
-                        .iter_mut()
-                        .filter(|c| c.phase == "global")
-                        .for_each(|c| c.kept = false);
-                }
-                checkpoints.push(Checkpoint {
-                    phase: "global",
-                    episode: done,
-                    cost,
-                    kept,
-                });
-            }
-            if done < o.hyper.episodes {
-                for (_, t, _) in &mut runs {
-                    t.set_weights(&avg);
-                }
-            }
-        }
-        runs.into_iter()
-            .map(|(id, t, _)| {
-                let (net, curve) = t.finish();
-                (id, net, curve)
-            })
-            .collect()
-    };
+    let (individual, global) = individual_and_average(&st, on_episode, &mut checkpoints)?;
     let wall_individual = t0.elapsed().as_secs_f64();
-    let models: Vec<QNet> = individual.iter().map(|(_, n, _)| n.clone()).collect();
-    let global = match best_global {
-        Some((_, net)) => net,
-        None => {
-            average(&models).ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))?
-        }
-    };
 
     let t1 = std::time::Instant::now();
-    let finetuned = if tune_paths.is_empty() || o.fine_tune_episodes == 0 {
-        None
-    } else {
-        let mut h = o.hyper.clone();
-        h.episodes = o.fine_tune_episodes;
-        h.lr *= o.fine_tune_lr_factor;
-        // Start from a trained policy: explore little.
-        h.eps_start = 0.1;
-        h.learning_starts = h.learning_starts.min(h.batch * 4);
-        let spec = RunSpec {
-            init: Some(global.clone()),
-            frozen: o.frozen,
-            episode_offset: FINE_TUNE_EPISODE_OFFSET,
-            stream: 1000,
-        };
-        let mut envs: Vec<Env<'_>> = tune_paths
-            .iter()
-            .map(|p| env(&channel, p, o, reward))
-            .collect();
-        if o.select_every == 0 {
-            Some(train(&mut envs, &o.fine_tune, &h, &spec, on_episode))
-        } else {
-            // The same loop as `train`, scoring the online model every `select_every` episodes
-            // (the global model itself is checkpoint 0).
-            let mut val: Vec<Env<'_>> = tune_paths
-                .iter()
-                .map(|p| env(&channel, p, o, reward))
-                .collect();
-            let total_steps: usize = (0..h.episodes)
-                .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
-                .sum();
-            let mut t = Trainer::new(&h, &spec, total_steps);
-            let mut best = (score(&global, &mut val), global.clone());
-            checkpoints.push(Checkpoint {
-                phase: "finetune",
-                episode: 0,
-                cost: best.0,
-                kept: true,
-            });
-            for e in 0..h.episodes {
-                let which = e % envs.len();
-                t.run_episode(&mut envs[which], o.fine_tune[which], on_episode);
-                if (e + 1) % o.select_every == 0 || e + 1 == h.episodes {
-                    let cost = score(t.online(), &mut val);
-                    let kept = cost < best.0;
-                    if kept {
-                        best = (cost, t.online().clone());
-                        checkpoints
-                            .iter_mut()
-                            .filter(|c| c.phase == "finetune")
-                            .for_each(|c| c.kept = false);
-                    }
-                    checkpoints.push(Checkpoint {
-                        phase: "finetune",
-                        episode: e + 1,
-                        cost,
-                        kept,
-                    });
-                }
-            }
-            let (_, curve) = t.finish();
-            Some((best.1, curve))
-        }
-    };
+    let finetuned = fine_tune(&st, &global, on_episode, &mut checkpoints);
     let wall_tune = t1.elapsed().as_secs_f64();
+
+    // Phase 4, similarity of each individual model to the global and the fine-tuned model.
     let similarity = individual
         .iter()
         .map(|(p, m, _)| Similarity {
@@ -373,6 +453,8 @@ pub fn run(
         individual,
         global,
         finetuned,
+        fine_tune_hyper: (o.fine_tune.episodes > 0 && !o.fine_tune.paths.is_empty())
+            .then(|| o.fine_tune.hyper(&o.hyper)),
         similarity,
         checkpoints,
         wall_s: (wall_individual, wall_tune),

@@ -97,8 +97,13 @@ fn default_horizon() -> usize {
 }
 
 impl Hyper {
-    /// The paper's hyperparameters for `algo`.
-    pub fn paper(algo: Algo) -> Self {
+    /// Our defaults for `algo`: the paper's values where its Table "DDQN Training
+    /// Hyperparameters" gives them (widths, lr, gamma, epsilon range, target copy, replay,
+    /// batch, episodes); ours where it is silent or where we measured better (marked "ours" on
+    /// each field: exploration schedule, warm-up, gradient clip, and `train_freq` 4 where the
+    /// paper's Algorithm trains every step, see MODEL_CARD.md). `train --train-freq 1` gives
+    /// the paper's.
+    pub fn defaults(algo: Algo) -> Self {
         Hyper {
             algo,
             hidden: vec![128, 128, 128],
@@ -426,7 +431,7 @@ mod tests {
             terminal: vec![0.0, 1.0],
         };
         let (mut w1, mut w2) = (Workspace::default(), Workspace::default());
-        let mut h = Hyper::paper(Algo::Dqn);
+        let mut h = Hyper::defaults(Algo::Dqn);
         let dqn = td_targets(&online, &target, &b, &h, &mut w1, &mut w2);
         h.algo = Algo::Ddqn;
         let ddqn = td_targets(&online, &target, &b, &h, &mut w1, &mut w2);

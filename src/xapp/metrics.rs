@@ -252,11 +252,9 @@ mod tests {
             );
         }
         let docs = include_str!("../../docs/metrics.md");
-        for (_, exported, _) in names::EXPORTED {
-            assert!(
-                docs.contains(exported),
-                "{exported} is not in docs/metrics.md"
-            );
+        for (registered, _, suffix) in names::EXPORTED {
+            let row = format!("| `{registered}{suffix}` |");
+            assert!(docs.contains(&row), "{row} is not in docs/metrics.md");
         }
     }
 
