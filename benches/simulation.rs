@@ -9,8 +9,9 @@ use std::hint::black_box;
 use std::sync::Arc;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use uav_handover::geometry::Position;
 use uav_handover::policy::{self, Artefacts, EpisodeContext, Measurement, PolicyKind, StepContext};
-use uav_handover::radio::{Channel, Position, sinr_db};
+use uav_handover::radio::{Channel, sinr_db};
 use uav_handover::scenario::{Cell, Scenario};
 
 fn scenario_with_cells(n: usize) -> Scenario {

@@ -11,6 +11,7 @@
 //!
 //! - [`scenario`]: one typed configuration (network, radio, flights, thresholds, seeds).
 //! - [`rng`]: named random streams derived from seeds and indices.
+//! - [`geometry`]: positions in the local frame; [`series`]: values per step and cell.
 //! - [`radio`]: the 3GPP aerial channel (pure).
 //! - [`flight`]: 4-D flight plans, the mission generator, WGS84 <-> local frame (pure).
 //! - [`policy`]: the handover schemes behind one trait (pure).
@@ -31,6 +32,7 @@ pub mod e2;
 pub mod emulator;
 pub mod eval;
 pub mod flight;
+pub mod geometry;
 pub mod learn;
 pub mod models;
 pub mod plot;
@@ -38,6 +40,7 @@ pub mod policy;
 pub mod radio;
 pub mod rng;
 pub mod scenario;
+pub mod series;
 pub mod sim;
 pub mod wire;
 pub mod xapp;

@@ -10,11 +10,10 @@ use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 
 use crate::flight::FlightPlan;
-use crate::radio::pathloss::{
-    HeightSplit, Link, PropagationModel, Uma, UmaAv, UmiAv, UmiStreetCanyon,
-};
-use crate::radio::{Channel, Position};
-use crate::scenario::Scenario;
+use crate::geometry::Position;
+use crate::radio::Channel;
+use crate::radio::pathloss::{Link, model_for};
+use crate::scenario::{Preset, Scenario};
 
 /// The font family name every plot uses.
 pub const FONT: &str = "sans-serif";
@@ -168,17 +167,9 @@ pub fn channel_vs_height(scenario: &Scenario, path: &Path) -> Result<()> {
     init_font();
     let e = err(path);
     let fc = scenario.radio.carrier_ghz;
-    let umi: Box<dyn PropagationModel> = Box::new(HeightSplit {
-        low: UmiStreetCanyon,
-        high: UmiAv,
-        split_m: 22.5,
-    });
-    let uma: Box<dyn PropagationModel> = Box::new(HeightSplit {
-        low: Uma,
-        high: UmaAv,
-        split_m: 22.5,
-    });
-    let paper: Box<dyn PropagationModel> = Box::new(UmiAv);
+    let umi = model_for(Preset::ThreeGppUmi);
+    let uma = model_for(Preset::ThreeGppUma);
+    let paper = model_for(Preset::Paper);
     let models = [
         ("paper (UMi-AV everywhere)", paper, 10.0),
         ("3gpp-umi", umi, 10.0),

@@ -27,6 +27,7 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
+    /// The scenario: the file (or the embedded default) with the preset applied.
     pub fn load(&self) -> Result<Scenario> {
         let mut s = match &self.scenario {
             Some(p) => Scenario::load(p)?,
@@ -62,6 +63,7 @@ pub fn load_model(path: &Path, scenario: &Scenario) -> Result<QModel> {
     )?)
 }
 
+/// Writes `bytes` to `path`, creating its directory; errors name the file.
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;

@@ -32,6 +32,7 @@ pub struct DemoArgs {
     /// Write the table (per policy: closed loop, offline evaluator, agreement) as JSON.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// What to fly, and how.
     #[command(flatten)]
     pub flight: FlightArgs,
 }
@@ -59,13 +60,15 @@ pub struct DemoRow {
     pub ground_truth_match: bool,
 }
 
-/// Runs `policy` in the closed loop, and its offline twin.
+/// Runs `policy` in the closed loop, and its offline twin; with whether the xApp subscribed to
+/// a report every step (what the offline twin assumes; `UAV_HANDOVER_REPORT_PERIOD_MS` or a
+/// `CONFIG_FILE` can change it).
 fn closed_loop(
     rt: &tokio::runtime::Runtime,
     s: &Scenario,
     a: &DemoArgs,
     policy: &str,
-) -> Result<(EmulatorReport, Vec<Kpis>)> {
+) -> Result<(EmulatorReport, Vec<Kpis>, bool)> {
     let serve = loopback(&a.flight, policy, a.model.clone());
     rt.block_on(async {
         let (shared, listeners) = start(&serve).await?;
@@ -76,23 +79,28 @@ fn closed_loop(
         let o = a.flight.options(s, e2, http)?;
         let offline = emulator::offline_kpis(s, &o, shared.policy, shared.artefacts())
             .context("the offline evaluator's twin of the fleet")?;
+        let every_step =
+            (f64::from(shared.config.report_period_ms) - s.uav.step_s * 1000.0).abs() < 0.5;
         let r = fly(s, o, a.flight.quiet).await;
         cancel.cancel();
         let _ = server.await;
-        anyhow::Ok((r?, offline))
+        anyhow::Ok((r?, offline, every_step))
     })
 }
 
 /// `uav-handover demo`: the xApp and the emulator in one process on loopback, once per policy,
 /// each run checked against the emulator's ground truth and, where the loop is deterministic
-/// (`--speed max`, no handover delay), against the offline evaluator on the same realisations.
+/// (`--speed max`, no handover delay, a report every step, no faults), against the offline
+/// evaluator on the same realisations.
 pub fn demo(a: DemoArgs) -> Result<()> {
     let s = a.flight.scenario()?;
     let rt = runtime()?;
     let mut rows = Vec::new();
     let mut last_metrics = String::new();
+    let mut every_step = true;
     for p in &a.policies {
-        let (report, offline) = closed_loop(&rt, &s, &a, p)?;
+        let (report, offline, each) = closed_loop(&rt, &s, &a, p)?;
+        every_step &= each;
         let closed: Vec<&Kpis> = report.uavs.iter().map(|u| &u.kpis).collect();
         let open: Vec<&Kpis> = offline.iter().collect();
         rows.push(DemoRow {
@@ -160,7 +168,7 @@ pub fn demo(a: DemoArgs) -> Result<()> {
     }
     let deterministic = a.flight.speed == Speed::Max && a.flight.ho_delay_steps == 0;
     let faults = a.flight.reject_every.is_some() || a.flight.drop_node.is_some();
-    if deterministic && !faults {
+    if deterministic && every_step && !faults {
         if let Some(r) = rows.iter().find(|r| r.agreeing != r.uavs) {
             bail!(
                 "{}: only {}/{} UAVs of the closed loop equal the offline evaluator's episode",
@@ -195,13 +203,11 @@ pub struct BenchArgs {
     /// "decision_latency_p99_ms", "handovers", "ground_truth_match", ...}` here.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// What to fly, and how.
     #[command(flatten)]
     pub flight: FlightArgs,
 }
 
-/// `uav-handover bench`: the xApp and the emulator in one process on loopback, many UAVs, as
-/// fast as the xApp keeps up; prints sustained UE decisions per second and the xApp's decision
-/// latency quantiles. A measurement, not a test: it fails only if the ground truth disagrees.
 /// `uav-handover bench`: the xApp and the emulator in one process on loopback, many UAVs, as
 /// fast as the xApp keeps up; prints sustained UE decisions per second and the xApp's decision
 /// latency quantiles. A measurement, not a test: it fails only if the ground truth disagrees.

@@ -22,6 +22,7 @@ pub struct EmulateArgs {
     /// The xApp's HTTP (A1-EI, metrics) endpoint.
     #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:8080")]
     pub http: String,
+    /// What to fly, and how.
     #[command(flatten)]
     pub flight: FlightArgs,
     /// Write the report (figures, per-UAV ground truth) as JSON.

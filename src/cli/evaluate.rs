@@ -16,6 +16,7 @@ use uav_handover::policy::{self, Artefacts, PolicyKind};
 
 use super::common::{ScenarioArgs, load_model, parse_paths, parse_range, progress_bar, write_file};
 
+/// Flags of `evaluate`.
 #[derive(Args, Debug)]
 pub struct EvaluateArgs {
     #[command(flatten)]
@@ -47,8 +48,9 @@ pub struct EvaluateArgs {
     #[arg(long, value_name = "[NAME=]FILE")]
     model: Vec<String>,
     /// Where the shipped models and radio maps live. The default `models` is looked up in the
-    /// working directory, then in the source tree the binary was built from; the global DDQN
-    /// falls back to the one embedded in the binary.
+    /// working directory, then in the source tree the binary was built from, and the global
+    /// DDQN falls back to the one embedded in the binary (each said in the log); a directory
+    /// given here is used as it is.
     #[arg(long, value_name = "DIR", default_value = models::MODELS_DIR)]
     models_dir: PathBuf,
     /// The rem-planner's radio map; default `MODELS_DIR/<preset>/radio_map.json`.
@@ -86,6 +88,11 @@ fn models_dir(dir: &Path) -> PathBuf {
     if dir == Path::new(models::MODELS_DIR) && !dir.exists() {
         let built = Path::new(env!("CARGO_MANIFEST_DIR")).join(models::MODELS_DIR);
         if built.exists() {
+            tracing::info!(
+                "no {} here: reading the shipped artefacts from {}",
+                models::MODELS_DIR,
+                built.display()
+            );
             return built;
         }
     }
@@ -103,6 +110,14 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         }
     }
     let preset_dir = models_dir(&a.models_dir).join(scenario.radio.preset.as_str());
+    // The embedded model stands in only for the default directory: a directory given with
+    // --models-dir (e.g. a fresh training output) must hold its own models.
+    let default_dir = a.models_dir == Path::new(models::MODELS_DIR);
+    let embedded = |k: PolicyKind| {
+        default_dir
+            .then(|| models::embedded(k, scenario.radio.preset))
+            .flatten()
+    };
     let default_file = |k: PolicyKind| -> PathBuf {
         preset_dir.join(models::artefact_file(k).unwrap_or_default())
     };
@@ -110,7 +125,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     for m in &a.model {
         let (name, file) = m
             .split_once('=')
-            .map_or(("ddqn", m.as_str()), |(n, f)| (n, f));
+            .map_or((PolicyKind::Ddqn.as_str(), m.as_str()), |(n, f)| (n, f));
         let kind = name
             .parse::<PolicyKind>()
             .ok()
@@ -136,8 +151,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
                 let given = model_files.iter().any(|(n, _)| *n == k)
                     || (k == PolicyKind::RemPlanner && a.radio_map.is_some());
                 let shipped = matches!(k, PolicyKind::RemPlanner | PolicyKind::Ddqn)
-                    && (default_file(k).exists()
-                        || models::embedded(k, scenario.radio.preset).is_some());
+                    && (default_file(k).exists() || embedded(k).is_some());
                 if given || shipped {
                     p.push(k);
                 }
@@ -172,9 +186,9 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         } else {
             let given = model_files.iter().find(|(n, _)| *n == kind).map(|(_, f)| f);
             let file = given.cloned().unwrap_or_else(|| default_file(kind));
-            let embedded = models::embedded(kind, scenario.radio.preset);
-            let model = match embedded {
+            let model = match embedded(kind) {
                 Some((bytes, label)) if given.is_none() && !file.exists() => {
+                    tracing::info!("{kind}: no {} here, using the {label}", file.display());
                     QModel::from_bytes(bytes, &scenario, label)?
                 }
                 _ => load_model(&file, &scenario).with_context(|| {

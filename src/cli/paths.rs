@@ -10,6 +10,7 @@ use uav_handover::plot;
 
 use super::common::{ScenarioArgs, write_file};
 
+/// Flags of `paths`.
 #[derive(Args, Debug)]
 pub struct PathsArgs {
     #[command(flatten)]

@@ -27,7 +27,8 @@ pub struct ServeArgs {
     /// Channel preset override: paper, 3gpp-umi, 3gpp-uma.
     #[arg(long)]
     pub preset: Option<Preset>,
-    /// ONNX model for ddqn/dqn; default: the model shipped for the preset (embedded).
+    /// ONNX model for ddqn/dqn; default for ddqn: the global DDQN shipped for the preset
+    /// (embedded); dqn needs one.
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
     /// Policy: ddqn, dqn, a3, greedy, mop, planner (the oracle needs the future).

@@ -35,7 +35,7 @@ pub struct Assignment {
 }
 
 /// Which path and realisation every UAV of `o` flies (the one rule, for the emulator and its
-/// offline twin alike).
+/// offline twin alike). `o` must have been validated ([`EmulatorOptions::validate`]).
 pub fn assignments(o: &EmulatorOptions) -> Vec<Assignment> {
     let n = o.paths.len().max(1);
     (0..o.uavs)
@@ -47,7 +47,8 @@ pub fn assignments(o: &EmulatorOptions) -> Vec<Assignment> {
         .collect()
 }
 
-/// Every path of `o` prepared in `channel`'s world and stopped after `o.max_steps`.
+/// Every path of `o` prepared in `channel`'s world and stopped after `o.max_steps` (`o`
+/// validated against `plans`).
 pub fn prepare(
     channel: &Channel,
     plans: &[FlightPlan],

@@ -21,6 +21,8 @@ pub struct UeState {
 /// A command, as the node that received it sees it.
 #[derive(Debug, Clone, Copy)]
 pub struct Request<'a> {
+    /// The UE id the command names (for the cause's detail).
+    pub ue_id: &'a str,
     /// The UE, if the node knows it.
     pub ue: Option<UeState>,
     /// The node the command came to.
@@ -66,13 +68,9 @@ impl Refusal {
         }
     }
 
-    /// `group/value`, as [`crate::e2::cause_label`] writes it (the report's key).
+    /// `group/value`, as the xApp counts it ([`crate::e2::cause_label`]; the report's key).
     pub fn label(self) -> String {
-        let group = match self.group() {
-            pb::cause::Group::E2Node => "e2-node",
-            _ => "ric-request",
-        };
-        format!("{group}/{}", self.value())
+        crate::e2::cause_label(Some(&crate::e2::cause(self.group(), self.value(), "")))
     }
 }
 
@@ -97,9 +95,12 @@ impl Judge {
     /// cause.
     pub fn judge(&mut self, r: &Request<'_>) -> Result<usize, (Refusal, String)> {
         let ue = match r.ue {
-            None => return Err((Refusal::UnknownUe, "no such UE".into())),
+            None => return Err((Refusal::UnknownUe, format!("no UE {}", r.ue_id))),
             Some(u) if u.flight_over || u.serving_node != r.node => {
-                return Err((Refusal::UnknownUe, "UE not served by this node".into()));
+                return Err((
+                    Refusal::UnknownUe,
+                    format!("UE {} is not served by this node", r.ue_id),
+                ));
             }
             Some(u) => u,
         };
@@ -154,6 +155,7 @@ mod tests {
 
     fn req(ue: Option<UeState>, target: Option<usize>) -> Request<'static> {
         Request {
+            ue_id: "uav-0000",
             ue,
             node: 0,
             declared: &DECLARED,
@@ -228,16 +230,25 @@ mod tests {
     }
 
     #[test]
-    fn labels_are_what_the_xapp_counts() {
-        for r in [
+    fn labels_are_the_documented_cause_labels() {
+        let labels: Vec<String> = [
             Refusal::UnknownUe,
             Refusal::CellNotDeclared,
             Refusal::TargetIsServing,
             Refusal::HandoverInProgress,
             Refusal::Overload,
-        ] {
-            let c = crate::e2::cause(r.group(), r.value(), "");
-            assert_eq!(crate::e2::cause_label(Some(&c)), r.label());
-        }
+        ]
+        .map(Refusal::label)
+        .to_vec();
+        assert_eq!(
+            labels,
+            [
+                "ric-request/unknown-ue",
+                "ric-request/cell-not-declared",
+                "ric-request/target-is-serving",
+                "e2-node/handover-in-progress",
+                "e2-node/control-processing-overload"
+            ]
+        );
     }
 }

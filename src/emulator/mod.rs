@@ -390,6 +390,7 @@ fn handle_event(
                 .and_then(|g| e2::cell_index(g, lp.fleet.node_of_cell.len()));
             let declared: Vec<usize> = h.served.iter().chain(&h.neighbours).copied().collect();
             let request = Request {
+                ue_id: &c.ue_id,
                 ue: u.map(|u| lp.fleet.ue_state(u, t)),
                 node: n,
                 declared: &declared,

@@ -86,6 +86,11 @@ impl EmulatorOptions {
                 n_paths.saturating_sub(1)
             )));
         }
+        if self.max_steps == Some(0) {
+            return Err(EmulatorError::Options(
+                "--max-steps 0: a flight needs at least one step".into(),
+            ));
+        }
         if self.faults.reject_every == Some(0) {
             return Err(EmulatorError::Options(
                 "--reject-every 0: give N >= 1 (every N-th command is refused)".into(),

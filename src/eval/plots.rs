@@ -18,6 +18,7 @@ use plotters::prelude::*;
 use super::report::Report;
 use super::runner::{EvalRun, Group};
 use crate::plot::{FONT, colour, err, init_font};
+use crate::policy::PolicyKind;
 
 /// Writes every plot the run has data for into `dir`; returns the files written.
 pub fn write_all(run: &EvalRun, report: &Report, dir: &Path) -> Result<Vec<std::path::PathBuf>> {
@@ -202,7 +203,7 @@ fn mean_bars(report: &Report, path: &Path) -> Result<()> {
         bar.set_margin(0, 0, 14, 14);
         chart.draw_series(std::iter::once(bar)).map_err(&e)?;
         let label = match r.ho_reduction_vs_greedy_pct {
-            Some(v) if r.policy != "greedy" => format!("{m:.1} ({v:.1} %)"),
+            Some(v) if r.policy != PolicyKind::Greedy.as_str() => format!("{m:.1} ({v:.1} %)"),
             _ => format!("{m:.1}"),
         };
         chart

@@ -10,6 +10,7 @@ use serde::Serialize;
 
 use super::runner::{EvalRun, Group};
 use super::stats::Stat;
+use crate::policy::PolicyKind;
 use crate::sim::Kpis;
 
 /// The `scenario` block.
@@ -197,7 +198,7 @@ impl Report {
         }
         let greedy = results
             .iter()
-            .find(|r| r.policy == "greedy")
+            .find(|r| r.policy == PolicyKind::Greedy.as_str())
             .map(|r| r.stats.handovers.mean);
         if let Some(g) = greedy.filter(|g| *g > 0.0) {
             for r in &mut results {

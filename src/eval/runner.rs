@@ -15,9 +15,11 @@ use anyhow::{Context, Result, bail};
 use rayon::prelude::*;
 
 use crate::flight::{self, FlightPlan};
+use crate::geometry::Position;
 use crate::policy::{self, Artefacts, CellId, PolicyKind};
-use crate::radio::{Channel, Position, Series};
+use crate::radio::Channel;
 use crate::scenario::{HandoverParams, Scenario};
+use crate::series::Series;
 use crate::sim::{self, Kpis, PreparedPath};
 
 /// What to evaluate.

@@ -15,7 +15,7 @@ use nalgebra::Vector2;
 use rand::Rng;
 
 use super::plan::{FlightPlan, Mission};
-use crate::radio::Position;
+use crate::geometry::Position;
 use crate::rng::{Purpose, Stream, stream};
 use crate::scenario::Scenario;
 

@@ -5,7 +5,7 @@
 //! accurate to well under a centimetre (the neglected terms are of order `d^2 / R`), which is
 //! far below anything the channel resolves.
 
-use crate::radio::Position;
+use crate::geometry::Position;
 
 /// WGS84 semi-major axis, metres (NIMA TR8350.2).
 const A_M: f64 = 6_378_137.0;

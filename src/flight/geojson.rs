@@ -32,7 +32,7 @@ pub fn plan_feature_collection(plan: &FlightPlan, scenario: &Scenario) -> Value 
         }
     })];
     for (i, c) in scenario.cells.iter().enumerate() {
-        let (lat, lon, _) = frame.to_wgs84(&crate::radio::Position::new(c.x_m, c.y_m, 0.0));
+        let (lat, lon, _) = frame.to_wgs84(&crate::geometry::Position::new(c.x_m, c.y_m, 0.0));
         features.push(json!({
             "type": "Feature",
             "geometry": {"type": "Point", "coordinates": [round7(lon), round7(lat)]},

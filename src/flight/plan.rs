@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::radio::Position;
+use crate::geometry::Position;
 
 /// One waypoint of a 4-D plan in the local ENU frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

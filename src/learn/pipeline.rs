@@ -70,8 +70,9 @@ pub struct TrainOptions {
 }
 
 /// Fine-tuning (paper Algorithm "Transfer Learning Adaptation"): the global model trained
-/// further on held-out paths. Every value here is saved with the fine-tuned model (its ONNX
-/// metadata carries [`FineTune::hyper`]) and in the training summary.
+/// further on held-out paths. Every value here is saved in the training summary
+/// (`<algo>-train.json`, `fine_tune_settings`), and the run's resulting hyperparameters
+/// ([`FineTune::hyper`]) in the fine-tuned model's ONNX metadata.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FineTune {
     /// Held-out paths to fine-tune on (paper: two unseen paths; ours 8, 9); empty: none.
@@ -450,11 +451,10 @@ pub fn run(
         })
         .collect();
     Ok(TrainOutput {
+        fine_tune_hyper: finetuned.as_ref().map(|_| o.fine_tune.hyper(&o.hyper)),
         individual,
         global,
         finetuned,
-        fine_tune_hyper: (o.fine_tune.episodes > 0 && !o.fine_tune.paths.is_empty())
-            .then(|| o.fine_tune.hyper(&o.hyper)),
         similarity,
         checkpoints,
         wall_s: (wall_individual, wall_tune),

@@ -13,7 +13,8 @@
 //! (0, 40, 64, 80, 100, 128, 160, 256, 320, 480, 512, 640, 1024, 1280, 2560, 5120 ms).
 
 use super::{
-    CellId, Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext, best_other,
+    CellId, Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext,
+    best_other,
 };
 
 /// The A3 scheme.
@@ -46,7 +47,7 @@ impl A3 {
 
 impl Policy for A3 {
     fn name(&self) -> &'static str {
-        "a3"
+        PolicyKind::A3.as_str()
     }
     fn reset(&mut self, _ctx: &EpisodeContext) -> Result<(), PolicyError> {
         self.timer = None;
@@ -81,7 +82,7 @@ impl Policy for A3 {
 mod tests {
     use super::*;
     use crate::policy::testutil::{context, drive, params};
-    use crate::radio::Series;
+    use crate::series::Series;
 
     fn trace(rows: Vec<[f64; 3]>) -> Series {
         Series::from_rows(3, rows.into_iter().map(|r| r.to_vec()))

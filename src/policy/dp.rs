@@ -13,7 +13,7 @@
 //! `interruption_steps > 0` the extra outage steps are not part of its model.
 
 use super::{CellId, Decision, Measurement};
-use crate::radio::Series;
+use crate::series::Series;
 
 /// Cost-to-go of every (step, serving cell).
 #[derive(Debug, Clone)]

@@ -2,7 +2,9 @@
 //! soon as its SINR exceeds the serving cell's by more than the margin `Psi`:
 //! `gamma_i(t) > gamma_k(t) + Psi`.
 
-use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext, best_other};
+use super::{
+    Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext, best_other,
+};
 
 /// The greedy scheme.
 #[derive(Debug, Clone)]
@@ -19,7 +21,7 @@ impl Greedy {
 
 impl Policy for Greedy {
     fn name(&self) -> &'static str {
-        "greedy"
+        PolicyKind::Greedy.as_str()
     }
     fn reset(&mut self, _ctx: &EpisodeContext) -> Result<(), PolicyError> {
         Ok(())

@@ -16,8 +16,9 @@
 
 use std::sync::Arc;
 
-use crate::radio::{Position, Series};
+use crate::geometry::Position;
 use crate::scenario::HandoverParams;
+use crate::series::Series;
 
 pub mod a3;
 pub mod ddqn;

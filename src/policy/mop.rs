@@ -11,8 +11,8 @@
 
 use std::sync::Arc;
 
-use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext};
-use crate::radio::Series;
+use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext};
+use crate::series::Series;
 
 /// The MOP scheme.
 #[derive(Debug, Clone, Default)]
@@ -52,12 +52,12 @@ impl Policy for Mop {
         true
     }
     fn name(&self) -> &'static str {
-        "mop"
+        PolicyKind::Mop.as_str()
     }
     fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError> {
         if ctx.predicted_sinr_db.n_cells() != ctx.n_cells {
             return Err(PolicyError::BadContext {
-                policy: "mop",
+                policy: PolicyKind::Mop.as_str(),
                 message: "prediction and cell count disagree".into(),
             });
         }

@@ -211,7 +211,7 @@ impl Normalisation {
 /// `O(steps x cells)`), so an observation costs the same as the paper's.
 #[derive(Debug, Clone)]
 pub struct Lookahead {
-    predicted: std::sync::Arc<crate::radio::Series>,
+    predicted: std::sync::Arc<crate::series::Series>,
     /// `run[t * cells + k]`: steps from `t` on whose expected SINR of `k` is at or above the
     /// threshold, capped at the horizon + 1.
     run: Vec<u16>,
@@ -220,7 +220,7 @@ pub struct Lookahead {
 
 impl Lookahead {
     /// The look-ahead of `predicted` (steps x cells, dB) under `n`'s threshold and horizon.
-    pub fn new(predicted: std::sync::Arc<crate::radio::Series>, n: &Normalisation) -> Self {
+    pub fn new(predicted: std::sync::Arc<crate::series::Series>, n: &Normalisation) -> Self {
         let (steps, cells) = (predicted.steps(), predicted.n_cells());
         let cap = n.horizon_steps.clamp(1, MAX_HORIZON_STEPS) as u16 + 1;
         let mut run = vec![0u16; steps * cells];
@@ -249,7 +249,7 @@ impl Lookahead {
     /// The look-ahead `n`'s layout reads, if it reads one (only [`Layout::Predicted`]), over a
     /// non-empty prediction.
     pub fn when_needed(
-        predicted: &std::sync::Arc<crate::radio::Series>,
+        predicted: &std::sync::Arc<crate::series::Series>,
         n: &Normalisation,
     ) -> Option<Self> {
         (n.layout.needs_prediction() && predicted.steps() > 0)
@@ -391,7 +391,8 @@ mod tests {
     use std::sync::Arc;
 
     use super::*;
-    use crate::radio::{Position, Series};
+    use crate::geometry::Position;
+    use crate::series::Series;
 
     #[test]
     fn candidates_are_serving_then_the_two_strongest_others() {

@@ -3,7 +3,7 @@
 //! offline bound, not deployable, since it needs the future. The xApp refuses it.
 
 use super::dp::CostToGo;
-use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext};
+use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext};
 
 /// The oracle.
 #[derive(Debug, Clone, Default)]
@@ -23,7 +23,7 @@ impl Policy for Oracle {
         true
     }
     fn name(&self) -> &'static str {
-        "oracle"
+        PolicyKind::Oracle.as_str()
     }
     fn needs_future(&self) -> bool {
         true
@@ -32,7 +32,7 @@ impl Policy for Oracle {
         let real = ctx
             .realised_sinr_db
             .as_ref()
-            .ok_or(PolicyError::NeedsFuture("oracle"))?;
+            .ok_or(PolicyError::NeedsFuture(PolicyKind::Oracle.as_str()))?;
         let p = &ctx.params;
         self.plan = Some(CostToGo::solve(real, p.sinr_threshold_db, p.alpha, p.beta));
         Ok(())

@@ -5,7 +5,7 @@
 //! so a failed handover does not derail it), open-loop in the radio (it ignores reports).
 
 use super::dp::CostToGo;
-use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext};
+use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext};
 
 /// The planner.
 #[derive(Debug, Clone, Default)]
@@ -25,7 +25,7 @@ impl Policy for Planner {
         true
     }
     fn name(&self) -> &'static str {
-        "planner"
+        PolicyKind::Planner.as_str()
     }
     fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError> {
         let p = &ctx.params;

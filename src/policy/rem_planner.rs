@@ -16,8 +16,9 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::dp::CostToGo;
-use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext};
-use crate::radio::{Position, Series};
+use super::{Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext};
+use crate::geometry::Position;
+use crate::series::Series;
 
 /// The radio map.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -164,12 +165,12 @@ impl Policy for RemPlanner {
         true
     }
     fn name(&self) -> &'static str {
-        "rem-planner"
+        PolicyKind::RemPlanner.as_str()
     }
     fn reset(&mut self, ctx: &EpisodeContext) -> Result<(), PolicyError> {
         if self.map.n_cells != ctx.n_cells {
             return Err(PolicyError::BadContext {
-                policy: "rem-planner",
+                policy: PolicyKind::RemPlanner.as_str(),
                 message: format!(
                     "radio map has {} cells, scenario {}",
                     self.map.n_cells, ctx.n_cells

@@ -6,18 +6,17 @@
 //! position jitter and measurement error from the flight's own stream, and the L3-filtered
 //! reports every policy sees. Outage is judged on the true SINR, never on the report.
 
-use nalgebra::{Point3, Vector2};
+use nalgebra::Vector2;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 use super::field::{GaussianField, normal_cdf};
 use super::l3::L3Filter;
-use super::pathloss::{HeightSplit, Link, PropagationModel, Uma, UmaAv, UmiAv, UmiStreetCanyon};
+use super::pathloss::{Link, PropagationModel, model_for};
+use crate::geometry::Position;
 use crate::rng::{Purpose, stream};
 use crate::scenario::{Preset, Scenario};
-
-/// A position in the local ENU frame, metres (`z` is height above ground).
-pub type Position = Point3<f64>;
+use crate::series::Series;
 
 /// One cell site as the channel sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,57 +29,6 @@ pub struct Site {
     pub h_m: f64,
     /// Transmit power, dBm.
     pub tx_dbm: f64,
-}
-
-/// A steps x cells matrix of values (dB or dBm), row-major: one row per step.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Series {
-    n_cells: usize,
-    data: Vec<f64>,
-}
-
-impl Series {
-    /// An all-zero matrix.
-    pub fn zeros(steps: usize, n_cells: usize) -> Self {
-        Series {
-            n_cells,
-            data: vec![0.0; steps * n_cells],
-        }
-    }
-    /// Builds a matrix from rows; every row must have `n_cells` values.
-    pub fn from_rows(n_cells: usize, rows: impl IntoIterator<Item = Vec<f64>>) -> Self {
-        let mut data = Vec::new();
-        for r in rows {
-            assert_eq!(r.len(), n_cells, "every row needs one value per cell");
-            data.extend(r);
-        }
-        Series { n_cells, data }
-    }
-    /// Number of steps (rows).
-    pub fn steps(&self) -> usize {
-        self.data.len().checked_div(self.n_cells).unwrap_or(0)
-    }
-    /// Number of cells (columns).
-    pub fn n_cells(&self) -> usize {
-        self.n_cells
-    }
-    /// The values of every cell at step `t`.
-    pub fn row(&self, t: usize) -> &[f64] {
-        &self.data[t * self.n_cells..(t + 1) * self.n_cells]
-    }
-    /// The first `steps` rows (all of them when there are fewer).
-    pub fn truncated(&self, steps: usize) -> Self {
-        let n = steps.min(self.steps());
-        Series::from_rows(self.n_cells, (0..n).map(|t| self.row(t).to_vec()))
-    }
-    /// Mutable row `t`.
-    pub fn row_mut(&mut self, t: usize) -> &mut [f64] {
-        &mut self.data[t * self.n_cells..(t + 1) * self.n_cells]
-    }
-    /// The value of cell `k` at step `t`.
-    pub fn at(&self, t: usize, k: usize) -> f64 {
-        self.data[t * self.n_cells + k]
-    }
 }
 
 /// The world evaluated along one sampled flight plan.
@@ -159,19 +107,7 @@ impl Channel {
     /// The channel of `scenario` in the world `world_seed`.
     pub fn new(scenario: &Scenario, world_seed: u64) -> Self {
         let preset = scenario.radio.preset;
-        let model: Box<dyn PropagationModel> = match preset {
-            Preset::Paper => Box::new(UmiAv),
-            Preset::ThreeGppUmi => Box::new(HeightSplit {
-                low: UmiStreetCanyon,
-                high: UmiAv,
-                split_m: 22.5,
-            }),
-            Preset::ThreeGppUma => Box::new(HeightSplit {
-                low: Uma,
-                high: UmaAv,
-                split_m: 22.5,
-            }),
-        };
+        let model = model_for(preset);
         let sites: Vec<Site> = scenario
             .cells
             .iter()
@@ -467,6 +403,7 @@ pub fn sinr_db(rx_dbm: &[f64], noise_dbm: f64, out: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::radio::pathloss::UmiAv;
     use proptest::prelude::*;
 
     fn scenario(preset: Preset) -> Scenario {

@@ -11,4 +11,4 @@ pub mod field;
 pub mod l3;
 pub mod pathloss;
 
-pub use channel::{Channel, PathWorld, Position, Realisation, Series, Site, sinr_db};
+pub use channel::{Channel, PathWorld, Realisation, Site, sinr_db};

@@ -341,6 +341,31 @@ impl<L: PropagationModel, H: PropagationModel> PropagationModel for HeightSplit<
     }
 }
 
+/// TR 36.777's split height between the terrestrial and aerial formulas, metres (Table B-1:
+/// the AV formulas hold for `22.5 m < h_UT <= 300 m`).
+pub const AERIAL_SPLIT_M: f64 = 22.5;
+
+/// The propagation model a preset runs (the one mapping from preset to formulas):
+/// - `paper`: UMi-AV at every height (the paper's equations, corrected);
+/// - `3gpp-umi`: TR 38.901 UMi-Street Canyon up to 22.5 m, UMi-AV above;
+/// - `3gpp-uma`: TR 38.901 UMa up to 22.5 m, UMa-AV above.
+pub fn model_for(preset: crate::scenario::Preset) -> Box<dyn PropagationModel> {
+    use crate::scenario::Preset;
+    match preset {
+        Preset::Paper => Box::new(UmiAv),
+        Preset::ThreeGppUmi => Box::new(HeightSplit {
+            low: UmiStreetCanyon,
+            high: UmiAv,
+            split_m: AERIAL_SPLIT_M,
+        }),
+        Preset::ThreeGppUma => Box::new(HeightSplit {
+            low: Uma,
+            high: UmaAv,
+            split_m: AERIAL_SPLIT_M,
+        }),
+    }
+}
+
 /// The common LoS-probability shape of TR 36.777 Table B-1 and TR 38.901 Table 7.4.2-1:
 /// `1` up to `d1`, then `d1/d + exp(-d/p1)(1 - d1/d)`.
 fn los_36777(d2d_m: f64, d1_m: f64, p1_m: f64) -> f64 {

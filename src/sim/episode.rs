@@ -7,7 +7,7 @@
 use crate::policy::{
     CellId, Decision, EpisodeContext, Measurement, Policy, PolicyError, StepContext,
 };
-use crate::radio::Series;
+use crate::series::Series;
 use crate::sim::kpis::{KpiCounter, Kpis};
 
 /// Why an episode could not be run.
@@ -86,7 +86,7 @@ pub fn run(
             .plan
             .get(t)
             .copied()
-            .unwrap_or_else(crate::radio::Position::origin);
+            .unwrap_or_else(crate::geometry::Position::origin);
         let next = ctx.plan.get(t + 1).copied().unwrap_or(here);
         let sc = StepContext {
             step: t,

@@ -8,9 +8,11 @@
 use std::sync::Arc;
 
 use crate::flight::FlightPlan;
+use crate::geometry::Position;
 use crate::policy::EpisodeContext;
-use crate::radio::{Channel, PathWorld, Position, Realisation, Series};
+use crate::radio::{Channel, PathWorld, Realisation};
 use crate::scenario::HandoverParams;
+use crate::series::Series;
 
 /// One path in one world.
 #[derive(Debug, Clone)]

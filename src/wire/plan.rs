@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::flight::geo::LocalFrame;
 use crate::flight::{FlightPlan, Mission, Waypoint};
-use crate::radio::Position;
+use crate::geometry::Position;
 use crate::scenario::Scenario;
 
 /// Highest UAV height the channel models cover, m (TR 36.777 Table B-1: UMi-AV and UMa-AV are
@@ -131,6 +131,7 @@ pub struct PlanFieldError {
     pub message: String,
 }
 
+/// A [`PlanFieldError`] for `field`.
 pub(crate) fn field_err(field: impl Into<String>, message: impl Into<String>) -> PlanFieldError {
     PlanFieldError {
         field: field.into(),

@@ -13,7 +13,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::flight::geo::LocalFrame;
-use crate::radio::Position;
+use crate::geometry::Position;
 use crate::scenario::Scenario;
 use crate::wire::plan::{
     PlanFieldError, WaypointMessage, field_err, parse_time, waypoint_position,
@@ -66,10 +66,12 @@ pub fn parse_telemetry(
         let p = e.path().to_string();
         field_err(if p == "." { "$" } else { &p }, e.into_inner().to_string())
     })?;
-    let ue = t.ue_id.as_str();
+    // The same rule as a plan's `ue_id` (trimmed), so a fix finds the session its plan made.
+    let ue = t.ue_id.trim();
     if ue.is_empty() || ue.len() > 64 || ue.chars().any(|c| c.is_control()) {
         return Err(field_err("ue_id", "must be 1 to 64 printable characters"));
     }
+    let ue = ue.to_string();
     let geo = t.lat.is_some() || t.lng.is_some() || t.alt_m.is_some();
     let point = WaypointMessage {
         lat: t.lat,
@@ -83,7 +85,7 @@ pub fn parse_telemetry(
     let frame = LocalFrame::new(scenario.area.origin_lat_deg, scenario.area.origin_lon_deg);
     let position = waypoint_position(&point, geo, &frame, scenario, &|f| f.to_string())?;
     let unix_ns = parse_time(&t.time, "time")?;
-    Ok((t.ue_id, Telemetry { position, unix_ns }))
+    Ok((ue, Telemetry { position, unix_ns }))
 }
 
 #[cfg(test)]
@@ -124,6 +126,10 @@ mod tests {
             ),
             (
                 r#"{"ue_id": "", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": 50}"#,
+                "ue_id",
+            ),
+            (
+                r#"{"ue_id": "  ", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": 50}"#,
                 "ue_id",
             ),
             (

@@ -35,8 +35,9 @@ pub struct XappConfig {
     pub preset: Option<Preset>,
     /// Handover policy. `ddqn` (default): the paper's agent, the reason this xApp exists.
     pub policy: String,
-    /// ONNX model for `ddqn`/`dqn`. Unset: the model shipped for the preset, embedded in the
-    /// binary, so the container needs no volume.
+    /// ONNX model for `ddqn`/`dqn`. Unset: for `ddqn`, the global DDQN shipped for the preset,
+    /// embedded in the binary, so the container needs no volume; `dqn` needs a file (only the
+    /// DDQN is embedded, so `dqn` never serves DDQN weights).
     pub model: Option<PathBuf>,
     /// E2 (gRPC) listen address. Port 36421 is E2AP's SCTP port (O-RAN.WG3.E2GAP): where an
     /// operator looks for it. Port 0 picks a free port.
@@ -64,7 +65,7 @@ impl Default for XappConfig {
         XappConfig {
             scenario: None,
             preset: None,
-            policy: "ddqn".into(),
+            policy: PolicyKind::Ddqn.as_str().into(),
             model: None,
             e2_listen: "0.0.0.0:36421".into(),
             http_listen: "0.0.0.0:8080".into(),

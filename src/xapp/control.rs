@@ -170,8 +170,8 @@ impl NodeWorker {
             let (step, here, next) = located.map_or(
                 (
                     0,
-                    crate::radio::Position::origin(),
-                    crate::radio::Position::origin(),
+                    crate::geometry::Position::origin(),
+                    crate::geometry::Position::origin(),
                 ),
                 |l| (l.step, l.here, l.next),
             );

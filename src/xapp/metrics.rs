@@ -241,13 +241,23 @@ mod tests {
     fn every_exported_name_is_the_registered_name_with_prefix_and_suffix() {
         let (m, r) = Metrics::new();
         m.failed("xapp/timeout".into());
+        // Labelled families appear once they have a series: give each one.
         Metrics::reason(&m.fallback_decisions, "outside-plan");
+        Metrics::reason(&m.invalid_ue_reports, "bad-serving-nr-cgi");
+        Metrics::reason(&m.handover_decisions_suppressed, "pending");
+        Metrics::reason(&m.protocol_errors, "setup-refused");
         m.decision_latency_seconds.observe(0.001);
         let t = render(&r);
         for (registered, exported, suffix) in names::EXPORTED {
             assert_eq!(*exported, format!("{}_{registered}{suffix}", names::PREFIX));
+            // Every family has its TYPE line, with or without samples yet.
+            let family = if suffix == &"_total" {
+                format!("{}_{registered}", names::PREFIX)
+            } else {
+                exported.to_string()
+            };
             assert!(
-                sample(&t, exported).is_some() || t.contains(&format!("{exported}_bucket")),
+                t.contains(&format!("# TYPE {family} ")),
                 "{exported} not in the exposition"
             );
         }

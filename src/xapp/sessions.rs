@@ -7,9 +7,10 @@ use std::time::{Duration, Instant};
 use serde::Serialize;
 
 use crate::flight::Waypoint;
+use crate::geometry::Position;
 use crate::policy::{CellId, EpisodeContext, Policy, a3::A3};
-use crate::radio::{Position, Series};
 use crate::scenario::HandoverParams;
+use crate::series::Series;
 use crate::wire::plan::{PlanRecord, rfc3339};
 use crate::wire::telemetry::Telemetry;
 
