@@ -10,6 +10,10 @@
 //! Loading goes through the `config` crate and serde with `deny_unknown_fields`; after parsing,
 //! [`Scenario::validate`] checks every value and reports *all* problems at once, each naming its
 //! key (`cells[2].tx_power_dbm: must be finite`).
+//!
+//! Length: every key sits beside its default, its reason and its range check (one typed
+//! tree, all errors reported at once), so the file is as long as the configuration (~520
+//! lines of code, then its tests).
 
 use std::fmt;
 use std::path::Path;

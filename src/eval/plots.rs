@@ -9,6 +9,9 @@
 //! - `frontier.png`: handovers against outage, each tuned family a curve, every policy a point.
 //! - `map_serving.png`: the recorded path coloured by serving cell, one panel per policy.
 //! - `sinr_time.png`: true SINR of every cell and each policy's serving cell against time.
+//!
+//! Length: one function per figure (the paper's six, and ours), sharing axis and legend
+//! helpers; splitting it would scatter those, so it stays one file (~530 lines).
 
 use std::path::Path;
 

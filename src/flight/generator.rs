@@ -10,6 +10,8 @@
 //! Every plan takes off from and lands at ground level, climbs and descends gradually, cruises
 //! between 20 m and `min(30 m, max_altitude_m)` with level changes as if avoiding buildings, is
 //! 1.5 to 4 km long and stays inside the area.
+//!
+//! Length: ~470 lines: the ten missions, one builder each; the rest are its tests.
 
 use nalgebra::Vector2;
 use rand::Rng;

@@ -11,6 +11,8 @@
 //! Hand-written because it is 3x faster than the frameworks for this size on two cores and
 //! exports to ONNX directly (`shared/design/ml-stack.md`); it is therefore checked by
 //! finite differences for every layer and by a loss-decreases test.
+//!
+//! Length: ~400 lines of code; the rest are its gradient checks, kept at the bottom.
 
 use rand::Rng;
 use serde::{Deserialize, Serialize};

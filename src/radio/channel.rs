@@ -5,6 +5,8 @@
 //! each link's LoS state); [`Channel::realise`] then draws one flight over it: fast fading,
 //! position jitter and measurement error from the flight's own stream, and the L3-filtered
 //! reports every policy sees. Outage is judged on the true SINR, never on the report.
+//!
+//! Length: ~400 lines of code; the rest are its statistical tests, kept at the bottom.
 
 use nalgebra::Vector2;
 use rand::Rng;

@@ -10,7 +10,7 @@
 //! flight plan's waypoint gets ([`crate::wire::plan::waypoint_position`]): inside the scenario's
 //! area, at most [`crate::wire::plan::MAX_HEIGHT_M`] above ground, finite.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::flight::geo::LocalFrame;
 use crate::geometry::Position;
@@ -19,32 +19,14 @@ use crate::wire::plan::{
     PlanFieldError, WaypointMessage, field_err, parse_time, waypoint_position,
 };
 
-/// A telemetry report as posted.
-#[derive(Debug, Clone, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+/// A telemetry report as posted: the UE, and one fix whose fields are a plan waypoint's.
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct TelemetryMessage {
     /// The UE (its E2 UE id).
     pub ue_id: String,
-    /// RFC 3339 time of the fix.
-    pub time: String,
-    /// WGS84 latitude, degrees.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub lat: Option<f64>,
-    /// WGS84 longitude, degrees.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub lng: Option<f64>,
-    /// Height above ground, metres (with `lat`/`lng`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub alt_m: Option<f64>,
-    /// Local east, metres.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub x: Option<f64>,
-    /// Local north, metres.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub y: Option<f64>,
-    /// Local height above ground, metres.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub z: Option<f64>,
+    /// Where and when: `time` and `lat`/`lng`/`alt_m` or `x`/`y`/`z`.
+    #[serde(flatten)]
+    pub fix: WaypointMessage,
 }
 
 /// A validated fix.
@@ -61,30 +43,38 @@ pub fn parse_telemetry(
     body: &[u8],
     scenario: &Scenario,
 ) -> Result<(String, Telemetry), PlanFieldError> {
-    let de = &mut serde_json::Deserializer::from_slice(body);
-    let t: TelemetryMessage = serde_path_to_error::deserialize(de).map_err(|e| {
-        let p = e.path().to_string();
-        field_err(if p == "." { "$" } else { &p }, e.into_inner().to_string())
+    let value: serde_json::Value = serde_json::from_slice(body).map_err(|e| {
+        field_err(
+            "$",
+            format!("not JSON ({e}); expected {{ue_id, time, ...}}"),
+        )
     })?;
+    let serde_json::Value::Object(mut fields) = value else {
+        return Err(field_err(
+            "$",
+            "expected an object {ue_id, time, lat/lng/alt_m or x/y/z}",
+        ));
+    };
+    let ue_id = match fields.remove("ue_id") {
+        Some(serde_json::Value::String(u)) => u,
+        Some(_) => return Err(field_err("ue_id", "must be a string")),
+        None => return Err(field_err("ue_id", "missing")),
+    };
     // The same rule as a plan's `ue_id` (trimmed), so a fix finds the session its plan made.
-    let ue = t.ue_id.trim();
+    let ue = ue_id.trim();
     if ue.is_empty() || ue.len() > 64 || ue.chars().any(|c| c.is_control()) {
         return Err(field_err("ue_id", "must be 1 to 64 printable characters"));
     }
     let ue = ue.to_string();
-    let geo = t.lat.is_some() || t.lng.is_some() || t.alt_m.is_some();
-    let point = WaypointMessage {
-        lat: t.lat,
-        lng: t.lng,
-        alt_m: t.alt_m,
-        x: t.x,
-        y: t.y,
-        z: t.z,
-        time: t.time.clone(),
-    };
+    let point: WaypointMessage =
+        serde_path_to_error::deserialize(serde_json::Value::Object(fields)).map_err(|e| {
+            let p = e.path().to_string();
+            field_err(if p == "." { "$" } else { &p }, e.into_inner().to_string())
+        })?;
+    let geo = point.lat.is_some() || point.lng.is_some() || point.alt_m.is_some();
     let frame = LocalFrame::new(scenario.area.origin_lat_deg, scenario.area.origin_lon_deg);
     let position = waypoint_position(&point, geo, &frame, scenario, &|f| f.to_string())?;
-    let unix_ns = parse_time(&t.time, "time")?;
+    let unix_ns = parse_time(&point.time, "time")?;
     Ok((ue, Telemetry { position, unix_ns }))
 }
 
@@ -103,6 +93,24 @@ mod tests {
                 .unwrap();
         assert_eq!(ue, "u1");
         assert_eq!(t.position, Position::new(10.0, 20.0, 50.0));
+    }
+
+    #[test]
+    fn a_telemetry_message_reads_back_as_its_fix() {
+        let msg = TelemetryMessage {
+            ue_id: "uav-7".into(),
+            fix: WaypointMessage {
+                x: Some(100.0),
+                y: Some(200.0),
+                z: Some(25.0),
+                time: "2026-12-13T21:00:01.5Z".into(),
+                ..WaypointMessage::default()
+            },
+        };
+        let (ue, t) = parse(&serde_json::to_string(&msg).unwrap()).unwrap();
+        assert_eq!(ue, "uav-7");
+        assert_eq!(t.position, Position::new(100.0, 200.0, 25.0));
+        assert_eq!(t.unix_ns, 1_797_195_601_500_000_000);
     }
 
     #[test]

@@ -11,6 +11,8 @@
 //! declared (served or neighbour), only when no command is in flight for the UE, and never to
 //! the serving cell; the session's serving cell changes on acknowledgement (or when a report
 //! from the target shows it done first).
+//!
+//! Length: ~370 lines of code; the rest are its network-free unit tests, kept at the bottom.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
