@@ -54,7 +54,9 @@ fn plans_body() -> String {
 fn worker(policy: &str, preset: Preset) -> NodeWorker {
     let shared = shared(policy, preset);
     let plans = parse_plans(plans_body().as_bytes(), &shared.scenario, "bench").unwrap();
-    shared.store_plans(plans);
+    shared
+        .store_plans(plans)
+        .expect("within the plan memory limit");
     NodeWorker::new(shared, 1, &[0], &[1, 2, 3, 4]).unwrap()
 }
 
@@ -105,6 +107,7 @@ fn control_loop(c: &mut Criterion) {
             b.iter(|| {
                 let plans = parse_plans(body.as_bytes(), &sh.scenario, "bench").unwrap();
                 sh.store_plans(black_box(plans))
+                    .expect("within the plan memory limit")
             })
         });
     }

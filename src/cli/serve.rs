@@ -125,13 +125,36 @@ pub fn run(args: ServeArgs) -> Result<()> {
         let (shared, listeners) = start(&args).await?;
         let cancel = CancellationToken::new();
         let c = cancel.clone();
+        let signal = shutdown_signal()?;
         tokio::spawn(async move {
-            let _ = tokio::signal::ctrl_c().await;
-            tracing::info!("Ctrl-C: shutting down");
+            let which = signal.await;
+            tracing::info!("{which}: draining and shutting down");
             c.cancel();
         });
         xapp::run(shared, listeners, cancel).await?;
         Ok(())
+    })
+}
+
+/// Resolves on SIGTERM (what Kubernetes sends, also to PID 1 in a container, where the default
+/// action does not apply) or SIGINT (Ctrl-C), naming which; both drain the same way.
+fn shutdown_signal() -> Result<impl std::future::Future<Output = &'static str>> {
+    #[cfg(unix)]
+    let mut term = tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate())
+        .context("installing the SIGTERM handler")?;
+    Ok(async move {
+        #[cfg(unix)]
+        {
+            tokio::select! {
+                _ = tokio::signal::ctrl_c() => "SIGINT",
+                _ = term.recv() => "SIGTERM",
+            }
+        }
+        #[cfg(not(unix))]
+        {
+            let _ = tokio::signal::ctrl_c().await;
+            "Ctrl-C"
+        }
     })
 }
 

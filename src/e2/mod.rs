@@ -186,6 +186,62 @@ pub fn cause(group: pb::cause::Group, value: &str, detail: impl Into<String>) ->
     }
 }
 
+/// The cause values a metric label may carry (E2AP section 9.2.1 Cause, with the spaces as
+/// dashes, and the values our E2SM-RC handover control uses). Anything else a peer sends is
+/// labelled `other`, so a peer cannot create series without bound.
+pub const KNOWN_CAUSE_VALUES: &[&str] = &[
+    // RIC request (E2AP 9.2.1: CauseRICrequest).
+    "ran-function-id-invalid",
+    "action-not-supported",
+    "excessive-actions",
+    "duplicate-action",
+    "duplicate-event-trigger",
+    "function-resource-limit",
+    "request-id-unknown",
+    "inconsistent-action-subsequent-action-sequence",
+    "control-message-invalid",
+    "ric-call-process-id-invalid",
+    "control-timer-expired",
+    "control-failed-to-execute",
+    "system-not-ready",
+    "unknown-ue",
+    "cell-not-declared",
+    "target-is-serving",
+    // RIC service (CauseRICservice).
+    "ran-function-not-supported",
+    "excessive-functions",
+    "ric-resource-limit",
+    // E2 node (CauseE2node).
+    "e2node-component-unknown",
+    "control-processing-overload",
+    "handover-in-progress",
+    // Transport (CauseTransport).
+    "transport-resource-unavailable",
+    // Protocol (CauseProtocol).
+    "transfer-syntax-error",
+    "abstract-syntax-error-reject",
+    "abstract-syntax-error-ignore-and-notify",
+    "message-not-compatible-with-receiver-state",
+    "semantic-error",
+    "abstract-syntax-error-falsely-constructed-message",
+    // Miscellaneous (CauseMisc).
+    "hardware-failure",
+    "om-intervention",
+    "unspecified",
+    // Ours: a second node claiming a registered global E2 node id.
+    "duplicate-e2-node-id",
+];
+
+/// A peer's cause as a metric label: `group/value` with the value kept only when it is one of
+/// [`KNOWN_CAUSE_VALUES`] (else `group/other`): a closed set of series whatever peers send.
+pub fn cause_metric_label(c: Option<&pb::Cause>) -> String {
+    let label = cause_label(c);
+    match label.split_once('/') {
+        Some((g, v)) if !KNOWN_CAUSE_VALUES.contains(&v) => format!("{g}/other"),
+        _ => label,
+    }
+}
+
 /// A cause as `group/value` for metric labels and logs.
 pub fn cause_label(c: Option<&pb::Cause>) -> String {
     match c {
@@ -240,6 +296,28 @@ mod tests {
             ),
             None
         );
+    }
+
+    #[test]
+    fn cause_labels_from_peers_form_a_closed_set() {
+        let mut labels = std::collections::HashSet::new();
+        for i in 0..3000 {
+            let c = cause(pb::cause::Group::E2Node, &format!("made-up-{i}"), "x");
+            labels.insert(cause_metric_label(Some(&c)));
+        }
+        assert_eq!(labels.len(), 1, "{labels:?}");
+        assert!(labels.contains("e2-node/other"));
+        let known = cause(pb::cause::Group::E2Node, "control-processing-overload", "");
+        assert_eq!(
+            cause_metric_label(Some(&known)),
+            "e2-node/control-processing-overload"
+        );
+        let bad_group = pb::Cause {
+            group: 999,
+            value: "x\ny".into(),
+            detail: String::new(),
+        };
+        assert_eq!(cause_metric_label(Some(&bad_group)), "unknown-group/other");
     }
 
     #[test]

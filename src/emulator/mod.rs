@@ -424,7 +424,7 @@ fn handle_event(
             tracing::warn!(
                 node = n,
                 "xApp error indication: {}",
-                e2::cause_label(e.cause.as_ref())
+                e2::cause_label(e.cause.as_ref()).escape_debug()
             );
         }
         Some(Msg::SubscriptionDeleteRequest(d)) => out.push((

@@ -27,7 +27,19 @@ pub enum NodeError {
         /// What happened.
         detail: String,
     },
+    /// The xApp still holds this node's previous stream (it refuses a second registration of a
+    /// global E2 node id until the first stream ends).
+    #[error("E2 node {node}: the xApp still holds its previous E2 stream")]
+    StillRegistered {
+        /// Node index.
+        node: usize,
+    },
 }
+
+/// Setup attempts while the xApp still holds the node's previous stream (a reconnect races the
+/// xApp seeing the old stream end), and the wait between them.
+const SETUP_RETRIES: u32 = 50;
+const SETUP_RETRY_WAIT: std::time::Duration = std::time::Duration::from_millis(20);
 
 /// What a node's reader forwards.
 #[derive(Debug)]
@@ -65,7 +77,40 @@ fn node_msg(m: pb::e2_node_message::Msg) -> pb::E2NodeMessage {
 
 /// Dials `addr`, sets up node `index` serving `served` with `neighbours`, answers the
 /// subscription, and spawns the reader forwarding `(index, generation, event)` to `events`.
+/// While the xApp still holds the node's previous stream, the setup is retried (up to 1 s), as
+/// an E2 node retries after an E2 SETUP FAILURE.
 pub async fn connect(
+    addr: &str,
+    index: usize,
+    generation: u32,
+    served: Vec<usize>,
+    neighbours: Vec<usize>,
+    pace: bool,
+    events: mpsc::UnboundedSender<(usize, u32, NodeEvent)>,
+) -> Result<NodeHandle, NodeError> {
+    let mut tries = 0;
+    loop {
+        let r = connect_once(
+            addr,
+            index,
+            generation,
+            served.clone(),
+            neighbours.clone(),
+            pace,
+            events.clone(),
+        )
+        .await;
+        match r {
+            Err(NodeError::StillRegistered { .. }) if tries < SETUP_RETRIES => {
+                tries += 1;
+                tokio::time::sleep(SETUP_RETRY_WAIT).await;
+            }
+            r => return r,
+        }
+    }
+}
+
+async fn connect_once(
     addr: &str,
     index: usize,
     generation: u32,
@@ -135,10 +180,17 @@ pub async fn connect(
     };
     match next().await? {
         pb::ric_message::Msg::SetupResponse(_) => {}
+        pb::ric_message::Msg::SetupFailure(f)
+            if f.cause
+                .as_ref()
+                .is_some_and(|c| c.value == "duplicate-e2-node-id") =>
+        {
+            return Err(NodeError::StillRegistered { node: index });
+        }
         pb::ric_message::Msg::SetupFailure(f) => {
             return Err(perr(format!(
                 "E2 setup refused: {}",
-                e2::cause_label(f.cause.as_ref())
+                e2::cause_label(f.cause.as_ref()).escape_debug()
             )));
         }
         other => return Err(perr(format!("expected E2SetupResponse, got {other:?}"))),

@@ -76,6 +76,14 @@ pub const CONNECTED_E2_NODES_SAMPLE: &str = "uav_handover_connected_e2_nodes";
 pub const FLIGHT_PLANS: &str = "flight_plans";
 /// `uav_handover_flight_plans`, as exported.
 pub const FLIGHT_PLANS_SAMPLE: &str = "uav_handover_flight_plans";
+/// Registered name of `uav_handover_plan_memory_bytes`.
+pub const PLAN_MEMORY_BYTES: &str = "plan_memory_bytes";
+/// `uav_handover_plan_memory_bytes`, as exported.
+pub const PLAN_MEMORY_BYTES_SAMPLE: &str = "uav_handover_plan_memory_bytes";
+/// Registered name of `uav_handover_plans_refused_total`.
+pub const PLANS_REFUSED: &str = "plans_refused";
+/// `uav_handover_plans_refused_total`, as exported.
+pub const PLANS_REFUSED_TOTAL: &str = "uav_handover_plans_refused_total";
 
 /// Every metric: (registered name, exported name, suffix the exposition adds).
 pub const EXPORTED: &[(&str, &str, &str)] = &[
@@ -112,4 +120,6 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (ACTIVE_UAVS, ACTIVE_UAVS_SAMPLE, ""),
     (CONNECTED_E2_NODES, CONNECTED_E2_NODES_SAMPLE, ""),
     (FLIGHT_PLANS, FLIGHT_PLANS_SAMPLE, ""),
+    (PLAN_MEMORY_BYTES, PLAN_MEMORY_BYTES_SAMPLE, ""),
+    (PLANS_REFUSED, PLANS_REFUSED_TOTAL, "_total"),
 ];

@@ -139,11 +139,58 @@ pub(crate) fn field_err(field: impl Into<String>, message: impl Into<String>) ->
     }
 }
 
+/// Limits a receiver puts on plans (the xApp's come from its configuration). The defaults are
+/// the wire format's own ceilings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanLimits {
+    /// Longest plan, seconds (at most [`MAX_DURATION_S`]).
+    pub max_duration_s: f64,
+    /// Most plans in one job result.
+    pub max_plans: usize,
+}
+
+impl Default for PlanLimits {
+    fn default() -> Self {
+        PlanLimits {
+            max_duration_s: MAX_DURATION_S,
+            max_plans: usize::MAX,
+        }
+    }
+}
+
+/// Earliest accepted time, ns since the Unix epoch (2000-01-01T00:00:00Z): an older plan or fix
+/// is a clock or encoding error, not a flight.
+pub const MIN_TIME_UNIX_NS: i128 = 946_684_800 * 1_000_000_000;
+/// Latest accepted time, ns since the Unix epoch (2100-01-01T00:00:00Z).
+pub const MAX_TIME_UNIX_NS: i128 = 4_102_444_800 * 1_000_000_000;
+
+/// Checks an identifier a peer chose (UE ids, job ids): 1 to `max_len` bytes, printable, no
+/// surrounding whitespace (`"  u1  "` is not `u1`: refused rather than silently trimmed).
+pub fn check_id(field: &str, id: &str, max_len: usize) -> Result<(), PlanFieldError> {
+    if id.is_empty() || id.len() > max_len || id.chars().any(|c| c.is_control()) {
+        return Err(field_err(
+            field,
+            format!("must be 1 to {max_len} bytes of printable characters"),
+        ));
+    }
+    if id.trim() != id {
+        return Err(field_err(field, "must not start or end with whitespace"));
+    }
+    Ok(())
+}
+
+/// Longest UE id, bytes (E2SM UE ids are short: an AMF UE NGAP id is 40 bits).
+pub const MAX_UE_ID_BYTES: usize = 64;
+/// Longest EI job id, bytes.
+pub const MAX_JOB_ID_BYTES: usize = 128;
+
 /// A validated plan in the local frame, times relative to its first waypoint.
 #[derive(Debug, Clone)]
 pub struct PlanRecord {
     /// The UE.
     pub ue_id: String,
+    /// The EI job it was posted under.
+    pub job: String,
     /// UTM's flight id (or the EI job id when none was given).
     pub flight_id: String,
     /// Time of the first waypoint, ns since the Unix epoch.
@@ -152,12 +199,24 @@ pub struct PlanRecord {
     pub plan: FlightPlan,
 }
 
-/// Parses and validates one posted plan or an array of them; `job` names the EI job.
+/// Parses and validates one posted plan or an array of them; `job` names the EI job. The wire
+/// format's ceilings apply ([`PlanLimits::default`]).
 pub fn parse_plans(
     body: &[u8],
     scenario: &Scenario,
     job: &str,
 ) -> Result<Vec<PlanRecord>, PlanFieldError> {
+    parse_plans_limited(body, scenario, job, &PlanLimits::default())
+}
+
+/// [`parse_plans`] under a receiver's `limits`.
+pub fn parse_plans_limited(
+    body: &[u8],
+    scenario: &Scenario,
+    job: &str,
+    limits: &PlanLimits,
+) -> Result<Vec<PlanRecord>, PlanFieldError> {
+    check_id("ei_job_id", job, MAX_JOB_ID_BYTES)?;
     let value: serde_json::Value = serde_json::from_slice(body).map_err(|e| {
         field_err(
             "$",
@@ -170,6 +229,17 @@ pub fn parse_plans(
     };
     if items.is_empty() {
         return Err(field_err("$", "empty array: no flight plan given"));
+    }
+    if items.len() > limits.max_plans {
+        return Err(field_err(
+            "$",
+            format!(
+                "{} plans in one job result; at most {} (max_plans_per_request): post them in \
+                 several",
+                items.len(),
+                limits.max_plans
+            ),
+        ));
     }
     let mut out = Vec::with_capacity(items.len());
     for (i, item) in items.into_iter().enumerate() {
@@ -192,23 +262,27 @@ pub fn parse_plans(
                 e.into_inner().to_string(),
             )
         })?;
-        out.push(validate(msg, scenario, job).map_err(|e| PlanFieldError {
-            field: at(&e.field),
-            message: e.message,
-        })?);
+        out.push(
+            validate(msg, scenario, job, limits).map_err(|e| PlanFieldError {
+                field: at(&e.field),
+                message: e.message,
+            })?,
+        );
     }
     Ok(out)
 }
 
-/// Validates one plan.
+/// Validates one plan under `limits`.
 pub fn validate(
     msg: FlightPlanMessage,
     scenario: &Scenario,
     job: &str,
+    limits: &PlanLimits,
 ) -> Result<PlanRecord, PlanFieldError> {
-    let ue = msg.ue_id.trim();
-    if ue.is_empty() || ue.len() > 64 || ue.chars().any(|c| c.is_control()) {
-        return Err(field_err("ue_id", "must be 1 to 64 printable characters"));
+    let ue = msg.ue_id.as_str();
+    check_id("ue_id", ue, MAX_UE_ID_BYTES)?;
+    if let Some(f) = &msg.flight_id {
+        check_id("flight_id", f, MAX_JOB_ID_BYTES)?;
     }
     if msg.waypoints.len() < 2 {
         return Err(field_err(
@@ -233,10 +307,14 @@ pub fn validate(
             }
         }
         if let Some(&first) = times.first() {
-            if (t - first) as f64 * 1e-9 > MAX_DURATION_S {
+            let max = limits.max_duration_s.min(MAX_DURATION_S);
+            if (t - first) as f64 * 1e-9 > max {
                 return Err(field_err(
                     f("time"),
-                    format!("the plan would last more than {MAX_DURATION_S} s (24 h); split it"),
+                    format!(
+                        "the plan would last more than {max} s (max_plan_duration_s; a plan is \
+                         held sampled at every report period): split it"
+                    ),
                 ));
             }
         }
@@ -257,6 +335,7 @@ pub fn validate(
     let flight_id = msg.flight_id.unwrap_or_else(|| job.to_string());
     Ok(PlanRecord {
         ue_id: ue.to_string(),
+        job: job.to_string(),
         flight_id: flight_id.clone(),
         t0_unix_ns: t0,
         plan: FlightPlan {
@@ -352,14 +431,21 @@ pub fn waypoint_position(
 
 /// An RFC 3339 time as ns since the Unix epoch; `field` names it in the error.
 pub fn parse_time(text: &str, field: &str) -> Result<i128, PlanFieldError> {
-    time::OffsetDateTime::parse(text, &time::format_description::well_known::Rfc3339)
+    let t = time::OffsetDateTime::parse(text, &time::format_description::well_known::Rfc3339)
         .map(|t| t.unix_timestamp_nanos())
         .map_err(|e| {
             field_err(
                 field,
                 format!("`{text}` is not an RFC 3339 time ({e}), e.g. 2026-12-13T21:00:00Z"),
             )
-        })
+        })?;
+    if !(MIN_TIME_UNIX_NS..MAX_TIME_UNIX_NS).contains(&t) {
+        return Err(field_err(
+            field,
+            format!("`{text}` is outside 2000-01-01 .. 2100-01-01: a clock or encoding error"),
+        ));
+    }
+    Ok(t)
 }
 
 /// Formats ns since the Unix epoch as RFC 3339 (UTC).
@@ -431,6 +517,50 @@ mod tests {
     }
 
     #[test]
+    fn ids_with_whitespace_control_characters_or_too_long_are_refused() {
+        let s = scenario();
+        let wps = r#"{"x": 10, "y": 10, "z": 50, "t": "2026-12-13T21:00:00Z"}, {"x": 20, "y": 10, "z": 50, "t": "2026-12-13T21:00:10Z"}"#;
+        let plan = |ue: &str| format!(r#"{{"ue_id": {ue:?}, "waypoints": [{wps}]}}"#).into_bytes();
+        for bad in ["  u1  ", "u\n1", &"u".repeat(65)] {
+            let e = parse_plans(&plan(bad), &s, "job").unwrap_err();
+            assert_eq!(e.field, "ue_id", "{bad:?}: {e}");
+        }
+        for job in ["", "a\r\nb", &"j".repeat(129)] {
+            let e = parse_plans(&plan("u1"), &s, job).unwrap_err();
+            assert_eq!(e.field, "ei_job_id", "{job:?}: {e}");
+        }
+        assert_eq!(parse_plans(&plan("u1"), &s, "job").unwrap()[0].job, "job");
+    }
+
+    #[test]
+    fn a_24h_plan_is_refused_under_the_receivers_duration_limit() {
+        let s = scenario();
+        let body = br#"{"ue_id": "u1", "waypoints": [{"x": 10, "y": 10, "z": 50, "t": "2026-12-13T00:00:00Z"}, {"x": 20, "y": 10, "z": 50, "t": "2026-12-14T00:00:00Z"}]}"#;
+        assert!(
+            parse_plans(body, &s, "job").is_ok(),
+            "the wire ceiling is 24 h"
+        );
+        let limits = PlanLimits {
+            max_duration_s: 7200.0,
+            ..PlanLimits::default()
+        };
+        let e = parse_plans_limited(body, &s, "job", &limits).unwrap_err();
+        assert_eq!(e.field, "waypoints[1].time");
+        assert!(e.message.contains("max_plan_duration_s"), "{e}");
+        let two = format!(
+            "[{}, {}]",
+            std::str::from_utf8(body).unwrap(),
+            std::str::from_utf8(body).unwrap()
+        );
+        let limits = PlanLimits {
+            max_plans: 1,
+            ..PlanLimits::default()
+        };
+        let e = parse_plans_limited(two.as_bytes(), &s, "job", &limits).unwrap_err();
+        assert!(e.message.contains("max_plans_per_request"), "{e}");
+    }
+
+    #[test]
     fn each_bad_field_is_named() {
         let s = scenario();
         let ok = r#"{"x": 10, "y": 10, "z": 50, "t": "2026-12-13T21:00:00Z"}"#;
@@ -471,6 +601,10 @@ mod tests {
             (
                 format!(r#"{ok}, {{"x": 20, "y": 10, "z": 50, "time": "9999-12-31T00:00:00Z"}}"#),
                 "waypoints[1].time",
+            ),
+            (
+                r#"{"x": 10, "y": 10, "z": 50, "t": "0000-01-01T00:00:00Z"}, {"x": 20, "y": 10, "z": 50, "t": "0000-01-01T00:01:00Z"}"#.to_string(),
+                "waypoints[0].time",
             ),
         ];
         for (wps, field) in cases {

@@ -16,7 +16,8 @@ use crate::flight::geo::LocalFrame;
 use crate::geometry::Position;
 use crate::scenario::Scenario;
 use crate::wire::plan::{
-    PlanFieldError, WaypointMessage, field_err, parse_time, waypoint_position,
+    MAX_UE_ID_BYTES, PlanFieldError, WaypointMessage, check_id, field_err, parse_time,
+    waypoint_position,
 };
 
 /// A telemetry report as posted: the UE, and one fix whose fields are a plan waypoint's.
@@ -60,12 +61,9 @@ pub fn parse_telemetry(
         Some(_) => return Err(field_err("ue_id", "must be a string")),
         None => return Err(field_err("ue_id", "missing")),
     };
-    // The same rule as a plan's `ue_id` (trimmed), so a fix finds the session its plan made.
-    let ue = ue_id.trim();
-    if ue.is_empty() || ue.len() > 64 || ue.chars().any(|c| c.is_control()) {
-        return Err(field_err("ue_id", "must be 1 to 64 printable characters"));
-    }
-    let ue = ue.to_string();
+    // The same rule as a plan's `ue_id`.
+    check_id("ue_id", &ue_id, MAX_UE_ID_BYTES)?;
+    let ue = ue_id;
     let point: WaypointMessage =
         serde_path_to_error::deserialize(serde_json::Value::Object(fields)).map_err(|e| {
             let p = e.path().to_string();
@@ -137,8 +135,12 @@ mod tests {
                 "ue_id",
             ),
             (
-                r#"{"ue_id": "  ", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": 50}"#,
+                r#"{"ue_id": "  u1  ", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2, "z": 50}"#,
                 "ue_id",
+            ),
+            (
+                r#"{"ue_id": "u1", "time": "9999-12-31T00:00:00Z", "x": 1, "y": 2, "z": 50}"#,
+                "time",
             ),
             (
                 r#"{"ue_id": "u1", "time": "2026-12-13T21:00:00Z", "x": 1, "y": 2}"#,

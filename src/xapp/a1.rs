@@ -4,9 +4,13 @@
 //!
 //! | route | |
 //! |---|---|
-//! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/results` | `utm.flightplan.v1` plan(s): 204, 400 naming the field, 413 |
+//! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/results` | `utm.flightplan.v1` plan(s): 204, 400 naming the field, 413 above `max_plan_bytes`, 507 above `max_plan_memory_bytes` |
+//! | `DELETE /a1-ei/v1/ei-jobs/{ei_job_id}` | forget the job's plans and their UAVs' sessions: 204, 404 |
 //! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/telemetry` | `{ue_id, time, lat/lng/alt_m or x/y/z}`: 204, 400, 404 unknown UE |
 //! | `GET /v1/uavs`, `/v1/uavs/{ue_id}`, `/v1/cells` | JSON views |
+//! | `DELETE /v1/uavs/{ue_id}` | forget one UAV: 204, 404 |
+//!
+//! Every error, the body limit's and a bad path's included, answers `{"error", "field"}`.
 //! | `GET /ric/v1/health/alive`, `/ric/v1/health/ready` | 200 / 503 |
 //! | `GET /ric/v1/config` | the effective configuration |
 //! | `GET /metrics`, `/ric/v1/metrics` | Prometheus text |
@@ -16,15 +20,17 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use axum::Router;
 use axum::body::Bytes;
+use axum::extract::rejection::{BytesRejection, PathRejection};
 use axum::extract::{DefaultBodyLimit, Path, State};
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use axum::routing::{get, post};
+use axum::routing::{delete, get, post};
 use serde_json::json;
 
-use crate::wire::plan::{PlanFieldError, parse_plans};
+use crate::wire::plan::{PlanFieldError, PlanLimits, parse_plans_limited};
 use crate::wire::telemetry::parse_telemetry;
-use crate::xapp::state::Shared;
+use crate::xapp::metrics::Metrics;
+use crate::xapp::state::{Shared, StoreError};
 
 /// The HTTP side's state.
 #[derive(Debug, Clone)]
@@ -47,6 +53,15 @@ pub enum ApiError {
     /// The xApp failed while handling a valid request.
     #[error("internal error: {0}")]
     Internal(String),
+    /// The body is larger than `max_plan_bytes`.
+    #[error("the body is larger than {0} bytes (max_plan_bytes): post fewer plans at a time")]
+    TooLarge(usize),
+    /// The plans would exceed the memory the xApp holds plans in.
+    #[error(transparent)]
+    Capacity(#[from] StoreError),
+    /// No EI job by that id holds plans.
+    #[error("no plans were posted under EI job `{0}`")]
+    UnknownJob(String),
 }
 
 impl IntoResponse for ApiError {
@@ -55,6 +70,9 @@ impl IntoResponse for ApiError {
             ApiError::BadField(e) => (StatusCode::BAD_REQUEST, Some(e.field.clone())),
             ApiError::UnknownUe(_) => (StatusCode::NOT_FOUND, None),
             ApiError::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, None),
+            ApiError::TooLarge(_) => (StatusCode::PAYLOAD_TOO_LARGE, Some("$".to_string())),
+            ApiError::Capacity(_) => (StatusCode::INSUFFICIENT_STORAGE, None),
+            ApiError::UnknownJob(_) => (StatusCode::NOT_FOUND, Some("ei_job_id".to_string())),
         };
         tracing::debug!("{code}: {self}");
         (
@@ -70,12 +88,13 @@ pub fn app(state: AppState) -> Router {
     let limit = state.shared.config.max_plan_bytes;
     Router::new()
         .route("/a1-ei/v1/ei-jobs/{ei_job_id}/results", post(post_results))
+        .route("/a1-ei/v1/ei-jobs/{ei_job_id}", delete(delete_job))
         .route(
             "/a1-ei/v1/ei-jobs/{ei_job_id}/telemetry",
             post(post_telemetry),
         )
         .route("/v1/uavs", get(get_uavs))
-        .route("/v1/uavs/{ue_id}", get(get_uav))
+        .route("/v1/uavs/{ue_id}", get(get_uav).delete(delete_uav))
         .route("/v1/cells", get(get_cells))
         .route(
             "/ric/v1/health/alive",
@@ -89,12 +108,43 @@ pub fn app(state: AppState) -> Router {
         .with_state(state)
 }
 
+/// A path segment, or the 400 naming it.
+fn segment(p: Result<Path<String>, PathRejection>, field: &str) -> Result<String, ApiError> {
+    p.map(|Path(v)| v).map_err(|e| {
+        ApiError::BadField(PlanFieldError {
+            field: field.into(),
+            message: e.body_text(),
+        })
+    })
+}
+
+/// The body, or the 413 (or 400) saying why not.
+fn body_bytes(b: Result<Bytes, BytesRejection>, limit: usize) -> Result<Bytes, ApiError> {
+    b.map_err(|e| match e.status() {
+        StatusCode::PAYLOAD_TOO_LARGE => ApiError::TooLarge(limit),
+        _ => ApiError::BadField(PlanFieldError {
+            field: "$".into(),
+            message: e.body_text(),
+        }),
+    })
+}
+
 async fn post_results(
     State(st): State<AppState>,
-    Path(job): Path<String>,
-    body: Bytes,
+    job: Result<Path<String>, PathRejection>,
+    body: Result<Bytes, BytesRejection>,
 ) -> Result<StatusCode, ApiError> {
-    let plans = parse_plans(&body, &st.shared.scenario, &job)?;
+    let c = &st.shared.config;
+    let job = segment(job, "ei_job_id")?;
+    let body = body_bytes(body, c.max_plan_bytes)?;
+    let limits = PlanLimits {
+        max_duration_s: c.max_plan_duration_s,
+        max_plans: c.max_plans_per_request,
+    };
+    let plans =
+        parse_plans_limited(&body, &st.shared.scenario, &job, &limits).inspect_err(|_| {
+            Metrics::reason(&st.shared.metrics.plans_refused, "invalid");
+        })?;
     tracing::debug!(job, n = plans.len(), "flight plans received");
     // Sampling a plan and predicting the SINR along it (MOP, the planners, a model on the
     // predicted observation) is ~1 ms of CPU per plan: off the async workers, which carry the
@@ -102,15 +152,40 @@ async fn post_results(
     let shared = st.shared.clone();
     tokio::task::spawn_blocking(move || shared.store_plans(plans))
         .await
-        .map_err(|e| ApiError::Internal(format!("storing flight plans: {e}")))?;
+        .map_err(|e| ApiError::Internal(format!("storing flight plans: {e}")))??;
     Ok(StatusCode::NO_CONTENT)
+}
+
+async fn delete_job(
+    State(st): State<AppState>,
+    job: Result<Path<String>, PathRejection>,
+) -> Result<StatusCode, ApiError> {
+    let job = segment(job, "ei_job_id")?;
+    match st.shared.remove_job(&job) {
+        0 => Err(ApiError::UnknownJob(job)),
+        _ => Ok(StatusCode::NO_CONTENT),
+    }
+}
+
+async fn delete_uav(
+    State(st): State<AppState>,
+    ue: Result<Path<String>, PathRejection>,
+) -> Result<StatusCode, ApiError> {
+    let ue = segment(ue, "ue_id")?;
+    if st.shared.remove_uav(&ue) {
+        Ok(StatusCode::NO_CONTENT)
+    } else {
+        Err(ApiError::UnknownUe(ue))
+    }
 }
 
 async fn post_telemetry(
     State(st): State<AppState>,
-    Path(_job): Path<String>,
-    body: Bytes,
+    job: Result<Path<String>, PathRejection>,
+    body: Result<Bytes, BytesRejection>,
 ) -> Result<StatusCode, ApiError> {
+    segment(job, "ei_job_id")?;
+    let body = body_bytes(body, st.shared.config.max_plan_bytes)?;
     let (ue, fix) = parse_telemetry(&body, &st.shared.scenario).map_err(ApiError::BadField)?;
     if st.shared.store_telemetry(&ue, fix) {
         Ok(StatusCode::NO_CONTENT)

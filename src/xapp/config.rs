@@ -58,6 +58,23 @@ pub struct XappConfig {
     pub telemetry_max_age_ms: u64,
     /// RIC requestor id of this xApp in RIC request IDs.
     pub requestor_id: u32,
+    /// Longest accepted flight plan, seconds; longer answers 400. A plan is held sampled at
+    /// every report period (24 B per sample, 74 B with a prediction along it for 5 cells), so
+    /// its duration bounds its memory: 2 h is 72,000 samples, at most ~5.3 MB. 2 h: above a
+    /// multirotor's endurance (20-60 min); longer missions file several plans.
+    pub max_plan_duration_s: f64,
+    /// Most plans in one A1-EI job result; more answers 400. 1000: a fleet's plans in a few
+    /// posts; the emulator posts 100 at a time.
+    pub max_plans_per_request: usize,
+    /// Memory all held flight plans may take, bytes (samples x bytes per sample, counted
+    /// exactly); a post that would exceed it answers 507 and stores nothing. 768 MiB: the
+    /// deployment's 1 GiB limit less the process (~60 MB) and per-session state; 33 M samples
+    /// without a prediction (10,000 UAVs of 5-minute plans), 11 M with one.
+    pub max_plan_memory_bytes: u64,
+    /// Largest E2 message the xApp decodes, bytes; larger ends that stream
+    /// (`RESOURCE_EXHAUSTED`). An indication of 10,000 UEs with 5 cells each is ~1.7 MB; 4 MiB
+    /// bounds the decoding memory per stream (it was 64 MiB: 1.4 GB peak per message).
+    pub max_e2_message_bytes: usize,
 }
 
 impl Default for XappConfig {
@@ -75,6 +92,10 @@ impl Default for XappConfig {
             unplanned_ues: UnplannedUes::Ignore,
             telemetry_max_age_ms: 1000,
             requestor_id: 1,
+            max_plan_duration_s: 7200.0,
+            max_plans_per_request: 1000,
+            max_plan_memory_bytes: 768 << 20,
+            max_e2_message_bytes: 4 << 20,
         }
     }
 }
@@ -159,6 +180,22 @@ impl XappConfig {
         if self.max_plan_bytes < 1024 {
             p.push("max_plan_bytes: must be at least 1024".into());
         }
+        let max_s = crate::wire::plan::MAX_DURATION_S;
+        if !(self.max_plan_duration_s > 0.0 && self.max_plan_duration_s <= max_s) {
+            p.push(format!(
+                "max_plan_duration_s: must be in (0, {max_s}] s, got {}",
+                self.max_plan_duration_s
+            ));
+        }
+        if self.max_plans_per_request == 0 {
+            p.push("max_plans_per_request: must be > 0".into());
+        }
+        if self.max_plan_memory_bytes < 1 << 20 {
+            p.push("max_plan_memory_bytes: must be at least 1 MiB".into());
+        }
+        if self.max_e2_message_bytes < 64 << 10 {
+            p.push("max_e2_message_bytes: must be at least 64 KiB".into());
+        }
         p
     }
 }
@@ -174,6 +211,15 @@ mod tests {
     #[test]
     fn defaults_are_valid() {
         assert!(XappConfig::default().validate().is_empty());
+    }
+
+    #[test]
+    fn the_shipped_xapp_toml_lists_every_key_at_its_default() {
+        let f = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("config/xapp.toml");
+        assert_eq!(
+            XappConfig::load(Some(&f), None).unwrap(),
+            XappConfig::default()
+        );
     }
 
     #[test]

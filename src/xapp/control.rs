@@ -89,6 +89,12 @@ impl NodeWorker {
     fn read_report(&mut self, r: &pb::UeReport) -> Option<CellId> {
         let sh = &self.shared;
         let m = &sh.metrics;
+        if crate::wire::plan::check_id("ue_id", &r.ue_id, crate::wire::plan::MAX_UE_ID_BYTES)
+            .is_err()
+        {
+            Metrics::reason(&m.invalid_ue_reports, "bad-ue-id");
+            return None;
+        }
         let serving = match Cgi::from_pb(r.serving.as_ref(), "serving")
             .ok()
             .and_then(|c| sh.cell_of(c))
@@ -302,6 +308,7 @@ impl NodeWorker {
                 target,
                 instance,
                 sent: Instant::now(),
+                connection: self.connection,
             });
             controls.push(pb::RicControlRequest {
                 ric_request_id: Some(pb::RicRequestId {
@@ -328,17 +335,15 @@ impl NodeWorker {
             Metrics::reason(&sh.metrics.protocol_errors, "ack-for-unknown-ue");
             return;
         };
-        if let Some(p) = s.pending.filter(|p| Some(p.instance) == instance) {
+        let ours = |p: &Pending| Some(p.instance) == instance && p.connection == self.connection;
+        if let Some(p) = s.pending.filter(ours) {
             s.serving = Some(p.target);
             s.pending = None;
-        } else if let Some(pos) = s
-            .awaiting_ack
-            .iter()
-            .position(|p| Some(p.instance) == instance)
-        {
+        } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
             s.awaiting_ack.swap_remove(pos);
         } else {
-            Metrics::reason(&sh.metrics.protocol_errors, "ack-for-unknown-control");
+            let reason = stray_reason(s, instance, "ack-for-unknown-control");
+            Metrics::reason(&sh.metrics.protocol_errors, reason);
             return;
         }
         s.stats.handovers += 1;
@@ -354,22 +359,35 @@ impl NodeWorker {
             Metrics::reason(&sh.metrics.protocol_errors, "failure-for-unknown-ue");
             return;
         };
-        if s.pending.is_some_and(|p| Some(p.instance) == instance) {
+        let ours = |p: &Pending| Some(p.instance) == instance && p.connection == self.connection;
+        if s.pending.is_some_and(|p| ours(&p)) {
             s.pending = None;
-        } else if let Some(pos) = s
-            .awaiting_ack
-            .iter()
-            .position(|p| Some(p.instance) == instance)
-        {
+        } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
             // Already counted as timed out; the node's answer settles it.
             s.awaiting_ack.swap_remove(pos);
             return;
         } else {
-            Metrics::reason(&sh.metrics.protocol_errors, "failure-for-unknown-control");
+            let reason = stray_reason(s, instance, "failure-for-unknown-control");
+            Metrics::reason(&sh.metrics.protocol_errors, reason);
             return;
         }
         s.stats.commands_failed += 1;
-        sh.metrics.failed(e2::cause_label(f.cause.as_ref()));
+        sh.metrics.failed(e2::cause_metric_label(f.cause.as_ref()));
+    }
+}
+
+/// Why an answer matched no command of this stream: `answer-from-another-node` when it names a
+/// command sent on another stream (a peer answering for a node it is not), else `unknown`.
+fn stray_reason(
+    s: &crate::xapp::sessions::UavSession,
+    instance: Option<u32>,
+    unknown: &'static str,
+) -> &'static str {
+    let named = |p: &Pending| Some(p.instance) == instance;
+    if s.pending.as_ref().is_some_and(named) || s.awaiting_ack.iter().any(named) {
+        "answer-from-another-node"
+    } else {
+        unknown
     }
 }
 
@@ -435,7 +453,7 @@ mod tests {
     #[test]
     fn greedy_commands_a_handover_and_the_ack_moves_the_serving_cell() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]);
+        sh.store_plans(vec![plan("u1")]).unwrap();
         let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1, 2, 3, 4]).unwrap();
         let c = w.on_indication(&indication(
             T0_MS,
@@ -470,6 +488,92 @@ mod tests {
     }
 
     #[test]
+    fn an_ack_from_another_node_is_not_counted() {
+        let sh = shared("greedy");
+        sh.store_plans(vec![plan("u1")]).unwrap();
+        let mut victim = NodeWorker::new(sh.clone(), 1, &[0], &[1, 2, 3, 4]).unwrap();
+        let mut rogue = NodeWorker::new(sh.clone(), 2, &[1], &[0, 2, 3, 4]).unwrap();
+        let c = victim.on_indication(&indication(
+            T0_MS,
+            vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+        ));
+        assert_eq!(c.len(), 1);
+        let ack = pb::RicControlAcknowledge {
+            ric_request_id: c[0].ric_request_id,
+            ran_function_id: e2::RC_FUNCTION_ID,
+            ue_id: "u1".into(),
+        };
+        rogue.on_control_ack(&ack);
+        assert_eq!(
+            sh.session_view("u1").unwrap().serving_cell,
+            Some(0),
+            "not moved"
+        );
+        assert_eq!(
+            metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
+            Some(0.0)
+        );
+        assert_eq!(
+            metric(
+                &sh,
+                "uav_handover_protocol_errors_total{reason=\"answer-from-another-node\"}"
+            ),
+            Some(1.0)
+        );
+        victim.on_control_ack(&ack);
+        assert_eq!(sh.session_view("u1").unwrap().serving_cell, Some(1));
+        assert_eq!(
+            metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
+            Some(1.0)
+        );
+    }
+
+    #[test]
+    fn instance_ids_do_not_follow_a_sequence() {
+        let sh = shared("greedy");
+        let ids: Vec<u32> = (0..64).map(|_| sh.next_instance()).collect();
+        let steps: std::collections::HashSet<i64> =
+            ids.windows(2).map(|w| w[1] as i64 - w[0] as i64).collect();
+        assert!(steps.len() > 60, "{ids:?}");
+    }
+
+    #[test]
+    fn failure_causes_from_peers_are_a_closed_label_set() {
+        let sh = shared("greedy");
+        sh.store_plans(vec![plan("u1")]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1, 2, 3, 4]).unwrap();
+        for i in 0..300 {
+            let c = w.on_indication(&indication(
+                T0_MS + 100 * i,
+                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+            ));
+            w.on_control_failure(&pb::RicControlFailure {
+                ric_request_id: c[0].ric_request_id,
+                ran_function_id: e2::RC_FUNCTION_ID,
+                ue_id: "u1".into(),
+                cause: Some(e2::cause(
+                    pb::cause::Group::E2Node,
+                    &format!("random-{i}\nforged log line"),
+                    "",
+                )),
+            });
+        }
+        let text = crate::xapp::metrics::render(&sh.registry);
+        let series = text
+            .lines()
+            .filter(|l| l.starts_with("uav_handover_handover_commands_failed_total{"))
+            .count();
+        assert_eq!(series, 1, "{text}");
+        assert_eq!(
+            metric(
+                &sh,
+                "uav_handover_handover_commands_failed_total{cause=\"e2-node/other\"}"
+            ),
+            Some(300.0)
+        );
+    }
+
+    #[test]
     fn unknown_ues_are_counted_and_skipped() {
         let sh = shared("greedy");
         let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1]).unwrap();
@@ -488,7 +592,7 @@ mod tests {
     #[test]
     fn a_handover_is_never_commanded_to_an_undeclared_cell() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]);
+        sh.store_plans(vec![plan("u1")]).unwrap();
         // The node declares no neighbours: cell 1 is not a target.
         let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[]).unwrap();
         let c = w.on_indication(&indication(
@@ -508,7 +612,7 @@ mod tests {
     #[test]
     fn reports_outside_the_plan_fall_back_to_a3() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]);
+        sh.store_plans(vec![plan("u1")]).unwrap();
         let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1]).unwrap();
         w.on_indication(&indication(
             T0_MS + 3_600_000,
@@ -526,7 +630,7 @@ mod tests {
     #[test]
     fn a_failed_command_is_counted_by_cause_and_may_be_retried() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]);
+        sh.store_plans(vec![plan("u1")]).unwrap();
         let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1]).unwrap();
         let r = || vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])];
         let c = w.on_indication(&indication(T0_MS, r()));

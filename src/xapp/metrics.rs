@@ -66,6 +66,11 @@ pub struct Metrics {
     pub connected_e2_nodes: Gauge,
     /// Flight plans held.
     pub flight_plans: Gauge,
+    /// Memory the held flight plans take, bytes (bounded by `max_plan_memory_bytes`).
+    pub plan_memory_bytes: Gauge,
+    /// Flight-plan posts refused, by reason (`invalid`: 400, naming the field, including
+    /// the duration and count limits; `memory`: 507, `max_plan_memory_bytes`).
+    pub plans_refused: Family<ReasonLabel, Counter>,
 }
 
 impl Metrics {
@@ -91,6 +96,8 @@ impl Metrics {
             active_uavs: Gauge::default(),
             connected_e2_nodes: Gauge::default(),
             flight_plans: Gauge::default(),
+            plan_memory_bytes: Gauge::default(),
+            plans_refused: Family::default(),
         };
         let mut r = Registry::with_prefix(names::PREFIX);
         r.register(
@@ -176,6 +183,16 @@ impl Metrics {
             "Flight plans held",
             m.flight_plans.clone(),
         );
+        r.register(
+            names::PLAN_MEMORY_BYTES,
+            "Memory the held flight plans take, bytes",
+            m.plan_memory_bytes.clone(),
+        );
+        r.register(
+            names::PLANS_REFUSED,
+            "Flight-plan posts refused, by reason",
+            m.plans_refused.clone(),
+        );
         (m, r)
     }
 
@@ -246,6 +263,7 @@ mod tests {
         Metrics::reason(&m.invalid_ue_reports, "bad-serving-nr-cgi");
         Metrics::reason(&m.handover_decisions_suppressed, "pending");
         Metrics::reason(&m.protocol_errors, "setup-refused");
+        Metrics::reason(&m.plans_refused, "memory");
         m.decision_latency_seconds.observe(0.001);
         let t = render(&r);
         for (registered, exported, suffix) in names::EXPORTED {

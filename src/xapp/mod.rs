@@ -82,7 +82,7 @@ pub async fn run(
         .build_v1alpha()
         .map_err(|e| XappError::Io(format!("reflection: {e}")))?;
     let e2 = pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
-        .max_decoding_message_size(64 << 20);
+        .max_decoding_message_size(shared.config.max_e2_message_bytes);
     let grpc = tonic::transport::Server::builder()
         .tcp_nodelay(true)
         .add_service(health_service)

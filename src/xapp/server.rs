@@ -73,7 +73,8 @@ impl pb::e2_server::E2 for E2Service {
                     tracing::warn!(
                         connection,
                         reason,
-                        "E2 protocol error, closing this stream: {detail}"
+                        "E2 protocol error, closing this stream: {}",
+                        detail.escape_debug()
                     );
                     Metrics::reason(&node.shared.metrics.protocol_errors, reason);
                     let cause = e2::cause(pb::cause::Group::Protocol, reason, detail.clone());
@@ -110,6 +111,29 @@ enum StreamEnd {
         /// For people.
         detail: String,
     },
+}
+
+/// How an inbound error ends the stream: a message too large for `max_e2_message_bytes` or one
+/// that does not decode is the node's protocol error (counted, answered with an ERROR
+/// INDICATION); anything else is the transport going away.
+fn inbound_error(status: &Status, shared: &Shared) -> StreamEnd {
+    let text = status.message();
+    match status.code() {
+        tonic::Code::OutOfRange | tonic::Code::ResourceExhausted if text.contains("too large") => {
+            protocol(
+                "message-too-large",
+                format!(
+                    "an E2 message above max_e2_message_bytes ({} bytes): {text}",
+                    shared.config.max_e2_message_bytes
+                ),
+            )
+        }
+        tonic::Code::Internal if text.contains("decode") => protocol(
+            "undecodable-message",
+            format!("not an E2NodeMessage: {text}"),
+        ),
+        _ => StreamEnd::PeerGone(status.to_string()),
+    }
 }
 
 fn msg(m: pb::ric_message::Msg) -> pb::RicMessage {
@@ -180,47 +204,63 @@ impl NodeStream {
             let m = match next {
                 Ok(Some(m)) => m,
                 Ok(None) => return Ok(()),
-                Err(status) => return Err(StreamEnd::PeerGone(status.to_string())),
+                Err(status) => return Err(inbound_error(&status, &self.shared)),
             };
             let Some(m) = m.msg else {
                 return Err(protocol("empty-message", "E2NodeMessage without a message"));
             };
             match (&phase, m) {
-                (Phase::AwaitSetup, In::SetupRequest(req)) => match self.setup(&req) {
-                    Ok((info, w)) => {
-                        pace = req.pace_indications;
-                        tracing::info!(
-                            connection = self.connection,
-                            node = %info.global_e2_node_id,
-                            served = ?info.served,
-                            "E2 node set up"
-                        );
-                        self.shared.node_connected(info);
-                        self.registered = true;
-                        worker = Some(w);
-                        self.send(pb::ric_message::Msg::SetupResponse(pb::E2SetupResponse {
-                            transaction_id: req.transaction_id,
-                            accepted_ran_functions: vec![e2::KPM_FUNCTION_ID, e2::RC_FUNCTION_ID],
-                        }))
-                        .await?;
-                        let id = self.subscribe().await?;
-                        phase = Phase::AwaitSubscription(id);
+                (Phase::AwaitSetup, In::SetupRequest(req)) => {
+                    match self.setup(&req).and_then(|(info, w)| {
+                        match self.shared.node_connected(info.clone()) {
+                            Ok(()) => Ok((info, w)),
+                            Err(held) => Err(e2::cause(
+                                pb::cause::Group::Misc,
+                                "duplicate-e2-node-id",
+                                format!(
+                                    "E2 node {} is already set up on connection {}",
+                                    held.global_e2_node_id, held.connection
+                                ),
+                            )),
+                        }
+                    }) {
+                        Ok((info, w)) => {
+                            pace = req.pace_indications;
+                            tracing::info!(
+                                connection = self.connection,
+                                node = %info.global_e2_node_id,
+                                served = ?info.served,
+                                "E2 node set up"
+                            );
+                            self.registered = true;
+                            worker = Some(w);
+                            self.send(pb::ric_message::Msg::SetupResponse(pb::E2SetupResponse {
+                                transaction_id: req.transaction_id,
+                                accepted_ran_functions: vec![
+                                    e2::KPM_FUNCTION_ID,
+                                    e2::RC_FUNCTION_ID,
+                                ],
+                            }))
+                            .await?;
+                            let id = self.subscribe().await?;
+                            phase = Phase::AwaitSubscription(id);
+                        }
+                        Err(cause) => {
+                            tracing::warn!(
+                                connection = self.connection,
+                                "E2 setup refused: {}",
+                                cause.detail.escape_debug()
+                            );
+                            Metrics::reason(&self.shared.metrics.protocol_errors, "setup-refused");
+                            self.send(pb::ric_message::Msg::SetupFailure(pb::E2SetupFailure {
+                                transaction_id: req.transaction_id,
+                                cause: Some(cause),
+                            }))
+                            .await?;
+                            return Ok(());
+                        }
                     }
-                    Err(cause) => {
-                        tracing::warn!(
-                            connection = self.connection,
-                            "E2 setup refused: {}",
-                            cause.detail
-                        );
-                        Metrics::reason(&self.shared.metrics.protocol_errors, "setup-refused");
-                        self.send(pb::ric_message::Msg::SetupFailure(pb::E2SetupFailure {
-                            transaction_id: req.transaction_id,
-                            cause: Some(cause),
-                        }))
-                        .await?;
-                        return Ok(());
-                    }
-                },
+                }
                 (Phase::AwaitSetup, other) => {
                     return Err(protocol(
                         "message-not-compatible-with-receiver-state",
@@ -243,7 +283,7 @@ impl NodeStream {
                     tracing::warn!(
                         connection = self.connection,
                         "KPM subscription refused: {}",
-                        e2::cause_label(f.cause.as_ref())
+                        e2::cause_label(f.cause.as_ref()).escape_debug()
                     );
                     Metrics::reason(&self.shared.metrics.protocol_errors, "subscription-refused");
                     return Ok(());
@@ -279,7 +319,7 @@ impl NodeStream {
                     tracing::warn!(
                         connection = self.connection,
                         "error indication from node: {}",
-                        e2::cause_label(e.cause.as_ref())
+                        e2::cause_label(e.cause.as_ref()).escape_debug()
                     );
                     Metrics::reason(
                         &self.shared.metrics.protocol_errors,

@@ -23,6 +23,8 @@ pub struct Pending {
     pub instance: u32,
     /// When it was sent.
     pub sent: Instant,
+    /// The E2 stream (connection) it was sent on: only that stream's node may answer it.
+    pub connection: u64,
 }
 
 /// Counters of one UAV.
@@ -64,6 +66,8 @@ pub struct UavSession {
     pub stats: SessionStats,
     /// Last telemetry, overriding the plan's position while fresh.
     pub telemetry: Option<Telemetry>,
+    /// Memory the held plan takes, bytes (counted against `max_plan_memory_bytes`).
+    pub plan_bytes: u64,
 }
 
 /// Where a report puts the UAV on its plan: the plan step, the position then and next.
@@ -97,6 +101,7 @@ impl UavSession {
             awaiting_ack: Vec::new(),
             stats: SessionStats::default(),
             telemetry: None,
+            plan_bytes: 0,
         }
     }
 }

@@ -3,7 +3,7 @@
 //! session store (flight plans in, views out), the node registry, the metrics.
 
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 
 use crate::e2::{self, Cgi};
@@ -17,6 +17,25 @@ use crate::xapp::config::{ConfigError, XappConfig};
 use crate::xapp::error::XappError;
 use crate::xapp::metrics::Metrics;
 use crate::xapp::sessions::{SessionView, UavSession, plan_context};
+
+/// Why plans could not be stored.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum StoreError {
+    /// They would take the held plans past the memory limit.
+    #[error(
+        "the plans need {need} bytes and {held} of {cap} are held (max_plan_memory_bytes): \
+         delete finished jobs (DELETE /a1-ei/v1/ei-jobs/{{ei_job_id}}) or UAVs \
+         (DELETE /v1/uavs/{{ue_id}}), or raise the limit"
+    )]
+    PlanMemory {
+        /// Bytes the posted plans need.
+        need: u64,
+        /// Bytes held before.
+        held: u64,
+        /// The limit.
+        cap: u64,
+    },
+}
 
 /// One connected E2 node, as the registry shows it.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -55,8 +74,16 @@ pub struct Shared {
     pub metrics: Metrics,
     /// Their registry.
     pub registry: prometheus_client::registry::Registry,
-    /// Next RIC request instance id for control requests.
-    next_instance: AtomicU32,
+    /// Memory one held plan sample takes, bytes (position; prediction and look-ahead when
+    /// the policy reads them).
+    plan_sample_bytes: u64,
+    /// Memory the held plans take, bytes (bounded by `max_plan_memory_bytes`).
+    plan_bytes: AtomicU64,
+    /// Control requests sent so far (hashed into their instance ids).
+    instances: AtomicU64,
+    /// A per-process random key (std's `RandomState`, seeded from the OS) that makes instance
+    /// ids unguessable.
+    instance_key: std::collections::hash_map::RandomState,
 }
 
 impl std::fmt::Debug for Shared {
@@ -148,6 +175,13 @@ impl Shared {
         let predictor = probe
             .needs_prediction()
             .then(|| Channel::new(&scenario, scenario.seeds.world_seed));
+        let n = scenario.cells.len() as u64;
+        let lookahead = artefacts
+            .model(policy)
+            .is_some_and(|m| m.normalisation().layout.needs_prediction());
+        let plan_sample_bytes = std::mem::size_of::<crate::geometry::Position>() as u64
+            + if predictor.is_some() { 8 * n } else { 0 }
+            + if lookahead { 2 * n } else { 0 };
         let (metrics, registry) = Metrics::new();
         Ok(Arc::new(Shared {
             params,
@@ -159,7 +193,10 @@ impl Shared {
             nodes: Mutex::new(HashMap::new()),
             metrics,
             registry,
-            next_instance: AtomicU32::new(1),
+            plan_sample_bytes,
+            plan_bytes: AtomicU64::new(0),
+            instances: AtomicU64::new(0),
+            instance_key: std::collections::hash_map::RandomState::new(),
             scenario,
         }))
     }
@@ -210,14 +247,47 @@ impl Shared {
         UavSession::new(ue_id, plan, policy, fallback, ctx)
     }
 
+    /// The memory `plan` takes once held (sampled at the report period), bytes.
+    pub fn plan_memory_bytes(&self, plan: &PlanRecord) -> u64 {
+        let samples = (plan.plan.duration_s() / self.params.step_s).floor() as u64 + 2;
+        samples * self.plan_sample_bytes
+    }
+
+    /// Memory the held plans take, bytes.
+    pub fn held_plan_bytes(&self) -> u64 {
+        self.plan_bytes.load(Ordering::Relaxed)
+    }
+
     /// Stores flight plans (A1-EI job results); a new plan for a known UE replaces its plan and
-    /// resets its policy, keeping its serving cell and counters.
-    pub fn store_plans(&self, plans: Vec<PlanRecord>) {
+    /// resets its policy, keeping its serving cell and counters. All or nothing: when the plans
+    /// would take the held plans past `max_plan_memory_bytes`, none is stored.
+    pub fn store_plans(&self, plans: Vec<PlanRecord>) -> Result<(), StoreError> {
+        let need: u64 = plans.iter().map(|p| self.plan_memory_bytes(p)).sum();
+        // What the plans they replace free (a UE's new plan replaces its old one).
+        let freed: u64 = plans
+            .iter()
+            .map(|p| {
+                self.sessions
+                    .shard(&p.ue_id)
+                    .get(&p.ue_id)
+                    .map_or(0, |s| s.plan_bytes)
+            })
+            .sum();
+        let cap = self.config.max_plan_memory_bytes;
+        let held = self.plan_bytes.fetch_add(need, Ordering::AcqRel);
+        if held.saturating_add(need).saturating_sub(freed) > cap {
+            self.plan_bytes.fetch_sub(need, Ordering::AcqRel);
+            Metrics::reason(&self.metrics.plans_refused, "memory");
+            return Err(StoreError::PlanMemory { need, held, cap });
+        }
         for p in plans {
             let ue = p.ue_id.clone();
+            let bytes = self.plan_memory_bytes(&p);
             let mut s = self.new_session(&ue, Some(Arc::new(p)));
+            s.plan_bytes = bytes;
             let mut sessions = self.sessions.shard(&ue);
             if let Some(old) = sessions.remove(&ue) {
+                self.plan_bytes.fetch_sub(old.plan_bytes, Ordering::AcqRel);
                 s.serving = old.serving;
                 s.stats = old.stats;
                 s.pending = old.pending;
@@ -226,6 +296,41 @@ impl Shared {
             }
             sessions.insert(ue, s);
         }
+        self.recount();
+        Ok(())
+    }
+
+    /// Removes UE `ue_id`'s session; false if there was none.
+    pub fn remove_uav(&self, ue_id: &str) -> bool {
+        let removed = self.sessions.shard(ue_id).remove(ue_id);
+        if let Some(s) = &removed {
+            self.plan_bytes.fetch_sub(s.plan_bytes, Ordering::AcqRel);
+            self.recount();
+        }
+        removed.is_some()
+    }
+
+    /// Removes every session whose plan came with EI job `job`; how many.
+    pub fn remove_job(&self, job: &str) -> usize {
+        let mut n = 0;
+        for mut shard in self.sessions.each() {
+            shard.retain(|_, s| {
+                let hit = s.plan.as_ref().is_some_and(|p| p.job == job);
+                if hit {
+                    self.plan_bytes.fetch_sub(s.plan_bytes, Ordering::AcqRel);
+                    n += 1;
+                }
+                !hit
+            });
+        }
+        if n > 0 {
+            self.recount();
+        }
+        n
+    }
+
+    /// Sets the plan, UAV and plan-memory gauges from the store.
+    fn recount(&self) {
         let (mut planned, mut active) = (0, 0);
         for shard in self.sessions.each() {
             planned += shard.values().filter(|s| s.plan.is_some()).count();
@@ -233,6 +338,9 @@ impl Shared {
         }
         self.metrics.flight_plans.set(planned as i64);
         self.metrics.active_uavs.set(active as i64);
+        self.metrics
+            .plan_memory_bytes
+            .set(self.held_plan_bytes() as i64);
     }
 
     /// Records telemetry for a UAV with a session; false if the UE is unknown.
@@ -268,11 +376,21 @@ impl Shared {
         v
     }
 
-    /// Registers a node after a successful setup.
-    pub fn node_connected(&self, info: NodeInfo) {
+    /// Registers a node after a successful setup. The rule for a second stream claiming a
+    /// registered global E2 node id: refused (the first registration holds until its stream
+    /// ends), so no peer can take over another node's UEs or answer its commands; the
+    /// registered node is returned.
+    pub fn node_connected(&self, info: NodeInfo) -> Result<(), NodeInfo> {
         let mut nodes = lock(&self.nodes);
+        if let Some(n) = nodes
+            .values()
+            .find(|n| n.global_e2_node_id == info.global_e2_node_id)
+        {
+            return Err(n.clone());
+        }
         nodes.insert(info.connection, info);
         self.metrics.connected_e2_nodes.set(nodes.len() as i64);
+        Ok(())
     }
 
     /// Forgets a node whose stream ended. Its UAVs' sessions stay: they continue when the node
@@ -290,8 +408,11 @@ impl Shared {
         }
     }
 
-    /// The next RIC request instance id.
+    /// A fresh RIC request instance id for a control request: random, so that no peer can
+    /// guess another node's (answers are matched on the stream they came from, too).
     pub(crate) fn next_instance(&self) -> u32 {
-        self.next_instance.fetch_add(1, Ordering::Relaxed)
+        use std::hash::BuildHasher;
+        let n = self.instances.fetch_add(1, Ordering::Relaxed);
+        self.instance_key.hash_one(n) as u32
     }
 }

@@ -1,0 +1,419 @@
+//! Hardening (issue "bounded resources, authenticated peers, ..."): each finding of the
+//! red-team table has a test here, named for the behaviour it proves, over loopback.
+
+use std::sync::Arc;
+
+use tokio_stream::wrappers::ReceiverStream;
+use tokio_util::sync::CancellationToken;
+use uav_handover::e2::{self, pb};
+use uav_handover::emulator;
+use uav_handover::scenario::Scenario;
+use uav_handover::wire::prometheus::sample;
+use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
+
+struct Running {
+    shared: Arc<Shared>,
+    e2: String,
+    http: String,
+    cancel: CancellationToken,
+    task: tokio::task::JoinHandle<Result<(), xapp::XappError>>,
+}
+
+async fn start(config: XappConfig) -> Running {
+    let shared = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let (e2a, httpa) = (
+        e2.local_addr().unwrap().to_string(),
+        http.local_addr().unwrap().to_string(),
+    );
+    let cancel = CancellationToken::new();
+    let task = tokio::spawn(xapp::run(
+        shared.clone(),
+        Listeners { e2, http },
+        cancel.clone(),
+    ));
+    Running {
+        shared,
+        e2: e2a,
+        http: httpa,
+        cancel,
+        task,
+    }
+}
+
+fn a3() -> XappConfig {
+    XappConfig {
+        policy: "a3".into(),
+        ..XappConfig::default()
+    }
+}
+
+impl Running {
+    async fn stop(self) {
+        self.cancel.cancel();
+        self.task.await.unwrap().unwrap();
+    }
+    fn metric(&self, name: &str) -> f64 {
+        sample(&xapp::metrics::render(&self.shared.registry), name).unwrap_or(0.0)
+    }
+}
+
+async fn request(
+    http: &str,
+    method: hyper::Method,
+    path: &str,
+    body: Vec<u8>,
+) -> (u16, serde_json::Value) {
+    use http_body_util::{BodyExt, Full};
+    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
+        .build_http::<Full<hyper::body::Bytes>>();
+    let req = hyper::Request::builder()
+        .method(method)
+        .uri(format!("http://{http}{path}"))
+        .header("content-type", "application/json")
+        .body(Full::new(body.into()))
+        .unwrap();
+    let resp = client.request(req).await.unwrap();
+    let code = resp.status().as_u16();
+    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
+    (
+        code,
+        serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null),
+    )
+}
+
+/// A plan for `ue` from 21:00 lasting `seconds`.
+fn plan(ue: &str, seconds: u64) -> String {
+    let end = time::OffsetDateTime::from_unix_timestamp(1_797_195_600 + seconds as i64)
+        .unwrap()
+        .format(&time::format_description::well_known::Rfc3339)
+        .unwrap();
+    format!(
+        r#"{{"ue_id": "{ue}", "waypoints": [
+            {{"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"}},
+            {{"x": 900, "y": 100, "z": 40, "time": "{end}"}}]}}"#
+    )
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_24h_plan_is_refused_naming_the_limit() {
+    let x = start(a3()).await;
+    let path = "/a1-ei/v1/ei-jobs/j/results";
+    let (code, body) = request(
+        &x.http,
+        hyper::Method::POST,
+        path,
+        plan("u1", 86_400).into_bytes(),
+    )
+    .await;
+    assert_eq!(code, 400, "{body}");
+    assert_eq!(body["field"], "waypoints[1].time");
+    assert!(
+        body["error"]
+            .as_str()
+            .unwrap()
+            .contains("max_plan_duration_s"),
+        "{body}"
+    );
+    assert_eq!(
+        x.metric("uav_handover_plans_refused_total{reason=\"invalid\"}"),
+        1.0
+    );
+    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), 0.0);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn held_plans_stay_under_the_memory_limit_and_deleting_a_job_frees_them() {
+    // 1 MiB of plans: a 2 h plan at 100 ms is 72,000 samples x 24 B = 1.7 MB, too much; 20
+    // minutes (12,002 samples, 288 kB) fits three times.
+    let cap = 1 << 20;
+    let x = start(XappConfig {
+        max_plan_memory_bytes: cap,
+        ..a3()
+    })
+    .await;
+    let post = |job: &str, ue: &str, s: u64| {
+        let (http, path, body) = (
+            x.http.clone(),
+            format!("/a1-ei/v1/ei-jobs/{job}/results"),
+            plan(ue, s),
+        );
+        async move { request(&http, hyper::Method::POST, &path, body.into_bytes()).await }
+    };
+    let (code, body) = post("big", "u0", 7200).await;
+    assert_eq!(code, 507, "{body}");
+    assert!(
+        body["error"]
+            .as_str()
+            .unwrap()
+            .contains("max_plan_memory_bytes"),
+        "{body}"
+    );
+    for i in 0..3 {
+        assert_eq!(post("a", &format!("u{i}"), 1200).await.0, 204);
+    }
+    assert_eq!(
+        post("b", "u9", 1200).await.0,
+        507,
+        "the fourth does not fit"
+    );
+    let held = x.metric("uav_handover_plan_memory_bytes");
+    assert!(held > 0.0 && held <= cap as f64, "{held}");
+    assert_eq!(x.shared.held_plan_bytes() as f64, held);
+    assert_eq!(
+        x.metric("uav_handover_plans_refused_total{reason=\"memory\"}"),
+        2.0
+    );
+    // A replaced plan is not counted twice.
+    assert_eq!(post("a", "u0", 1200).await.0, 204);
+    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), held);
+    let (code, _) = request(
+        &x.http,
+        hyper::Method::DELETE,
+        "/a1-ei/v1/ei-jobs/a",
+        vec![],
+    )
+    .await;
+    assert_eq!(code, 204);
+    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), 0.0);
+    assert_eq!(x.metric("uav_handover_flight_plans"), 0.0);
+    let (code, body) = request(
+        &x.http,
+        hyper::Method::DELETE,
+        "/a1-ei/v1/ei-jobs/a",
+        vec![],
+    )
+    .await;
+    assert_eq!((code, body["field"].as_str()), (404, Some("ei_job_id")));
+    assert_eq!(post("b", "u9", 1200).await.0, 204, "room again");
+    let (code, _) = request(&x.http, hyper::Method::DELETE, "/v1/uavs/u9", vec![]).await;
+    assert_eq!(code, 204);
+    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), 0.0);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_body_limit_and_a_bad_path_answer_json_naming_the_field() {
+    let x = start(a3()).await;
+    let big = vec![b' '; (1 << 20) + 10];
+    let (code, body) = request(
+        &x.http,
+        hyper::Method::POST,
+        "/a1-ei/v1/ei-jobs/j/results",
+        big,
+    )
+    .await;
+    assert_eq!(code, 413);
+    assert_eq!(body["field"], "$");
+    assert!(
+        body["error"].as_str().unwrap().contains("max_plan_bytes"),
+        "{body}"
+    );
+    // A job id that is not UTF-8 once percent-decoded, and one with CR/LF.
+    for job in ["%FF", "a%0D%0Ab"] {
+        let (code, body) = request(
+            &x.http,
+            hyper::Method::POST,
+            &format!("/a1-ei/v1/ei-jobs/{job}/results"),
+            plan("u1", 60).into_bytes(),
+        )
+        .await;
+        assert_eq!(code, 400, "{job}: {body}");
+        assert_eq!(body["field"], "ei_job_id", "{job}: {body}");
+    }
+    x.stop().await;
+}
+
+fn node_msg(m: pb::e2_node_message::Msg) -> pb::E2NodeMessage {
+    pb::E2NodeMessage { msg: Some(m) }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_e2_message_above_the_limit_ends_that_stream_only() {
+    let x = start(XappConfig {
+        max_e2_message_bytes: 1 << 20,
+        ..a3()
+    })
+    .await;
+    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
+    let good = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1, 2, 3, 4], true, ev_tx)
+        .await
+        .unwrap();
+    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
+        .await
+        .unwrap()
+        .max_encoding_message_size(64 << 20);
+    let (tx, rx) = tokio::sync::mpsc::channel(4);
+    // 2 MiB of empty UE reports, before any setup.
+    let reports = vec![
+        pb::UeReport {
+            ue_id: "x".repeat(60),
+            ..Default::default()
+        };
+        2 << 20 >> 6
+    ];
+    tx.send(node_msg(pb::e2_node_message::Msg::Indication(
+        pb::RicIndication {
+            ue_reports: reports,
+            ..Default::default()
+        },
+    )))
+    .await
+    .unwrap();
+    let mut inbound = client
+        .session(ReceiverStream::new(rx))
+        .await
+        .unwrap()
+        .into_inner();
+    let first = inbound.message().await.unwrap().unwrap();
+    assert!(
+        matches!(first.msg, Some(pb::ric_message::Msg::ErrorIndication(_))),
+        "{first:?}"
+    );
+    assert!(inbound.message().await.is_err());
+    assert_eq!(
+        x.metric("uav_handover_protocol_errors_total{reason=\"message-too-large\"}"),
+        1.0
+    );
+    assert_eq!(
+        x.metric("uav_handover_connected_e2_nodes"),
+        1.0,
+        "the good node stays"
+    );
+    drop(good);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_second_node_claiming_a_registered_gnb_id_is_refused() {
+    let x = start(a3()).await;
+    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
+    let first = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1], true, ev_tx.clone())
+        .await
+        .unwrap();
+    // The same global E2 node id (node index 0) from another stream, while the first holds it:
+    // the emulator's node retries for a second, then gives up.
+    let second = emulator::node::connect(&x.e2, 0, 1, vec![0], vec![1], true, ev_tx).await;
+    assert!(
+        matches!(
+            second,
+            Err(emulator::node::NodeError::StillRegistered { .. })
+        ),
+        "{second:?}"
+    );
+    assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 1.0);
+    assert!(x.metric("uav_handover_protocol_errors_total{reason=\"setup-refused\"}") >= 1.0);
+    let nodes = x.shared.nodes();
+    assert_eq!(nodes.len(), 1);
+    drop(first);
+    x.stop().await;
+}
+
+#[test]
+fn sigterm_drains_and_exits_cleanly_within_5_s() {
+    use std::process::{Command, Stdio};
+    use std::time::{Duration, Instant};
+    let free = || {
+        std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .to_string()
+    };
+    let (e2a, http) = (free(), free());
+    let mut child = Command::new(env!("CARGO_BIN_EXE_uav-handover"))
+        .args([
+            "serve",
+            "--policy",
+            "a3",
+            "--e2-listen",
+            &e2a,
+            "--http-listen",
+            &http,
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let ready = Instant::now();
+    loop {
+        if std::net::TcpStream::connect(&http).is_ok() {
+            break;
+        }
+        assert!(
+            ready.elapsed() < Duration::from_secs(30),
+            "serve did not start"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let sent = Instant::now();
+    let kill = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        assert!(
+            sent.elapsed() < Duration::from_secs(5),
+            "still running 5 s after SIGTERM"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let mut log = String::new();
+    use std::io::Read;
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut log)
+        .unwrap();
+    assert!(status.success(), "{status:?}: {log}");
+    assert!(log.contains("SIGTERM"), "{log}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn reports_with_an_oversized_ue_id_are_refused_and_counted() {
+    let x = start(XappConfig {
+        unplanned_ues: xapp::config::UnplannedUes::A3,
+        ..a3()
+    })
+    .await;
+    let (ev_tx, mut ev_rx) = tokio::sync::mpsc::unbounded_channel();
+    let node = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1, 2, 3, 4], true, ev_tx)
+        .await
+        .unwrap();
+    let report = |ue: String| pb::UeReport {
+        ue_id: ue,
+        serving: Some(e2::cell_cgi(0).to_pb()),
+        cells: (0..5)
+            .map(|k| pb::CellMeasurement {
+                cgi: Some(e2::cell_cgi(k).to_pb()),
+                ss_rsrp_dbm: -90.0,
+                ss_sinr_db: 0.0,
+            })
+            .collect(),
+    };
+    let ind = pb::RicIndication {
+        ric_request_id: Some(node.subscription),
+        ran_function_id: e2::KPM_FUNCTION_ID,
+        sequence_number: 1,
+        collection_time_ms: 0,
+        ue_reports: vec![report("k".repeat(1024)), report("fine".into())],
+    };
+    assert!(node.send(pb::e2_node_message::Msg::Indication(ind)).await);
+    let _processed = ev_rx.recv().await.unwrap();
+    assert_eq!(
+        x.metric("uav_handover_invalid_ue_reports_total{reason=\"bad-ue-id\"}"),
+        1.0
+    );
+    let views = x.shared.session_views();
+    assert_eq!(views.len(), 1, "only the well-formed UE got a session");
+    assert_eq!(views[0].ue_id, "fine");
+    drop(node);
+    x.stop().await;
+}
