@@ -9,6 +9,9 @@ COPY src src
 COPY benches benches
 COPY config config
 COPY models models
+# Without debug info and symbols: 41 MB instead of 168 MB (the development profile keeps them
+# for profiling).
+ENV CARGO_PROFILE_RELEASE_DEBUG=false CARGO_PROFILE_RELEASE_STRIP=symbols
 RUN cargo build --release --locked --bin uav-handover
 
 FROM debian:bookworm-slim

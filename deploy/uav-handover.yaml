@@ -19,7 +19,11 @@ data:
         "http_listen": "0.0.0.0:8080",
         "report_period_ms": 100,
         "control_timeout_ms": 2000,
-        "unplanned_ues": "ignore"
+        "unplanned_ues": "ignore",
+        "max_plan_duration_s": 7200.0,
+        "max_plans_per_request": 1000,
+        "max_plan_memory_bytes": 805306368,
+        "max_e2_message_bytes": 4194304
       }
     }
 ---
@@ -31,6 +35,8 @@ metadata:
   labels: {app: ricxapp-uav-handover}
 spec:
   replicas: 1 # sessions live in memory: one replica per set of E2 nodes
+  # Never two pods at once: a rolling update would split the UAV sessions between them.
+  strategy: {type: Recreate}
   selector:
     matchLabels: {app: ricxapp-uav-handover}
   template:
@@ -41,7 +47,15 @@ spec:
         prometheus.io/path: /ric/v1/metrics
         prometheus.io/port: "8080"
     spec:
-      securityContext: {runAsNonRoot: true, runAsUser: 10001}
+      # Pod Security "restricted": non-root, no privilege escalation, no capabilities, the
+      # runtime's seccomp profile, a read-only root filesystem (the xApp writes nothing), no
+      # service-account token (it calls no Kubernetes API).
+      automountServiceAccountToken: false
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        seccompProfile: {type: RuntimeDefault}
       # Service links would add UAV_HANDOVER_*-like variables; the xApp refuses unknown
       # UAV_HANDOVER_<KEY> variables (a typo must not pass silently), so keep them out.
       enableServiceLinks: false
@@ -49,6 +63,10 @@ spec:
         - name: uav-handover
           image: ghcr.io/uav-handover/uav-handover:0.1.0
           args: ["serve"]
+          securityContext:
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities: {drop: [ALL]}
           env:
             - {name: CONFIG_FILE, value: /opt/ric/config/config-file.json}
             - {name: RUST_LOG, value: info}
@@ -64,6 +82,7 @@ spec:
             initialDelaySeconds: 5
             periodSeconds: 15
           resources:
+            # 1 GiB: max_plan_memory_bytes (768 MiB of held plans) plus the process.
             requests: {cpu: 500m, memory: 256Mi}
             limits: {cpu: "2", memory: 1Gi}
           volumeMounts:
@@ -77,6 +96,7 @@ kind: Service
 metadata:
   name: service-ricxapp-uav-handover-grpc
   namespace: ricxapp
+  labels: {app: ricxapp-uav-handover}
 spec:
   selector: {app: ricxapp-uav-handover}
   ports:
@@ -87,7 +107,34 @@ kind: Service
 metadata:
   name: service-ricxapp-uav-handover-http
   namespace: ricxapp
+  labels: {app: ricxapp-uav-handover}
 spec:
   selector: {app: ricxapp-uav-handover}
   ports:
     - {name: http, port: 8080, targetPort: 8080, protocol: TCP}
+---
+# Only the RIC platform reaches the xApp: E2 from the platform namespace (where E2 termination
+# runs), HTTP (A1-EI, health, metrics) from the platform and from monitoring. Everything else,
+# other xApps included, is refused.
+apiVersion: networking.k8s.io/v1
+kind: NetworkPolicy
+metadata:
+  name: ricxapp-uav-handover
+  namespace: ricxapp
+  labels: {app: ricxapp-uav-handover}
+spec:
+  podSelector:
+    matchLabels: {app: ricxapp-uav-handover}
+  policyTypes: [Ingress]
+  ingress:
+    - from:
+        - namespaceSelector:
+            matchLabels: {kubernetes.io/metadata.name: ricplt}
+      ports:
+        - {port: 36421, protocol: TCP}
+        - {port: 8080, protocol: TCP}
+    - from:
+        - namespaceSelector:
+            matchLabels: {kubernetes.io/metadata.name: monitoring}
+      ports:
+        - {port: 8080, protocol: TCP}

@@ -72,3 +72,22 @@ fn the_controls_schema_offers_exactly_the_policies_the_xapp_runs() {
         "deploy/controls-schema.json policy enum vs PolicyKind::online()"
     );
 }
+
+#[test]
+fn the_controls_schema_names_every_configuration_key() {
+    let schema = json("deploy/controls-schema.json");
+    let props = schema["properties"].as_object().unwrap();
+    let config = serde_json::to_value(uav_handover::xapp::XappConfig::default()).unwrap();
+    for key in config.as_object().unwrap().keys() {
+        assert!(
+            props.contains_key(key),
+            "XappConfig key `{key}` is missing from deploy/controls-schema.json"
+        );
+    }
+    for key in props.keys() {
+        assert!(
+            config.get(key).is_some(),
+            "deploy/controls-schema.json offers `{key}`, which XappConfig does not have"
+        );
+    }
+}

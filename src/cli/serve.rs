@@ -18,7 +18,8 @@ use super::common::load_model;
 #[derive(Args, Debug, Default, Clone)]
 pub struct ServeArgs {
     /// xApp configuration TOML (keys in `config/xapp.toml`); `UAV_HANDOVER_<KEY>` environment
-    /// variables and `CONFIG_FILE` (an O-RAN SC descriptor config with `controls`) also apply.
+    /// variables and the O-RAN SC descriptor config (`CONFIG_FILE`, else
+    /// `$XAPP_DESCRIPTOR_PATH/config-file.json`; its `controls`) also apply.
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
     /// Scenario TOML (the network); default: the embedded `config/default.toml`.
@@ -45,7 +46,10 @@ pub struct ServeArgs {
 impl ServeArgs {
     /// The effective configuration and scenario.
     pub fn resolve(&self) -> Result<(XappConfig, Scenario)> {
-        let descriptor = std::env::var_os("CONFIG_FILE").map(PathBuf::from);
+        let descriptor = XappConfig::descriptor_path(
+            std::env::var_os("CONFIG_FILE"),
+            std::env::var_os("XAPP_DESCRIPTOR_PATH"),
+        );
         let mut c = XappConfig::load(self.config.as_deref(), descriptor.as_deref())?;
         if let Some(v) = &self.scenario {
             c.scenario = Some(v.clone());

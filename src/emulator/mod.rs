@@ -195,7 +195,11 @@ pub async fn run(
             if at == t {
                 let generation = nodes[n].generation + 1;
                 let (served, neigh) = layout[n].clone();
-                // Dropping the sender ends the stream; a new one performs setup again.
+                // Dropping the sender ends the stream (first, so that the xApp sees the old
+                // stream end before the new one claims the node's id); a new one performs
+                // setup again.
+                let (closed, _) = mpsc::channel(1);
+                drop(std::mem::replace(&mut nodes[n].tx, closed));
                 nodes[n] = node::connect(
                     &o.xapp_e2,
                     n,

@@ -143,6 +143,18 @@ impl XappConfig {
         Ok(c)
     }
 
+    /// The O-RAN SC descriptor configuration to read `controls` from: the file `CONFIG_FILE`
+    /// names, else `config-file.json` in the directory `XAPP_DESCRIPTOR_PATH` names (where the
+    /// O-RAN SC onboarder's chart mounts it), else none. Pass the two variables' values.
+    pub fn descriptor_path(
+        config_file: Option<std::ffi::OsString>,
+        descriptor_dir: Option<std::ffi::OsString>,
+    ) -> Option<PathBuf> {
+        config_file
+            .map(PathBuf::from)
+            .or_else(|| descriptor_dir.map(|d| PathBuf::from(d).join("config-file.json")))
+    }
+
     /// The configured policy, if it is one the xApp runs.
     pub fn policy_kind(&self) -> Option<PolicyKind> {
         self.policy
@@ -207,6 +219,19 @@ fn src_err(e: config::ConfigError) -> ConfigError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_onboarders_descriptor_path_is_read_when_config_file_is_unset() {
+        assert_eq!(
+            XappConfig::descriptor_path(None, Some("/opt/ric/config".into())),
+            Some(PathBuf::from("/opt/ric/config/config-file.json"))
+        );
+        assert_eq!(
+            XappConfig::descriptor_path(Some("/x.json".into()), Some("/opt".into())),
+            Some(PathBuf::from("/x.json"))
+        );
+        assert_eq!(XappConfig::descriptor_path(None, None), None);
+    }
 
     #[test]
     fn defaults_are_valid() {
