@@ -11,8 +11,20 @@ mod cli;
 #[derive(Parser, Debug)]
 #[command(name = "uav-handover", version, about, long_about = None)]
 struct Cli {
+    /// Log lines as text (default) or one JSON object per line, for log collectors.
+    #[arg(long, global = true, value_enum, default_value_t = LogFormat::Text)]
+    log_format: LogFormat,
     #[command(subcommand)]
     command: Command,
+}
+
+/// How log lines are written (to stderr).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum LogFormat {
+    /// Human-readable lines.
+    Text,
+    /// One JSON object per line (`timestamp`, `level`, `fields`, span context).
+    Json,
 }
 
 #[derive(Subcommand, Debug)]
@@ -45,7 +57,7 @@ fn main() -> ExitCode {
         Command::Bench(a) => a.flight.quiet,
         Command::Paths(_) | Command::Inspect(_) | Command::Serve(_) => false,
     };
-    init_logging(quiet);
+    init_logging(quiet, cli.log_format);
     let result = match cli.command {
         Command::Evaluate(a) => cli::evaluate::run(*a),
         Command::Paths(a) => cli::paths::run(a),
@@ -65,14 +77,19 @@ fn main() -> ExitCode {
     }
 }
 
-fn init_logging(quiet: bool) {
+fn init_logging(quiet: bool, format: LogFormat) {
     let filter = tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| {
         tracing_subscriber::EnvFilter::new(if quiet { "warn" } else { "info" })
     });
-    tracing_subscriber::fmt()
+    let fmt = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)
-        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-        .with_target(false)
-        .init();
+        .with_target(false);
+    match format {
+        LogFormat::Text => fmt
+            .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
+            .init(),
+        // JSON escapes every field, so peer text cannot forge a line.
+        LogFormat::Json => fmt.json().with_ansi(false).init(),
+    }
 }

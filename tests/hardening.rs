@@ -417,3 +417,158 @@ async fn reports_with_an_oversized_ue_id_are_refused_and_counted() {
     drop(node);
     x.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_connection_that_never_sends_its_headers_is_closed() {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let x = start(XappConfig {
+        http_header_read_timeout_ms: 300,
+        ..a3()
+    })
+    .await;
+    let mut slow = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+    slow.write_all(b"GET /ric/v1/health/alive HTTP/1.1\r\nHost: x\r\n")
+        .await
+        .unwrap();
+    let started = std::time::Instant::now();
+    let mut buf = Vec::new();
+    let read = tokio::time::timeout(
+        std::time::Duration::from_secs(5),
+        slow.read_to_end(&mut buf),
+    )
+    .await;
+    assert!(read.is_ok(), "still open 5 s later");
+    assert!(started.elapsed() < std::time::Duration::from_secs(3));
+    // A well-behaved client is still served.
+    let (code, _) = request(&x.http, hyper::Method::GET, "/ric/v1/health/ready", vec![]).await;
+    assert_eq!(code, 200);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn http_connections_beyond_the_limit_are_closed_and_counted() {
+    use tokio::io::AsyncReadExt;
+    let x = start(XappConfig {
+        max_http_connections: 2,
+        ..a3()
+    })
+    .await;
+    let _a = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+    let _b = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+    tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    let mut c = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+    let mut buf = [0u8; 16];
+    let n = tokio::time::timeout(std::time::Duration::from_secs(2), c.read(&mut buf))
+        .await
+        .expect("closed at once")
+        .unwrap_or(0);
+    assert_eq!(n, 0, "the third connection is closed");
+    assert_eq!(
+        x.metric("uav_handover_connections_refused_total{reason=\"max-http-connections\"}"),
+        1.0
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn e2_streams_beyond_the_limit_are_refused_and_counted() {
+    let x = start(XappConfig {
+        max_e2_streams: 1,
+        ..a3()
+    })
+    .await;
+    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
+    let first = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1], true, ev_tx.clone())
+        .await
+        .unwrap();
+    let second = emulator::node::connect(&x.e2, 1, 0, vec![1], vec![0], true, ev_tx).await;
+    assert!(second.is_err(), "{second:?}");
+    assert_eq!(
+        x.metric("uav_handover_connections_refused_total{reason=\"max-e2-streams\"}"),
+        1.0
+    );
+    drop(first);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sessions_beyond_the_limit_are_refused_and_idle_ones_expire() {
+    let x = start(XappConfig {
+        max_sessions: 2,
+        session_idle_expiry_s: 1,
+        ..a3()
+    })
+    .await;
+    let post = |ue: &str| {
+        let (http, body) = (x.http.clone(), plan(ue, 60));
+        async move {
+            request(
+                &http,
+                hyper::Method::POST,
+                "/a1-ei/v1/ei-jobs/j/results",
+                body.into_bytes(),
+            )
+            .await
+        }
+    };
+    assert_eq!(post("u1").await.0, 204);
+    assert_eq!(post("u2").await.0, 204);
+    let (code, body) = post("u3").await;
+    assert_eq!(code, 507, "{body}");
+    assert!(body["error"].as_str().unwrap().contains("max_sessions"));
+    assert_eq!(
+        post("u1").await.0,
+        204,
+        "a known UE's new plan is no new session"
+    );
+    assert_eq!(x.shared.session_count(), 2);
+    // A plan still in the future (2099) is not expired, however idle.
+    assert!(x.shared.remove_uav("u2"));
+    let future = r#"{"ue_id": "u9", "waypoints": [
+        {"x": 100, "y": 100, "z": 40, "time": "2099-01-01T00:00:00Z"},
+        {"x": 900, "y": 100, "z": 40, "time": "2099-01-01T00:01:00Z"}]}"#
+        .to_string();
+    let (code, body) = request(
+        &x.http,
+        hyper::Method::POST,
+        "/a1-ei/v1/ei-jobs/j/results",
+        future.into_bytes(),
+    )
+    .await;
+    assert_eq!(code, 204, "{body}");
+    // The other plan (2026-12-13, one minute) is over: the sweep (every second here) removes
+    // it once it has been idle for a second.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+    while x.shared.session_count() > 1 && std::time::Instant::now() < deadline {
+        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    }
+    assert_eq!(x.shared.session_count(), 1);
+    assert!(
+        x.shared.session_view("u9").is_some(),
+        "the future plan stays"
+    );
+    assert_eq!(x.metric("uav_handover_sessions_expired_total"), 1.0);
+    assert_eq!(x.metric("uav_handover_flight_plans"), 1.0);
+    x.stop().await;
+}
+
+#[test]
+fn log_format_json_writes_one_json_object_per_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_uav-handover"))
+        .args(["--log-format", "json", "paths", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let log = String::from_utf8(out.stderr).unwrap();
+    let lines: Vec<&str> = log.lines().collect();
+    assert!(!lines.is_empty());
+    for l in lines {
+        let v: serde_json::Value = serde_json::from_str(l).unwrap_or_else(|e| panic!("{e}: {l}"));
+        assert!(
+            v["level"].is_string() && v["fields"]["message"].is_string(),
+            "{l}"
+        );
+    }
+}

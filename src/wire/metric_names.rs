@@ -84,6 +84,14 @@ pub const PLAN_MEMORY_BYTES_SAMPLE: &str = "uav_handover_plan_memory_bytes";
 pub const PLANS_REFUSED: &str = "plans_refused";
 /// `uav_handover_plans_refused_total`, as exported.
 pub const PLANS_REFUSED_TOTAL: &str = "uav_handover_plans_refused_total";
+/// Registered name of `uav_handover_connections_refused_total`.
+pub const CONNECTIONS_REFUSED: &str = "connections_refused";
+/// `uav_handover_connections_refused_total`, as exported.
+pub const CONNECTIONS_REFUSED_TOTAL: &str = "uav_handover_connections_refused_total";
+/// Registered name of `uav_handover_sessions_expired_total`.
+pub const SESSIONS_EXPIRED: &str = "sessions_expired";
+/// `uav_handover_sessions_expired_total`, as exported.
+pub const SESSIONS_EXPIRED_TOTAL: &str = "uav_handover_sessions_expired_total";
 
 /// Every metric: (registered name, exported name, suffix the exposition adds).
 pub const EXPORTED: &[(&str, &str, &str)] = &[
@@ -122,4 +130,6 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (FLIGHT_PLANS, FLIGHT_PLANS_SAMPLE, ""),
     (PLAN_MEMORY_BYTES, PLAN_MEMORY_BYTES_SAMPLE, ""),
     (PLANS_REFUSED, PLANS_REFUSED_TOTAL, "_total"),
+    (CONNECTIONS_REFUSED, CONNECTIONS_REFUSED_TOTAL, "_total"),
+    (SESSIONS_EXPIRED, SESSIONS_EXPIRED_TOTAL, "_total"),
 ];

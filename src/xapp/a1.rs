@@ -7,10 +7,12 @@
 //! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/results` | `utm.flightplan.v1` plan(s): 204, 400 naming the field, 413 above `max_plan_bytes`, 507 above `max_plan_memory_bytes` |
 //! | `DELETE /a1-ei/v1/ei-jobs/{ei_job_id}` | forget the job's plans and their UAVs' sessions: 204, 404 |
 //! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/telemetry` | `{ue_id, time, lat/lng/alt_m or x/y/z}`: 204, 400, 404 unknown UE |
-//! | `GET /v1/uavs`, `/v1/uavs/{ue_id}`, `/v1/cells` | JSON views |
+//! | `GET /v1/uavs?offset=&limit=` | the sessions, a page at a time (default 1000, at most 10,000; `X-Total-Count`) |
+//! | `GET /v1/uavs/{ue_id}`, `/v1/cells` | JSON views |
 //! | `DELETE /v1/uavs/{ue_id}` | forget one UAV: 204, 404 |
 //!
-//! Every error, the body limit's and a bad path's included, answers `{"error", "field"}`.
+//! Every error, the body limit's and a bad path's included, answers `{"error", "field"}`. A
+//! POST must say `Content-Type: application/json` (415 otherwise).
 //! | `GET /ric/v1/health/alive`, `/ric/v1/health/ready` | 200 / 503 |
 //! | `GET /ric/v1/config` | the effective configuration |
 //! | `GET /metrics`, `/ric/v1/metrics` | Prometheus text |
@@ -59,6 +61,9 @@ pub enum ApiError {
     /// The plans would exceed the memory the xApp holds plans in.
     #[error(transparent)]
     Capacity(#[from] StoreError),
+    /// The request body is not declared JSON.
+    #[error("Content-Type must be application/json, got `{}`", .0.escape_debug())]
+    NotJson(String),
     /// No EI job by that id holds plans.
     #[error("no plans were posted under EI job `{0}`")]
     UnknownJob(String),
@@ -73,6 +78,10 @@ impl IntoResponse for ApiError {
             ApiError::TooLarge(_) => (StatusCode::PAYLOAD_TOO_LARGE, Some("$".to_string())),
             ApiError::Capacity(_) => (StatusCode::INSUFFICIENT_STORAGE, None),
             ApiError::UnknownJob(_) => (StatusCode::NOT_FOUND, Some("ei_job_id".to_string())),
+            ApiError::NotJson(_) => (
+                StatusCode::UNSUPPORTED_MEDIA_TYPE,
+                Some("Content-Type".to_string()),
+            ),
         };
         tracing::debug!("{code}: {self}");
         (
@@ -132,8 +141,10 @@ fn body_bytes(b: Result<Bytes, BytesRejection>, limit: usize) -> Result<Bytes, A
 async fn post_results(
     State(st): State<AppState>,
     job: Result<Path<String>, PathRejection>,
+    headers: axum::http::HeaderMap,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<StatusCode, ApiError> {
+    require_json(&headers)?;
     let c = &st.shared.config;
     let job = segment(job, "ei_job_id")?;
     let body = body_bytes(body, c.max_plan_bytes)?;
@@ -182,8 +193,10 @@ async fn delete_uav(
 async fn post_telemetry(
     State(st): State<AppState>,
     job: Result<Path<String>, PathRejection>,
+    headers: axum::http::HeaderMap,
     body: Result<Bytes, BytesRejection>,
 ) -> Result<StatusCode, ApiError> {
+    require_json(&headers)?;
     segment(job, "ei_job_id")?;
     let body = body_bytes(body, st.shared.config.max_plan_bytes)?;
     let (ue, fix) = parse_telemetry(&body, &st.shared.scenario).map_err(ApiError::BadField)?;
@@ -194,8 +207,58 @@ async fn post_telemetry(
     }
 }
 
-async fn get_uavs(State(st): State<AppState>) -> impl IntoResponse {
-    axum::Json(st.shared.session_views())
+/// `GET /v1/uavs` paging: `?offset=N&limit=M` (UE id order).
+#[derive(Debug, serde::Deserialize)]
+struct Page {
+    #[serde(default)]
+    offset: usize,
+    #[serde(default = "default_limit")]
+    limit: usize,
+}
+
+/// Sessions per page by default; at most [`MAX_PAGE`].
+fn default_limit() -> usize {
+    1000
+}
+
+/// Largest page of `GET /v1/uavs`.
+const MAX_PAGE: usize = 10_000;
+
+async fn get_uavs(
+    State(st): State<AppState>,
+    page: Result<axum::extract::Query<Page>, axum::extract::rejection::QueryRejection>,
+) -> Result<Response, ApiError> {
+    let axum::extract::Query(page) = page.map_err(|e| {
+        ApiError::BadField(PlanFieldError {
+            field: "query".into(),
+            message: e.body_text(),
+        })
+    })?;
+    if page.limit == 0 || page.limit > MAX_PAGE {
+        return Err(ApiError::BadField(PlanFieldError {
+            field: "limit".into(),
+            message: format!("must be in 1..={MAX_PAGE}"),
+        }));
+    }
+    let all = st.shared.session_views();
+    let total = all.len();
+    let items: Vec<_> = all.into_iter().skip(page.offset).take(page.limit).collect();
+    Ok(([("x-total-count", total.to_string())], axum::Json(items)).into_response())
+}
+
+/// Refuses a body that does not say it is JSON (a cross-site form post says
+/// `application/x-www-form-urlencoded` or `text/plain`).
+fn require_json(headers: &axum::http::HeaderMap) -> Result<(), ApiError> {
+    let ct = headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("");
+    let essence = ct.split(';').next().unwrap_or("").trim();
+    if essence.eq_ignore_ascii_case("application/json") {
+        Ok(())
+    } else {
+        Err(ApiError::NotJson(ct.to_string()))
+    }
 }
 
 async fn get_uav(
@@ -329,10 +392,69 @@ mod tests {
     }
 
     #[tokio::test]
+    async fn a_post_not_declared_json_is_refused_with_415() {
+        let st = state(true);
+        for ct in ["application/x-www-form-urlencoded", "text/plain"] {
+            let req = Request::post("/a1-ei/v1/ei-jobs/j/results")
+                .header("content-type", ct)
+                .body(Body::from("{}"))
+                .unwrap();
+            let (code, _, body) = call(&st, req).await;
+            assert_eq!(code, StatusCode::UNSUPPORTED_MEDIA_TYPE, "{ct}: {body}");
+            assert!(body.contains(r#""field":"Content-Type""#), "{body}");
+        }
+        let req = Request::post("/a1-ei/v1/ei-jobs/j/telemetry")
+            .body(Body::from("{}"))
+            .unwrap();
+        assert_eq!(call(&st, req).await.0, StatusCode::UNSUPPORTED_MEDIA_TYPE);
+    }
+
+    #[tokio::test]
+    async fn the_uav_list_is_paged_with_its_total() {
+        let st = state(true);
+        let plans: Vec<_> = (0..5)
+            .map(|i| {
+                crate::wire::plan::parse_plans(
+                    format!(
+                        r#"{{"ue_id": "u{i}", "waypoints": [
+                        {{"x": 1, "y": 1, "z": 30, "time": "2026-12-13T21:00:00Z"}},
+                        {{"x": 9, "y": 1, "z": 30, "time": "2026-12-13T21:00:10Z"}}]}}"#
+                    )
+                    .as_bytes(),
+                    &st.shared.scenario,
+                    "j",
+                )
+                .unwrap()
+                .remove(0)
+            })
+            .collect();
+        st.shared.store_plans(plans).unwrap();
+        let req = Request::get("/v1/uavs?offset=1&limit=2")
+            .body(Body::empty())
+            .unwrap();
+        let resp = app(st.clone()).oneshot(req).await.unwrap();
+        assert_eq!(resp.headers()["x-total-count"], "5");
+        let bytes = axum::body::to_bytes(resp.into_body(), 1 << 20)
+            .await
+            .unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
+        let ids: Vec<&str> = v
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["ue_id"].as_str().unwrap())
+            .collect();
+        assert_eq!(ids, ["u1", "u2"]);
+        let (code, _, _) = call(&st, get("/v1/uavs?limit=0")).await;
+        assert_eq!(code, StatusCode::BAD_REQUEST);
+    }
+
+    #[tokio::test]
     async fn telemetry_for_an_unknown_uav_is_404_and_a_bad_one_400() {
         let st = state(true);
         let post = |body: &str| {
             Request::post("/a1-ei/v1/ei-jobs/j/telemetry")
+                .header("content-type", "application/json")
                 .body(Body::from(body.to_string()))
                 .unwrap()
         };

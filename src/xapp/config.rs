@@ -75,6 +75,24 @@ pub struct XappConfig {
     /// (`RESOURCE_EXHAUSTED`). An indication of 10,000 UEs with 5 cells each is ~1.7 MB; 4 MiB
     /// bounds the decoding memory per stream (it was 64 MiB: 1.4 GB peak per message).
     pub max_e2_message_bytes: usize,
+    /// Most E2 streams open at once; more are refused (`RESOURCE_EXHAUSTED`). 256: a Near-RT
+    /// RIC's E2 nodes behind one xApp (tens to a few hundred gNB-DU/CU).
+    pub max_e2_streams: usize,
+    /// gRPC (HTTP/2) keepalive ping interval on E2 connections, seconds; a peer that does not
+    /// answer within 10 s more is dropped, and the OS probes idle TCP connections as often. 30 s:
+    /// a node lost without FIN is noticed within a minute, not never.
+    pub e2_keepalive_s: u64,
+    /// Most UAV sessions held; a plan for a new UE beyond it answers 507, an unplanned UE's
+    /// reports are skipped (`session-limit`). 100,000: ten times the load benchmark's fleet.
+    pub max_sessions: usize,
+    /// A session with no report and no plan update for this long, whose plan (if any) has ended,
+    /// is removed, seconds. 3600: an hour after a flight, its UAV is gone.
+    pub session_idle_expiry_s: u64,
+    /// Longest wait for a request's headers on the HTTP side, ms; a connection that has not
+    /// sent them by then is closed. 10 s: a slow client, not a slowloris.
+    pub http_header_read_timeout_ms: u64,
+    /// Most HTTP connections open at once; more are closed on accept (counted). 1024.
+    pub max_http_connections: usize,
 }
 
 impl Default for XappConfig {
@@ -96,6 +114,12 @@ impl Default for XappConfig {
             max_plans_per_request: 1000,
             max_plan_memory_bytes: 768 << 20,
             max_e2_message_bytes: 4 << 20,
+            max_e2_streams: 256,
+            e2_keepalive_s: 30,
+            max_sessions: 100_000,
+            session_idle_expiry_s: 3600,
+            http_header_read_timeout_ms: 10_000,
+            max_http_connections: 1024,
         }
     }
 }
@@ -207,6 +231,27 @@ impl XappConfig {
         }
         if self.max_e2_message_bytes < 64 << 10 {
             p.push("max_e2_message_bytes: must be at least 64 KiB".into());
+        }
+        for (key, v) in [
+            ("max_e2_streams", self.max_e2_streams),
+            ("max_sessions", self.max_sessions),
+            ("max_http_connections", self.max_http_connections),
+        ] {
+            if v == 0 {
+                p.push(format!("{key}: must be > 0"));
+            }
+        }
+        for (key, v) in [
+            ("e2_keepalive_s", self.e2_keepalive_s),
+            ("session_idle_expiry_s", self.session_idle_expiry_s),
+            (
+                "http_header_read_timeout_ms",
+                self.http_header_read_timeout_ms,
+            ),
+        ] {
+            if v == 0 {
+                p.push(format!("{key}: must be > 0"));
+            }
         }
         p
     }

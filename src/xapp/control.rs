@@ -159,11 +159,24 @@ impl NodeWorker {
                     }
                 }
             } else {
-                shard
-                    .entry(r.ue_id.clone())
-                    .or_insert_with(|| sh.new_session(&r.ue_id, None))
+                if !shard.contains_key(&r.ue_id) {
+                    match sh.unplanned_session(&r.ue_id) {
+                        Some(new) => {
+                            shard.insert(r.ue_id.clone(), new);
+                        }
+                        None => {
+                            Metrics::reason(&m.invalid_ue_reports, "session-limit");
+                            continue;
+                        }
+                    }
+                }
+                match shard.get_mut(&r.ue_id) {
+                    Some(s) => s,
+                    None => continue,
+                }
             };
             s.stats.reports += 1;
+            s.last_seen = received;
             if self.row[serving] < sh.params.sinr_threshold_db {
                 n_outage += 1;
                 s.stats.outage_reports += 1;

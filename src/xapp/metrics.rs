@@ -71,6 +71,11 @@ pub struct Metrics {
     /// Flight-plan posts refused, by reason (`invalid`: 400, naming the field, including
     /// the duration and count limits; `memory`: 507, `max_plan_memory_bytes`).
     pub plans_refused: Family<ReasonLabel, Counter>,
+    /// Connections and streams refused at a limit, by reason (`max-http-connections`,
+    /// `max-e2-streams`).
+    pub connections_refused: Family<ReasonLabel, Counter>,
+    /// UAV sessions removed after `session_idle_expiry_s` idle with their plan over.
+    pub sessions_expired: Counter,
 }
 
 impl Metrics {
@@ -98,6 +103,8 @@ impl Metrics {
             flight_plans: Gauge::default(),
             plan_memory_bytes: Gauge::default(),
             plans_refused: Family::default(),
+            connections_refused: Family::default(),
+            sessions_expired: Counter::default(),
         };
         let mut r = Registry::with_prefix(names::PREFIX);
         r.register(
@@ -193,6 +200,16 @@ impl Metrics {
             "Flight-plan posts refused, by reason",
             m.plans_refused.clone(),
         );
+        r.register(
+            names::CONNECTIONS_REFUSED,
+            "Connections and streams refused at a limit, by reason",
+            m.connections_refused.clone(),
+        );
+        r.register(
+            names::SESSIONS_EXPIRED,
+            "UAV sessions removed after their idle expiry",
+            m.sessions_expired.clone(),
+        );
         (m, r)
     }
 
@@ -264,6 +281,7 @@ mod tests {
         Metrics::reason(&m.handover_decisions_suppressed, "pending");
         Metrics::reason(&m.protocol_errors, "setup-refused");
         Metrics::reason(&m.plans_refused, "memory");
+        Metrics::reason(&m.connections_refused, "max-e2-streams");
         m.decision_latency_seconds.observe(0.001);
         let t = render(&r);
         for (registered, exported, suffix) in names::EXPORTED {

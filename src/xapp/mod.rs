@@ -26,6 +26,7 @@ pub mod a1;
 pub mod config;
 pub mod control;
 pub mod error;
+pub mod http;
 pub mod metrics;
 pub mod server;
 pub mod sessions;
@@ -47,6 +48,25 @@ pub struct Listeners {
     pub e2: TcpListener,
     /// HTTP.
     pub http: TcpListener,
+}
+
+/// Removes idle sessions whose plan is over, every `min(60 s, session_idle_expiry_s / 2)`,
+/// until `shutdown`.
+async fn expire_sessions(shared: Arc<Shared>, shutdown: CancellationToken) {
+    let every = Duration::from_secs((shared.config.session_idle_expiry_s / 2).clamp(1, 60));
+    loop {
+        tokio::select! {
+            _ = shutdown.cancelled() => return,
+            _ = tokio::time::sleep(every) => {}
+        }
+        let now_ns = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos() as i128);
+        let n = shared.expire_idle(now_ns);
+        if n > 0 {
+            tracing::info!(expired = n, "idle UAV sessions removed");
+        }
+    }
 }
 
 /// Serves the xApp on `listeners` until `shutdown` is cancelled, then drains for at most
@@ -83,8 +103,14 @@ pub async fn run(
         .map_err(|e| XappError::Io(format!("reflection: {e}")))?;
     let e2 = pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
         .max_decoding_message_size(shared.config.max_e2_message_bytes);
+    let keepalive = Duration::from_secs(shared.config.e2_keepalive_s);
     let grpc = tonic::transport::Server::builder()
         .tcp_nodelay(true)
+        // A peer lost without FIN is found by HTTP/2 pings (and TCP keepalive probes) instead
+        // of staying "connected" for ever.
+        .http2_keepalive_interval(Some(keepalive))
+        .http2_keepalive_timeout(Some(Duration::from_secs(10)))
+        .tcp_keepalive(Some(keepalive))
         .add_service(health_service)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
@@ -97,8 +123,7 @@ pub async fn run(
         shared: shared.clone(),
         ready: ready.clone(),
     });
-    let http =
-        axum::serve(listeners.http, app).with_graceful_shutdown(shutdown.clone().cancelled_owned());
+    let http = http::serve(listeners.http, app, shared.clone(), shutdown.clone());
     tracing::info!(
         e2 = %e2_addr,
         http = %http_addr,
@@ -107,8 +132,9 @@ pub async fn run(
         "uav-handover xApp serving"
     );
     ready.store(true, Ordering::Release);
+    tokio::spawn(expire_sessions(shared.clone(), shutdown.clone()));
     let mut grpc = tokio::spawn(grpc);
-    let mut http = tokio::spawn(async move { http.await });
+    let mut http = tokio::spawn(http);
     type Done = Result<Result<(), String>, tokio::task::JoinError>;
     let (mut grpc_done, mut http_done): (Option<Done>, Option<Done>) = (None, None);
     // Either server ending first ends the xApp (readiness must not lie); so does the token.

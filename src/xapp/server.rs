@@ -23,12 +23,15 @@ pub struct E2Service {
     shared: Arc<Shared>,
     cancel: CancellationToken,
     next_connection: Arc<AtomicU64>,
+    /// One permit per open stream (`max_e2_streams`).
+    streams: Arc<tokio::sync::Semaphore>,
 }
 
 impl E2Service {
     /// A service over `shared`, whose streams end when `cancel` fires.
     pub fn new(shared: Arc<Shared>, cancel: CancellationToken) -> Self {
         E2Service {
+            streams: Arc::new(tokio::sync::Semaphore::new(shared.config.max_e2_streams)),
             shared,
             cancel,
             next_connection: Arc::new(AtomicU64::new(1)),
@@ -47,12 +50,20 @@ impl pb::e2_server::E2 for E2Service {
         request: Request<Streaming<pb::E2NodeMessage>>,
     ) -> Result<Response<Self::SessionStream>, Status> {
         let peer = request.remote_addr();
+        let Ok(permit) = self.streams.clone().try_acquire_owned() else {
+            Metrics::reason(&self.shared.metrics.connections_refused, "max-e2-streams");
+            return Err(Status::resource_exhausted(format!(
+                "{} E2 streams are open (max_e2_streams)",
+                self.shared.config.max_e2_streams
+            )));
+        };
         let inbound = request.into_inner();
         let (tx, rx) = mpsc::channel(256);
         let connection = self.next_connection.fetch_add(1, Ordering::Relaxed);
         let shared = self.shared.clone();
         let cancel = self.cancel.clone();
         tokio::spawn(async move {
+            let _permit = permit;
             tracing::debug!(connection, ?peer, "E2 stream opened");
             let mut node = NodeStream {
                 shared,

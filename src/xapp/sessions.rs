@@ -68,6 +68,8 @@ pub struct UavSession {
     pub telemetry: Option<Telemetry>,
     /// Memory the held plan takes, bytes (counted against `max_plan_memory_bytes`).
     pub plan_bytes: u64,
+    /// Last report or plan update (idle expiry, `session_idle_expiry_s`).
+    pub last_seen: Instant,
 }
 
 /// Where a report puts the UAV on its plan: the plan step, the position then and next.
@@ -102,6 +104,7 @@ impl UavSession {
             stats: SessionStats::default(),
             telemetry: None,
             plan_bytes: 0,
+            last_seen: Instant::now(),
         }
     }
 }

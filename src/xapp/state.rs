@@ -3,7 +3,7 @@
 //! session store (flight plans in, views out), the node registry, the metrics.
 
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 
 use crate::e2::{self, Cgi};
@@ -34,6 +34,18 @@ pub enum StoreError {
         held: u64,
         /// The limit.
         cap: u64,
+    },
+    /// They would take the sessions past the session limit.
+    #[error(
+        "{new} new UAVs and {held} of {cap} sessions are held (max_sessions): delete finished          jobs or UAVs, or raise the limit"
+    )]
+    Sessions {
+        /// Sessions held before.
+        held: usize,
+        /// New UEs in the post.
+        new: usize,
+        /// The limit.
+        cap: usize,
     },
 }
 
@@ -79,6 +91,9 @@ pub struct Shared {
     plan_sample_bytes: u64,
     /// Memory the held plans take, bytes (bounded by `max_plan_memory_bytes`).
     plan_bytes: AtomicU64,
+    /// Sessions held (bounded by `max_sessions`), counted as they come and go: no recount of
+    /// every shard per post.
+    sessions_held: AtomicUsize,
     /// Control requests sent so far (hashed into their instance ids).
     instances: AtomicU64,
     /// A per-process random key (std's `RandomState`, seeded from the OS) that makes instance
@@ -195,6 +210,7 @@ impl Shared {
             registry,
             plan_sample_bytes,
             plan_bytes: AtomicU64::new(0),
+            sessions_held: AtomicUsize::new(0),
             instances: AtomicU64::new(0),
             instance_key: std::collections::hash_map::RandomState::new(),
             scenario,
@@ -260,19 +276,28 @@ impl Shared {
 
     /// Stores flight plans (A1-EI job results); a new plan for a known UE replaces its plan and
     /// resets its policy, keeping its serving cell and counters. All or nothing: when the plans
-    /// would take the held plans past `max_plan_memory_bytes`, none is stored.
+    /// would take the held plans past `max_plan_memory_bytes`, or the sessions past
+    /// `max_sessions`, none is stored.
     pub fn store_plans(&self, plans: Vec<PlanRecord>) -> Result<(), StoreError> {
         let need: u64 = plans.iter().map(|p| self.plan_memory_bytes(p)).sum();
-        // What the plans they replace free (a UE's new plan replaces its old one).
-        let freed: u64 = plans
-            .iter()
-            .map(|p| {
-                self.sessions
-                    .shard(&p.ue_id)
-                    .get(&p.ue_id)
-                    .map_or(0, |s| s.plan_bytes)
-            })
-            .sum();
+        // What the plans they replace free (a UE's new plan replaces its old one), and how many
+        // UEs are new.
+        let (mut freed, mut new_ues) = (0u64, 0usize);
+        for p in &plans {
+            match self.sessions.shard(&p.ue_id).get(&p.ue_id) {
+                Some(s) => freed += s.plan_bytes,
+                None => new_ues += 1,
+            }
+        }
+        let held_sessions = self.sessions_held.load(Ordering::Acquire);
+        if held_sessions + new_ues > self.config.max_sessions {
+            Metrics::reason(&self.metrics.plans_refused, "sessions");
+            return Err(StoreError::Sessions {
+                held: held_sessions,
+                new: new_ues,
+                cap: self.config.max_sessions,
+            });
+        }
         let cap = self.config.max_plan_memory_bytes;
         let held = self.plan_bytes.fetch_add(need, Ordering::AcqRel);
         if held.saturating_add(need).saturating_sub(freed) > cap {
@@ -286,61 +311,105 @@ impl Shared {
             let mut s = self.new_session(&ue, Some(Arc::new(p)));
             s.plan_bytes = bytes;
             let mut sessions = self.sessions.shard(&ue);
-            if let Some(old) = sessions.remove(&ue) {
-                self.plan_bytes.fetch_sub(old.plan_bytes, Ordering::AcqRel);
-                s.serving = old.serving;
-                s.stats = old.stats;
-                s.pending = old.pending;
-                s.awaiting_ack = old.awaiting_ack;
-                s.telemetry = old.telemetry;
+            match sessions.remove(&ue) {
+                Some(old) => {
+                    self.plan_bytes.fetch_sub(old.plan_bytes, Ordering::AcqRel);
+                    if old.plan.is_none() {
+                        self.metrics.flight_plans.inc();
+                    }
+                    s.serving = old.serving;
+                    s.stats = old.stats;
+                    s.pending = old.pending;
+                    s.awaiting_ack = old.awaiting_ack;
+                    s.telemetry = old.telemetry;
+                }
+                None => {
+                    self.sessions_held.fetch_add(1, Ordering::AcqRel);
+                    self.metrics.flight_plans.inc();
+                }
             }
             sessions.insert(ue, s);
         }
-        self.recount();
+        self.metrics
+            .plan_memory_bytes
+            .set(self.held_plan_bytes() as i64);
         Ok(())
+    }
+
+    /// A session for a UE reporting without a plan (`unplanned_ues = "a3"`), if the session
+    /// limit leaves room; the caller inserts it.
+    pub(crate) fn unplanned_session(&self, ue_id: &str) -> Option<UavSession> {
+        let held = self.sessions_held.fetch_add(1, Ordering::AcqRel);
+        if held >= self.config.max_sessions {
+            self.sessions_held.fetch_sub(1, Ordering::AcqRel);
+            return None;
+        }
+        Some(self.new_session(ue_id, None))
+    }
+
+    /// Accounts for a session leaving the store.
+    fn forget(&self, s: &UavSession) {
+        self.sessions_held.fetch_sub(1, Ordering::AcqRel);
+        self.plan_bytes.fetch_sub(s.plan_bytes, Ordering::AcqRel);
+        if s.plan.is_some() {
+            self.metrics.flight_plans.dec();
+        }
+        if s.serving.is_some() {
+            self.metrics.active_uavs.dec();
+        }
+        self.metrics
+            .plan_memory_bytes
+            .set(self.held_plan_bytes() as i64);
     }
 
     /// Removes UE `ue_id`'s session; false if there was none.
     pub fn remove_uav(&self, ue_id: &str) -> bool {
         let removed = self.sessions.shard(ue_id).remove(ue_id);
         if let Some(s) = &removed {
-            self.plan_bytes.fetch_sub(s.plan_bytes, Ordering::AcqRel);
-            self.recount();
+            self.forget(s);
         }
         removed.is_some()
     }
 
     /// Removes every session whose plan came with EI job `job`; how many.
     pub fn remove_job(&self, job: &str) -> usize {
+        self.remove_where(|s| s.plan.as_ref().is_some_and(|p| p.job == job))
+    }
+
+    /// Removes the sessions idle for `session_idle_expiry_s` (no report, no plan update) whose
+    /// plan, if any, ended before `now_unix_ns`; how many.
+    pub fn expire_idle(&self, now_unix_ns: i128) -> usize {
+        let idle = std::time::Duration::from_secs(self.config.session_idle_expiry_s);
+        let n = self.remove_where(|s| {
+            let plan_over = s
+                .plan
+                .as_ref()
+                .is_none_or(|p| p.t0_unix_ns + (p.plan.duration_s() * 1e9) as i128 <= now_unix_ns);
+            plan_over && s.last_seen.elapsed() >= idle
+        });
+        self.metrics.sessions_expired.inc_by(n as u64);
+        n
+    }
+
+    /// Removes every session `hit` selects; how many.
+    fn remove_where(&self, hit: impl Fn(&UavSession) -> bool) -> usize {
         let mut n = 0;
         for mut shard in self.sessions.each() {
             shard.retain(|_, s| {
-                let hit = s.plan.as_ref().is_some_and(|p| p.job == job);
-                if hit {
-                    self.plan_bytes.fetch_sub(s.plan_bytes, Ordering::AcqRel);
+                let h = hit(s);
+                if h {
+                    self.forget(s);
                     n += 1;
                 }
-                !hit
+                !h
             });
-        }
-        if n > 0 {
-            self.recount();
         }
         n
     }
 
-    /// Sets the plan, UAV and plan-memory gauges from the store.
-    fn recount(&self) {
-        let (mut planned, mut active) = (0, 0);
-        for shard in self.sessions.each() {
-            planned += shard.values().filter(|s| s.plan.is_some()).count();
-            active += shard.values().filter(|s| s.serving.is_some()).count();
-        }
-        self.metrics.flight_plans.set(planned as i64);
-        self.metrics.active_uavs.set(active as i64);
-        self.metrics
-            .plan_memory_bytes
-            .set(self.held_plan_bytes() as i64);
+    /// UAV sessions held.
+    pub fn session_count(&self) -> usize {
+        self.sessions_held.load(Ordering::Acquire)
     }
 
     /// Records telemetry for a UAV with a session; false if the UE is unknown.
