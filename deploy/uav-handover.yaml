@@ -23,7 +23,11 @@ data:
         "max_plan_duration_s": 7200.0,
         "max_plans_per_request": 1000,
         "max_plan_memory_bytes": 805306368,
-        "max_e2_message_bytes": 4194304
+        "max_e2_message_bytes": 4194304,
+        "tls_cert_file": "/opt/ric/tls/tls.crt",
+        "tls_key_file": "/opt/ric/tls/tls.key",
+        "e2_client_ca_file": "/opt/ric/tls/ca.crt",
+        "api_token_file": "/opt/ric/api/token"
       }
     }
 ---
@@ -46,6 +50,7 @@ spec:
         prometheus.io/scrape: "true"
         prometheus.io/path: /ric/v1/metrics
         prometheus.io/port: "8080"
+        prometheus.io/scheme: https
     spec:
       # Pod Security "restricted": non-root, no privilege escalation, no capabilities, the
       # runtime's seccomp profile, a read-only root filesystem (the xApp writes nothing), no
@@ -74,11 +79,11 @@ spec:
             - {name: e2-grpc, containerPort: 36421, protocol: TCP}
             - {name: http, containerPort: 8080, protocol: TCP}
           livenessProbe:
-            httpGet: {path: /ric/v1/health/alive, port: 8080}
+            httpGet: {path: /ric/v1/health/alive, port: 8080, scheme: HTTPS}
             initialDelaySeconds: 5
             periodSeconds: 15
           readinessProbe:
-            httpGet: {path: /ric/v1/health/ready, port: 8080}
+            httpGet: {path: /ric/v1/health/ready, port: 8080, scheme: HTTPS}
             initialDelaySeconds: 5
             periodSeconds: 15
           resources:
@@ -87,9 +92,21 @@ spec:
             limits: {cpu: "2", memory: 1Gi}
           volumeMounts:
             - {name: config, mountPath: /opt/ric/config, readOnly: true}
+            - {name: tls, mountPath: /opt/ric/tls, readOnly: true}
+            - {name: api-token, mountPath: /opt/ric/api, readOnly: true}
       volumes:
         - name: config
           configMap: {name: configmap-ricxapp-uav-handover-appconfig}
+        # TLS on E2 and HTTP, mTLS for E2 peers (ca.crt: the CA that signs the E2 nodes' or
+        # E2 termination's client certificates), e.g. from cert-manager:
+        #   kubectl -n ricxapp create secret generic uav-handover-tls \
+        #     --from-file=tls.crt --from-file=tls.key --from-file=ca.crt
+        - name: tls
+          secret: {secretName: uav-handover-tls, defaultMode: 0440}
+        # The bearer token UTM / the Non-RT RIC present on A1-EI writes:
+        #   kubectl -n ricxapp create secret generic uav-handover-api-token --from-file=token
+        - name: api-token
+          secret: {secretName: uav-handover-api-token, defaultMode: 0440}
 ---
 apiVersion: v1
 kind: Service

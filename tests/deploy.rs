@@ -91,3 +91,28 @@ fn the_controls_schema_names_every_configuration_key() {
         );
     }
 }
+
+#[test]
+fn the_dashboard_and_alert_rules_use_only_metrics_the_xapp_exports() {
+    let exported: Vec<&str> = uav_handover::wire::metric_names::EXPORTED
+        .iter()
+        .map(|(_, e, _)| *e)
+        .collect();
+    for file in [
+        "deploy/grafana-dashboard.json",
+        "deploy/uav-handover-alerts.yaml",
+    ] {
+        let text = std::fs::read_to_string(file).unwrap();
+        let mut used = 0;
+        for (i, _) in text.match_indices("uav_handover_") {
+            let name: String = text[i..]
+                .chars()
+                .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+                .collect();
+            let base = name.strip_suffix("_bucket").unwrap_or(&name);
+            assert!(exported.contains(&base), "{file}: `{name}` is not exported");
+            used += 1;
+        }
+        assert!(used > 5, "{file} names only {used} metrics");
+    }
+}

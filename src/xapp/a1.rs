@@ -41,6 +41,8 @@ pub struct AppState {
     pub shared: Arc<Shared>,
     /// Set once the E2 endpoint is serving.
     pub ready: Arc<AtomicBool>,
+    /// The bearer token writes need (`api_token_file`), if any.
+    pub api_token: Option<Arc<str>>,
 }
 
 /// Errors, each with its status code and a stable JSON body `{"error", "field"}`.
@@ -61,6 +63,9 @@ pub enum ApiError {
     /// The plans would exceed the memory the xApp holds plans in.
     #[error(transparent)]
     Capacity(#[from] StoreError),
+    /// A write without the bearer token `api_token_file` holds.
+    #[error("this write needs `Authorization: Bearer <token>` (api_token_file)")]
+    Unauthorized,
     /// The request body is not declared JSON.
     #[error("Content-Type must be application/json, got `{}`", .0.escape_debug())]
     NotJson(String),
@@ -78,6 +83,7 @@ impl IntoResponse for ApiError {
             ApiError::TooLarge(_) => (StatusCode::PAYLOAD_TOO_LARGE, Some("$".to_string())),
             ApiError::Capacity(_) => (StatusCode::INSUFFICIENT_STORAGE, None),
             ApiError::UnknownJob(_) => (StatusCode::NOT_FOUND, Some("ei_job_id".to_string())),
+            ApiError::Unauthorized => (StatusCode::UNAUTHORIZED, Some("Authorization".to_string())),
             ApiError::NotJson(_) => (
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
                 Some("Content-Type".to_string()),
@@ -114,7 +120,41 @@ pub fn app(state: AppState) -> Router {
         .route("/metrics", get(metrics))
         .route("/ric/v1/metrics", get(metrics))
         .layer(DefaultBodyLimit::max(limit))
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            authorise,
+        ))
         .with_state(state)
+}
+
+/// Writes (POST, DELETE) need the bearer token when one is configured; reads, health and
+/// metrics stay open to probes and scrapers.
+async fn authorise(
+    State(st): State<AppState>,
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let write = matches!(
+        *req.method(),
+        axum::http::Method::POST | axum::http::Method::DELETE
+    );
+    if let (true, Some(token)) = (write, &st.api_token) {
+        let presented = req
+            .headers()
+            .get(header::AUTHORIZATION)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.strip_prefix("Bearer "))
+            .unwrap_or("");
+        if !crate::xapp::security::token_matches(presented.as_bytes(), token.as_bytes()) {
+            let mut r = ApiError::Unauthorized.into_response();
+            r.headers_mut().insert(
+                header::WWW_AUTHENTICATE,
+                axum::http::HeaderValue::from_static("Bearer"),
+            );
+            return r;
+        }
+    }
+    next.run(req).await
 }
 
 /// A path segment, or the 400 naming it.
@@ -362,6 +402,7 @@ mod tests {
             shared: Shared::new(config, crate::scenario::Scenario::default_scenario(), None)
                 .unwrap(),
             ready: Arc::new(AtomicBool::new(ready)),
+            api_token: None,
         }
     }
 

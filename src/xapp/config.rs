@@ -93,6 +93,17 @@ pub struct XappConfig {
     pub http_header_read_timeout_ms: u64,
     /// Most HTTP connections open at once; more are closed on accept (counted). 1024.
     pub max_http_connections: usize,
+    /// The xApp's TLS certificate chain (PEM) for E2 and HTTP; with `tls_key_file`. Unset:
+    /// plaintext, for a loopback demo; `deploy/` mounts one from a Secret.
+    pub tls_cert_file: Option<PathBuf>,
+    /// The private key (PEM) of `tls_cert_file`.
+    pub tls_key_file: Option<PathBuf>,
+    /// CA certificate (PEM) E2 peers' client certificates must chain to (mutual TLS). Unset:
+    /// E2 peers are not authenticated (needs `tls_cert_file`).
+    pub e2_client_ca_file: Option<PathBuf>,
+    /// File holding the bearer token A1/REST writes (POST, DELETE) must present. Unset: writes
+    /// are open (loopback demo).
+    pub api_token_file: Option<PathBuf>,
 }
 
 impl Default for XappConfig {
@@ -120,6 +131,10 @@ impl Default for XappConfig {
             session_idle_expiry_s: 3600,
             http_header_read_timeout_ms: 10_000,
             max_http_connections: 1024,
+            tls_cert_file: None,
+            tls_key_file: None,
+            e2_client_ca_file: None,
+            api_token_file: None,
         }
     }
 }
@@ -240,6 +255,12 @@ impl XappConfig {
             if v == 0 {
                 p.push(format!("{key}: must be > 0"));
             }
+        }
+        if self.tls_cert_file.is_some() != self.tls_key_file.is_some() {
+            p.push("tls_cert_file, tls_key_file: give both or neither".into());
+        }
+        if self.e2_client_ca_file.is_some() && self.tls_cert_file.is_none() {
+            p.push("e2_client_ca_file: mutual TLS needs tls_cert_file and tls_key_file".into());
         }
         for (key, v) in [
             ("e2_keepalive_s", self.e2_keepalive_s),

@@ -22,6 +22,9 @@ pub enum XappError {
         /// The preset.
         preset: String,
     },
+    /// The TLS material or the API token could not be loaded.
+    #[error(transparent)]
+    Security(#[from] crate::xapp::security::SecurityError),
     /// A listener or server failed.
     #[error("{0}")]
     Io(String),

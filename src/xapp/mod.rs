@@ -28,6 +28,7 @@ pub mod control;
 pub mod error;
 pub mod http;
 pub mod metrics;
+pub mod security;
 pub mod server;
 pub mod sessions;
 pub mod state;
@@ -103,8 +104,15 @@ pub async fn run(
         .map_err(|e| XappError::Io(format!("reflection: {e}")))?;
     let e2 = pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
         .max_decoding_message_size(shared.config.max_e2_message_bytes);
+    let security = security::Security::load(&shared.config)?;
     let keepalive = Duration::from_secs(shared.config.e2_keepalive_s);
-    let grpc = tonic::transport::Server::builder()
+    let mut builder = tonic::transport::Server::builder();
+    if let Some(tls) = security.e2_tls.clone() {
+        builder = builder
+            .tls_config(tls)
+            .map_err(|e| XappError::Io(format!("tls_cert_file: {e}")))?;
+    }
+    let grpc = builder
         .tcp_nodelay(true)
         // A peer lost without FIN is found by HTTP/2 pings (and TCP keepalive probes) instead
         // of staying "connected" for ever.
@@ -122,12 +130,22 @@ pub async fn run(
     let app = a1::app(a1::AppState {
         shared: shared.clone(),
         ready: ready.clone(),
+        api_token: security.api_token.clone(),
     });
-    let http = http::serve(listeners.http, app, shared.clone(), shutdown.clone());
+    let http = http::serve(
+        listeners.http,
+        app,
+        shared.clone(),
+        security.http_tls.clone(),
+        shutdown.clone(),
+    );
     tracing::info!(
         e2 = %e2_addr,
         http = %http_addr,
         policy = shared.policy.as_str(),
+        tls = security.http_tls.is_some(),
+        e2_mtls = shared.config.e2_client_ca_file.is_some(),
+        api_token = security.api_token.is_some(),
         model = shared.model().map(|m| m.label()).unwrap_or("-"),
         "uav-handover xApp serving"
     );

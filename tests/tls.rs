@@ -1,0 +1,317 @@
+//! Authenticated peers: TLS on both endpoints, mutual TLS for E2, a bearer token for writes.
+//! Certificates are made per test run with rcgen (a CA, the xApp's server certificate, an E2
+//! node's client certificate, and a stranger's from another CA).
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use rcgen::{BasicConstraints, CertificateParams, CertifiedIssuer, IsCa, KeyPair};
+use tokio_rustls::rustls;
+use tokio_stream::wrappers::ReceiverStream;
+use tokio_util::sync::CancellationToken;
+use uav_handover::e2::{self, pb};
+use uav_handover::scenario::Scenario;
+use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
+
+/// A CA, and PEM files of leaf certificates it signs.
+struct Pki {
+    dir: tempfile::TempDir,
+    ca: CertifiedIssuer<'static, KeyPair>,
+}
+
+impl Pki {
+    fn new() -> Self {
+        let mut p = CertificateParams::new(Vec::<String>::new()).unwrap();
+        p.is_ca = IsCa::Ca(BasicConstraints::Unconstrained);
+        Pki {
+            dir: tempfile::tempdir().unwrap(),
+            ca: CertifiedIssuer::self_signed(p, KeyPair::generate().unwrap()).unwrap(),
+        }
+    }
+
+    fn write(&self, name: &str, text: &str) -> PathBuf {
+        let p = self.dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    /// The CA certificate's file.
+    fn ca_file(&self) -> PathBuf {
+        self.write("ca.pem", &self.ca.pem())
+    }
+
+    /// A leaf for `name` (DNS name), its certificate and key files.
+    fn leaf(&self, name: &str) -> (PathBuf, PathBuf, String, String) {
+        let key = KeyPair::generate().unwrap();
+        let cert = CertificateParams::new(vec![name.to_string()])
+            .unwrap()
+            .signed_by(&key, &self.ca)
+            .unwrap();
+        let (c, k) = (cert.pem(), key.serialize_pem());
+        (
+            self.write(&format!("{name}.crt"), &c),
+            self.write(&format!("{name}.key"), &k),
+            c,
+            k,
+        )
+    }
+}
+
+struct Running {
+    e2: String,
+    http: String,
+    cancel: CancellationToken,
+    task: tokio::task::JoinHandle<Result<(), xapp::XappError>>,
+}
+
+async fn start(config: XappConfig) -> Running {
+    let shared = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let (e2a, httpa) = (
+        e2.local_addr().unwrap().to_string(),
+        http.local_addr().unwrap().to_string(),
+    );
+    let cancel = CancellationToken::new();
+    let task = tokio::spawn(xapp::run(shared, Listeners { e2, http }, cancel.clone()));
+    // Let the servers come up.
+    tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    Running {
+        e2: e2a,
+        http: httpa,
+        cancel,
+        task,
+    }
+}
+
+impl Running {
+    async fn stop(self) {
+        self.cancel.cancel();
+        self.task.await.unwrap().unwrap();
+    }
+}
+
+/// Opens an E2 stream over TLS (trusting `ca_pem`, presenting `identity` if any) and sends an
+/// E2 SETUP; the first answer, or the error.
+async fn setup_over_tls(
+    addr: &str,
+    ca_pem: &str,
+    identity: Option<(&str, &str)>,
+) -> Result<pb::RicMessage, String> {
+    let mut tls = tonic::transport::ClientTlsConfig::new()
+        .ca_certificate(tonic::transport::Certificate::from_pem(ca_pem))
+        .domain_name("localhost");
+    if let Some((c, k)) = identity {
+        tls = tls.identity(tonic::transport::Identity::from_pem(c, k));
+    }
+    let channel = tonic::transport::Endpoint::from_shared(format!("https://{addr}"))
+        .map_err(|e| e.to_string())?
+        .tls_config(tls)
+        .map_err(|e| e.to_string())?
+        .connect()
+        .await
+        .map_err(|e| format!("connect: {e:?}"))?;
+    let mut client = pb::e2_client::E2Client::new(channel);
+    let (tx, rx) = tokio::sync::mpsc::channel(4);
+    tx.send(pb::E2NodeMessage {
+        msg: Some(pb::e2_node_message::Msg::SetupRequest(pb::E2SetupRequest {
+            transaction_id: 1,
+            global_e2_node_id: Some(pb::GlobalE2NodeId {
+                plmn_id: e2::TEST_PLMN.to_vec(),
+                gnb_id: 1,
+            }),
+            ran_functions: [
+                (e2::KPM_FUNCTION_ID, e2::KPM_OID),
+                (e2::RC_FUNCTION_ID, e2::RC_OID),
+            ]
+            .into_iter()
+            .map(|(id, oid)| pb::RanFunction {
+                ran_function_id: id,
+                oid: oid.into(),
+                revision: 1,
+            })
+            .collect(),
+            cells: vec![e2::cell_cgi(0).to_pb()],
+            neighbour_cells: vec![],
+            pace_indications: false,
+        })),
+    })
+    .await
+    .map_err(|e| e.to_string())?;
+    let mut inbound = client
+        .session(ReceiverStream::new(rx))
+        .await
+        .map_err(|e| format!("session: {e:?}"))?
+        .into_inner();
+    inbound
+        .message()
+        .await
+        .map_err(|e| format!("message: {e:?}"))?
+        .ok_or_else(|| "closed".to_string())
+}
+
+fn tls_config(pki: &Pki, mtls: bool) -> (XappConfig, String) {
+    let (cert, key, _, _) = pki.leaf("localhost");
+    let config = XappConfig {
+        policy: "a3".into(),
+        tls_cert_file: Some(cert),
+        tls_key_file: Some(key),
+        e2_client_ca_file: mtls.then(|| pki.ca_file()),
+        ..XappConfig::default()
+    };
+    (config, pki.ca.pem())
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_e2_peer_with_a_client_certificate_from_the_ca_sets_up() {
+    let pki = Pki::new();
+    let (config, ca) = tls_config(&pki, true);
+    let x = start(config).await;
+    let (_, _, c, k) = pki.leaf("gnb-1.ran");
+    let first = setup_over_tls(&x.e2, &ca, Some((&c, &k))).await.unwrap();
+    assert!(
+        matches!(first.msg, Some(pb::ric_message::Msg::SetupResponse(_))),
+        "{first:?}"
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_e2_peer_without_a_client_certificate_is_refused() {
+    let pki = Pki::new();
+    let (config, ca) = tls_config(&pki, true);
+    let x = start(config).await;
+    let r = setup_over_tls(&x.e2, &ca, None).await;
+    assert!(r.is_err(), "{r:?}");
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_e2_peer_with_another_cas_certificate_is_refused() {
+    let pki = Pki::new();
+    let (config, ca) = tls_config(&pki, true);
+    let x = start(config).await;
+    let stranger = Pki::new();
+    let (_, _, c, k) = stranger.leaf("gnb-1.ran");
+    let r = setup_over_tls(&x.e2, &ca, Some((&c, &k))).await;
+    assert!(r.is_err(), "{r:?}");
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn plaintext_e2_is_refused_when_tls_is_on() {
+    let pki = Pki::new();
+    let (config, _) = tls_config(&pki, false);
+    let x = start(config).await;
+    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
+    let plain =
+        uav_handover::emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1], false, ev_tx).await;
+    assert!(plain.is_err(), "{plain:?}");
+    x.stop().await;
+}
+
+/// One HTTP/1.1 request over TLS trusting `ca`; the status line.
+async fn https_get(addr: &str, ca: &Path, path: &str) -> std::io::Result<String> {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let mut roots = rustls::RootCertStore::empty();
+    let pem = std::fs::read(ca)?;
+    use rustls::pki_types::pem::PemObject;
+    for c in rustls::pki_types::CertificateDer::pem_slice_iter(&pem) {
+        roots.add(c.unwrap()).unwrap();
+    }
+    #[allow(deprecated)]
+    let provider = Arc::new(rustls::crypto::ring::default_provider());
+    let config = rustls::ClientConfig::builder_with_provider(provider)
+        .with_safe_default_protocol_versions()
+        .unwrap()
+        .with_root_certificates(roots)
+        .with_no_client_auth();
+    let connector = tokio_rustls::TlsConnector::from(Arc::new(config));
+    let tcp = tokio::net::TcpStream::connect(addr).await?;
+    let name = rustls::pki_types::ServerName::try_from("localhost").unwrap();
+    let mut tls = connector.connect(name, tcp).await?;
+    tls.write_all(
+        format!("GET {path} HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n").as_bytes(),
+    )
+    .await?;
+    let mut out = String::new();
+    tls.read_to_string(&mut out).await?;
+    Ok(out.lines().next().unwrap_or("").to_string())
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn http_is_served_over_tls_and_plain_http_gets_no_answer() {
+    let pki = Pki::new();
+    let (config, _) = tls_config(&pki, false);
+    let x = start(config).await;
+    let status = https_get(&x.http, &pki.ca_file(), "/ric/v1/health/alive")
+        .await
+        .unwrap();
+    assert!(status.contains("200"), "{status}");
+    // Plain HTTP: the TLS acceptor does not answer it with an HTTP response.
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let mut tcp = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+    tcp.write_all(b"GET /ric/v1/health/alive HTTP/1.1\r\nHost: x\r\n\r\n")
+        .await
+        .unwrap();
+    let mut buf = Vec::new();
+    let _ = tokio::time::timeout(
+        std::time::Duration::from_secs(15),
+        tcp.read_to_end(&mut buf),
+    )
+    .await;
+    assert!(!String::from_utf8_lossy(&buf).contains("200 OK"));
+    x.stop().await;
+}
+
+async fn write(http: &str, token: Option<&str>) -> u16 {
+    use http_body_util::Full;
+    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
+        .build_http::<Full<hyper::body::Bytes>>();
+    let mut req = hyper::Request::post(format!("http://{http}/a1-ei/v1/ei-jobs/j/results"))
+        .header("content-type", "application/json");
+    if let Some(t) = token {
+        req = req.header("authorization", format!("Bearer {t}"));
+    }
+    let body = r#"{"ue_id": "u1", "waypoints": [
+        {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
+        {"x": 200, "y": 100, "z": 40, "time": "2026-12-13T21:00:10Z"}]}"#;
+    let resp = client
+        .request(
+            req.body(Full::new(body.as_bytes().to_vec().into()))
+                .unwrap(),
+        )
+        .await
+        .unwrap();
+    resp.status().as_u16()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_write_without_the_token_is_refused_and_reads_stay_open() {
+    let dir = tempfile::tempdir().unwrap();
+    let token = "s3cret-token-0123456789";
+    let f = dir.path().join("token");
+    std::fs::write(&f, format!("{token}\n")).unwrap();
+    let x = start(XappConfig {
+        policy: "a3".into(),
+        api_token_file: Some(f),
+        ..XappConfig::default()
+    })
+    .await;
+    assert_eq!(write(&x.http, None).await, 401);
+    assert_eq!(write(&x.http, Some("s3cret-token-0123456780")).await, 401);
+    assert_eq!(write(&x.http, Some(token)).await, 204);
+    use http_body_util::Full;
+    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
+        .build_http::<Full<hyper::body::Bytes>>();
+    let r = client
+        .get(
+            format!("http://{}/ric/v1/health/ready", x.http)
+                .parse()
+                .unwrap(),
+        )
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200, "probes need no token");
+    x.stop().await;
+}
