@@ -182,6 +182,23 @@ impl XappConfig {
         Ok(c)
     }
 
+    /// One TOML text alone (no environment, no descriptor), with every problem: what the
+    /// fuzz targets and property tests drive.
+    pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
+        let c: XappConfig = config::Config::builder()
+            .add_source(config::File::from_str(text, config::FileFormat::Toml))
+            .build()
+            .map_err(src_err)?
+            .try_deserialize()
+            .map_err(src_err)?;
+        let problems = c.validate();
+        if problems.is_empty() {
+            Ok(c)
+        } else {
+            Err(ConfigError::Invalid(problems))
+        }
+    }
+
     /// The O-RAN SC descriptor configuration to read `controls` from: the file `CONFIG_FILE`
     /// names, else `config-file.json` in the directory `XAPP_DESCRIPTOR_PATH` names (where the
     /// O-RAN SC onboarder's chart mounts it), else none. Pass the two variables' values.

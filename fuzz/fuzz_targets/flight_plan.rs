@@ -1,0 +1,9 @@
+//! An A1-EI job result body, as the xApp parses and validates it.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use uav_handover::scenario::Scenario;
+
+fuzz_target!(|data: &[u8]| {
+    let _ = uav_handover::wire::plan::parse_plans(data, &Scenario::default_scenario(), "fuzz");
+});

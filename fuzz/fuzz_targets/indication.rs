@@ -1,0 +1,47 @@
+//! Bytes from an E2 peer, decoded as the E2 server decodes them and fed to the control loop.
+#![no_main]
+
+use std::sync::{Arc, OnceLock};
+
+use libfuzzer_sys::fuzz_target;
+use prost::Message;
+use uav_handover::e2::pb;
+use uav_handover::scenario::Scenario;
+use uav_handover::wire::plan::parse_plans;
+use uav_handover::xapp::control::NodeWorker;
+use uav_handover::xapp::{Shared, XappConfig};
+
+fn shared() -> Arc<Shared> {
+    static SHARED: OnceLock<Arc<Shared>> = OnceLock::new();
+    SHARED
+        .get_or_init(|| {
+            let config = XappConfig {
+                policy: "greedy".into(),
+                ..XappConfig::default()
+            };
+            let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+            let plan = br#"{"ue_id": "u1", "waypoints": [
+                {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
+                {"x": 900, "y": 100, "z": 40, "time": "2026-12-13T21:01:20Z"}]}"#;
+            sh.store_plans(parse_plans(plan, &sh.scenario, "j").unwrap())
+                .unwrap();
+            sh
+        })
+        .clone()
+}
+
+fuzz_target!(|data: &[u8]| {
+    use pb::e2_node_message::Msg;
+    let Ok(m) = pb::E2NodeMessage::decode(data) else {
+        return;
+    };
+    let mut w = NodeWorker::new(shared(), 1, &[0], &[1, 2, 3, 4]).unwrap();
+    match m.msg {
+        Some(Msg::Indication(i)) => {
+            w.on_indication(&i);
+        }
+        Some(Msg::ControlAcknowledge(a)) => w.on_control_ack(&a),
+        Some(Msg::ControlFailure(f)) => w.on_control_failure(&f),
+        _ => {}
+    }
+});

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs each cargo-fuzz target in fuzz/ for SECONDS (default 30) and prints libFuzzer's figures.
+# cargo-fuzz needs a nightly toolchain: where there is none, this says so and exits 0 (the same
+# inputs run on stable in tests/robustness.rs). cargo-fuzz itself is installed from crates.io
+# when missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SECONDS_PER_TARGET="${1:-30}"
+if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
+  echo "fuzz: no nightly toolchain here (rustup toolchain list): skipping; tests/robustness.rs covers the same inputs on stable"
+  exit 0
+fi
+if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
+  cargo +nightly install cargo-fuzz --locked --quiet
+fi
+for t in indication flight_plan telemetry config_toml; do
+  echo "== fuzz target $t (${SECONDS_PER_TARGET} s)"
+  mkdir -p "fuzz/corpus/$t"
+  cargo +nightly fuzz run --release "$t" "fuzz/corpus/$t" -- \
+    -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=2048 -print_final_stats=1 2>&1 \
+    | grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs|ERROR|panicked' || true
+done

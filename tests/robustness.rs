@@ -1,0 +1,174 @@
+//! Hostile inputs on stable Rust: the inputs the fuzz targets (`fuzz/`, cargo-fuzz on nightly)
+//! feed, driven here by proptest, so every machine runs them. Each property: no panic, and a
+//! refusal is an error value, never a crash. Indications are also generated structurally (UE
+//! ids, NR CGIs, SINR values including NaN and infinities), so the decoder is not the only part
+//! that sees odd values.
+
+use std::sync::Arc;
+
+use proptest::prelude::*;
+use prost::Message;
+use uav_handover::e2::{self, pb};
+use uav_handover::scenario::Scenario;
+use uav_handover::wire::plan::parse_plans;
+use uav_handover::wire::telemetry::parse_telemetry;
+use uav_handover::xapp::control::NodeWorker;
+use uav_handover::xapp::{Shared, XappConfig};
+
+fn shared() -> Arc<Shared> {
+    let config = XappConfig {
+        policy: "greedy".into(),
+        ..XappConfig::default()
+    };
+    let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+    let plan = br#"{"ue_id": "u1", "waypoints": [
+        {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
+        {"x": 900, "y": 100, "z": 40, "time": "2026-12-13T21:01:20Z"}]}"#;
+    sh.store_plans(parse_plans(plan, &sh.scenario, "j").unwrap())
+        .unwrap();
+    sh
+}
+
+/// Feeds one decoded node message to a worker as the E2 server would.
+fn feed(w: &mut NodeWorker, m: pb::E2NodeMessage) {
+    use pb::e2_node_message::Msg;
+    match m.msg {
+        Some(Msg::Indication(i)) => {
+            w.on_indication(&i);
+        }
+        Some(Msg::ControlAcknowledge(a)) => w.on_control_ack(&a),
+        Some(Msg::ControlFailure(f)) => w.on_control_failure(&f),
+        _ => {}
+    }
+}
+
+fn sinr() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -60.0..60.0f64,
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(-200.0),
+        any::<f64>(),
+    ]
+}
+
+fn cgi() -> impl Strategy<Value = Option<pb::NrCgi>> {
+    prop_oneof![
+        (0usize..7).prop_map(|k| Some(e2::cell_cgi(k).to_pb())),
+        (proptest::collection::vec(any::<u8>(), 0..5), any::<u64>()).prop_map(
+            |(plmn_id, nr_cell_id)| Some(pb::NrCgi {
+                plmn_id,
+                nr_cell_id
+            })
+        ),
+        Just(None),
+    ]
+}
+
+fn report() -> impl Strategy<Value = pb::UeReport> {
+    (
+        prop_oneof![Just("u1".to_string()), "[a-z0-9 \n]{0,80}"],
+        cgi(),
+        proptest::collection::vec((cgi(), sinr()), 0..8),
+    )
+        .prop_map(|(ue_id, serving, cells)| pb::UeReport {
+            ue_id,
+            serving,
+            cells: cells
+                .into_iter()
+                .map(|(cgi, s)| pb::CellMeasurement {
+                    cgi,
+                    ss_rsrp_dbm: -90.0,
+                    ss_sinr_db: s,
+                })
+                .collect(),
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn arbitrary_bytes_as_e2_messages_never_panic_the_control_loop(
+        frames in proptest::collection::vec(proptest::collection::vec(any::<u8>(), 0..256), 1..8)
+    ) {
+        let sh = shared();
+        let mut w = NodeWorker::new(sh, 1, &[0], &[1, 2, 3, 4]).unwrap();
+        for f in frames {
+            if let Ok(m) = pb::E2NodeMessage::decode(f.as_slice()) {
+                feed(&mut w, m);
+            }
+        }
+    }
+
+    #[test]
+    fn structured_hostile_indications_never_panic_and_never_target_undeclared_cells(
+        t_ms in prop_oneof![Just(1_797_195_600_000i64), any::<i64>()],
+        reports in proptest::collection::vec(report(), 0..16),
+    ) {
+        let sh = shared();
+        let mut w = NodeWorker::new(sh, 1, &[0], &[1, 2]).unwrap();
+        let ind = pb::RicIndication {
+            collection_time_ms: t_ms,
+            ue_reports: reports,
+            ..Default::default()
+        };
+        for c in w.on_indication(&ind) {
+            let target = e2::Cgi::from_pb(c.target_cell.as_ref(), "target").unwrap();
+            let k = e2::cell_index(target, 5).unwrap();
+            prop_assert!(k == 1 || k == 2, "commanded to undeclared cell {k}");
+        }
+        // Answers naming anything are counted, not trusted.
+        w.on_control_ack(&pb::RicControlAcknowledge {
+            ric_request_id: Some(pb::RicRequestId { requestor_id: 1, instance_id: 7 }),
+            ran_function_id: e2::RC_FUNCTION_ID,
+            ue_id: "u1".into(),
+        });
+    }
+
+    #[test]
+    fn arbitrary_bytes_as_flight_plans_are_refused_without_panicking(
+        body in proptest::collection::vec(any::<u8>(), 0..512),
+        job in "[ -~]{0,40}",
+    ) {
+        let _ = parse_plans(&body, &Scenario::default_scenario(), &job);
+    }
+
+    #[test]
+    fn json_shaped_flight_plans_with_odd_values_never_panic(
+        ue in "[ -~\n]{0,70}",
+        xs in proptest::collection::vec(prop_oneof![any::<f64>().prop_map(|v| v.to_string()), Just("1e309".to_string()), Just("\"x\"".to_string()), Just("null".to_string())], 0..6),
+        times in proptest::collection::vec("[0-9T:Z.+-]{0,30}", 0..6),
+    ) {
+        let wps: Vec<String> = xs.iter().zip(times.iter().chain(std::iter::repeat(&String::new())))
+            .map(|(x, t)| format!(r#"{{"x": {x}, "y": 10, "z": 30, "time": "{t}"}}"#))
+            .collect();
+        let body = format!(r#"{{"ue_id": {ue:?}, "waypoints": [{}]}}"#, wps.join(","));
+        let _ = parse_plans(body.as_bytes(), &Scenario::default_scenario(), "j");
+    }
+
+    #[test]
+    fn arbitrary_telemetry_is_refused_without_panicking(
+        body in proptest::collection::vec(any::<u8>(), 0..256),
+        x in any::<f64>(), lat in any::<f64>(), t in "[ -~]{0,30}",
+    ) {
+        let s = Scenario::default_scenario();
+        let _ = parse_telemetry(&body, &s);
+        let shaped = format!(r#"{{"ue_id": "u", "time": {t:?}, "x": {x}, "y": 1, "z": 30, "lat": {lat}}}"#);
+        let _ = parse_telemetry(shaped.as_bytes(), &s);
+    }
+
+    #[test]
+    fn arbitrary_scenario_and_xapp_toml_are_refused_without_panicking(
+        text in "[ -~\n]{0,300}",
+        key in prop_oneof![Just("uav.speed_mps"), Just("handover.sinr_threshold_db"), Just("radio.position_jitter_m"), Just("area.width_m")],
+        value in prop_oneof![any::<f64>().prop_map(|v| v.to_string()), Just("nan".to_string()), Just("inf".to_string()), Just("-1e308".to_string()), Just("\"x\"".to_string())],
+    ) {
+        let _ = Scenario::from_toml_str(&text, "fuzz.toml");
+        let (table, k) = key.split_once('.').unwrap();
+        let _ = Scenario::from_toml_str(&format!("[{table}]\n{k} = {value}\n"), "fuzz.toml");
+        let _ = XappConfig::from_toml_str(&text);
+        let _ = XappConfig::from_toml_str(&format!("max_plan_duration_s = {value}\nreport_period_ms = {value}\n"));
+    }
+}
