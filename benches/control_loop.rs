@@ -57,7 +57,7 @@ fn worker(policy: &str, preset: Preset) -> NodeWorker {
     shared
         .store_plans(plans)
         .expect("within the plan memory limit");
-    NodeWorker::new(shared, 1, &[0], &[1, 2, 3, 4]).unwrap()
+    NodeWorker::new(shared, 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap()
 }
 
 fn indication(step: i64) -> pb::RicIndication {

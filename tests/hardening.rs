@@ -572,3 +572,67 @@ fn log_format_json_writes_one_json_object_per_line() {
         );
     }
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn chaos_100_node_drops_mid_flight_lose_nothing() {
+    use uav_handover::emulator::{EmulatorOptions, Faults, NodeLayout, Speed};
+    use uav_handover::policy::{Artefacts, PolicyKind};
+    use uav_handover::wire::plan::PlanFrame;
+    let x = start(XappConfig {
+        policy: "greedy".into(),
+        ..XappConfig::default()
+    })
+    .await;
+    let s = Scenario::default_scenario();
+    let o = EmulatorOptions {
+        xapp_e2: x.e2.clone(),
+        xapp_http: x.http.clone(),
+        uavs: 10,
+        paths: (0..10).collect(),
+        speed: Speed::Max,
+        layout: NodeLayout::PerCell,
+        ho_delay_steps: 0,
+        max_steps: Some(1500),
+        episode: 0,
+        world_seed: s.seeds.world_seed,
+        seed: s.seeds.seed,
+        plan_frame: PlanFrame::Wgs84,
+        faults: Faults {
+            drop_every: Some(15),
+            ..Faults::default()
+        },
+        ue_prefix: "uav-".into(),
+        flight_seed: 0,
+        ues_per_indication: 0,
+    };
+    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let r = emulator::run(&s, o, CancellationToken::new(), &|_, _| {})
+        .await
+        .unwrap();
+    assert!(
+        r.handovers_applied > 50,
+        "greedy hands over: {}",
+        r.handovers_applied
+    );
+    assert!(
+        r.ground_truth_match,
+        "acknowledged {} applied {}",
+        r.xapp_acknowledged, r.handovers_applied
+    );
+    assert_eq!(
+        emulator::report::agreeing(&r.uavs, &offline),
+        10,
+        "every UAV's episode equals the offline evaluator's despite 99 drops"
+    );
+    assert_eq!(
+        x.metric("uav_handover_protocol_errors_total{reason=\"answer-from-another-node\"}"),
+        0.0
+    );
+    assert_eq!(x.shared.session_count(), 10);
+    assert_eq!(x.shared.nodes().len(), 5, "every node is back, none twice");
+    eprintln!(
+        "chaos: {} handovers through 99 node drops; decision latency p99 {:?} ms",
+        r.handovers_applied, r.decision_latency_p99_ms
+    );
+    x.stop().await;
+}

@@ -94,7 +94,7 @@ proptest! {
         frames in proptest::collection::vec(proptest::collection::vec(any::<u8>(), 0..256), 1..8)
     ) {
         let sh = shared();
-        let mut w = NodeWorker::new(sh, 1, &[0], &[1, 2, 3, 4]).unwrap();
+        let mut w = NodeWorker::new(sh, 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
         for f in frames {
             if let Ok(m) = pb::E2NodeMessage::decode(f.as_slice()) {
                 feed(&mut w, m);
@@ -108,7 +108,7 @@ proptest! {
         reports in proptest::collection::vec(report(), 0..16),
     ) {
         let sh = shared();
-        let mut w = NodeWorker::new(sh, 1, &[0], &[1, 2]).unwrap();
+        let mut w = NodeWorker::new(sh, 1, "gnb-1", &[0], &[1, 2]).unwrap();
         let ind = pb::RicIndication {
             collection_time_ms: t_ms,
             ue_reports: reports,

@@ -35,7 +35,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(m) = pb::E2NodeMessage::decode(data) else {
         return;
     };
-    let mut w = NodeWorker::new(shared(), 1, &[0], &[1, 2, 3, 4]).unwrap();
+    let mut w = NodeWorker::new(shared(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
     match m.msg {
         Some(Msg::Indication(i)) => {
             w.on_indication(&i);

@@ -167,7 +167,9 @@ pub fn demo(a: DemoArgs) -> Result<()> {
         );
     }
     let deterministic = a.flight.speed == Speed::Max && a.flight.ho_delay_steps == 0;
-    let faults = a.flight.reject_every.is_some() || a.flight.drop_node.is_some();
+    let faults = a.flight.reject_every.is_some()
+        || a.flight.drop_node.is_some()
+        || a.flight.drop_every.is_some();
     if deterministic && every_step && !faults {
         if let Some(r) = rows.iter().find(|r| r.agreeing != r.uavs) {
             bail!(

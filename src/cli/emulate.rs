@@ -72,6 +72,9 @@ pub struct FlightArgs {
     /// Fault: drop node N's stream at step S and reconnect it, `N@S`.
     #[arg(long, value_name = "N@S")]
     pub drop_node: Option<String>,
+    /// Chaos: every N steps, drop the next node's stream (in turn) and reconnect it.
+    #[arg(long, value_name = "N")]
+    pub drop_every: Option<usize>,
     /// Split each node's reports of a step into indications of at most N UEs (0: one
     /// indication per node and step).
     #[arg(long, value_name = "N", default_value_t = 0)]
@@ -126,6 +129,7 @@ impl FlightArgs {
             faults: Faults {
                 reject_every: self.reject_every,
                 drop_node_at,
+                drop_every: self.drop_every,
                 unknown_ue: None,
             },
             ue_prefix: "uav-".into(),

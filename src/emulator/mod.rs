@@ -191,8 +191,15 @@ pub async fn run(
         if t % 50 == 0 {
             progress(t, total_steps);
         }
-        if let Some((n, at)) = o.faults.drop_node_at {
-            if at == t {
+        let drop_now = match (o.faults.drop_node_at, o.faults.drop_every) {
+            (Some((n, at)), _) if at == t => Some(n),
+            (_, Some(every)) if every > 0 && t > 0 && t % every == 0 => {
+                Some((t / every - 1) % nodes.len())
+            }
+            _ => None,
+        };
+        if let Some(n) = drop_now {
+            {
                 let generation = nodes[n].generation + 1;
                 let (served, neigh) = layout[n].clone();
                 // Dropping the sender ends the stream (first, so that the xApp sees the old

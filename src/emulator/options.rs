@@ -30,6 +30,8 @@ pub struct Faults {
     pub reject_every: Option<u32>,
     /// Drop node `.0`'s stream at step `.1` and reconnect it (new E2 setup) at once.
     pub drop_node_at: Option<(usize, usize)>,
+    /// Chaos: every this many steps, drop the next node's stream (in turn) and reconnect it.
+    pub drop_every: Option<usize>,
     /// Before take-off, send one indication with a report of this unknown UE id.
     pub unknown_ue: Option<String>,
 }
@@ -85,6 +87,11 @@ impl EmulatorOptions {
                 "path {p} does not exist (paths 0-{})",
                 n_paths.saturating_sub(1)
             )));
+        }
+        if self.faults.drop_every == Some(0) {
+            return Err(EmulatorError::Options(
+                "drop_every 0: give N >= 1 steps between drops".into(),
+            ));
         }
         if self.max_steps == Some(0) {
             return Err(EmulatorError::Options(

@@ -36,6 +36,9 @@ pub struct NodeWorker {
     shared: Arc<Shared>,
     /// The node's connection id.
     connection: u64,
+    /// The node's identity (global E2 node id): commands sent through this worker may be
+    /// answered only by this node.
+    node_id: u32,
     /// Cells the node serves (by scenario index).
     served: Vec<bool>,
     /// Cells a command may target: served and declared neighbours.
@@ -51,10 +54,12 @@ pub struct NodeWorker {
 }
 
 impl NodeWorker {
-    /// A worker for the node on `connection` serving `served` with `neighbours`.
+    /// A worker for the node `node_id` (its global E2 node id) on `connection`, serving
+    /// `served` with `neighbours`.
     pub fn new(
         shared: Arc<Shared>,
         connection: u64,
+        node_id: &str,
         served: &[CellId],
         neighbours: &[CellId],
     ) -> Result<Self, XappError> {
@@ -72,9 +77,11 @@ impl NodeWorker {
             Some(m) => Some(QBatch::new(m)?),
             None => None,
         };
+        let node_id = shared.node_key(node_id);
         Ok(NodeWorker {
             shared,
             connection,
+            node_id,
             served: s,
             targets: t,
             batch,
@@ -321,7 +328,7 @@ impl NodeWorker {
                 target,
                 instance,
                 sent: Instant::now(),
-                connection: self.connection,
+                node: self.node_id,
             });
             controls.push(pb::RicControlRequest {
                 ric_request_id: Some(pb::RicRequestId {
@@ -348,7 +355,7 @@ impl NodeWorker {
             Metrics::reason(&sh.metrics.protocol_errors, "ack-for-unknown-ue");
             return;
         };
-        let ours = |p: &Pending| Some(p.instance) == instance && p.connection == self.connection;
+        let ours = |p: &Pending| Some(p.instance) == instance && p.node == self.node_id;
         if let Some(p) = s.pending.filter(ours) {
             s.serving = Some(p.target);
             s.pending = None;
@@ -372,7 +379,7 @@ impl NodeWorker {
             Metrics::reason(&sh.metrics.protocol_errors, "failure-for-unknown-ue");
             return;
         };
-        let ours = |p: &Pending| Some(p.instance) == instance && p.connection == self.connection;
+        let ours = |p: &Pending| Some(p.instance) == instance && p.node == self.node_id;
         if s.pending.is_some_and(|p| ours(&p)) {
             s.pending = None;
         } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
@@ -389,8 +396,8 @@ impl NodeWorker {
     }
 }
 
-/// Why an answer matched no command of this stream: `answer-from-another-node` when it names a
-/// command sent on another stream (a peer answering for a node it is not), else `unknown`.
+/// Why an answer matched no command of this node: `answer-from-another-node` when it names a
+/// command sent to another node (a peer answering for a node it is not), else `unknown`.
 fn stray_reason(
     s: &crate::xapp::sessions::UavSession,
     instance: Option<u32>,
@@ -467,7 +474,7 @@ mod tests {
     fn greedy_commands_a_handover_and_the_ack_moves_the_serving_cell() {
         let sh = shared("greedy");
         sh.store_plans(vec![plan("u1")]).unwrap();
-        let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1, 2, 3, 4]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
         let c = w.on_indication(&indication(
             T0_MS,
             vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
@@ -504,8 +511,8 @@ mod tests {
     fn an_ack_from_another_node_is_not_counted() {
         let sh = shared("greedy");
         sh.store_plans(vec![plan("u1")]).unwrap();
-        let mut victim = NodeWorker::new(sh.clone(), 1, &[0], &[1, 2, 3, 4]).unwrap();
-        let mut rogue = NodeWorker::new(sh.clone(), 2, &[1], &[0, 2, 3, 4]).unwrap();
+        let mut victim = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
+        let mut rogue = NodeWorker::new(sh.clone(), 2, "gnb-2", &[1], &[0, 2, 3, 4]).unwrap();
         let c = victim.on_indication(&indication(
             T0_MS,
             vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
@@ -554,7 +561,7 @@ mod tests {
     fn failure_causes_from_peers_are_a_closed_label_set() {
         let sh = shared("greedy");
         sh.store_plans(vec![plan("u1")]).unwrap();
-        let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1, 2, 3, 4]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
         for i in 0..300 {
             let c = w.on_indication(&indication(
                 T0_MS + 100 * i,
@@ -589,7 +596,7 @@ mod tests {
     #[test]
     fn unknown_ues_are_counted_and_skipped() {
         let sh = shared("greedy");
-        let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1]).unwrap();
         let c = w.on_indication(&indication(
             T0_MS,
             vec![report("stranger", 0, &[0.0, 10.0, 0.0, 0.0, 0.0])],
@@ -607,7 +614,7 @@ mod tests {
         let sh = shared("greedy");
         sh.store_plans(vec![plan("u1")]).unwrap();
         // The node declares no neighbours: cell 1 is not a target.
-        let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[]).unwrap();
         let c = w.on_indication(&indication(
             T0_MS,
             vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
@@ -626,7 +633,7 @@ mod tests {
     fn reports_outside_the_plan_fall_back_to_a3() {
         let sh = shared("greedy");
         sh.store_plans(vec![plan("u1")]).unwrap();
-        let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1]).unwrap();
         w.on_indication(&indication(
             T0_MS + 3_600_000,
             vec![report("u1", 0, &[0.0, 1.0, -5.0, -5.0, -5.0])],
@@ -644,7 +651,7 @@ mod tests {
     fn a_failed_command_is_counted_by_cause_and_may_be_retried() {
         let sh = shared("greedy");
         sh.store_plans(vec![plan("u1")]).unwrap();
-        let mut w = NodeWorker::new(sh.clone(), 1, &[0], &[1]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1]).unwrap();
         let r = || vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])];
         let c = w.on_indication(&indication(T0_MS, r()));
         w.on_control_failure(&pb::RicControlFailure {

@@ -431,8 +431,14 @@ impl NodeStream {
             neighbours: neighbours.clone(),
             indications: 0,
         };
-        let w = NodeWorker::new(sh.clone(), self.connection, &served, &neighbours)
-            .map_err(|e| e2::cause(Group::Misc, "internal", e.to_string()))?;
+        let w = NodeWorker::new(
+            sh.clone(),
+            self.connection,
+            &info.global_e2_node_id,
+            &served,
+            &neighbours,
+        )
+        .map_err(|e| e2::cause(Group::Misc, "internal", e.to_string()))?;
         Ok((info, w))
     }
 }

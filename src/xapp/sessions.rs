@@ -23,8 +23,10 @@ pub struct Pending {
     pub instance: u32,
     /// When it was sent.
     pub sent: Instant,
-    /// The E2 stream (connection) it was sent on: only that stream's node may answer it.
-    pub connection: u64,
+    /// The E2 node (global E2 node id) it was sent to: only that node may answer it, on this
+    /// stream or, after a reconnect, on its next one (a second stream cannot claim a
+    /// registered id).
+    pub node: u32,
 }
 
 /// Counters of one UAV.

@@ -82,6 +82,9 @@ pub struct Shared {
     sessions: Sessions,
     /// Connected nodes by connection id.
     nodes: Mutex<HashMap<u64, NodeInfo>>,
+    /// A small key per node identity ever seen (global E2 node id), stable across reconnects:
+    /// what a command records as the node that may answer it.
+    node_keys: Mutex<HashMap<String, u32>>,
     /// Metrics.
     pub metrics: Metrics,
     /// Their registry.
@@ -206,6 +209,7 @@ impl Shared {
             predictor,
             sessions: Sessions::new(SESSION_SHARDS),
             nodes: Mutex::new(HashMap::new()),
+            node_keys: Mutex::new(HashMap::new()),
             metrics,
             registry,
             plan_sample_bytes,
@@ -468,6 +472,14 @@ impl Shared {
         let mut nodes = lock(&self.nodes);
         nodes.remove(&connection);
         self.metrics.connected_e2_nodes.set(nodes.len() as i64);
+    }
+
+    /// The key of node identity `id` (assigned on first sight, kept for the xApp's life; at
+    /// most one per registration, which `max_e2_streams` and setup validation bound).
+    pub(crate) fn node_key(&self, id: &str) -> u32 {
+        let mut keys = lock(&self.node_keys);
+        let next = keys.len() as u32;
+        *keys.entry(id.to_string()).or_insert(next)
     }
 
     /// Counts one indication from the node on `connection`.
