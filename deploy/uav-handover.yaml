@@ -27,7 +27,8 @@ data:
         "tls_cert_file": "/opt/ric/tls/tls.crt",
         "tls_key_file": "/opt/ric/tls/tls.key",
         "e2_client_ca_file": "/opt/ric/tls/ca.crt",
-        "api_token_file": "/opt/ric/api/token"
+        "api_token_file": "/opt/ric/api/token",
+        "state_dir": "/var/lib/uav-handover"
       }
     }
 ---
@@ -94,6 +95,7 @@ spec:
             - {name: config, mountPath: /opt/ric/config, readOnly: true}
             - {name: tls, mountPath: /opt/ric/tls, readOnly: true}
             - {name: api-token, mountPath: /opt/ric/api, readOnly: true}
+            - {name: state, mountPath: /var/lib/uav-handover}
       volumes:
         - name: config
           configMap: {name: configmap-ricxapp-uav-handover-appconfig}
@@ -107,6 +109,10 @@ spec:
         #   kubectl -n ricxapp create secret generic uav-handover-api-token --from-file=token
         - name: api-token
           secret: {secretName: uav-handover-api-token, defaultMode: 0440}
+        # Durable state (plans, sessions, counters): survives container restarts (kill, OOM)
+        # in this pod; replace with a PersistentVolumeClaim to survive rescheduling.
+        - name: state
+          emptyDir: {sizeLimit: 1Gi}
 ---
 apiVersion: v1
 kind: Service

@@ -41,6 +41,9 @@ pub struct ServeArgs {
     /// HTTP listen address (default 0.0.0.0:8080; port 0 = any free port).
     #[arg(long, value_name = "ADDR")]
     pub http_listen: Option<String>,
+    /// Keep flight plans, sessions and counters in DIR across restarts (config `state_dir`).
+    #[arg(long, value_name = "DIR")]
+    pub state_dir: Option<PathBuf>,
 }
 
 impl ServeArgs {
@@ -68,6 +71,9 @@ impl ServeArgs {
         }
         if let Some(v) = &self.http_listen {
             c.http_listen = v.clone();
+        }
+        if let Some(v) = &self.state_dir {
+            c.state_dir = Some(v.clone());
         }
         let mut s = match &c.scenario {
             Some(p) => Scenario::load(p)?,
@@ -176,5 +182,6 @@ pub fn loopback(
         e2_listen: Some("127.0.0.1:0".into()),
         http_listen: Some("127.0.0.1:0".into()),
         config: None,
+        state_dir: None,
     }
 }

@@ -185,7 +185,7 @@ pub const MAX_UE_ID_BYTES: usize = 64;
 pub const MAX_JOB_ID_BYTES: usize = 128;
 
 /// A validated plan in the local frame, times relative to its first waypoint.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct PlanRecord {
     /// The UE.
     pub ue_id: String,

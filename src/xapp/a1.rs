@@ -81,6 +81,7 @@ impl IntoResponse for ApiError {
             ApiError::UnknownUe(_) => (StatusCode::NOT_FOUND, None),
             ApiError::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, None),
             ApiError::TooLarge(_) => (StatusCode::PAYLOAD_TOO_LARGE, Some("$".to_string())),
+            ApiError::Capacity(StoreError::Durable(_)) => (StatusCode::INTERNAL_SERVER_ERROR, None),
             ApiError::Capacity(_) => (StatusCode::INSUFFICIENT_STORAGE, None),
             ApiError::UnknownJob(_) => (StatusCode::NOT_FOUND, Some("ei_job_id".to_string())),
             ApiError::Unauthorized => (StatusCode::UNAUTHORIZED, Some("Authorization".to_string())),

@@ -104,6 +104,12 @@ pub struct XappConfig {
     /// File holding the bearer token A1/REST writes (POST, DELETE) must present. Unset: writes
     /// are open (loopback demo).
     pub api_token_file: Option<PathBuf>,
+    /// Directory of the durable state (flight plans, sessions, counters; `store.rs`). Unset:
+    /// state lives in memory only (the loopback demo).
+    pub state_dir: Option<PathBuf>,
+    /// How often sessions and counters are snapshotted to `state_dir`, ms (plans are written
+    /// as they arrive). 1 s: a crash loses at most a second of serving-cell changes.
+    pub state_snapshot_ms: u64,
 }
 
 impl Default for XappConfig {
@@ -135,6 +141,8 @@ impl Default for XappConfig {
             tls_key_file: None,
             e2_client_ca_file: None,
             api_token_file: None,
+            state_dir: None,
+            state_snapshot_ms: 1000,
         }
     }
 }
@@ -286,6 +294,7 @@ impl XappConfig {
                 "http_header_read_timeout_ms",
                 self.http_header_read_timeout_ms,
             ),
+            ("state_snapshot_ms", self.state_snapshot_ms),
         ] {
             if v == 0 {
                 p.push(format!("{key}: must be > 0"));

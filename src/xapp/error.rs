@@ -25,6 +25,9 @@ pub enum XappError {
     /// The TLS material or the API token could not be loaded.
     #[error(transparent)]
     Security(#[from] crate::xapp::security::SecurityError),
+    /// The durable state could not be opened or read.
+    #[error(transparent)]
+    State(#[from] crate::xapp::store::StateFileError),
     /// A listener or server failed.
     #[error("{0}")]
     Io(String),

@@ -213,6 +213,37 @@ impl Metrics {
         (m, r)
     }
 
+    /// The unlabelled counters the durable state keeps across restarts, by registered name.
+    fn durable(&self) -> [(&'static str, &Counter); 8] {
+        [
+            (names::HANDOVER_COMMANDS_SENT, &self.handover_commands_sent),
+            (
+                names::HANDOVER_COMMANDS_ACKNOWLEDGED,
+                &self.handover_commands_acknowledged,
+            ),
+            (names::OUTAGE_REPORTS, &self.outage_reports),
+            (names::INDICATIONS_RECEIVED, &self.indications_received),
+            (names::UE_REPORTS_RECEIVED, &self.ue_reports_received),
+            (names::UE_DECISIONS, &self.ue_decisions),
+            (names::UNKNOWN_UE_REPORTS, &self.unknown_ue_reports),
+            (names::SESSIONS_EXPIRED, &self.sessions_expired),
+        ]
+    }
+
+    /// The durable counters' values now (labelled families start again from zero after a
+    /// restart, which Prometheus reads as a counter reset).
+    pub fn durable_counters(&self) -> Vec<(&'static str, u64)> {
+        self.durable().iter().map(|(n, c)| (*n, c.get())).collect()
+    }
+
+    /// The durable counter registered as `name`, if it is one.
+    pub fn durable_counter(&self, name: &str) -> Option<&Counter> {
+        self.durable()
+            .into_iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, c)| c)
+    }
+
     /// Counts one failed command.
     pub fn failed(&self, cause: String) {
         self.handover_commands_failed

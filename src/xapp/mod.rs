@@ -32,6 +32,7 @@ pub mod security;
 pub mod server;
 pub mod sessions;
 pub mod state;
+pub mod store;
 
 pub use config::XappConfig;
 pub use error::XappError;
@@ -49,6 +50,34 @@ pub struct Listeners {
     pub e2: TcpListener,
     /// HTTP.
     pub http: TcpListener,
+}
+
+/// Snapshots sessions and counters to the state file every `state_snapshot_ms`, and once more
+/// when `shutdown` fires (no-op without `state_dir`).
+async fn snapshot_state(shared: Arc<Shared>, shutdown: CancellationToken) {
+    if shared.config.state_dir.is_none() {
+        return;
+    }
+    let every = Duration::from_millis(shared.config.state_snapshot_ms);
+    loop {
+        let last = tokio::select! {
+            _ = shutdown.cancelled() => true,
+            _ = tokio::time::sleep(every) => false,
+        };
+        if last {
+            // Let the streams' last answers land first (bounded by the caller's grace).
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+        let sh = shared.clone();
+        match tokio::task::spawn_blocking(move || sh.snapshot()).await {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => tracing::warn!("state snapshot failed: {e}"),
+            Err(e) => tracing::warn!("state snapshot task failed: {e}"),
+        }
+        if last {
+            return;
+        }
+    }
 }
 
 /// Removes idle sessions whose plan is over, every `min(60 s, session_idle_expiry_s / 2)`,
@@ -151,6 +180,7 @@ pub async fn run(
     );
     ready.store(true, Ordering::Release);
     tokio::spawn(expire_sessions(shared.clone(), shutdown.clone()));
+    let snapshots = tokio::spawn(snapshot_state(shared.clone(), shutdown.clone()));
     let mut grpc = tokio::spawn(grpc);
     let mut http = tokio::spawn(http);
     type Done = Result<Result<(), String>, tokio::task::JoinError>;
@@ -176,6 +206,8 @@ pub async fn run(
     if tokio::time::timeout(SHUTDOWN_GRACE, drain).await.is_err() {
         tracing::warn!("shutdown grace period over; stopping anyway");
     }
+    // The last snapshot, after the streams have drained.
+    let _ = snapshots.await;
     for (which, done) in [("E2 (gRPC) server", grpc_done), ("HTTP server", http_done)] {
         match done {
             Some(Ok(Err(e))) => return Err(XappError::Io(format!("{which}: {e}"))),

@@ -30,7 +30,7 @@ pub struct Pending {
 }
 
 /// Counters of one UAV.
-#[derive(Debug, Clone, Copy, Default, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, serde::Deserialize)]
 pub struct SessionStats {
     /// UE reports received.
     pub reports: u64,

@@ -35,6 +35,9 @@ pub enum StoreError {
         /// The limit.
         cap: u64,
     },
+    /// The state file could not be written (nothing was stored).
+    #[error("state_dir: writing the plans failed: {0}")]
+    Durable(String),
     /// They would take the sessions past the session limit.
     #[error(
         "{new} new UAVs and {held} of {cap} sessions are held (max_sessions): delete finished          jobs or UAVs, or raise the limit"
@@ -97,6 +100,8 @@ pub struct Shared {
     /// Sessions held (bounded by `max_sessions`), counted as they come and go: no recount of
     /// every shard per post.
     sessions_held: AtomicUsize,
+    /// The durable state, with `state_dir`.
+    store: Option<crate::xapp::store::Store>,
     /// Control requests sent so far (hashed into their instance ids).
     instances: AtomicU64,
     /// A per-process random key (std's `RandomState`, seeded from the OS) that makes instance
@@ -201,7 +206,14 @@ impl Shared {
             + if predictor.is_some() { 8 * n } else { 0 }
             + if lookahead { 2 * n } else { 0 };
         let (metrics, registry) = Metrics::new();
-        Ok(Arc::new(Shared {
+        let store = match &config.state_dir {
+            Some(dir) => Some(crate::xapp::store::Store::open(
+                dir,
+                &scenario.network_hash(),
+            )?),
+            None => None,
+        };
+        let shared = Arc::new(Shared {
             params,
             config,
             policy,
@@ -217,8 +229,66 @@ impl Shared {
             sessions_held: AtomicUsize::new(0),
             instances: AtomicU64::new(0),
             instance_key: std::collections::hash_map::RandomState::new(),
+            store,
             scenario,
-        }))
+        });
+        shared.restore()?;
+        Ok(shared)
+    }
+
+    /// Restores the durable state (plans, then each session's serving cell and counters, then
+    /// the metric counters): what readiness waits for.
+    fn restore(&self) -> Result<(), XappError> {
+        let Some(store) = &self.store else {
+            return Ok(());
+        };
+        let loaded = store.load()?;
+        let (n_plans, n_sessions) = (loaded.plans.len(), loaded.sessions.len());
+        // Plans already on disk: store them in memory only (limits as for a post).
+        self.insert_plans(loaded.plans, false)
+            .map_err(|e| XappError::Io(format!("state_dir: restoring plans: {e}")))?;
+        for (ue, st) in loaded.sessions {
+            if let Some(s) = self.sessions.shard(&ue).get_mut(&ue) {
+                if s.serving.is_none() && st.serving.is_some() {
+                    self.metrics.active_uavs.inc();
+                }
+                s.serving = st.serving;
+                s.stats = st.stats;
+            }
+        }
+        for (name, v) in loaded.counters {
+            if let Some(c) = self.metrics.durable_counter(&name) {
+                c.inc_by(v);
+            }
+        }
+        tracing::info!(
+            file = %store.path().display(),
+            plans = n_plans,
+            sessions = n_sessions,
+            "durable state restored"
+        );
+        Ok(())
+    }
+
+    /// Writes the sessions' serving cells and counters and the metric counters to the state
+    /// file (no-op without `state_dir`).
+    pub fn snapshot(&self) -> Result<(), crate::xapp::store::StateFileError> {
+        let Some(store) = &self.store else {
+            return Ok(());
+        };
+        let mut sessions = Vec::with_capacity(self.session_count());
+        for shard in self.sessions.each() {
+            sessions.extend(shard.values().filter(|s| s.plan.is_some()).map(|s| {
+                (
+                    s.ue_id.clone(),
+                    crate::xapp::store::StoredSession {
+                        serving: s.serving,
+                        stats: s.stats,
+                    },
+                )
+            }));
+        }
+        store.snapshot(&sessions, &self.metrics.durable_counters())
     }
 
     /// The model the policy is served from, if it is a learned one.
@@ -283,6 +353,11 @@ impl Shared {
     /// would take the held plans past `max_plan_memory_bytes`, or the sessions past
     /// `max_sessions`, none is stored.
     pub fn store_plans(&self, plans: Vec<PlanRecord>) -> Result<(), StoreError> {
+        self.insert_plans(plans, true)
+    }
+
+    /// [`Shared::store_plans`], writing them to the state file first when `durable`.
+    fn insert_plans(&self, plans: Vec<PlanRecord>, durable: bool) -> Result<(), StoreError> {
         let need: u64 = plans.iter().map(|p| self.plan_memory_bytes(p)).sum();
         // What the plans they replace free (a UE's new plan replaces its old one), and how many
         // UEs are new.
@@ -308,6 +383,13 @@ impl Shared {
             self.plan_bytes.fetch_sub(need, Ordering::AcqRel);
             Metrics::reason(&self.metrics.plans_refused, "memory");
             return Err(StoreError::PlanMemory { need, held, cap });
+        }
+        // Durable before it is answered: a plan answered 204 survives a crash.
+        if let (true, Some(store)) = (durable, &self.store) {
+            if let Err(e) = store.put_plans(&plans, &[]) {
+                self.plan_bytes.fetch_sub(need, Ordering::AcqRel);
+                return Err(StoreError::Durable(e.to_string()));
+            }
         }
         for p in plans {
             let ue = p.ue_id.clone();
@@ -371,8 +453,19 @@ impl Shared {
         let removed = self.sessions.shard(ue_id).remove(ue_id);
         if let Some(s) = &removed {
             self.forget(s);
+            self.forget_durably(&[ue_id.to_string()]);
         }
         removed.is_some()
+    }
+
+    /// Removes the plans of `ues` from the state file (logged if it fails: the sessions are
+    /// already gone from memory; a restart would bring the plans back until they expire).
+    fn forget_durably(&self, ues: &[String]) {
+        if let Some(store) = &self.store {
+            if let Err(e) = store.put_plans(&[], ues) {
+                tracing::warn!("removing {} plans from the state file: {e}", ues.len());
+            }
+        }
     }
 
     /// Removes every session whose plan came with EI job `job`; how many.
@@ -397,18 +490,21 @@ impl Shared {
 
     /// Removes every session `hit` selects; how many.
     fn remove_where(&self, hit: impl Fn(&UavSession) -> bool) -> usize {
-        let mut n = 0;
+        let mut removed = Vec::new();
         for mut shard in self.sessions.each() {
-            shard.retain(|_, s| {
+            shard.retain(|ue, s| {
                 let h = hit(s);
                 if h {
                     self.forget(s);
-                    n += 1;
+                    removed.push(ue.clone());
                 }
                 !h
             });
         }
-        n
+        if !removed.is_empty() {
+            self.forget_durably(&removed);
+        }
+        removed.len()
     }
 
     /// UAV sessions held.
