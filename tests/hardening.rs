@@ -1,86 +1,22 @@
 //! Hardening (issue "bounded resources, authenticated peers, ..."): each finding of the
 //! red-team table has a test here, named for the behaviour it proves, over loopback.
 
-use std::sync::Arc;
-
 use tokio_stream::wrappers::ReceiverStream;
 use tokio_util::sync::CancellationToken;
 use uav_handover::e2::{self, pb};
 use uav_handover::emulator;
 use uav_handover::scenario::Scenario;
-use uav_handover::wire::prometheus::sample;
-use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
+use uav_handover::xapp::{self, XappConfig};
 
-struct Running {
-    shared: Arc<Shared>,
-    e2: String,
-    http: String,
-    cancel: CancellationToken,
-    task: tokio::task::JoinHandle<Result<(), xapp::XappError>>,
-}
+mod common;
+use common::{Running, request};
 
 async fn start(config: XappConfig) -> Running {
-    let shared = Shared::new(config, Scenario::default_scenario(), None).unwrap();
-    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let (e2a, httpa) = (
-        e2.local_addr().unwrap().to_string(),
-        http.local_addr().unwrap().to_string(),
-    );
-    let cancel = CancellationToken::new();
-    let task = tokio::spawn(xapp::run(
-        shared.clone(),
-        Listeners { e2, http },
-        cancel.clone(),
-    ));
-    Running {
-        shared,
-        e2: e2a,
-        http: httpa,
-        cancel,
-        task,
-    }
+    common::start(config, None).await
 }
 
 fn a3() -> XappConfig {
-    XappConfig {
-        policy: "a3".into(),
-        ..XappConfig::default()
-    }
-}
-
-impl Running {
-    async fn stop(self) {
-        self.cancel.cancel();
-        self.task.await.unwrap().unwrap();
-    }
-    fn metric(&self, name: &str) -> f64 {
-        sample(&xapp::metrics::render(&self.shared.registry), name).unwrap_or(0.0)
-    }
-}
-
-async fn request(
-    http: &str,
-    method: hyper::Method,
-    path: &str,
-    body: Vec<u8>,
-) -> (u16, serde_json::Value) {
-    use http_body_util::{BodyExt, Full};
-    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
-        .build_http::<Full<hyper::body::Bytes>>();
-    let req = hyper::Request::builder()
-        .method(method)
-        .uri(format!("http://{http}{path}"))
-        .header("content-type", "application/json")
-        .body(Full::new(body.into()))
-        .unwrap();
-    let resp = client.request(req).await.unwrap();
-    let code = resp.status().as_u16();
-    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (
-        code,
-        serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null),
-    )
+    common::policy("a3")
 }
 
 /// A plan for `ue` from 21:00 lasting `seconds`.

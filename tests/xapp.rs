@@ -12,16 +12,9 @@ use uav_handover::policy::ddqn::QModel;
 use uav_handover::policy::{Artefacts, PolicyKind};
 use uav_handover::scenario::Scenario;
 use uav_handover::wire::plan::PlanFrame;
-use uav_handover::wire::prometheus::sample;
-use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
 
-struct Running {
-    shared: Arc<Shared>,
-    e2: String,
-    http: String,
-    cancel: CancellationToken,
-    task: tokio::task::JoinHandle<Result<(), xapp::XappError>>,
-}
+mod common;
+use common::Running;
 
 async fn start(policy: &str) -> Running {
     let scenario = Scenario::default_scenario();
@@ -33,41 +26,7 @@ async fn start(policy: &str) -> Running {
 }
 
 async fn start_with(policy: &str, model: Option<QModel>) -> Running {
-    let scenario = Scenario::default_scenario();
-    let config = XappConfig {
-        policy: policy.into(),
-        ..XappConfig::default()
-    };
-    let shared = Shared::new(config, scenario, model).unwrap();
-    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let (e2a, httpa) = (
-        e2.local_addr().unwrap().to_string(),
-        http.local_addr().unwrap().to_string(),
-    );
-    let cancel = CancellationToken::new();
-    let task = tokio::spawn(xapp::run(
-        shared.clone(),
-        Listeners { e2, http },
-        cancel.clone(),
-    ));
-    Running {
-        shared,
-        e2: e2a,
-        http: httpa,
-        cancel,
-        task,
-    }
-}
-
-impl Running {
-    async fn stop(self) {
-        self.cancel.cancel();
-        self.task.await.unwrap().unwrap();
-    }
-    fn metric(&self, name: &str) -> f64 {
-        sample(&xapp::metrics::render(&self.shared.registry), name).unwrap_or(0.0)
-    }
+    common::start(common::policy(policy), model).await
 }
 
 fn options(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
@@ -296,20 +255,7 @@ async fn an_indication_for_an_unknown_ue_is_counted_and_ignored() {
 }
 
 async fn post(http: &str, path: &str, body: Vec<u8>) -> (u16, serde_json::Value) {
-    use http_body_util::{BodyExt, Full};
-    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
-        .build_http::<Full<hyper::body::Bytes>>();
-    let req = hyper::Request::post(format!("http://{http}{path}"))
-        .header("content-type", "application/json")
-        .body(Full::new(body.into()))
-        .unwrap();
-    let resp = client.request(req).await.unwrap();
-    let code = resp.status().as_u16();
-    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (
-        code,
-        serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null),
-    )
+    common::request(http, hyper::Method::POST, path, body).await
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

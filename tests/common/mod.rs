@@ -1,0 +1,93 @@
+//! What the loopback integration tests share: an xApp on ephemeral ports, its metrics, and a
+//! small HTTP client. Each test crate uses part of it.
+#![allow(dead_code)]
+
+use std::sync::Arc;
+
+use tokio_util::sync::CancellationToken;
+use uav_handover::policy::ddqn::QModel;
+use uav_handover::scenario::Scenario;
+use uav_handover::wire::prometheus::sample;
+use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
+
+/// An xApp serving on loopback.
+pub struct Running {
+    /// Its state.
+    pub shared: Arc<Shared>,
+    /// E2 address.
+    pub e2: String,
+    /// HTTP address.
+    pub http: String,
+    cancel: CancellationToken,
+    task: tokio::task::JoinHandle<Result<(), xapp::XappError>>,
+}
+
+/// Starts an xApp with `config` (and `model` for a learned policy) on ephemeral loopback ports.
+pub async fn start(config: XappConfig, model: Option<QModel>) -> Running {
+    let shared = Shared::new(config, Scenario::default_scenario(), model).unwrap();
+    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let (e2a, httpa) = (
+        e2.local_addr().unwrap().to_string(),
+        http.local_addr().unwrap().to_string(),
+    );
+    let cancel = CancellationToken::new();
+    let task = tokio::spawn(xapp::run(
+        shared.clone(),
+        Listeners { e2, http },
+        cancel.clone(),
+    ));
+    Running {
+        shared,
+        e2: e2a,
+        http: httpa,
+        cancel,
+        task,
+    }
+}
+
+/// The configuration running `policy` with every other key at its default.
+pub fn policy(policy: &str) -> XappConfig {
+    XappConfig {
+        policy: policy.into(),
+        ..XappConfig::default()
+    }
+}
+
+impl Running {
+    /// Stops it and checks it stopped cleanly.
+    pub async fn stop(self) {
+        self.cancel.cancel();
+        self.task.await.unwrap().unwrap();
+    }
+
+    /// One metric sample (0 when absent).
+    pub fn metric(&self, name: &str) -> f64 {
+        sample(&xapp::metrics::render(&self.shared.registry), name).unwrap_or(0.0)
+    }
+}
+
+/// One HTTP request with a JSON content type; the status and the JSON body (null if none).
+pub async fn request(
+    http: &str,
+    method: hyper::Method,
+    path: &str,
+    body: Vec<u8>,
+) -> (u16, serde_json::Value) {
+    use http_body_util::{BodyExt, Full};
+    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
+        .build_http::<Full<hyper::body::Bytes>>();
+    let req = hyper::Request::builder()
+        .method(method)
+        .uri(format!("http://{http}{path}"))
+        .header("content-type", "application/json")
+        .body(Full::new(body.into()))
+        .unwrap();
+    let resp = client.request(req).await.unwrap();
+    let code = resp.status().as_u16();
+    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
+    (
+        code,
+        serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null),
+    )
+}
