@@ -572,3 +572,39 @@ async fn chaos_100_node_drops_mid_flight_lose_nothing() {
     );
     x.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn many_bad_streams_cannot_flood_the_log() {
+    let x = start(a3()).await;
+    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
+        .await
+        .unwrap();
+    for _ in 0..60 {
+        let (tx, rx) = tokio::sync::mpsc::channel(4);
+        tx.send(node_msg(pb::e2_node_message::Msg::Indication(
+            pb::RicIndication::default(),
+        )))
+        .await
+        .unwrap();
+        let mut inbound = client
+            .session(ReceiverStream::new(rx))
+            .await
+            .unwrap()
+            .into_inner();
+        while let Ok(Some(_)) = inbound.message().await {}
+    }
+    // Each stream's end is logged at most within the budget of 20 lines per 10 s.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+    while x.metric("uav_handover_protocol_errors_total") < 60.0
+        && std::time::Instant::now() < deadline
+    {
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    assert_eq!(x.metric("uav_handover_protocol_errors_total"), 60.0);
+    assert!(
+        x.metric("uav_handover_log_lines_suppressed_total") >= 40.0,
+        "{}",
+        x.metric("uav_handover_log_lines_suppressed_total")
+    );
+    x.stop().await;
+}

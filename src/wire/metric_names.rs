@@ -92,6 +92,10 @@ pub const CONNECTIONS_REFUSED_TOTAL: &str = "uav_handover_connections_refused_to
 pub const SESSIONS_EXPIRED: &str = "sessions_expired";
 /// `uav_handover_sessions_expired_total`, as exported.
 pub const SESSIONS_EXPIRED_TOTAL: &str = "uav_handover_sessions_expired_total";
+/// Registered name of `uav_handover_log_lines_suppressed_total`.
+pub const LOG_LINES_SUPPRESSED: &str = "log_lines_suppressed";
+/// `uav_handover_log_lines_suppressed_total`, as exported.
+pub const LOG_LINES_SUPPRESSED_TOTAL: &str = "uav_handover_log_lines_suppressed_total";
 
 /// Every metric: (registered name, exported name, suffix the exposition adds).
 pub const EXPORTED: &[(&str, &str, &str)] = &[
@@ -132,4 +136,5 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (PLANS_REFUSED, PLANS_REFUSED_TOTAL, "_total"),
     (CONNECTIONS_REFUSED, CONNECTIONS_REFUSED_TOTAL, "_total"),
     (SESSIONS_EXPIRED, SESSIONS_EXPIRED_TOTAL, "_total"),
+    (LOG_LINES_SUPPRESSED, LOG_LINES_SUPPRESSED_TOTAL, "_total"),
 ];

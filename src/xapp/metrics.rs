@@ -76,6 +76,8 @@ pub struct Metrics {
     pub connections_refused: Family<ReasonLabel, Counter>,
     /// UAV sessions removed after `session_idle_expiry_s` idle with their plan over.
     pub sessions_expired: Counter,
+    /// Log lines about peers not written (over the budget of 20 per 10 s).
+    pub log_lines_suppressed: Counter,
 }
 
 impl Metrics {
@@ -105,6 +107,7 @@ impl Metrics {
             plans_refused: Family::default(),
             connections_refused: Family::default(),
             sessions_expired: Counter::default(),
+            log_lines_suppressed: Counter::default(),
         };
         let mut r = Registry::with_prefix(names::PREFIX);
         r.register(
@@ -209,6 +212,11 @@ impl Metrics {
             names::SESSIONS_EXPIRED,
             "UAV sessions removed after their idle expiry",
             m.sessions_expired.clone(),
+        );
+        r.register(
+            names::LOG_LINES_SUPPRESSED,
+            "Log lines about peers not written, over the log budget",
+            m.log_lines_suppressed.clone(),
         );
         (m, r)
     }

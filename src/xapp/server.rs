@@ -75,18 +75,24 @@ impl pb::e2_server::E2 for E2Service {
             if node.registered {
                 node.shared.node_disconnected(connection);
             }
+            let log = node.shared.peer_log();
             match end {
-                Ok(()) => tracing::info!(connection, "E2 stream ended"),
+                Ok(()) if log => tracing::info!(connection, "E2 stream ended"),
+                Ok(()) => {}
                 Err(StreamEnd::PeerGone(why)) => {
-                    tracing::info!(connection, "E2 node went away: {why}")
+                    if log {
+                        tracing::info!(connection, "E2 node went away: {}", why.escape_debug())
+                    }
                 }
                 Err(StreamEnd::Protocol { reason, detail }) => {
-                    tracing::warn!(
-                        connection,
-                        reason,
-                        "E2 protocol error, closing this stream: {}",
-                        detail.escape_debug()
-                    );
+                    if log {
+                        tracing::warn!(
+                            connection,
+                            reason,
+                            "E2 protocol error, closing this stream: {}",
+                            detail.escape_debug()
+                        );
+                    }
                     Metrics::reason(&node.shared.metrics.protocol_errors, reason);
                     let cause = e2::cause(pb::cause::Group::Protocol, reason, detail.clone());
                     let _ = node
@@ -257,11 +263,13 @@ impl NodeStream {
                             phase = Phase::AwaitSubscription(id);
                         }
                         Err(cause) => {
-                            tracing::warn!(
-                                connection = self.connection,
-                                "E2 setup refused: {}",
-                                cause.detail.escape_debug()
-                            );
+                            if self.shared.peer_log() {
+                                tracing::warn!(
+                                    connection = self.connection,
+                                    "E2 setup refused: {}",
+                                    cause.detail.escape_debug()
+                                );
+                            }
                             Metrics::reason(&self.shared.metrics.protocol_errors, "setup-refused");
                             self.send(pb::ric_message::Msg::SetupFailure(pb::E2SetupFailure {
                                 transaction_id: req.transaction_id,
@@ -291,11 +299,13 @@ impl NodeStream {
                     phase = Phase::Running;
                 }
                 (Phase::AwaitSubscription(_), In::SubscriptionFailure(f)) => {
-                    tracing::warn!(
-                        connection = self.connection,
-                        "KPM subscription refused: {}",
-                        e2::cause_label(f.cause.as_ref()).escape_debug()
-                    );
+                    if self.shared.peer_log() {
+                        tracing::warn!(
+                            connection = self.connection,
+                            "KPM subscription refused: {}",
+                            e2::cause_label(f.cause.as_ref()).escape_debug()
+                        );
+                    }
                     Metrics::reason(&self.shared.metrics.protocol_errors, "subscription-refused");
                     return Ok(());
                 }
@@ -327,11 +337,13 @@ impl NodeStream {
                     }
                 }
                 (_, In::ErrorIndication(e)) => {
-                    tracing::warn!(
-                        connection = self.connection,
-                        "error indication from node: {}",
-                        e2::cause_label(e.cause.as_ref()).escape_debug()
-                    );
+                    if self.shared.peer_log() {
+                        tracing::warn!(
+                            connection = self.connection,
+                            "error indication from node: {}",
+                            e2::cause_label(e.cause.as_ref()).escape_debug()
+                        );
+                    }
                     Metrics::reason(
                         &self.shared.metrics.protocol_errors,
                         "error-indication-received",

@@ -18,6 +18,52 @@ use crate::xapp::error::XappError;
 use crate::xapp::metrics::Metrics;
 use crate::xapp::sessions::{SessionView, UavSession, plan_context};
 
+/// A budget for log lines about peers (stream ends, protocol errors, refused setups): at most
+/// [`PeerLog::LINES`] per [`PeerLog::WINDOW`], the rest counted and summarised, so that many
+/// misbehaving streams cannot flood the log.
+#[derive(Debug)]
+pub struct PeerLog {
+    window: Mutex<(std::time::Instant, u32, u64)>,
+}
+
+impl PeerLog {
+    /// Lines allowed per window.
+    pub const LINES: u32 = 20;
+    /// The window.
+    pub const WINDOW: std::time::Duration = std::time::Duration::from_secs(10);
+
+    fn new() -> Self {
+        PeerLog {
+            window: Mutex::new((std::time::Instant::now(), 0, 0)),
+        }
+    }
+
+    /// Whether one more peer log line may be written now; when a window closes with lines
+    /// suppressed, says how many. `suppressed` counts each one refused.
+    pub fn allow(&self, suppressed: &prometheus_client::metrics::counter::Counter) -> bool {
+        let mut w = lock(&self.window);
+        if w.0.elapsed() >= Self::WINDOW {
+            if w.2 > 0 {
+                tracing::warn!(
+                    suppressed = w.2,
+                    "peer log lines suppressed in the last {} s (budget {} per window)",
+                    Self::WINDOW.as_secs(),
+                    Self::LINES
+                );
+            }
+            *w = (std::time::Instant::now(), 0, 0);
+        }
+        if w.1 < Self::LINES {
+            w.1 += 1;
+            true
+        } else {
+            w.2 += 1;
+            suppressed.inc();
+            false
+        }
+    }
+}
+
 /// Why plans could not be stored.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum StoreError {
@@ -102,6 +148,8 @@ pub struct Shared {
     sessions_held: AtomicUsize,
     /// The durable state, with `state_dir`.
     store: Option<crate::xapp::store::Store>,
+    /// The budget of log lines about peers.
+    peer_log: PeerLog,
     /// Control requests sent so far (hashed into their instance ids).
     instances: AtomicU64,
     /// A per-process random key (std's `RandomState`, seeded from the OS) that makes instance
@@ -230,6 +278,7 @@ impl Shared {
             instances: AtomicU64::new(0),
             instance_key: std::collections::hash_map::RandomState::new(),
             store,
+            peer_log: PeerLog::new(),
             scenario,
         });
         shared.restore()?;
@@ -289,6 +338,11 @@ impl Shared {
             }));
         }
         store.snapshot(&sessions, &self.metrics.durable_counters())
+    }
+
+    /// Whether a log line about a peer may be written now ([`PeerLog`]).
+    pub fn peer_log(&self) -> bool {
+        self.peer_log.allow(&self.metrics.log_lines_suppressed)
     }
 
     /// The model the policy is served from, if it is a learned one.
