@@ -13,10 +13,18 @@ fi
 if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
   cargo +nightly install cargo-fuzz --locked --quiet
 fi
+failed=0
 for t in indication flight_plan telemetry config_toml; do
   echo "== fuzz target $t (${SECONDS_PER_TARGET} s)"
   mkdir -p "fuzz/corpus/$t"
-  cargo +nightly fuzz run --release "$t" "fuzz/corpus/$t" -- \
-    -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=2048 -print_final_stats=1 2>&1 \
-    | grep -E 'stat::number_of_executed_units|stat::peak_rss_mb|Done [0-9]+ runs|ERROR|panicked' || true
+  log=$(mktemp)
+  if ! cargo +nightly fuzz run --release "$t" "fuzz/corpus/$t" -- \
+    -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=2048 -print_final_stats=1 >"$log" 2>&1; then
+    failed=1
+    tail -40 "$log"
+    echo "fuzz: target $t FAILED (crash input under fuzz/artifacts/$t)"
+  fi
+  grep -E '^Done [0-9]+ runs|stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb' "$log" || true
+  rm -f "$log"
 done
+exit "$failed"
