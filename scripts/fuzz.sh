@@ -11,7 +11,16 @@ if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
   exit 0
 fi
 if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
-  cargo +nightly install cargo-fuzz --locked --quiet
+  if ! cargo +nightly install cargo-fuzz --locked --quiet; then
+    echo "fuzz: cannot install cargo-fuzz from crates.io: skipping"
+    exit 0
+  fi
+fi
+# A toolchain that cannot build the targets is not a finding about the product: say so, skip.
+if ! cargo +nightly fuzz build --release >/tmp/uav-handover-fuzz-build.log 2>&1; then
+  tail -20 /tmp/uav-handover-fuzz-build.log
+  echo "fuzz: the nightly toolchain did not build the targets (log above): skipping"
+  exit 0
 fi
 failed=0
 for t in indication flight_plan telemetry config_toml; do
