@@ -9,8 +9,8 @@ COPY src src
 COPY benches benches
 COPY config config
 COPY models models
-# Without debug info and symbols: 41 MB instead of 168 MB (the development profile keeps them
-# for profiling).
+# Without debug info and symbols (the development profile keeps them for profiling): the
+# red-team review measured 168 MB with them, 41 MB stripped; not re-measured here.
 ENV CARGO_PROFILE_RELEASE_DEBUG=false CARGO_PROFILE_RELEASE_STRIP=symbols
 RUN cargo build --release --locked --bin uav-handover
 

@@ -6,10 +6,11 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 use tokio_util::sync::CancellationToken;
-use uav_handover::emulator::{self, EmulatorOptions, Faults, NodeLayout, Speed};
+use uav_handover::emulator;
 use uav_handover::scenario::Scenario;
-use uav_handover::wire::plan::PlanFrame;
 use uav_handover::wire::prometheus::sample;
+
+mod common;
 
 fn free() -> String {
     std::net::TcpListener::bind("127.0.0.1:0")
@@ -62,24 +63,7 @@ fn get(http: &str, path: &str) -> Option<(u16, String)> {
 
 fn fly(e2: &str, http: &str) -> emulator::EmulatorReport {
     let s = Scenario::default_scenario();
-    let o = EmulatorOptions {
-        xapp_e2: e2.into(),
-        xapp_http: http.into(),
-        uavs: 2,
-        paths: vec![4, 8],
-        speed: Speed::Max,
-        layout: NodeLayout::PerCell,
-        ho_delay_steps: 0,
-        max_steps: Some(600),
-        episode: 0,
-        world_seed: s.seeds.world_seed,
-        seed: s.seeds.seed,
-        plan_frame: PlanFrame::Wgs84,
-        faults: Faults::default(),
-        ue_prefix: "uav-".into(),
-        flight_seed: 0,
-        ues_per_indication: 0,
-    };
+    let o = common::fleet(e2, http, vec![4, 8], 600);
     tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()

@@ -8,10 +8,8 @@ use std::sync::Arc;
 use rcgen::{BasicConstraints, CertificateParams, CertifiedIssuer, IsCa, KeyPair};
 use tokio_rustls::rustls;
 use tokio_stream::wrappers::ReceiverStream;
-use tokio_util::sync::CancellationToken;
 use uav_handover::e2::{self, pb};
-use uav_handover::scenario::Scenario;
-use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
+use uav_handover::xapp::XappConfig;
 
 /// A CA, and PEM files of leaf certificates it signs.
 struct Pki {
@@ -57,38 +55,13 @@ impl Pki {
     }
 }
 
-struct Running {
-    e2: String,
-    http: String,
-    cancel: CancellationToken,
-    task: tokio::task::JoinHandle<Result<(), xapp::XappError>>,
-}
+mod common;
 
-async fn start(config: XappConfig) -> Running {
-    let shared = Shared::new(config, Scenario::default_scenario(), None).unwrap();
-    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let (e2a, httpa) = (
-        e2.local_addr().unwrap().to_string(),
-        http.local_addr().unwrap().to_string(),
-    );
-    let cancel = CancellationToken::new();
-    let task = tokio::spawn(xapp::run(shared, Listeners { e2, http }, cancel.clone()));
-    // Let the servers come up.
+/// An xApp with `config`, once its servers are up.
+async fn start(config: XappConfig) -> common::Running {
+    let x = common::start(config, None).await;
     tokio::time::sleep(std::time::Duration::from_millis(100)).await;
-    Running {
-        e2: e2a,
-        http: httpa,
-        cancel,
-        task,
-    }
-}
-
-impl Running {
-    async fn stop(self) {
-        self.cancel.cancel();
-        self.task.await.unwrap().unwrap();
-    }
+    x
 }
 
 /// Opens an E2 stream over TLS (trusting `ca_pem`, presenting `identity` if any) and sends an

@@ -7,11 +7,10 @@ use std::sync::Arc;
 use tokio_stream::wrappers::ReceiverStream;
 use tokio_util::sync::CancellationToken;
 use uav_handover::e2::{self, pb};
-use uav_handover::emulator::{self, EmulatorOptions, EmulatorReport, Faults, NodeLayout, Speed};
+use uav_handover::emulator::{self, EmulatorOptions, EmulatorReport, Speed};
 use uav_handover::policy::ddqn::QModel;
 use uav_handover::policy::{Artefacts, PolicyKind};
 use uav_handover::scenario::Scenario;
-use uav_handover::wire::plan::PlanFrame;
 
 mod common;
 use common::Running;
@@ -30,25 +29,7 @@ async fn start_with(policy: &str, model: Option<QModel>) -> Running {
 }
 
 fn options(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
-    let s = Scenario::default_scenario();
-    EmulatorOptions {
-        xapp_e2: x.e2.clone(),
-        xapp_http: x.http.clone(),
-        uavs: paths.len(),
-        paths,
-        speed: Speed::Max,
-        layout: NodeLayout::PerCell,
-        ho_delay_steps: 0,
-        max_steps: Some(max_steps),
-        episode: 0,
-        world_seed: s.seeds.world_seed,
-        seed: s.seeds.seed,
-        plan_frame: PlanFrame::Wgs84,
-        faults: Faults::default(),
-        ue_prefix: "uav-".into(),
-        flight_seed: 0,
-        ues_per_indication: 0,
-    }
+    common::fleet(&x.e2, &x.http, paths, max_steps)
 }
 
 async fn fly(o: EmulatorOptions) -> EmulatorReport {

@@ -448,6 +448,19 @@ pub fn parse_time(text: &str, field: &str) -> Result<i128, PlanFieldError> {
     Ok(t)
 }
 
+/// A valid 80 s plan for `ue` in the default scenario (unit-test fixture).
+#[cfg(test)]
+pub(crate) fn test_plan(ue: &str) -> PlanRecord {
+    let body = format!(
+        r#"{{"ue_id": "{ue}", "waypoints": [
+            {{"x": 100, "y": 100, "z": 50, "time": "2026-12-13T21:00:00Z"}},
+            {{"x": 900, "y": 100, "z": 50, "time": "2026-12-13T21:01:20Z"}}]}}"#
+    );
+    parse_plans(body.as_bytes(), &Scenario::default_scenario(), "j")
+        .expect("a valid plan")
+        .remove(0)
+}
+
 /// Formats ns since the Unix epoch as RFC 3339 (UTC).
 pub fn rfc3339(unix_ns: i128) -> String {
     time::OffsetDateTime::from_unix_timestamp_nanos(unix_ns)

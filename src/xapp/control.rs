@@ -448,14 +448,7 @@ mod tests {
     }
 
     fn plan(ue: &str) -> PlanRecord {
-        let body = format!(
-            r#"{{"ue_id": "{ue}", "waypoints": [
-                {{"x": 100, "y": 100, "z": 50, "time": "2026-12-13T21:00:00Z"}},
-                {{"x": 900, "y": 100, "z": 50, "time": "2026-12-13T21:01:20Z"}}]}}"#
-        );
-        crate::wire::plan::parse_plans(body.as_bytes(), &Scenario::default_scenario(), "j")
-            .unwrap()
-            .remove(0)
+        crate::wire::plan::test_plan(ue)
     }
 
     fn indication(t_ms: i64, reports: Vec<pb::UeReport>) -> pb::RicIndication {

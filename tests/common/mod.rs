@@ -5,8 +5,10 @@
 use std::sync::Arc;
 
 use tokio_util::sync::CancellationToken;
+use uav_handover::emulator::{EmulatorOptions, Faults, NodeLayout, Speed};
 use uav_handover::policy::ddqn::QModel;
 use uav_handover::scenario::Scenario;
+use uav_handover::wire::plan::PlanFrame;
 use uav_handover::wire::prometheus::sample;
 use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
 
@@ -43,6 +45,30 @@ pub async fn start(config: XappConfig, model: Option<QModel>) -> Running {
         http: httpa,
         cancel,
         task,
+    }
+}
+
+/// A paced, deterministic fleet against the xApp at `e2` / `http`: one UAV per path of
+/// `paths`, realisation 0, flights stopped after `max_steps`, no faults.
+pub fn fleet(e2: &str, http: &str, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
+    let s = Scenario::default_scenario();
+    EmulatorOptions {
+        xapp_e2: e2.into(),
+        xapp_http: http.into(),
+        uavs: paths.len(),
+        paths,
+        speed: Speed::Max,
+        layout: NodeLayout::PerCell,
+        ho_delay_steps: 0,
+        max_steps: Some(max_steps),
+        episode: 0,
+        world_seed: s.seeds.world_seed,
+        seed: s.seeds.seed,
+        plan_frame: PlanFrame::Wgs84,
+        faults: Faults::default(),
+        ue_prefix: "uav-".into(),
+        flight_seed: 0,
+        ues_per_indication: 0,
     }
 }
 
