@@ -1,14 +1,26 @@
 //! Compiles `proto/` with protox (pure Rust: no system `protoc`) and tonic-prost-build, and
 //! writes the file descriptor set that gRPC server reflection serves.
+//!
+//! - `uav_handover/e2/v1/e2.proto`: the project's own E2 (being retired for the E2T API).
+//! - `onos/e2t/e2/v1beta1/*.proto`, `onos/topo/*.proto`: SD-RAN's E2T northbound and topology
+//!   APIs, vendored from ONF `onos-api` (see `proto/VENDORED.md`).
 
 use std::path::PathBuf;
 
 use prost::Message;
 
+const PROTOS: [&str; 6] = [
+    "proto/uav_handover/e2/v1/e2.proto",
+    "proto/onos/e2t/e2/v1beta1/e2.proto",
+    "proto/onos/e2t/e2/v1beta1/subscription.proto",
+    "proto/onos/e2t/e2/v1beta1/control.proto",
+    "proto/onos/topo/topo.proto",
+    "proto/onos/topo/ran.proto",
+];
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let proto = "proto/uav_handover/e2/v1/e2.proto";
-    println!("cargo:rerun-if-changed={proto}");
-    let fds = protox::compile([proto], ["proto"])?;
+    println!("cargo:rerun-if-changed=proto");
+    let fds = protox::compile(PROTOS, ["proto"])?;
     let out = PathBuf::from(std::env::var("OUT_DIR")?);
     std::fs::write(out.join("e2_descriptor.bin"), fds.encode_to_vec())?;
     tonic_prost_build::configure()

@@ -13,6 +13,22 @@ pub mod pb {
     tonic::include_proto!("uav_handover.e2.v1");
 }
 
+/// SD-RAN's E2T northbound and topology APIs, generated from the vendored `onos-api` protos
+/// (`proto/VENDORED.md`).
+pub mod onos {
+    /// `onos.e2t.e2.v1beta1`: subscriptions (indications) and control through E2T.
+    pub mod e2t {
+        tonic::include_proto!("onos.e2t.e2.v1beta1");
+    }
+    /// `onos.topo`: the topology service (E2 nodes, cells, relations).
+    pub mod topo {
+        tonic::include_proto!("onos.topo");
+    }
+}
+
+pub mod sm;
+pub mod topology;
+
 /// The encoded file descriptor set, for gRPC server reflection.
 pub const FILE_DESCRIPTOR_SET: &[u8] =
     include_bytes!(concat!(env!("OUT_DIR"), "/e2_descriptor.bin"));
@@ -123,6 +139,39 @@ impl Cgi {
             plmn,
             nci: c.nr_cell_id,
         })
+    }
+
+    /// A CGI from its parts: the PLMN must be TBCD and the NCI fit in 36 bits.
+    pub fn new(plmn: [u8; 3], nci: u64) -> Result<Self, CgiError> {
+        Cgi::from_pb(
+            Some(&pb::NrCgi {
+                plmn_id: plmn.to_vec(),
+                nr_cell_id: nci,
+            }),
+            "nr_cgi",
+        )
+    }
+
+    /// Parses the [`Display`](std::fmt::Display) form `MCC-MNC-NCI` (NCI in hex, `0x`
+    /// optional), e.g. `001-01-0x000004001`.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        let bad = || format!("{s:?} is not an NR CGI written MCC-MNC-NCI (e.g. 001-01-0x000004001)");
+        let mut it = s.splitn(3, '-');
+        let (Some(mcc), Some(mnc), Some(nci)) = (it.next(), it.next(), it.next()) else {
+            return Err(bad());
+        };
+        let digits = |d: &str, n: &[usize]| {
+            n.contains(&d.len()) && d.bytes().all(|b| b.is_ascii_digit())
+        };
+        if !digits(mcc, &[3]) || !digits(mnc, &[2, 3]) {
+            return Err(bad());
+        }
+        let d: Vec<u8> = mcc.bytes().chain(mnc.bytes()).map(|b| b - b'0').collect();
+        let mnc3 = if mnc.len() == 3 { d[5] } else { 0xF };
+        let plmn = [d[1] << 4 | d[0], mnc3 << 4 | d[2], d[4] << 4 | d[3]];
+        let hex = nci.strip_prefix("0x").unwrap_or(nci);
+        let nci = u64::from_str_radix(hex, 16).map_err(|_| bad())?;
+        Cgi::new(plmn, nci).map_err(|e| e.to_string())
     }
 
     /// The wire form.
@@ -274,6 +323,11 @@ mod tests {
             assert_eq!(c.gnb_id() as usize, i + 1);
         }
         assert_eq!(cell_cgi(0).to_string(), "001-01-0x000004001");
+        assert_eq!(Cgi::parse("001-01-0x000004001"), Ok(cell_cgi(0)));
+        assert_eq!(Cgi::parse(&cell_cgi(7).to_string()), Ok(cell_cgi(7)));
+        let three = Cgi::parse("310-410-0x1").unwrap();
+        assert_eq!(three.plmn_string(), "310-410");
+        assert!(Cgi::parse("001-01").is_err() && Cgi::parse("1-01-0x1").is_err());
         // Outside the network, another PLMN, another cell of the gNB: not a scenario cell.
         assert_eq!(cell_index(cell_cgi(5), 5), None);
         let other_plmn = Cgi {
