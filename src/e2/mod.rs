@@ -26,6 +26,14 @@ pub mod onos {
     }
 }
 
+/// The emulator-only pacing side channel (`proto/uav_handover/emulator/v1/pacing.proto`).
+pub mod pacing {
+    tonic::include_proto!("uav_handover.emulator.v1");
+}
+
+/// Response header by which the emulator's E2T offers the pacing side channel.
+pub const PACING_HEADER: &str = "uav-handover-pacing";
+
 pub mod sm;
 pub mod topology;
 
@@ -155,14 +163,14 @@ impl Cgi {
     /// Parses the [`Display`](std::fmt::Display) form `MCC-MNC-NCI` (NCI in hex, `0x`
     /// optional), e.g. `001-01-0x000004001`.
     pub fn parse(s: &str) -> Result<Self, String> {
-        let bad = || format!("{s:?} is not an NR CGI written MCC-MNC-NCI (e.g. 001-01-0x000004001)");
+        let bad =
+            || format!("{s:?} is not an NR CGI written MCC-MNC-NCI (e.g. 001-01-0x000004001)");
         let mut it = s.splitn(3, '-');
         let (Some(mcc), Some(mnc), Some(nci)) = (it.next(), it.next(), it.next()) else {
             return Err(bad());
         };
-        let digits = |d: &str, n: &[usize]| {
-            n.contains(&d.len()) && d.bytes().all(|b| b.is_ascii_digit())
-        };
+        let digits =
+            |d: &str, n: &[usize]| n.contains(&d.len()) && d.bytes().all(|b| b.is_ascii_digit());
         if !digits(mcc, &[3]) || !digits(mnc, &[2, 3]) {
             return Err(bad());
         }

@@ -59,7 +59,9 @@ impl Serialize for CgiText {
 impl<'de> Deserialize<'de> for CgiText {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let s = String::deserialize(d)?;
-        Cgi::parse(&s).map(CgiText).map_err(serde::de::Error::custom)
+        Cgi::parse(&s)
+            .map(CgiText)
+            .map_err(serde::de::Error::custom)
     }
 }
 
@@ -157,10 +159,16 @@ impl Topology {
         let mut seen = std::collections::BTreeSet::new();
         for n in &self.nodes {
             if n.cells.is_empty() {
-                return Err(TopologyError::Empty(format!("E2 node {} serves no cell", n.id)));
+                return Err(TopologyError::Empty(format!(
+                    "E2 node {} serves no cell",
+                    n.id
+                )));
             }
             if !seen.insert(&n.id) {
-                return Err(TopologyError::Empty(format!("E2 node {} listed twice", n.id)));
+                return Err(TopologyError::Empty(format!(
+                    "E2 node {} listed twice",
+                    n.id
+                )));
             }
         }
         Ok(())
@@ -206,7 +214,10 @@ impl Topology {
             }
         }
         let mut t = Topology {
-            nodes: nodes.into_values().filter(|n| !n.cells.is_empty()).collect(),
+            nodes: nodes
+                .into_values()
+                .filter(|n| !n.cells.is_empty())
+                .collect(),
         };
         for n in &mut t.nodes {
             let own = n.cells.clone();

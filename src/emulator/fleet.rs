@@ -41,7 +41,12 @@ pub fn assignments(o: &EmulatorOptions) -> Vec<Assignment> {
     let n = o.paths.len().max(1);
     (0..o.uavs)
         .map(|u| Assignment {
-            ue_id: format!("{}{u:04}", o.ue_prefix),
+            // An empty prefix names a UE by its AMF UE NGAP ID (1, 2, ...), as E2T reports it.
+            ue_id: if o.ue_prefix.is_empty() {
+                (1 + u).to_string()
+            } else {
+                format!("{}{u:04}", o.ue_prefix)
+            },
             path: o.paths[u % n],
             episode: o.episode + (u / n) as u64,
         })

@@ -17,6 +17,7 @@
 //! [`run`] starts them in order: fleet, UTM, nodes, then the step loop; it stops them in
 //! reverse.
 
+pub mod e2t;
 pub mod error;
 pub mod fleet;
 pub mod judge;
@@ -83,6 +84,22 @@ pub async fn run(
     cancel: CancellationToken,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<EmulatorReport, EmulatorError> {
+    run_with(scenario, o, None, cancel, progress).await
+}
+
+/// How long the emulator's E2T waits for the xApp to subscribe to a node.
+const SUBSCRIBE_WAIT: Duration = Duration::from_secs(30);
+
+/// [`run`], over the E2T API when `e2t` is given: the emulator serves SD-RAN's E2T and
+/// topology APIs on it ([`e2t`]) and waits for the xApp to subscribe to every node, instead of
+/// dialling the xApp's own E2 endpoint at `o.xapp_e2`.
+pub async fn run_with(
+    scenario: &Scenario,
+    o: EmulatorOptions,
+    e2t: Option<e2t::E2tEndpoint>,
+    cancel: CancellationToken,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<EmulatorReport, EmulatorError> {
     let n_cells = scenario.cells.len();
     let plans = crate::flight::generate(scenario, o.flight_seed);
     o.validate(plans.len())?;
@@ -134,17 +151,26 @@ pub async fn run(
     let pace = o.speed == Speed::Max;
     let (ev_tx, mut ev_rx) = mpsc::unbounded_channel();
     let mut nodes: Vec<NodeHandle> = Vec::with_capacity(layout.len());
+    let mut server = e2t.map(|ep| e2t::E2tServer::start(ep, &layout, pace, ev_tx.clone()));
     for (i, (served, neigh)) in layout.iter().enumerate() {
-        let h = node::connect(
-            &o.xapp_e2,
-            i,
-            0,
-            served.clone(),
-            neigh.clone(),
-            pace,
-            ev_tx.clone(),
-        )
-        .await?;
+        let h = match server.as_mut() {
+            Some(s) => s
+                .node(i, 0, served.clone(), neigh.clone(), SUBSCRIBE_WAIT)
+                .await
+                .map_err(EmulatorError::Stalled)?,
+            None => {
+                node::connect(
+                    &o.xapp_e2,
+                    i,
+                    0,
+                    served.clone(),
+                    neigh.clone(),
+                    pace,
+                    ev_tx.clone(),
+                )
+                .await?
+            }
+        };
         nodes.push(h);
     }
     // Report at the period the xApp subscribed to, in whole simulation steps.
@@ -207,16 +233,26 @@ pub async fn run(
                 // setup again.
                 let (closed, _) = mpsc::channel(1);
                 drop(std::mem::replace(&mut nodes[n].tx, closed));
-                nodes[n] = node::connect(
-                    &o.xapp_e2,
-                    n,
-                    generation,
-                    served,
-                    neigh,
-                    pace,
-                    ev_tx.clone(),
-                )
-                .await?;
+                nodes[n] = match server.as_mut() {
+                    // Over E2T the subscription's stream ends (UNAVAILABLE) and the xApp
+                    // subscribes again.
+                    Some(s) => s
+                        .node(n, generation, served, neigh, SUBSCRIBE_WAIT)
+                        .await
+                        .map_err(EmulatorError::Stalled)?,
+                    None => {
+                        node::connect(
+                            &o.xapp_e2,
+                            n,
+                            generation,
+                            served,
+                            neigh,
+                            pace,
+                            ev_tx.clone(),
+                        )
+                        .await?
+                    }
+                };
                 tracing::info!(node = n, step = t, "E2 node dropped and reconnected");
             }
         }
@@ -295,6 +331,7 @@ pub async fn run(
     };
     let q = |p| histogram_quantile(&text, names::DECISION_LATENCY_SECONDS, p).map(|s| s * 1e3);
     drop(nodes);
+    drop(server);
     Ok(EmulatorReport {
         options: o,
         uavs: fleet.outcomes(),

@@ -117,6 +117,24 @@ pub struct XappConfig {
     /// L3 filter coefficient k the UEs' reports went through (TS 38.331 §5.5.3.2,
     /// `a = 1/2^(k/4)`): the map de-filters with it. 4 is `FilterConfig`'s default `fc4`.
     pub l3_filter_k: u32,
+    /// SD-RAN's E2T northbound API (`onos-e2t:5150`), `HOST:PORT`: the xApp subscribes to
+    /// E2SM-KPM and sends E2SM-RC controls through it (`src/xapp/e2t.rs`). Unset: no E2T
+    /// client (the xApp's own E2 endpoint at `e2_listen` still serves).
+    pub e2t_address: Option<String>,
+    /// SD-RAN's topology service (`onos-topo:5150`), `HOST:PORT`, where the E2 nodes, their
+    /// cells and neighbours are listed. Needed with `e2t_address` unless `topology_file`.
+    pub topo_address: Option<String>,
+    /// A static topology (JSON: `{"nodes": [{"id", "cells", "neighbours"}]}`) instead of
+    /// `topo_address`.
+    pub topology_file: Option<PathBuf>,
+    /// CA (PEM) the E2T and topology servers' certificates must chain to; set, the xApp
+    /// speaks TLS to both. Unset: plaintext (the loopback emulator).
+    pub e2t_ca_file: Option<PathBuf>,
+    /// The xApp's client certificate (PEM) toward E2T (mutual TLS, as SD-RAN deploys it);
+    /// with `e2t_key_file`.
+    pub e2t_cert_file: Option<PathBuf>,
+    /// The private key (PEM) of `e2t_cert_file`.
+    pub e2t_key_file: Option<PathBuf>,
 }
 
 impl Default for XappConfig {
@@ -152,6 +170,12 @@ impl Default for XappConfig {
             state_snapshot_ms: 1000,
             map_snapshot_ms: 10_000,
             l3_filter_k: 4,
+            e2t_address: None,
+            topo_address: None,
+            topology_file: None,
+            e2t_ca_file: None,
+            e2t_cert_file: None,
+            e2t_key_file: None,
         }
     }
 }
@@ -289,6 +313,19 @@ impl XappConfig {
             if v == 0 {
                 p.push(format!("{key}: must be > 0"));
             }
+        }
+        if self.e2t_address.is_some() && self.topo_address.is_none() && self.topology_file.is_none()
+        {
+            p.push(
+                "e2t_address: needs topo_address or topology_file (where the E2 nodes are listed)"
+                    .into(),
+            );
+        }
+        if self.e2t_cert_file.is_some() != self.e2t_key_file.is_some() {
+            p.push("e2t_cert_file, e2t_key_file: give both or neither".into());
+        }
+        if self.e2t_cert_file.is_some() && self.e2t_ca_file.is_none() {
+            p.push("e2t_cert_file: mutual TLS toward E2T needs e2t_ca_file".into());
         }
         if self.l3_filter_k > 19 {
             p.push("l3_filter_k: must be 0..=19 (TS 38.331 FilterCoefficient fc0..fc19)".into());

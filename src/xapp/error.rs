@@ -28,6 +28,9 @@ pub enum XappError {
     /// The durable state could not be opened or read.
     #[error(transparent)]
     State(#[from] crate::xapp::store::StateFileError),
+    /// The E2T client cannot be set up (its keys named).
+    #[error("{0}")]
+    E2t(String),
     /// A listener or server failed.
     #[error("{0}")]
     Io(String),

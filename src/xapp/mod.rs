@@ -25,6 +25,7 @@ use tokio_util::sync::CancellationToken;
 pub mod a1;
 pub mod config;
 pub mod control;
+pub mod e2t;
 pub mod error;
 pub mod http;
 pub mod metrics;
@@ -185,6 +186,8 @@ pub async fn run(
     );
     ready.store(true, Ordering::Release);
     tokio::spawn(expire_sessions(shared.clone(), shutdown.clone()));
+    // The E2T client (SD-RAN), when configured: it ends with the token.
+    let e2t_client = tokio::spawn(e2t::run(shared.clone(), shutdown.clone()));
     // Sessions and counters every `state_snapshot_ms`; the radio map, when it changed, every
     // `map_snapshot_ms`; both once more on shutdown.
     let snapshots = tokio::spawn(save_periodically(
@@ -225,6 +228,11 @@ pub async fn run(
     };
     if tokio::time::timeout(SHUTDOWN_GRACE, drain).await.is_err() {
         tracing::warn!("shutdown grace period over; stopping anyway");
+    }
+    match tokio::time::timeout(SHUTDOWN_GRACE, e2t_client).await {
+        Ok(Ok(Err(e))) => tracing::warn!("E2T client: {e}"),
+        Ok(Err(e)) => tracing::warn!("E2T client task failed: {e}"),
+        _ => {}
     }
     // The last snapshot, after the streams have drained.
     let _ = snapshots.await;

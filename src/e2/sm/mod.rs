@@ -286,7 +286,10 @@ pub fn decode_kpm_subscription(trigger: &[u8], action: &[u8]) -> Result<KpmSubsc
     if a.ric_style_type.0 != KPM_STYLE_UE_LEVEL.into() {
         return Err(unsupported(
             WHAT,
-            format!("report style {}: only style 4 (UE-level)", a.ric_style_type.0),
+            format!(
+                "report style {}: only style 4 (UE-level)",
+                a.ric_style_type.0
+            ),
         ));
     }
     let k::E2SMKPMActionDefinitionActionDefinitionFormats::actionDefinition_Format4(f4) =
@@ -300,7 +303,9 @@ pub fn decode_kpm_subscription(trigger: &[u8], action: &[u8]) -> Result<KpmSubsc
         .0
         .iter()
         .map(|m| match &m.meas_type {
-            k::MeasurementType::measName(n) => Ok(String::from_utf8_lossy(n.0.as_bytes()).into_owned()),
+            k::MeasurementType::measName(n) => {
+                Ok(String::from_utf8_lossy(n.0.as_bytes()).into_owned())
+            }
             _ => Err(unsupported(WHAT, "measurements by id: only by name")),
         })
         .collect::<Result<_, _>>()?;
@@ -442,7 +447,10 @@ pub fn decode_indication(header: &[u8], message: &[u8]) -> Result<Indication, Sm
     let k::E2SMKPMIndicationMessageIndicationMessageFormats::indicationMessage_Format3(f3) =
         m.indication_message_formats
     else {
-        return Err(unsupported(WHAT, "only indication message format 3 (UE-level)"));
+        return Err(unsupported(
+            WHAT,
+            "only indication message format 3 (UE-level)",
+        ));
     };
     let mut ues = Vec::with_capacity(f3.ue_meas_report_list.0.len());
     for item in &f3.ue_meas_report_list.0 {
@@ -578,13 +586,13 @@ pub fn encode_handover(h: &Handover) -> Result<(Vec<u8>, Vec<u8>), SmError> {
 }
 
 /// The one child of RAN parameter structure `v` with id `id`.
-fn child<'a>(
-    v: &'a r::RANParameterValueType,
-    id: u32,
-) -> Result<&'a r::RANParameterValueType, SmError> {
+fn child(v: &r::RANParameterValueType, id: u32) -> Result<&r::RANParameterValueType, SmError> {
     const WHAT: &str = "E2SM-RC-ControlMessage";
     let r::RANParameterValueType::ranP_Choice_Structure(s) = v else {
-        return Err(unsupported(WHAT, format!("RAN parameter {id}'s parent is not a structure")));
+        return Err(unsupported(
+            WHAT,
+            format!("RAN parameter {id}'s parent is not a structure"),
+        ));
     };
     s.ran_parameter_structure
         .sequence_of_ran_parameters
@@ -604,7 +612,10 @@ pub fn decode_handover(header: &[u8], message: &[u8]) -> Result<Handover, SmErro
     else {
         return Err(unsupported(HDR, "only control header format 1"));
     };
-    let style_action = (h1.ric_style_type.0.clone(), h1.ric_control_action_id.0.clone());
+    let style_action = (
+        h1.ric_style_type.0.clone(),
+        h1.ric_control_action_id.0.clone(),
+    );
     let want = (
         Integer::from(i64::from(crate::e2::RC_STYLE_MOBILITY)),
         Integer::from(i64::from(crate::e2::RC_ACTION_HANDOVER)),
@@ -657,8 +668,11 @@ pub fn decode_handover(header: &[u8], message: &[u8]) -> Result<Handover, SmErro
     }
     let mut n = [0u8; 8];
     n[3..].copy_from_slice(&octets[3..]);
-    let target = Cgi::new([octets[0], octets[1], octets[2]], u64::from_be_bytes(n) >> 4)
-        .map_err(|e| unsupported(MSG, e.to_string()))?;
+    let target = Cgi::new(
+        [octets[0], octets[1], octets[2]],
+        u64::from_be_bytes(n) >> 4,
+    )
+    .map_err(|e| unsupported(MSG, e.to_string()))?;
     Ok(Handover { ue, target })
 }
 
@@ -734,7 +748,10 @@ mod tests {
             ue: 1 << 40,
             target: cell_cgi(0),
         };
-        assert!(matches!(encode_handover(&too_big), Err(SmError::Encode { .. })));
+        assert!(matches!(
+            encode_handover(&too_big),
+            Err(SmError::Encode { .. })
+        ));
     }
 
     #[test]
@@ -744,7 +761,9 @@ mod tests {
             let e = decode_indication(&h, &m[..cut]).unwrap_err().to_string();
             assert!(e.contains("E2SM-KPM-IndicationMessage"), "{e}");
         }
-        let e = decode_handover(&[0xff; 4], &[0xff; 9]).unwrap_err().to_string();
+        let e = decode_handover(&[0xff; 4], &[0xff; 9])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("E2SM-RC-ControlHeader"), "{e}");
         // A KPM message where an RC one belongs.
         assert!(decode_handover(&h, &m).is_err());

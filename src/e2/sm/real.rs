@@ -102,7 +102,9 @@ pub fn from_der_contents(c: &[u8]) -> Result<f64, String> {
             3 => (*c.get(1).ok_or("REAL: no exponent length")? as usize, 2),
             n => (n as usize + 1, 1),
         };
-        let eb = c.get(start..start + len).ok_or("REAL: exponent cut short")?;
+        let eb = c
+            .get(start..start + len)
+            .ok_or("REAL: exponent cut short")?;
         if eb.is_empty() || eb.len() > 8 {
             return Err("REAL: exponent length out of range".into());
         }
@@ -187,7 +189,11 @@ mod tests {
             let back = from_der_contents(&to_der_contents(v)).unwrap();
             assert_eq!(back.to_bits(), v.to_bits(), "{v}");
         }
-        assert!(from_der_contents(&to_der_contents(f64::NAN)).unwrap().is_nan());
+        assert!(
+            from_der_contents(&to_der_contents(f64::NAN))
+                .unwrap()
+                .is_nan()
+        );
         assert_eq!(to_der_contents(0.0), Vec::<u8>::new());
         // X.690 8.5.7: 1.0 is mantissa 1, exponent 0, base 2.
         assert_eq!(to_der_contents(1.0), vec![0x80, 0x00, 0x01]);
@@ -195,7 +201,13 @@ mod tests {
 
     #[test]
     fn malformed_contents_are_errors_not_panics() {
-        for bad in [&[0x83u8][..], &[0x83, 9], &[0xb0, 0], &[0x44], &[0x01, 0xff]] {
+        for bad in [
+            &[0x83u8][..],
+            &[0x83, 9],
+            &[0xb0, 0],
+            &[0x44],
+            &[0x01, 0xff],
+        ] {
             assert!(from_der_contents(bad).is_err(), "{bad:?}");
         }
     }

@@ -1,0 +1,667 @@
+//! The emulator as SD-RAN's `onos-e2t` and `onos-topo`: the server side of the vendored E2T
+//! northbound API (`onos.e2t.e2.v1beta1` `SubscriptionService` and `ControlService`) and of
+//! the topology API (`onos.topo.Topo/List`), with the emulated E2 nodes behind it, and the
+//! emulator-only pacing side channel (`uav_handover.emulator.v1.Pacing`).
+//!
+//! The xApp dials this endpoint. Each accepted KPM subscription of node `i` becomes a
+//! [`NodeHandle`] exactly like a node that dialled the xApp, so the flight loop in
+//! [`super::run`] is the same for both E2 paths: what the loop sends the node as indications
+//! and control answers is encoded here (E2SM-KPM indication in APER on the subscription's
+//! stream; the pending `Control` call answered with an acknowledgement, or `ABORTED` with an
+//! `onos.e2t.e2.v1beta1.Error` cause as onos-e2t answers a RIC CONTROL FAILURE), and what the
+//! xApp sends (decoded E2SM-RC handover controls, pacing notes) reaches the loop as events.
+
+use std::collections::HashMap;
+use std::net::SocketAddr;
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use prost::Message;
+use tokio::sync::{Notify, mpsc, oneshot};
+use tokio_stream::wrappers::{ReceiverStream, TcpListenerStream};
+use tokio_util::sync::CancellationToken;
+use tonic::{Request, Response, Status};
+
+use super::node::{NodeEvent, NodeHandle};
+use crate::e2::onos::{e2t, topo};
+use crate::e2::topology::{CgiText, NodeTopology, Topology};
+use crate::e2::{self, Cgi, pacing, pb, sm};
+
+/// Events the flight loop receives: (node index, generation, event).
+pub type Events = mpsc::UnboundedSender<(usize, u32, NodeEvent)>;
+
+/// The E2 node id E2T gives emulated node `i` (`e2:<node type>/<gNB id hex>`, as onos-e2t
+/// names a gNB).
+pub fn node_id(i: usize) -> String {
+    format!("e2:1/{:x}", 1 + i)
+}
+
+/// A bound E2T endpoint, not yet serving: bind it first, give its address to the xApp, then
+/// pass it to [`super::run_with`].
+#[derive(Debug)]
+pub struct E2tEndpoint {
+    listener: tokio::net::TcpListener,
+}
+
+impl E2tEndpoint {
+    /// Binds `addr` (port 0 picks one).
+    pub async fn bind(addr: &str) -> std::io::Result<Self> {
+        Ok(E2tEndpoint {
+            listener: tokio::net::TcpListener::bind(addr).await?,
+        })
+    }
+
+    /// The bound address.
+    pub fn local_addr(&self) -> std::io::Result<SocketAddr> {
+        self.listener.local_addr()
+    }
+}
+
+/// A subscription the xApp opened for a node.
+struct Subscribed {
+    node: usize,
+    period_ms: u32,
+    stream: mpsc::Sender<Result<e2t::SubscribeResponse, Status>>,
+}
+
+/// One node's side of the hub.
+#[derive(Default)]
+struct Slot {
+    generation: u32,
+    /// Control requests the xApp sent on the current subscription.
+    controls: u64,
+}
+
+/// What the services share.
+struct Hub {
+    topology: Topology,
+    ids: HashMap<String, usize>,
+    pace: bool,
+    events: Events,
+    subscribed: mpsc::UnboundedSender<Subscribed>,
+    slots: Mutex<Vec<Slot>>,
+    control_arrived: Notify,
+    next_instance: AtomicU32,
+    /// Control calls waiting for the node's answer, by instance.
+    pending: Mutex<HashMap<u32, oneshot::Sender<Result<e2t::ControlResponse, Status>>>>,
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// The serving E2T: hands out node handles as the xApp subscribes.
+pub struct E2tServer {
+    hub: Arc<Hub>,
+    subscribed: mpsc::UnboundedReceiver<Subscribed>,
+    /// Subscriptions to nodes not asked for yet (the newest per node).
+    early: HashMap<usize, Subscribed>,
+    stop: CancellationToken,
+}
+
+impl Drop for E2tServer {
+    fn drop(&mut self) {
+        self.stop.cancel();
+    }
+}
+
+/// The topology of the emulated nodes: node `i` serves `layout[i].0` with neighbours
+/// `layout[i].1` (scenario cell indices).
+pub fn topology(layout: &[(Vec<usize>, Vec<usize>)]) -> Topology {
+    let cells = |v: &[usize]| v.iter().map(|&c| CgiText(e2::cell_cgi(c))).collect();
+    Topology {
+        nodes: layout
+            .iter()
+            .enumerate()
+            .map(|(i, (s, n))| NodeTopology {
+                id: node_id(i),
+                cells: cells(s),
+                neighbours: cells(n),
+            })
+            .collect(),
+    }
+}
+
+impl E2tServer {
+    /// Serves `endpoint` for the nodes of `layout`; `pace` offers the pacing side channel.
+    pub fn start(
+        endpoint: E2tEndpoint,
+        layout: &[(Vec<usize>, Vec<usize>)],
+        pace: bool,
+        events: Events,
+    ) -> Self {
+        let topology = topology(layout);
+        let (tx, rx) = mpsc::unbounded_channel();
+        let hub = Arc::new(Hub {
+            ids: (0..layout.len()).map(|i| (node_id(i), i)).collect(),
+            topology,
+            pace,
+            events,
+            subscribed: tx,
+            slots: Mutex::new((0..layout.len()).map(|_| Slot::default()).collect()),
+            control_arrived: Notify::new(),
+            next_instance: AtomicU32::new(1),
+            pending: Mutex::new(HashMap::new()),
+        });
+        let stop = CancellationToken::new();
+        let svc = Svc(hub.clone());
+        let server = tonic::transport::Server::builder()
+            .tcp_nodelay(true)
+            .add_service(
+                e2t::subscription_service_server::SubscriptionServiceServer::new(svc.clone()),
+            )
+            .add_service(e2t::control_service_server::ControlServiceServer::new(
+                svc.clone(),
+            ))
+            .add_service(topo::topo_server::TopoServer::new(svc.clone()))
+            .add_service(pacing::pacing_server::PacingServer::new(svc))
+            .serve_with_incoming_shutdown(
+                TcpListenerStream::new(endpoint.listener),
+                stop.clone().cancelled_owned(),
+            );
+        tokio::spawn(async move {
+            if let Err(e) = server.await {
+                tracing::warn!("emulator E2T server: {e}");
+            }
+        });
+        E2tServer {
+            hub,
+            subscribed: rx,
+            early: HashMap::new(),
+            stop,
+        }
+    }
+
+    /// Waits (up to `within`) for the xApp to subscribe to node `index`; its handle, as
+    /// generation `generation`. Subscriptions to other nodes meanwhile are kept for later.
+    pub async fn node(
+        &mut self,
+        index: usize,
+        generation: u32,
+        served: Vec<usize>,
+        neighbours: Vec<usize>,
+        within: Duration,
+    ) -> Result<NodeHandle, String> {
+        let deadline = tokio::time::Instant::now() + within;
+        let s = loop {
+            if let Some(s) = self.early.remove(&index) {
+                break s;
+            }
+            let s = tokio::time::timeout_at(deadline, self.subscribed.recv())
+                .await
+                .map_err(|_| {
+                    format!(
+                        "the xApp did not subscribe to E2 node {} within {} s",
+                        node_id(index),
+                        within.as_secs()
+                    )
+                })?
+                .ok_or("the E2T server stopped")?;
+            if s.node == index {
+                break s;
+            }
+            self.early.insert(s.node, s);
+        };
+        {
+            let mut slots = lock(&self.hub.slots);
+            slots[index].generation = generation;
+            slots[index].controls = 0;
+        }
+        let (tx, rx) = mpsc::channel::<pb::E2NodeMessage>(1024);
+        tokio::spawn(forward(self.hub.clone(), index, rx, s.stream));
+        Ok(NodeHandle {
+            index,
+            tx,
+            subscription: pb::RicRequestId::default(),
+            report_period_ms: s.period_ms,
+            sequence: 0,
+            served,
+            neighbours,
+            generation,
+        })
+    }
+}
+
+/// Forwards what the flight loop sends node `index` to the xApp: indications on the
+/// subscription's stream, answers to the pending control calls. Ends the stream
+/// (`UNAVAILABLE`, as E2T does when a node goes) when the loop drops the node.
+async fn forward(
+    hub: Arc<Hub>,
+    index: usize,
+    mut from_loop: mpsc::Receiver<pb::E2NodeMessage>,
+    stream: mpsc::Sender<Result<e2t::SubscribeResponse, Status>>,
+) {
+    use pb::e2_node_message::Msg;
+    let sender = node_id(index);
+    while let Some(m) = from_loop.recv().await {
+        match m.msg {
+            Some(Msg::Indication(ind)) => {
+                let Some(i) = to_sm(&ind) else { continue };
+                let (header, payload) = match sm::encode_indication(&i, &sender) {
+                    Ok(x) => x,
+                    Err(e) => {
+                        tracing::warn!(node = index, "indication not encoded: {e}");
+                        continue;
+                    }
+                };
+                let r = e2t::SubscribeResponse {
+                    headers: Some(e2t::ResponseHeaders {
+                        encoding: e2t::Encoding::Asn1Per as i32,
+                    }),
+                    message: Some(e2t::subscribe_response::Message::Indication(
+                        e2t::Indication {
+                            header,
+                            payload,
+                            call_process_id: Vec::new(),
+                        },
+                    )),
+                };
+                if stream.send(Ok(r)).await.is_err() {
+                    break;
+                }
+            }
+            Some(Msg::ControlAcknowledge(a)) => {
+                let instance = a.ric_request_id.map_or(0, |r| r.instance_id);
+                if let Some(call) = lock(&hub.pending).remove(&instance) {
+                    let _ = call.send(Ok(e2t::ControlResponse {
+                        headers: Some(e2t::ResponseHeaders {
+                            encoding: e2t::Encoding::Asn1Per as i32,
+                        }),
+                        outcome: Some(e2t::ControlOutcome {
+                            payload: Vec::new(),
+                        }),
+                    }));
+                }
+            }
+            Some(Msg::ControlFailure(f)) => {
+                let instance = f.ric_request_id.map_or(0, |r| r.instance_id);
+                if let Some(call) = lock(&hub.pending).remove(&instance) {
+                    let _ = call.send(Err(failure_status(f.cause.as_ref())));
+                }
+            }
+            _ => {}
+        }
+    }
+    let _ = stream
+        .send(Err(Status::unavailable(format!(
+            "E2 node {sender} disconnected"
+        ))))
+        .await;
+}
+
+/// A loop-side indication as the KPM payload's values (UE ids are AMF UE NGAP IDs: a report
+/// whose UE id is not a number is left out, logged).
+fn to_sm(ind: &pb::RicIndication) -> Option<sm::Indication> {
+    let mut ues = Vec::with_capacity(ind.ue_reports.len());
+    for r in &ind.ue_reports {
+        let Ok(ue) = r.ue_id.parse::<u64>() else {
+            tracing::warn!(
+                "UE {:?} left out of the E2T indication: over E2T a UE is its AMF UE NGAP ID (a number)",
+                r.ue_id
+            );
+            continue;
+        };
+        let cgi = |c: Option<&pb::NrCgi>| Cgi::from_pb(c, "cgi").ok();
+        let Some(serving) = cgi(r.serving.as_ref()) else {
+            continue;
+        };
+        ues.push(sm::UeReport {
+            ue,
+            serving,
+            cells: r
+                .cells
+                .iter()
+                .filter_map(|c| {
+                    Some(sm::CellMeasurement {
+                        cgi: cgi(c.cgi.as_ref())?,
+                        rsrp_dbm: c.ss_rsrp_dbm,
+                        sinr_db: c.ss_sinr_db,
+                    })
+                })
+                .collect(),
+        });
+    }
+    (!ues.is_empty()).then_some(sm::Indication {
+        collection_time_ms: ind.collection_time_ms,
+        ues,
+    })
+}
+
+/// A RIC CONTROL FAILURE as onos-e2t answers it: `ABORTED` with an
+/// `onos.e2t.e2.v1beta1.Error` in the status details, and the cause label in the message.
+pub fn failure_status(cause: Option<&pb::Cause>) -> Status {
+    use e2t::error::Cause as C;
+    use e2t::error::cause::Cause as K;
+    use e2t::error::cause::{Misc, Ric};
+    let value = cause.map(|c| c.value.as_str()).unwrap_or("");
+    let kind = match value {
+        "control-processing-overload" => K::Misc(Misc {
+            r#type: e2t::error::cause::misc::Type::ControlProcessingOverload as i32,
+        }),
+        "unknown-ue" | "cell-not-declared" => K::Ric(Ric {
+            r#type: e2t::error::cause::ric::Type::ControlMessageInvalid as i32,
+        }),
+        _ => K::Ric(Ric {
+            r#type: e2t::error::cause::ric::Type::ControlFailedToExecute as i32,
+        }),
+    };
+    let err = e2t::Error {
+        cause: Some(C { cause: Some(kind) }),
+    };
+    let details = RpcStatus {
+        code: tonic::Code::Aborted as i32,
+        message: "an E2AP failure occurred".into(),
+        details: vec![prost_types::Any {
+            type_url: "type.googleapis.com/onos.e2t.e2.v1beta1.Error".into(),
+            value: err.encode_to_vec(),
+        }],
+    };
+    Status::with_details(
+        tonic::Code::Aborted,
+        format!(
+            "an E2AP failure occurred: {}",
+            e2::cause_label(cause).escape_debug()
+        ),
+        details.encode_to_vec().into(),
+    )
+}
+
+/// `google.rpc.Status`, the shape of gRPC's `grpc-status-details-bin`.
+#[derive(Clone, PartialEq, prost::Message)]
+pub struct RpcStatus {
+    /// The status code.
+    #[prost(int32, tag = "1")]
+    pub code: i32,
+    /// The message.
+    #[prost(string, tag = "2")]
+    pub message: String,
+    /// Typed details.
+    #[prost(message, repeated, tag = "3")]
+    pub details: Vec<prost_types::Any>,
+}
+
+#[derive(Clone)]
+struct Svc(Arc<Hub>);
+
+impl Svc {
+    /// The node a request is for, with its headers checked against the service model.
+    fn node_of(
+        &self,
+        headers: Option<&e2t::RequestHeaders>,
+        model: (&str, &str),
+    ) -> Result<usize, Status> {
+        let h = headers.ok_or_else(|| Status::invalid_argument("headers missing"))?;
+        let sm = h.service_model.as_ref();
+        if sm.map(|s| s.name.as_str()) != Some(model.0) {
+            return Err(Status::not_found(format!(
+                "service model {:?}: this E2T offers {} {} and {} {}",
+                sm.map(|s| s.name.as_str()).unwrap_or(""),
+                sm::KPM_SM.0,
+                sm::KPM_SM.1,
+                sm::RC_SM.0,
+                sm::RC_SM.1
+            )));
+        }
+        if h.encoding != e2t::Encoding::Asn1Per as i32 {
+            return Err(Status::invalid_argument(
+                "encoding: this E2T relays ASN1_PER payloads only",
+            ));
+        }
+        self.0
+            .ids
+            .get(&h.e2_node_id)
+            .copied()
+            .ok_or_else(|| Status::not_found(format!("E2 node {:?} unknown", h.e2_node_id)))
+    }
+}
+
+type SubscribeStream = ReceiverStream<Result<e2t::SubscribeResponse, Status>>;
+
+#[tonic::async_trait]
+impl e2t::subscription_service_server::SubscriptionService for Svc {
+    type SubscribeStream = SubscribeStream;
+
+    async fn subscribe(
+        &self,
+        request: Request<e2t::SubscribeRequest>,
+    ) -> Result<Response<Self::SubscribeStream>, Status> {
+        let req = request.into_inner();
+        let node = self.node_of(req.headers.as_ref(), sm::KPM_SM)?;
+        let spec = req
+            .subscription
+            .as_ref()
+            .ok_or_else(|| Status::invalid_argument("subscription missing"))?;
+        let trigger = spec
+            .event_trigger
+            .as_ref()
+            .map(|t| t.payload.as_slice())
+            .unwrap_or_default();
+        let action = spec
+            .actions
+            .first()
+            .ok_or_else(|| Status::invalid_argument("subscription.actions: none"))?;
+        let kpm = sm::decode_kpm_subscription(trigger, &action.payload)
+            .map_err(|e| Status::invalid_argument(e.to_string()))?;
+        let (tx, rx) = mpsc::channel(1024);
+        let ack = e2t::SubscribeResponse {
+            headers: Some(e2t::ResponseHeaders::default()),
+            message: Some(e2t::subscribe_response::Message::Ack(
+                e2t::Acknowledgement {
+                    channel_id: format!(
+                        "{}:{}:{}:{}",
+                        req.headers.as_ref().map_or("", |h| h.app_id.as_str()),
+                        req.headers
+                            .as_ref()
+                            .map_or("", |h| h.app_instance_id.as_str()),
+                        node_id(node),
+                        req.transaction_id
+                    ),
+                },
+            )),
+        };
+        let _ = tx.send(Ok(ack)).await;
+        self.0
+            .subscribed
+            .send(Subscribed {
+                node,
+                period_ms: kpm.period_ms,
+                stream: tx,
+            })
+            .map_err(|_| Status::unavailable("the emulator has stopped"))?;
+        let mut response = Response::new(ReceiverStream::new(rx));
+        if self.0.pace {
+            response.metadata_mut().insert(
+                e2::PACING_HEADER,
+                tonic::metadata::MetadataValue::from_static("1"),
+            );
+        }
+        Ok(response)
+    }
+
+    async fn unsubscribe(
+        &self,
+        _request: Request<e2t::UnsubscribeRequest>,
+    ) -> Result<Response<e2t::UnsubscribeResponse>, Status> {
+        Ok(Response::new(e2t::UnsubscribeResponse {
+            headers: Some(e2t::ResponseHeaders::default()),
+        }))
+    }
+}
+
+#[tonic::async_trait]
+impl e2t::control_service_server::ControlService for Svc {
+    async fn control(
+        &self,
+        request: Request<e2t::ControlRequest>,
+    ) -> Result<Response<e2t::ControlResponse>, Status> {
+        let req = request.into_inner();
+        let node = self.node_of(req.headers.as_ref(), sm::RC_SM)?;
+        let msg = req
+            .message
+            .as_ref()
+            .ok_or_else(|| Status::invalid_argument("message missing"))?;
+        let ho = sm::decode_handover(&msg.header, &msg.payload)
+            .map_err(|e| Status::invalid_argument(e.to_string()))?;
+        let instance = self.0.next_instance.fetch_add(1, Ordering::Relaxed);
+        let (tx, rx) = oneshot::channel();
+        lock(&self.0.pending).insert(instance, tx);
+        let generation = {
+            let mut slots = lock(&self.0.slots);
+            slots[node].controls += 1;
+            slots[node].generation
+        };
+        let c = pb::RicControlRequest {
+            ric_request_id: Some(pb::RicRequestId {
+                requestor_id: 0,
+                instance_id: instance,
+            }),
+            ran_function_id: e2::RC_FUNCTION_ID,
+            ue_id: ho.ue.to_string(),
+            control_style: e2::RC_STYLE_MOBILITY,
+            control_action_id: e2::RC_ACTION_HANDOVER,
+            target_cell: Some(ho.target.to_pb()),
+            ack_requested: true,
+        };
+        let ev = NodeEvent::Message(pb::RicMessage {
+            msg: Some(pb::ric_message::Msg::ControlRequest(c)),
+        });
+        let sent = self.0.events.send((node, generation, ev));
+        self.0.control_arrived.notify_waiters();
+        if sent.is_err() {
+            lock(&self.0.pending).remove(&instance);
+            return Err(Status::unavailable("the emulator has stopped"));
+        }
+        match rx.await {
+            Ok(r) => r.map(Response::new),
+            Err(_) => Err(Status::unavailable("E2 node went away before answering")),
+        }
+    }
+}
+
+#[tonic::async_trait]
+impl pacing::pacing_server::Pacing for Svc {
+    async fn processed(
+        &self,
+        request: Request<pacing::ProcessedRequest>,
+    ) -> Result<Response<pacing::ProcessedResponse>, Status> {
+        let req = request.into_inner();
+        let node =
+            *self.0.ids.get(&req.e2_node_id).ok_or_else(|| {
+                Status::not_found(format!("E2 node {:?} unknown", req.e2_node_id))
+            })?;
+        // Every control the xApp sent before this note reaches the loop first.
+        let deadline = tokio::time::Instant::now() + Duration::from_secs(30);
+        let generation = loop {
+            let arrived = self.0.control_arrived.notified();
+            {
+                let slots = lock(&self.0.slots);
+                if slots[node].controls >= req.controls {
+                    break slots[node].generation;
+                }
+            }
+            if tokio::time::timeout_at(deadline, arrived).await.is_err() {
+                return Err(Status::deadline_exceeded(format!(
+                    "{} control requests announced, fewer arrived",
+                    req.controls
+                )));
+            }
+        };
+        let ev = NodeEvent::Message(pb::RicMessage {
+            msg: Some(pb::ric_message::Msg::IndicationProcessed(
+                pb::IndicationProcessed {
+                    ric_request_id: None,
+                    sequence_number: req.indications,
+                },
+            )),
+        });
+        let _ = self.0.events.send((node, generation, ev));
+        Ok(Response::new(pacing::ProcessedResponse {}))
+    }
+}
+
+#[tonic::async_trait]
+impl topo::topo_server::Topo for Svc {
+    type QueryStream = ReceiverStream<Result<topo::QueryResponse, Status>>;
+    type WatchStream = ReceiverStream<Result<topo::WatchResponse, Status>>;
+
+    async fn list(
+        &self,
+        request: Request<topo::ListRequest>,
+    ) -> Result<Response<topo::ListResponse>, Status> {
+        let kind = request
+            .into_inner()
+            .filters
+            .and_then(|f| f.kind_filter)
+            .and_then(|k| match k.filter {
+                Some(topo::filter::Filter::Equal(e)) => Some(e.value),
+                _ => None,
+            });
+        let objects = self
+            .0
+            .topology
+            .to_objects()
+            .into_iter()
+            .filter(|o| {
+                kind.as_ref().is_none_or(|k| match &o.obj {
+                    Some(topo::object::Obj::Entity(e)) => &e.kind_id == k,
+                    Some(topo::object::Obj::Relation(r)) => &r.kind_id == k,
+                    _ => false,
+                })
+            })
+            .collect();
+        Ok(Response::new(topo::ListResponse { objects }))
+    }
+
+    async fn create(
+        &self,
+        _: Request<topo::CreateRequest>,
+    ) -> Result<Response<topo::CreateResponse>, Status> {
+        Err(read_only())
+    }
+
+    async fn get(
+        &self,
+        _: Request<topo::GetRequest>,
+    ) -> Result<Response<topo::GetResponse>, Status> {
+        Err(Status::unimplemented(
+            "the emulator's topology answers List only",
+        ))
+    }
+
+    async fn update(
+        &self,
+        _: Request<topo::UpdateRequest>,
+    ) -> Result<Response<topo::UpdateResponse>, Status> {
+        Err(read_only())
+    }
+
+    async fn delete(
+        &self,
+        _: Request<topo::DeleteRequest>,
+    ) -> Result<Response<topo::DeleteResponse>, Status> {
+        Err(read_only())
+    }
+
+    async fn query(
+        &self,
+        _: Request<topo::QueryRequest>,
+    ) -> Result<Response<Self::QueryStream>, Status> {
+        Err(Status::unimplemented(
+            "the emulator's topology answers List only",
+        ))
+    }
+
+    async fn watch(
+        &self,
+        _: Request<topo::WatchRequest>,
+    ) -> Result<Response<Self::WatchStream>, Status> {
+        Err(Status::unimplemented(
+            "the emulator's topology answers List only",
+        ))
+    }
+}
+
+fn read_only() -> Status {
+    Status::permission_denied("the emulator's topology is read-only")
+}
