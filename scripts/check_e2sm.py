@@ -1,0 +1,544 @@
+#!/usr/bin/env python3
+"""Checks the xApp's E2SM payloads (src/e2/sm/mod.rs) against a second ASN.1 implementation,
+asn1tools, compiling the same modules (asn1/e2sm/split/*.asn) for aligned PER.
+
+Set up once (asn1tools 0.169.0 is the version these fixtures were checked with):
+
+    python3 -m venv /tmp/e2sm-venv
+    /tmp/e2sm-venv/bin/pip install asn1tools==0.169.0
+
+Then, from the repository root:
+
+    /tmp/e2sm-venv/bin/python scripts/check_e2sm.py                    # check
+    /tmp/e2sm-venv/bin/python scripts/check_e2sm.py --write-reference  # rewrite py/ fixtures
+
+The check (default):
+  (a) decodes every tests/fixtures/e2sm/rust/*.per (written by the Rust codec,
+      `UPDATE_FIXTURES=1 cargo test --release --test e2sm_fixtures`) as its E2SM type, reads
+      the domain values out of it by the conventions of src/e2/sm/mod.rs (implemented here
+      again, independently) and compares them with rust/expected.json: period, measurement
+      names, sender, collection time, UE ids, serving cells, every cell's RSRP and SINR
+      (exactly), the handover's UE and target cell;
+  (b) re-encodes each decoded value and requires the same bytes;
+  (c) builds each payload from expected.json with this script's own builders and requires
+      the same bytes as the Rust codec's;
+  (d) rebuilds tests/fixtures/e2sm/py/ from this script's reference values and requires the
+      committed files to be the same (so they are not stale).
+
+--write-reference writes tests/fixtures/e2sm/py/*.per and py/values.json from values built
+here (other UEs, cells, values than the Rust side's); tests/e2sm_fixtures.rs decodes them with
+the Rust codec and compares with values.json.
+
+Exits 1 with a message naming each difference. Fixtures stay below 16 KB: asn1tools 0.169.0
+does not fragment an open type (an extension addition such as indication message format 3)
+longer than 16383 octets (X.691 11.9.3.8), so it cannot encode or decode larger ones.
+"""
+
+import argparse
+import contextlib
+import glob
+import json
+import math
+import os
+import sys
+
+try:
+    import asn1tools
+except ImportError:
+    sys.exit(
+        "check_e2sm: asn1tools is not installed: python3 -m venv /tmp/e2sm-venv && "
+        "/tmp/e2sm-venv/bin/pip install asn1tools==0.169.0, then run this with "
+        "/tmp/e2sm-venv/bin/python"
+    )
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+SPLIT = os.path.join(ROOT, "asn1", "e2sm", "split")
+FIXTURES = os.path.join(ROOT, "tests", "fixtures", "e2sm")
+MAX_FIXTURE = 16383
+
+# The conventions of src/e2/sm/mod.rs and src/e2/mod.rs, written down again here.
+KPM_MEASUREMENTS = [  # src/e2/mod.rs KPM_MEASUREMENTS
+    "L3 serving SS-RSRP",
+    "L3 serving SS-SINR",
+    "L3 neighbor SS-RSRP",
+    "L3 neighbor SS-SINR",
+]
+KPM_STYLE_UE_LEVEL = 4
+RC_STYLE_MOBILITY, RC_ACTION_HANDOVER = 3, 1
+RC_PARAM_TARGET_PRIMARY_CELL, RC_PARAM_TARGET_CELL, RC_PARAM_NR_CELL, RC_PARAM_NR_CGI = 1, 2, 3, 4
+TEST_PLMN = bytes([0x00, 0xF1, 0x10])
+NTP_UNIX_OFFSET_S = 2_208_988_800
+SENDER_TYPE, VENDOR = "DU", "uav-handover"
+# GUAMI of the test network: AMF region 0x80, set 3 (10 bits), pointer 1 (6 bits).
+GUAMI = {
+    "pLMNIdentity": TEST_PLMN,
+    "aMFRegionID": (bytes([0x80]), 8),
+    "aMFSetID": (bytes([0x00, 0xC0]), 10),
+    "aMFPointer": (bytes([0x04]), 6),
+}
+
+
+# ---- asn1tools 0.169.0's REAL encoder ----
+#
+# asn1tools writes the mantissa N of a binary REAL with a superfluous leading 0x00 octet when
+# N's bit length is a multiple of 8 (ber.encode_real: `mantissa |= 0x80 << 8 * (bits // 8 + 1)`),
+# e.g. -78.5 = -157 * 2^-1 as c0 ff 00 9d instead of c0 ff 9d. X.690 8.5.7.5 encodes N as an
+# unsigned number and PER (X.691 clause 15) takes the CER/DER contents octets, whose canonical
+# form (X.690 11.3) has no leading zero octet; the Rust codec writes that form. asn1tools
+# decodes both. The comparisons with the Rust codec's bytes therefore encode REAL through
+# `canonical_real`, which removes that one octet and nothing else; the py/ reference
+# fixtures keep asn1tools' own form, so the Rust test also decodes it.
+
+_stock_encode_real = asn1tools.codecs.per.encode_real
+quirks = {"reals": 0, "leading_zero": 0}
+
+
+def canonical_real(data):
+    """asn1tools' REAL contents octets without a leading zero octet in the mantissa."""
+    stock = bytes(_stock_encode_real(data))
+    quirks["reals"] += 1
+    if not stock or not stock[0] & 0x80:  # zero, or a special value (X.690 8.5.9)
+        return stock
+    exponent_len = (stock[0] & 0x03) + 1
+    assert exponent_len <= 3, "asn1tools writes 1- or 2-octet exponents only"
+    head, mantissa = stock[:1 + exponent_len], stock[1 + exponent_len:]
+    if len(mantissa) > 1 and mantissa[0] == 0:
+        assert mantissa[1] != 0, f"more than one leading zero octet for {data!r}: {stock.hex()}"
+        quirks["leading_zero"] += 1
+        return head + mantissa[1:]
+    return stock
+
+
+@contextlib.contextmanager
+def canonical_reals():
+    asn1tools.codecs.per.encode_real = canonical_real
+    try:
+        yield
+    finally:
+        asn1tools.codecs.per.encode_real = _stock_encode_real
+
+
+class Mismatch(Exception):
+    """A difference between the two implementations."""
+
+
+def compile_specs():
+    common = os.path.join(SPLIT, "e2sm_common_ies.asn")
+    kpm = asn1tools.compile_files([common, os.path.join(SPLIT, "e2sm_kpm_v03.00.asn")], "per")
+    rc = asn1tools.compile_files([common, os.path.join(SPLIT, "e2sm_rc_v01.03.asn")], "per")
+    return kpm, rc
+
+
+# ---- domain values <-> JSON ----
+
+def cgi_key(c):
+    """A CGI as (plmn octets, nci) from its JSON form."""
+    return bytes.fromhex(c["plmn"]), int(c["nci"])
+
+
+def cgi_json(plmn, nci):
+    return {"plmn": plmn.hex(), "nci": nci}
+
+
+def cgi_hex(plmn, nci):
+    """The measurement-name suffix: 6 hex digits of PLMN, 9 of NCI."""
+    return plmn.hex() + format(nci, "09x")
+
+
+def parse_cgi_hex(s):
+    if len(s) != 15 or any(ch not in "0123456789abcdefABCDEF" for ch in s):
+        raise Mismatch(f"{s!r} is not a 15-hex-digit CGI")
+    return bytes.fromhex(s[:6]), int(s[6:], 16)
+
+
+# ---- builders: domain values -> asn1tools values ----
+
+def ueid(amf):
+    return ("gNB-UEID", {"amf-UE-NGAP-ID": amf, "guami": dict(GUAMI)})
+
+
+def meas_info(names):
+    return [
+        {"measType": ("measName", n), "labelInfoList": [{"measLabel": {"noLabel": "true"}}]}
+        for n in names
+    ]
+
+
+def build_subscription(v):
+    period = max(1, v["period_ms"])
+    trigger = {"eventDefinition-formats": ("eventDefinition-Format1", {"reportingPeriod": period})}
+    action = {
+        "ric-Style-Type": KPM_STYLE_UE_LEVEL,
+        "actionDefinition-formats": ("actionDefinition-Format4", {
+            "matchingUeCondList": [{"testCondInfo": {"testType": ("rSRP", "true"), "testExpr": "present"}}],
+            "subscriptionInfo": {"measInfoList": meas_info(v["measurements"]), "granulPeriod": period},
+        }),
+    }
+    return trigger, action
+
+
+def ntp_timestamp(ms):
+    secs = ms // 1000 + NTP_UNIX_OFFSET_S
+    frac = -((-((ms % 1000) << 32)) // 1000)  # rounded up: milliseconds survive exactly
+    return secs.to_bytes(4, "big") + frac.to_bytes(4, "big")
+
+
+def build_indication(v):
+    header = {"indicationHeader-formats": ("indicationHeader-Format1", {
+        "colletStartTime": ntp_timestamp(v["collection_time_ms"]),
+        "senderName": v["sender"], "senderType": SENDER_TYPE, "vendorName": VENDOR})}
+    items = []
+    for u in v["ues"]:
+        names, records = [], []
+        serving = cgi_key(u["serving"])
+        for c in u["cells"]:
+            cgi = cgi_key(c["cgi"])
+            rsrp, sinr = (KPM_MEASUREMENTS[0:2] if cgi == serving else KPM_MEASUREMENTS[2:4])
+            suffix = cgi_hex(*cgi)
+            names += [f"{rsrp}:{suffix}", f"{sinr}:{suffix}"]
+            records += [("real", float(c["rsrp_dbm"])), ("real", float(c["sinr_db"]))]
+        items.append({"ueID": ueid(u["ue"]), "measReport": {
+            "measData": [{"measRecord": records}], "measInfoList": meas_info(names)}})
+    message = {"indicationMessage-formats": ("indicationMessage-Format3", {"ueMeasReportList": items})}
+    return header, message
+
+
+def structure(pid, inner):
+    return ("ranP-Choice-Structure", {"ranParameter-Structure": {"sequence-of-ranParameters": [
+        {"ranParameter-ID": pid, "ranParameter-valueType": inner}]}})
+
+
+def nr_cgi_octets(plmn, nci):
+    """The NR CGI RAN parameter: 3 PLMN octets, the 36-bit NCI left-aligned in 5 octets."""
+    return plmn + (nci << 4).to_bytes(5, "big")
+
+
+def build_handover(v):
+    header = {"ric-controlHeader-formats": ("controlHeader-Format1", {
+        "ueID": ueid(v["ue"]), "ric-Style-Type": RC_STYLE_MOBILITY,
+        "ric-ControlAction-ID": RC_ACTION_HANDOVER})}
+    cgi = ("ranP-Choice-ElementFalse", {"ranParameter-value": ("valueOctS", nr_cgi_octets(*cgi_key(v["target"])))})
+    value = structure(RC_PARAM_TARGET_CELL, structure(RC_PARAM_NR_CELL, structure(RC_PARAM_NR_CGI, cgi)))
+    message = {"ric-controlMessage-formats": ("controlMessage-Format1", {"ranP-List": [
+        {"ranParameter-ID": RC_PARAM_TARGET_PRIMARY_CELL, "ranParameter-valueType": value}]})}
+    return header, message
+
+
+# ---- readers: decoded asn1tools values -> domain values ----
+
+def expect(cond, what):
+    if not cond:
+        raise Mismatch(what)
+
+
+def amf_of(ue_id, what):
+    kind, g = ue_id
+    expect(kind == "gNB-UEID", f"{what}: UE id is {kind}, not gNB-UEID")
+    expect(g["guami"] == GUAMI, f"{what}: GUAMI {g['guami']!r} is not the test network's {GUAMI!r}")
+    return g["amf-UE-NGAP-ID"]
+
+
+def read_subscription(trigger, action):
+    kind, t = trigger["eventDefinition-formats"]
+    expect(kind == "eventDefinition-Format1", f"event trigger {kind}")
+    expect(action["ric-Style-Type"] == KPM_STYLE_UE_LEVEL, f"report style {action['ric-Style-Type']}")
+    kind, a = action["actionDefinition-formats"]
+    expect(kind == "actionDefinition-Format4", f"action definition {kind}")
+    names = []
+    for m in a["subscriptionInfo"]["measInfoList"]:
+        kind, n = m["measType"]
+        expect(kind == "measName", f"measurement by {kind}")
+        names.append(n)
+    expect(a["subscriptionInfo"]["granulPeriod"] == t["reportingPeriod"],
+           "granularity period is not the reporting period")
+    return {"period_ms": t["reportingPeriod"], "measurements": names}
+
+
+def read_indication(header, message):
+    kind, h = header["indicationHeader-formats"]
+    expect(kind == "indicationHeader-Format1", f"indication header {kind}")
+    ts = h["colletStartTime"]
+    secs = int.from_bytes(ts[:4], "big") - NTP_UNIX_OFFSET_S
+    ms = secs * 1000 + ((int.from_bytes(ts[4:], "big") * 1000) >> 32)
+    expect(h.get("senderType") == SENDER_TYPE, f"senderType {h.get('senderType')!r}")
+    expect(h.get("vendorName") == VENDOR, f"vendorName {h.get('vendorName')!r}")
+    kind, f3 = message["indicationMessage-formats"]
+    expect(kind == "indicationMessage-Format3", f"indication message {kind}")
+    ues = []
+    for item in f3["ueMeasReportList"]:
+        ue = amf_of(item["ueID"], "indication")
+        report = item["measReport"]
+        records = report["measData"][-1]["measRecord"]
+        info = report["measInfoList"]
+        expect(len(records) == len(info), f"UE {ue}: {len(records)} records for {len(info)} names")
+        cells, serving = [], None
+        for mi, (rkind, value) in zip(info, records):
+            kind, name = mi["measType"]
+            expect(kind == "measName", f"UE {ue}: a measurement by {kind}")
+            base, _, suffix = name.rpartition(":")
+            expect(base in KPM_MEASUREMENTS, f"UE {ue}: measurement {name!r}")
+            expect(rkind == "real", f"UE {ue}: {name}: a {rkind} record, not REAL")
+            cgi = parse_cgi_hex(suffix)
+            i = KPM_MEASUREMENTS.index(base)
+            if i < 2:
+                expect(serving in (None, cgi), f"UE {ue}: two serving cells")
+                serving = cgi
+            cell = next((c for c in cells if cgi_key(c["cgi"]) == cgi), None)
+            if cell is None:
+                cell = {"cgi": cgi_json(*cgi), "rsrp_dbm": None, "sinr_db": None}
+                cells.append(cell)
+            cell["rsrp_dbm" if i % 2 == 0 else "sinr_db"] = value
+        expect(serving is not None, f"UE {ue}: no serving-cell measurement")
+        ues.append({"ue": ue, "serving": cgi_json(*serving), "cells": cells})
+    return {"sender": h.get("senderName"), "collection_time_ms": ms, "ues": ues}
+
+
+def read_handover(header, message):
+    kind, h = header["ric-controlHeader-formats"]
+    expect(kind == "controlHeader-Format1", f"control header {kind}")
+    expect((h["ric-Style-Type"], h["ric-ControlAction-ID"]) == (RC_STYLE_MOBILITY, RC_ACTION_HANDOVER),
+           f"style {h['ric-Style-Type']} action {h['ric-ControlAction-ID']}")
+    ue = amf_of(h["ueID"], "handover")
+    kind, m = message["ric-controlMessage-formats"]
+    expect(kind == "controlMessage-Format1", f"control message {kind}")
+    top = [i for i in m["ranP-List"] if i["ranParameter-ID"] == RC_PARAM_TARGET_PRIMARY_CELL]
+    expect(len(top) == 1, "RAN parameter 1 (Target Primary Cell ID)")
+    v = top[0]["ranParameter-valueType"]
+    for pid in (RC_PARAM_TARGET_CELL, RC_PARAM_NR_CELL, RC_PARAM_NR_CGI):
+        kind, s = v
+        expect(kind == "ranP-Choice-Structure", f"RAN parameter {pid}'s parent is {kind}")
+        items = [i for i in s["ranParameter-Structure"]["sequence-of-ranParameters"]
+                 if i["ranParameter-ID"] == pid]
+        expect(len(items) == 1, f"RAN parameter {pid}")
+        v = items[0]["ranParameter-valueType"]
+    kind, e = v
+    expect(kind == "ranP-Choice-ElementFalse", f"NR CGI is {kind}")
+    vkind, octets = e["ranParameter-value"]
+    expect(vkind == "valueOctS" and len(octets) == 8, f"NR CGI {vkind} {octets!r}")
+    return {"ue": ue, "target": cgi_json(octets[:3], int.from_bytes(octets[3:], "big") >> 4)}
+
+
+# ---- the payload table ----
+
+def payloads(kpm, rc):
+    """(section, key, spec, type, builder index) for each fixture file named in a values JSON."""
+    return [
+        ("kpm_subscription", "event_trigger", kpm, "E2SM-KPM-EventTriggerDefinition", build_subscription, 0),
+        ("kpm_subscription", "action_definition", kpm, "E2SM-KPM-ActionDefinition", build_subscription, 1),
+        ("indication", "header", kpm, "E2SM-KPM-IndicationHeader", build_indication, 0),
+        ("indication", "message", kpm, "E2SM-KPM-IndicationMessage", build_indication, 1),
+        ("handover", "header", rc, "E2SM-RC-ControlHeader", build_handover, 0),
+        ("handover", "message", rc, "E2SM-RC-ControlMessage", build_handover, 1),
+    ]
+
+
+READERS = {"kpm_subscription": read_subscription, "indication": read_indication, "handover": read_handover}
+FIELDS = {
+    "kpm_subscription": ["period_ms", "measurements"],
+    "indication": ["sender", "collection_time_ms", "ues"],
+    "handover": ["ue", "target"],
+}
+
+
+def same(a, b):
+    """Equal, floats bit for bit (so -0.0 differs from 0.0, NaN equals NaN)."""
+    if isinstance(a, float) or isinstance(b, float):
+        return (isinstance(a, float) and isinstance(b, float)
+                and (a == b and math.copysign(1, a) == math.copysign(1, b) or a != a and b != b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(same(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
+    return type(a) is type(b) and a == b
+
+
+def check_rust(kpm, rc, errors):
+    quirks.update(reals=0, leading_zero=0)
+    d = os.path.join(FIXTURES, "rust")
+    path = os.path.join(d, "expected.json")
+    if not os.path.exists(path):
+        errors.append(f"{path} is missing: UPDATE_FIXTURES=1 cargo test --release --test e2sm_fixtures")
+        return
+    with open(path) as f:
+        expected = json.load(f)
+    table = payloads(kpm, rc)
+    named = {expected[s][k]: (s, k, sp, t) for s, k, sp, t, _, _ in table}
+    present = sorted(os.path.basename(p) for p in glob.glob(os.path.join(d, "*.per")))
+    for name in present:
+        if name not in named:
+            errors.append(f"rust/{name}: not named in expected.json, so of no known type")
+    for name in sorted(set(named) - set(present)):
+        errors.append(f"rust/{name}: named in expected.json but missing")
+    decoded = {}
+    for name in present:
+        if name not in named:
+            continue
+        section, key, spec, typ, = named[name]
+        with open(os.path.join(d, name), "rb") as f:
+            raw = f.read()
+        if len(raw) > MAX_FIXTURE:
+            errors.append(f"rust/{name}: {len(raw)} bytes, above asn1tools' 16383-octet open-type limit")
+            continue
+        try:
+            value = spec.decode(typ, raw)
+        except Exception as e:  # asn1tools raises several kinds
+            errors.append(f"rust/{name}: asn1tools cannot decode it as {typ}: {e}")
+            continue
+        decoded[(section, key)] = value
+        with canonical_reals():
+            again = spec.encode(typ, value)
+        if again != raw:
+            errors.append(f"rust/{name}: asn1tools re-encodes {typ} differently:\n"
+                          f"  rust      {raw.hex()}\n  asn1tools {again.hex()}")
+        else:
+            print(f"rust/{name}: {typ}, {len(raw)} B, decoded and re-encoded to the same bytes")
+    # (a) domain values
+    for section, reader in READERS.items():
+        keys = [k for s, k, *_ in table if s == section]
+        if not all((section, k) in decoded for k in keys):
+            continue
+        try:
+            got = reader(*(decoded[(section, k)] for k in keys))
+        except Mismatch as e:
+            errors.append(f"rust {section}: {e}")
+            continue
+        for field in FIELDS[section]:
+            if not same(got[field], expected[section][field]):
+                errors.append(f"rust {section}.{field}: decoded {got[field]!r}, "
+                              f"expected.json has {expected[section][field]!r}")
+        print(f"rust {section}: values equal expected.json ({', '.join(FIELDS[section])})")
+    if expected["kpm_subscription"]["measurements"] != KPM_MEASUREMENTS:
+        errors.append(f"rust kpm_subscription.measurements {expected['kpm_subscription']['measurements']} "
+                      f"are not KPM_MEASUREMENTS {KPM_MEASUREMENTS}")
+    # (c) built here from the same values: the same bytes
+    for section, key, spec, typ, build, i in table:
+        name = expected[section][key]
+        p = os.path.join(d, name)
+        if not os.path.exists(p):
+            continue
+        with open(p, "rb") as f:
+            raw = f.read()
+        with canonical_reals():
+            ours = spec.encode(typ, build(expected[section])[i])
+        if ours != raw:
+            errors.append(f"rust/{name}: this script builds {typ} from expected.json differently:\n"
+                          f"  rust       {raw.hex()}\n  check_e2sm {ours.hex()}")
+        else:
+            print(f"rust/{name}: built here from expected.json, encodes to the Rust codec's bytes")
+    if quirks["leading_zero"]:
+        print(f"note: of {quirks['reals']} REALs encoded for these comparisons, asn1tools wrote "
+              f"{quirks['leading_zero']} with a leading zero mantissa octet (see canonical_real)")
+
+
+def reference_values():
+    """The reference values: other UEs, cells and REAL values than the Rust side's. Some
+    REALs have a mantissa of 8 or 16 bits (-78.5 = -157 * 2^-1, 20.875 = 167 * 2^-3,
+    -64.001953125 = -32769 * 2^-9), which asn1tools writes with a leading zero octet (see
+    canonical_real): the Rust codec must read that form too."""
+    def cell(plmn, nci, rsrp, sinr):
+        return {"cgi": cgi_json(plmn, nci), "rsrp_dbm": rsrp, "sinr_db": sinr}
+    # Scenario cells: gnb_id << 14 | 1 with gnb_id = 1 + index (src/e2/mod.rs cell_cgi).
+    scen = lambda i: (TEST_PLMN, ((1 + i) << 14) | 1)
+    other_plmn = bytes([0x13, 0x00, 0x14])  # MCC 310, MNC 410 (3-digit MNC)
+    return {
+        "kpm_subscription": {
+            "event_trigger": "kpm_event_trigger.per", "action_definition": "kpm_action_definition.per",
+            "period_ms": 250, "measurements": list(KPM_MEASUREMENTS),
+        },
+        "indication": {
+            "header": "kpm_indication_header.per", "message": "kpm_indication_message.per",
+            "sender": "asn1tools-ref", "collection_time_ms": 1_700_000_000_999,
+            "ues": [
+                {"ue": 0, "serving": cgi_json(*scen(4)), "cells": [
+                    cell(*scen(4), -66.6, 25.5),
+                    cell(*scen(3), -99.99, -0.1),
+                    cell(other_plmn, 0x000000001, -121.0625, -12.5),
+                    cell(*scen(0), -64.001953125, -4.2),
+                ]},
+                {"ue": 123_456_789_012, "serving": cgi_json(other_plmn, 0x000000001), "cells": [
+                    cell(other_plmn, 0x000000001, -78.5, 30.0),
+                    cell(*scen(1), -97.15, 20.875),
+                ]},
+            ],
+        },
+        "handover": {
+            "header": "rc_control_header.per", "message": "rc_control_message.per",
+            "ue": 987_654_321, "target": cgi_json(other_plmn, 0xFFFFFFFFF),
+        },
+    }
+
+
+def reference_payloads(kpm, rc):
+    """(file name, bytes) of the reference values, each checked to decode back to itself."""
+    values = reference_values()
+    reals = [v for u in values["indication"]["ues"] for c in u["cells"]
+             for v in (c["rsrp_dbm"], c["sinr_db"])]
+    # At most 15 significant digits: any JSON reader (serde_json's default one included) gets
+    # the same double back.
+    assert all(float("%.15g" % v) == v for v in reals), reals
+    assert any(bytes(_stock_encode_real(v)) != canonical_real(v) for v in reals), \
+        "no REAL that asn1tools writes with a leading zero mantissa octet"
+    out = []
+    for section, key, spec, typ, build, i in payloads(kpm, rc):
+        value = build(values[section])[i]
+        raw = spec.encode(typ, value)
+        assert spec.decode(typ, raw) == value, (section, key)
+        assert len(raw) <= MAX_FIXTURE, (section, key, len(raw))
+        out.append((values[section][key], raw))
+    return values, out
+
+
+def values_text(values):
+    return json.dumps(values, indent=2) + "\n"
+
+
+def write_reference(kpm, rc):
+    d = os.path.join(FIXTURES, "py")
+    os.makedirs(d, exist_ok=True)
+    values, files = reference_payloads(kpm, rc)
+    for name, raw in files:
+        with open(os.path.join(d, name), "wb") as f:
+            f.write(raw)
+        print(f"wrote py/{name} ({len(raw)} B)")
+    with open(os.path.join(d, "values.json"), "w") as f:
+        f.write(values_text(values))
+    print("wrote py/values.json")
+
+
+def check_reference(kpm, rc, errors):
+    d = os.path.join(FIXTURES, "py")
+    values, files = reference_payloads(kpm, rc)
+    for name, raw in files + [("values.json", values_text(values).encode())]:
+        p = os.path.join(d, name)
+        if not os.path.exists(p):
+            errors.append(f"py/{name} is missing: scripts/check_e2sm.py --write-reference")
+            continue
+        with open(p, "rb") as f:
+            if f.read() != raw:
+                errors.append(f"py/{name} is not what this script writes now: "
+                              "scripts/check_e2sm.py --write-reference")
+    print("py: the committed reference fixtures are what this script writes")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--write-reference", action="store_true",
+                    help="write tests/fixtures/e2sm/py/*.per and values.json, then check")
+    args = ap.parse_args()
+    kpm, rc = compile_specs()
+    if args.write_reference:
+        write_reference(kpm, rc)
+    errors = []
+    check_rust(kpm, rc, errors)
+    check_reference(kpm, rc, errors)
+    if errors:
+        print(f"\ncheck_e2sm: {len(errors)} difference(s) between the Rust codec and asn1tools:",
+              file=sys.stderr)
+        for e in errors:
+            print(f"  - {e}", file=sys.stderr)
+        sys.exit(1)
+    print("check_e2sm: OK")
+
+
+if __name__ == "__main__":
+    main()
