@@ -5,6 +5,10 @@
 //! observation); and storing 500 flight plans, which for the predicted observation includes the
 //! channel model's prediction along each plan and its good runs.
 //!
+//! And the E2 payload codecs per indication of 500 UEs x 5 cells: the E2SM-KPM indication in
+//! ASN.1 aligned PER (rasn, what the E2T path carries) beside the same reports as the own
+//! protobuf (prost), encode and decode each, and one E2SM-RC handover.
+//!
 //! Run: `cargo bench --bench control_loop`.
 
 use std::hint::black_box;
@@ -113,5 +117,83 @@ fn control_loop(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, control_loop);
+fn e2sm_codec(c: &mut Criterion) {
+    use prost::Message;
+    use uav_handover::e2::sm;
+    let ind = sm::Indication {
+        collection_time_ms: T0_MS,
+        ues: (0..UES)
+            .map(|u| sm::UeReport {
+                ue: 1 + u as u64,
+                serving: e2::cell_cgi(u % 5),
+                cells: (0..5)
+                    .map(|k| sm::CellMeasurement {
+                        cgi: e2::cell_cgi(k),
+                        rsrp_dbm: -80.0 - k as f64 * 1.37 - u as f64 / 11.0,
+                        sinr_db: 4.0 - k as f64 * 0.71 + u as f64 / 13.0,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    };
+    let (h, m) = sm::encode_indication(&ind, "e2:1/1").unwrap();
+    eprintln!(
+        "E2SM-KPM indication, {UES} UEs x 5 cells: {} B header + {} B message (APER)",
+        h.len(),
+        m.len()
+    );
+    c.bench_function(&format!("e2sm_kpm_indication_aper/encode/{UES}_ues"), |b| {
+        b.iter(|| black_box(sm::encode_indication(black_box(&ind), "e2:1/1").unwrap()))
+    });
+    c.bench_function(&format!("e2sm_kpm_indication_aper/decode/{UES}_ues"), |b| {
+        b.iter(|| black_box(sm::decode_indication(black_box(&h), black_box(&m)).unwrap()))
+    });
+    let own = pb::RicIndication {
+        ric_request_id: None,
+        ran_function_id: e2::KPM_FUNCTION_ID,
+        sequence_number: 1,
+        collection_time_ms: T0_MS,
+        ue_reports: ind
+            .ues
+            .iter()
+            .map(|u| pb::UeReport {
+                ue_id: u.ue.to_string(),
+                serving: Some(u.serving.to_pb()),
+                cells: u
+                    .cells
+                    .iter()
+                    .map(|c| pb::CellMeasurement {
+                        cgi: Some(c.cgi.to_pb()),
+                        ss_rsrp_dbm: c.rsrp_dbm,
+                        ss_sinr_db: c.sinr_db,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    };
+    let bytes = own.encode_to_vec();
+    eprintln!(
+        "own protobuf indication, {UES} UEs x 5 cells: {} B",
+        bytes.len()
+    );
+    c.bench_function(&format!("own_protobuf_indication/encode/{UES}_ues"), |b| {
+        b.iter(|| black_box(black_box(&own).encode_to_vec()))
+    });
+    c.bench_function(&format!("own_protobuf_indication/decode/{UES}_ues"), |b| {
+        b.iter(|| black_box(pb::RicIndication::decode(black_box(bytes.as_slice())).unwrap()))
+    });
+    let ho = sm::Handover {
+        ue: 17,
+        target: e2::cell_cgi(2),
+    };
+    let (hh, hm) = sm::encode_handover(&ho).unwrap();
+    c.bench_function("e2sm_rc_handover_aper/encode_decode", |b| {
+        b.iter(|| {
+            black_box(sm::encode_handover(black_box(&ho)).unwrap());
+            black_box(sm::decode_handover(black_box(&hh), black_box(&hm)).unwrap())
+        })
+    });
+}
+
+criterion_group!(benches, control_loop, e2sm_codec);
 criterion_main!(benches);

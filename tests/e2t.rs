@@ -35,6 +35,28 @@ async fn over_e2t(
     (x, ep, o)
 }
 
+/// Where each UAV's closed loop first departs from its offline twin's serving cells.
+fn divergence(
+    r: &emulator::EmulatorReport,
+    twin: &[uav_handover::sim::episode::EpisodeOutcome],
+) -> String {
+    let mut out = String::new();
+    for (u, e) in r.uavs.iter().zip(twin) {
+        let t = e.serving.as_deref().unwrap_or_default();
+        if let Some(f) = u.serving.iter().zip(t).position(|(a, b)| a != b) {
+            let w = |v: &[usize]| v[f.saturating_sub(3)..(f + 3).min(v.len())].to_vec();
+            out += &format!(
+                "UAV {} (path {}): from step {f}, closed loop {:?}, offline {:?}\n",
+                u.ue_id,
+                u.path,
+                w(&u.serving),
+                w(t)
+            );
+        }
+    }
+    out
+}
+
 async fn fly_e2t(o: EmulatorOptions, ep: E2tEndpoint) -> emulator::EmulatorReport {
     emulator::run_with(
         &Scenario::default_scenario(),
@@ -51,7 +73,10 @@ async fn fly_e2t(o: EmulatorOptions, ep: E2tEndpoint) -> emulator::EmulatorRepor
 async fn the_closed_loop_over_e2t_with_aper_payloads_is_the_offline_episode() {
     let (x, ep, o) = over_e2t("greedy", vec![4, 0, 7], 1200).await;
     let s = Scenario::default_scenario();
-    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let twin =
+        emulator::fleet::offline_episodes(&s, &o, PolicyKind::Greedy, &Artefacts::none(), true)
+            .unwrap();
+    let offline: Vec<_> = twin.iter().map(|e| e.kpis).collect();
     let r = fly_e2t(o, ep).await;
     assert!(r.handovers_applied > 0, "greedy hands over on path 4");
     assert!(
@@ -59,7 +84,12 @@ async fn the_closed_loop_over_e2t_with_aper_payloads_is_the_offline_episode() {
         "acknowledged {} applied {}",
         r.xapp_acknowledged, r.handovers_applied
     );
-    assert_eq!(emulator::report::agreeing(&r.uavs, &offline), 3);
+    assert_eq!(
+        emulator::report::agreeing(&r.uavs, &offline),
+        3,
+        "{}",
+        divergence(&r, &twin)
+    );
     assert_eq!(x.metric("uav_handover_unknown_ue_reports_total"), 0.0);
     assert_eq!(x.shared.session_count(), 3);
     x.stop().await;
@@ -89,7 +119,7 @@ async fn the_emulators_e2t_lists_the_topology_and_refuses_bad_requests() {
         .map(|c| (vec![c], (0..5).filter(|&k| k != c).collect()))
         .collect();
     let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
-    let _server = emulator::e2t::E2tServer::start(ep, &layout, false, tx);
+    let _server = emulator::e2t::E2tServer::start(ep, &layout, false, tx).unwrap();
     let mut topo_client = loop {
         match topo::topo_client::TopoClient::connect(addr.clone()).await {
             Ok(c) => break c,
@@ -141,4 +171,145 @@ async fn the_emulators_e2t_lists_the_topology_and_refuses_bad_requests() {
         .await
         .unwrap_err();
     assert_eq!(e.code(), tonic::Code::NotFound, "{e}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_missing_e2t_certificate_stops_start_up_naming_the_key() {
+    use uav_handover::xapp::{self, Listeners, Shared};
+    let config = XappConfig {
+        policy: "greedy".into(),
+        e2t_address: Some("127.0.0.1:1".into()),
+        topo_address: Some("127.0.0.1:1".into()),
+        e2t_ca_file: Some("/nonexistent/ca.crt".into()),
+        ..XappConfig::default()
+    };
+    let shared = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+    let listeners = Listeners {
+        e2: tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap(),
+        http: tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap(),
+    };
+    let e = xapp::run(shared, listeners, CancellationToken::new())
+        .await
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("e2t_ca_file") && e.contains("/nonexistent/ca.crt"),
+        "{e}"
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_static_topology_file_replaces_the_topology_service() {
+    let ep = E2tEndpoint::bind("127.0.0.1:0").await.unwrap();
+    let addr = ep.local_addr().unwrap().to_string();
+    let layout: Vec<(Vec<usize>, Vec<usize>)> = (0..5)
+        .map(|c| (vec![c], (0..5).filter(|&k| k != c).collect()))
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("topology.json");
+    let json = serde_json::to_string(&emulator::e2t::topology(&layout)).unwrap();
+    std::fs::write(&file, json).unwrap();
+    let x = common::start(
+        XappConfig {
+            policy: "greedy".into(),
+            e2t_address: Some(addr),
+            topology_file: Some(file),
+            ..XappConfig::default()
+        },
+        None,
+    )
+    .await;
+    let mut o = common::fleet(&x.e2, &x.http, vec![4], 300);
+    o.ue_prefix = String::new();
+    let r = fly_e2t(o, ep).await;
+    assert!(r.ground_truth_match && r.handovers_applied > 0);
+    x.stop().await;
+}
+
+/// A CA, and a leaf certificate (PEM) it signs for `names`.
+fn pki() -> (rcgen::CertifiedIssuer<'static, rcgen::KeyPair>, String) {
+    let mut p = rcgen::CertificateParams::new(Vec::<String>::new()).unwrap();
+    p.is_ca = rcgen::IsCa::Ca(rcgen::BasicConstraints::Unconstrained);
+    let ca = rcgen::CertifiedIssuer::self_signed(p, rcgen::KeyPair::generate().unwrap()).unwrap();
+    let pem = ca.pem();
+    (ca, pem)
+}
+
+fn leaf(ca: &rcgen::CertifiedIssuer<'static, rcgen::KeyPair>, names: &[&str]) -> (String, String) {
+    let key = rcgen::KeyPair::generate().unwrap();
+    let cert =
+        rcgen::CertificateParams::new(names.iter().map(|s| s.to_string()).collect::<Vec<_>>())
+            .unwrap()
+            .signed_by(&key, ca)
+            .unwrap();
+    (cert.pem(), key.serialize_pem())
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_closed_loop_runs_over_mutual_tls_toward_e2t_and_a_stranger_is_refused() {
+    use tonic::transport::{Certificate, Identity, ServerTlsConfig};
+    let (ca, ca_pem) = pki();
+    let (server_cert, server_key) = leaf(&ca, &["127.0.0.1", "localhost"]);
+    let (client_cert, client_key) = leaf(&ca, &["uav-handover"]);
+    let tls = ServerTlsConfig::new()
+        .identity(Identity::from_pem(&server_cert, &server_key))
+        .client_ca_root(Certificate::from_pem(&ca_pem));
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let ep = E2tEndpoint::bind("127.0.0.1:0")
+        .await
+        .unwrap()
+        .with_tls(tls);
+    let addr = ep.local_addr().unwrap().to_string();
+    let x = common::start(
+        XappConfig {
+            policy: "greedy".into(),
+            e2t_address: Some(addr.clone()),
+            topo_address: Some(addr.clone()),
+            e2t_ca_file: Some(write("ca.pem", &ca_pem)),
+            e2t_cert_file: Some(write("client.crt", &client_cert)),
+            e2t_key_file: Some(write("client.key", &client_key)),
+            ..XappConfig::default()
+        },
+        None,
+    )
+    .await;
+    let mut o = common::fleet(&x.e2, &x.http, vec![4], 300);
+    o.ue_prefix = String::new();
+    let s = Scenario::default_scenario();
+    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let r = fly_e2t(o, ep).await;
+    assert!(r.ground_truth_match && r.handovers_applied > 0);
+    assert_eq!(emulator::report::agreeing(&r.uavs, &offline), 1);
+    x.stop().await;
+
+    // A client without a certificate of the CA gets no answer from a mutual-TLS E2T.
+    let ep = E2tEndpoint::bind("127.0.0.1:0").await.unwrap().with_tls(
+        ServerTlsConfig::new()
+            .identity(Identity::from_pem(&server_cert, &server_key))
+            .client_ca_root(Certificate::from_pem(&ca_pem)),
+    );
+    let url = format!("https://{}", ep.local_addr().unwrap());
+    let layout = vec![(vec![0], vec![1]), (vec![1], vec![0])];
+    let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
+    let _server = emulator::e2t::E2tServer::start(ep, &layout, false, tx).unwrap();
+    let (other_ca, _) = pki();
+    let (stranger_cert, stranger_key) = leaf(&other_ca, &["stranger"]);
+    let channel = tonic::transport::Endpoint::from_shared(url)
+        .unwrap()
+        .tls_config(
+            tonic::transport::ClientTlsConfig::new()
+                .ca_certificate(Certificate::from_pem(&ca_pem))
+                .identity(Identity::from_pem(&stranger_cert, &stranger_key)),
+        )
+        .unwrap()
+        .connect_lazy();
+    let listed = topo::topo_client::TopoClient::new(channel)
+        .list(topo::ListRequest::default())
+        .await;
+    assert!(listed.is_err(), "a stranger's certificate was accepted");
 }

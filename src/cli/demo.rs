@@ -20,7 +20,7 @@ use uav_handover::wire::metric_names as names;
 use uav_handover::xapp;
 
 use super::common::write_file;
-use super::emulate::{FlightArgs, fly, summary, write_json};
+use super::emulate::{E2Path, FlightArgs, bind_e2t, fly, summary, write_json};
 use super::serve::{loopback, runtime, start};
 
 /// `demo` flags.
@@ -101,8 +101,18 @@ fn closed_loop(
     let model = (policy == PolicyKind::Ddqn.as_str())
         .then(|| a.model.clone())
         .flatten();
-    let serve = loopback(&a.flight, policy, model);
+    let mut serve = loopback(&a.flight, policy, model);
     rt.block_on(async {
+        // Over E2T the emulator serves on one loopback port, bound anew each round.
+        let mut e2t = match a.flight.e2 {
+            E2Path::E2t => Some(bind_e2t("127.0.0.1:0").await?),
+            E2Path::Own => None,
+        };
+        let e2t_addr = match &e2t {
+            Some(ep) => Some(ep.local_addr()?.to_string()),
+            None => None,
+        };
+        serve.e2t = e2t_addr.clone();
         let (shared, listeners) = start(&serve).await?;
         let e2 = listeners.e2.local_addr()?.to_string();
         let http = listeners.http.local_addr()?.to_string();
@@ -115,6 +125,11 @@ fn closed_loop(
         let mut flown = Vec::new();
         for r in 0..a.rounds {
             let o = round_options(&base, r);
+            let endpoint = match (e2t.take(), &e2t_addr) {
+                (Some(ep), _) => Some(ep),
+                (None, Some(addr)) => Some(bind_e2t(addr).await?),
+                (None, None) => None,
+            };
             let mut artefacts = shared.artefacts().clone();
             if shared.policy.uses_map() {
                 let map = emulator::flown_map(s, &flown, shared.params.l3_filter_k)?;
@@ -122,7 +137,7 @@ fn closed_loop(
             }
             let offline = emulator::offline_kpis(s, &o, shared.policy, &artefacts)
                 .context("the offline evaluator's twin of the fleet")?;
-            let report = fly(s, o.clone(), a.flight.quiet).await;
+            let report = fly(s, o.clone(), endpoint, a.flight.quiet).await;
             match report {
                 Ok(rep) => out.push((rep, offline, every_step)),
                 Err(e) => {
@@ -314,8 +329,15 @@ pub struct BenchArgs {
 /// latency quantiles. A measurement, not a test: it fails only if the ground truth disagrees.
 pub fn bench(a: BenchArgs) -> Result<()> {
     let s = a.flight.scenario()?;
-    let serve = loopback(&a.flight, &a.policy, a.model.clone());
+    let mut serve = loopback(&a.flight, &a.policy, a.model.clone());
     let (r, offline) = runtime()?.block_on(async {
+        let e2t = match a.flight.e2 {
+            E2Path::E2t => Some(bind_e2t("127.0.0.1:0").await?),
+            E2Path::Own => None,
+        };
+        if let Some(ep) = &e2t {
+            serve.e2t = Some(ep.local_addr()?.to_string());
+        }
         let (shared, listeners) = start(&serve).await?;
         let e2 = listeners.e2.local_addr()?.to_string();
         let http = listeners.http.local_addr()?.to_string();
@@ -332,7 +354,7 @@ pub fn bench(a: BenchArgs) -> Result<()> {
         } else {
             None
         };
-        let r = fly(&s, o, a.flight.quiet).await;
+        let r = fly(&s, o, e2t, a.flight.quiet).await;
         cancel.cancel();
         let _ = server.await;
         anyhow::Ok((r?, offline))

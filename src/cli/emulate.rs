@@ -16,9 +16,14 @@ use super::common::{ScenarioArgs, parse_paths, progress_bar, write_file};
 /// `emulate` flags.
 #[derive(Args, Debug, Clone)]
 pub struct EmulateArgs {
-    /// The xApp's E2 endpoint.
+    /// The xApp's own E2 endpoint (with `--e2 own`).
     #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:36421")]
     pub xapp: String,
+    /// Where the emulator serves SD-RAN's E2T and topology APIs (with `--e2 e2t`, the
+    /// default); start the xApp with `e2t_address` and `topo_address` set to it
+    /// (`serve --e2t HOST:PORT`).
+    #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:5150")]
+    pub e2t_listen: String,
     /// The xApp's HTTP (A1-EI, metrics) endpoint.
     #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:8080")]
     pub http: String,
@@ -28,6 +33,15 @@ pub struct EmulateArgs {
     /// Write the report (figures, per-UAV ground truth) as JSON.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+}
+
+/// The E2 path between the xApp and the emulator.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum E2Path {
+    /// SD-RAN's E2T northbound API (the emulator serves it).
+    E2t,
+    /// The project's own E2 (the emulator dials the xApp).
+    Own,
 }
 
 /// What to fly, shared by `emulate` and `demo`.
@@ -45,6 +59,11 @@ pub struct FlightArgs {
     /// realtime (one report period per step) or max (paced by the xApp, deterministic).
     #[arg(long, value_enum, default_value_t = Speed::Max)]
     pub speed: Speed,
+    /// Which E2 the xApp and the emulator speak: `e2t` (SD-RAN's E2T northbound API, the
+    /// emulator plays onos-e2t and onos-topo; ASN.1 APER payloads) or `own` (the project's
+    /// `uav_handover.e2.v1`, the emulator dials the xApp).
+    #[arg(long, value_enum, default_value_t = E2Path::E2t)]
+    pub e2: E2Path,
     /// One E2 node per cell, or one for all.
     #[arg(long, value_enum, default_value_t = NodeLayout::PerCell)]
     pub e2_nodes: NodeLayout,
@@ -132,7 +151,11 @@ impl FlightArgs {
                 drop_every: self.drop_every,
                 unknown_ue: None,
             },
-            ue_prefix: "uav-".into(),
+            // Over E2T a UE is its AMF UE NGAP ID: numeric ids.
+            ue_prefix: match self.e2 {
+                E2Path::E2t => String::new(),
+                E2Path::Own => "uav-".into(),
+            },
             flight_seed: self.scenario.flight_seed,
             ues_per_indication: self.ues_per_indication,
         })
@@ -140,7 +163,12 @@ impl FlightArgs {
 }
 
 /// Flies `o` against the xApp, with a progress bar unless `quiet`.
-pub async fn fly(s: &Scenario, o: EmulatorOptions, quiet: bool) -> Result<EmulatorReport> {
+pub async fn fly(
+    s: &Scenario,
+    o: EmulatorOptions,
+    e2t: Option<emulator::e2t::E2tEndpoint>,
+    quiet: bool,
+) -> Result<EmulatorReport> {
     let bar = progress_bar(
         1,
         quiet,
@@ -152,9 +180,25 @@ pub async fn fly(s: &Scenario, o: EmulatorOptions, quiet: bool) -> Result<Emulat
         b.set_length(total as u64);
         b.set_position(t as u64);
     };
-    let r = emulator::run(s, o, CancellationToken::new(), &progress).await;
+    let r = emulator::run_with(s, o, e2t, CancellationToken::new(), &progress).await;
     bar.finish_and_clear();
     Ok(r?)
+}
+
+/// Binds the emulator's E2T endpoint at `addr`, retrying for a second while a previous run's
+/// listener on the same port is closing.
+pub async fn bind_e2t(addr: &str) -> Result<emulator::e2t::E2tEndpoint> {
+    let mut tries = 0;
+    loop {
+        match emulator::e2t::E2tEndpoint::bind(addr).await {
+            Ok(ep) => return Ok(ep),
+            Err(e) if tries < 50 && e.kind() == std::io::ErrorKind::AddrInUse => {
+                tries += 1;
+                tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+            }
+            Err(e) => return Err(e).with_context(|| format!("--e2t-listen: cannot bind {addr}")),
+        }
+    }
 }
 
 /// The ground-truth table and the run's figures.
@@ -209,7 +253,13 @@ pub fn write_json(path: &std::path::Path, r: &EmulatorReport) -> Result<()> {
 pub fn run(a: EmulateArgs) -> Result<()> {
     let s = a.flight.scenario()?;
     let o = a.flight.options(&s, a.xapp.clone(), a.http.clone())?;
-    let r = super::serve::runtime()?.block_on(fly(&s, o, a.flight.quiet))?;
+    let r = super::serve::runtime()?.block_on(async {
+        let e2t = match a.flight.e2 {
+            E2Path::E2t => Some(bind_e2t(&a.e2t_listen).await?),
+            E2Path::Own => None,
+        };
+        fly(&s, o, e2t, a.flight.quiet).await
+    })?;
     print!("{}", summary(&r));
     if let Some(p) = &a.json {
         write_json(p, &r)?;

@@ -41,6 +41,11 @@ pub struct ServeArgs {
     /// HTTP listen address (default 0.0.0.0:8080; port 0 = any free port).
     #[arg(long, value_name = "ADDR")]
     pub http_listen: Option<String>,
+    /// SD-RAN: subscribe through the E2T northbound API at HOST:PORT and list the topology
+    /// there too (config `e2t_address` and `topo_address`; e.g. the emulator's
+    /// `--e2t-listen`).
+    #[arg(long, value_name = "HOST:PORT")]
+    pub e2t: Option<String>,
     /// Keep flight plans, sessions and counters in DIR across restarts (config `state_dir`).
     #[arg(long, value_name = "DIR")]
     pub state_dir: Option<PathBuf>,
@@ -74,6 +79,10 @@ impl ServeArgs {
         }
         if let Some(v) = &self.state_dir {
             c.state_dir = Some(v.clone());
+        }
+        if let Some(v) = &self.e2t {
+            c.e2t_address = Some(v.clone());
+            c.topo_address.get_or_insert_with(|| v.clone());
         }
         let mut s = match &c.scenario {
             Some(p) => Scenario::load(p)?,
@@ -183,5 +192,6 @@ pub fn loopback(
         http_listen: Some("127.0.0.1:0".into()),
         config: None,
         state_dir: None,
+        e2t: None,
     }
 }

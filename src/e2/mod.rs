@@ -31,8 +31,11 @@ pub mod pacing {
     tonic::include_proto!("uav_handover.emulator.v1");
 }
 
-/// Response header by which the emulator's E2T offers the pacing side channel.
+/// Response header by which the emulator's E2T offers the pacing side channel (its value names
+/// the subscription).
 pub const PACING_HEADER: &str = "uav-handover-pacing";
+/// Request metadata on `Control` naming the paced subscription it belongs to.
+pub const SUBSCRIPTION_HEADER: &str = "uav-handover-subscription";
 
 pub mod sm;
 pub mod topology;

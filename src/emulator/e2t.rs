@@ -13,13 +13,13 @@
 
 use std::collections::HashMap;
 use std::net::SocketAddr;
-use std::sync::atomic::{AtomicU32, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use prost::Message;
 use tokio::sync::{Notify, mpsc, oneshot};
-use tokio_stream::wrappers::{ReceiverStream, TcpListenerStream};
+use tokio_stream::wrappers::ReceiverStream;
 use tokio_util::sync::CancellationToken;
 use tonic::{Request, Response, Status};
 
@@ -42,6 +42,7 @@ pub fn node_id(i: usize) -> String {
 #[derive(Debug)]
 pub struct E2tEndpoint {
     listener: tokio::net::TcpListener,
+    tls: Option<tonic::transport::ServerTlsConfig>,
 }
 
 impl E2tEndpoint {
@@ -49,7 +50,15 @@ impl E2tEndpoint {
     pub async fn bind(addr: &str) -> std::io::Result<Self> {
         Ok(E2tEndpoint {
             listener: tokio::net::TcpListener::bind(addr).await?,
+            tls: None,
         })
+    }
+
+    /// Serves TLS with `tls` (a server identity; with a client CA root, mutual TLS as SD-RAN
+    /// deploys onos-e2t).
+    pub fn with_tls(mut self, tls: tonic::transport::ServerTlsConfig) -> Self {
+        self.tls = Some(tls);
+        self
     }
 
     /// The bound address.
@@ -61,6 +70,7 @@ impl E2tEndpoint {
 /// A subscription the xApp opened for a node.
 struct Subscribed {
     node: usize,
+    serial: u64,
     period_ms: u32,
     stream: mpsc::Sender<Result<e2t::SubscribeResponse, Status>>,
 }
@@ -69,6 +79,8 @@ struct Subscribed {
 #[derive(Default)]
 struct Slot {
     generation: u32,
+    /// The subscription serving as this generation.
+    serial: u64,
     /// Control requests the xApp sent on the current subscription.
     controls: u64,
 }
@@ -83,6 +95,7 @@ struct Hub {
     slots: Mutex<Vec<Slot>>,
     control_arrived: Notify,
     next_instance: AtomicU32,
+    next_serial: AtomicU64,
     /// Control calls waiting for the node's answer, by instance.
     pending: Mutex<HashMap<u32, oneshot::Sender<Result<e2t::ControlResponse, Status>>>>,
 }
@@ -124,8 +137,23 @@ pub fn topology(layout: &[(Vec<usize>, Vec<usize>)]) -> Topology {
 }
 
 impl E2tServer {
-    /// Serves `endpoint` for the nodes of `layout`; `pace` offers the pacing side channel.
+    /// Serves `endpoint` for the nodes of `layout` (over TLS if the endpoint has it); `pace`
+    /// offers the pacing side channel. Fails only on a bad TLS configuration.
     pub fn start(
+        endpoint: E2tEndpoint,
+        layout: &[(Vec<usize>, Vec<usize>)],
+        pace: bool,
+        events: Events,
+    ) -> Result<Self, tonic::transport::Error> {
+        let mut builder = tonic::transport::Server::builder();
+        if let Some(t) = endpoint.tls.clone() {
+            builder = builder.tls_config(t)?;
+        }
+        Ok(Self::serve(builder, endpoint, layout, pace, events))
+    }
+
+    fn serve(
+        builder: tonic::transport::Server,
         endpoint: E2tEndpoint,
         layout: &[(Vec<usize>, Vec<usize>)],
         pace: bool,
@@ -142,11 +170,12 @@ impl E2tServer {
             slots: Mutex::new((0..layout.len()).map(|_| Slot::default()).collect()),
             control_arrived: Notify::new(),
             next_instance: AtomicU32::new(1),
+            next_serial: AtomicU64::new(1),
             pending: Mutex::new(HashMap::new()),
         });
         let stop = CancellationToken::new();
         let svc = Svc(hub.clone());
-        let server = tonic::transport::Server::builder()
+        let server = builder
             .tcp_nodelay(true)
             .add_service(
                 e2t::subscription_service_server::SubscriptionServiceServer::new(svc.clone()),
@@ -157,7 +186,10 @@ impl E2tServer {
             .add_service(topo::topo_server::TopoServer::new(svc.clone()))
             .add_service(pacing::pacing_server::PacingServer::new(svc))
             .serve_with_incoming_shutdown(
-                TcpListenerStream::new(endpoint.listener),
+                // Nagle off on accepted connections too (the builder's `tcp_nodelay` does not
+                // reach an incoming stream): small unary calls would wait ~40 ms for an ACK.
+                tonic::transport::server::TcpIncoming::from(endpoint.listener)
+                    .with_nodelay(Some(true)),
                 stop.clone().cancelled_owned(),
             );
         tokio::spawn(async move {
@@ -206,6 +238,7 @@ impl E2tServer {
         {
             let mut slots = lock(&self.hub.slots);
             slots[index].generation = generation;
+            slots[index].serial = s.serial;
             slots[index].controls = 0;
         }
         let (tx, rx) = mpsc::channel::<pb::E2NodeMessage>(1024);
@@ -444,6 +477,7 @@ impl e2t::subscription_service_server::SubscriptionService for Svc {
         let kpm = sm::decode_kpm_subscription(trigger, &action.payload)
             .map_err(|e| Status::invalid_argument(e.to_string()))?;
         let (tx, rx) = mpsc::channel(1024);
+        let serial = self.0.next_serial.fetch_add(1, Ordering::Relaxed);
         let ack = e2t::SubscribeResponse {
             headers: Some(e2t::ResponseHeaders::default()),
             message: Some(e2t::subscribe_response::Message::Ack(
@@ -465,6 +499,7 @@ impl e2t::subscription_service_server::SubscriptionService for Svc {
             .subscribed
             .send(Subscribed {
                 node,
+                serial,
                 period_ms: kpm.period_ms,
                 stream: tx,
             })
@@ -473,7 +508,7 @@ impl e2t::subscription_service_server::SubscriptionService for Svc {
         if self.0.pace {
             response.metadata_mut().insert(
                 e2::PACING_HEADER,
-                tonic::metadata::MetadataValue::from_static("1"),
+                tonic::metadata::MetadataValue::from(serial),
             );
         }
         Ok(response)
@@ -495,6 +530,11 @@ impl e2t::control_service_server::ControlService for Svc {
         &self,
         request: Request<e2t::ControlRequest>,
     ) -> Result<Response<e2t::ControlResponse>, Status> {
+        let serial = request
+            .metadata()
+            .get(e2::SUBSCRIPTION_HEADER)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.parse::<u64>().ok());
         let req = request.into_inner();
         let node = self.node_of(req.headers.as_ref(), sm::RC_SM)?;
         let msg = req
@@ -505,12 +545,6 @@ impl e2t::control_service_server::ControlService for Svc {
             .map_err(|e| Status::invalid_argument(e.to_string()))?;
         let instance = self.0.next_instance.fetch_add(1, Ordering::Relaxed);
         let (tx, rx) = oneshot::channel();
-        lock(&self.0.pending).insert(instance, tx);
-        let generation = {
-            let mut slots = lock(&self.0.slots);
-            slots[node].controls += 1;
-            slots[node].generation
-        };
         let c = pb::RicControlRequest {
             ric_request_id: Some(pb::RicRequestId {
                 requestor_id: 0,
@@ -526,12 +560,30 @@ impl e2t::control_service_server::ControlService for Svc {
         let ev = NodeEvent::Message(pb::RicMessage {
             msg: Some(pb::ric_message::Msg::ControlRequest(c)),
         });
-        let sent = self.0.events.send((node, generation, ev));
-        self.0.control_arrived.notify_waiters();
-        if sent.is_err() {
-            lock(&self.0.pending).remove(&instance);
-            return Err(Status::unavailable("the emulator has stopped"));
+        {
+            // Under the lock: the event is queued before the count a pacing note waits for
+            // moves (else the note could overtake the control into the flight loop).
+            let mut slots = lock(&self.0.slots);
+            if serial.is_some_and(|s| s != slots[node].serial) {
+                // A control of a subscription the node has dropped since: as a dropped E2
+                // stream's messages, it reaches no node.
+                return Err(Status::unavailable(
+                    "the subscription this control was decided on has ended (E2 node reconnected)",
+                ));
+            }
+            lock(&self.0.pending).insert(instance, tx);
+            if self
+                .0
+                .events
+                .send((node, slots[node].generation, ev))
+                .is_err()
+            {
+                lock(&self.0.pending).remove(&instance);
+                return Err(Status::unavailable("the emulator has stopped"));
+            }
+            slots[node].controls += 1;
         }
+        self.0.control_arrived.notify_waiters();
         match rx.await {
             Ok(r) => r.map(Response::new),
             Err(_) => Err(Status::unavailable("E2 node went away before answering")),
@@ -556,6 +608,10 @@ impl pacing::pacing_server::Pacing for Svc {
             let arrived = self.0.control_arrived.notified();
             {
                 let slots = lock(&self.0.slots);
+                if slots[node].serial != req.subscription {
+                    // A note of a dropped subscription: nothing to pace.
+                    return Ok(Response::new(pacing::ProcessedResponse {}));
+                }
                 if slots[node].controls >= req.controls {
                     break slots[node].generation;
                 }

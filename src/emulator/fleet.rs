@@ -79,6 +79,21 @@ pub fn offline_kpis(
     kind: PolicyKind,
     artefacts: &Artefacts,
 ) -> Result<Vec<Kpis>, EmulatorError> {
+    Ok(offline_episodes(scenario, o, kind, artefacts, false)?
+        .into_iter()
+        .map(|e| e.kpis)
+        .collect())
+}
+
+/// [`offline_kpis`] with each UAV's serving cell at every step when `record` (to find where a
+/// closed loop first departs from its twin).
+pub fn offline_episodes(
+    scenario: &Scenario,
+    o: &EmulatorOptions,
+    kind: PolicyKind,
+    artefacts: &Artefacts,
+    record: bool,
+) -> Result<Vec<episode::EpisodeOutcome>, EmulatorError> {
     let plans = crate::flight::generate(scenario, o.flight_seed);
     o.validate(plans.len())?;
     let params = scenario.handover_params();
@@ -99,9 +114,9 @@ pub fn offline_kpis(
             &ctx,
             &real.true_sinr_db,
             &real.reported_sinr_db,
-            false,
+            record,
         )?;
-        out.push(r.kpis);
+        out.push(r);
     }
     Ok(out)
 }

@@ -151,7 +151,13 @@ pub async fn run_with(
     let pace = o.speed == Speed::Max;
     let (ev_tx, mut ev_rx) = mpsc::unbounded_channel();
     let mut nodes: Vec<NodeHandle> = Vec::with_capacity(layout.len());
-    let mut server = e2t.map(|ep| e2t::E2tServer::start(ep, &layout, pace, ev_tx.clone()));
+    let mut server = match e2t {
+        Some(ep) => Some(
+            e2t::E2tServer::start(ep, &layout, pace, ev_tx.clone())
+                .map_err(|e| EmulatorError::Options(format!("E2T TLS: {e}")))?,
+        ),
+        None => None,
+    };
     for (i, (served, neigh)) in layout.iter().enumerate() {
         let h = match server.as_mut() {
             Some(s) => s

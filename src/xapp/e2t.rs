@@ -81,6 +81,23 @@ fn headers(node: &str, model: (&str, &str)) -> e2t::RequestHeaders {
     }
 }
 
+/// Checks what the E2T client needs before the xApp reports ready: the addresses parse, the
+/// TLS files read, a topology file loads. An error names the key.
+pub fn check(shared: &Shared) -> Result<(), XappError> {
+    let c = &shared.config;
+    let Some(addr) = &c.e2t_address else {
+        return Ok(());
+    };
+    endpoint(shared, addr, "e2t_address")?;
+    if let Some(t) = &c.topo_address {
+        endpoint(shared, t, "topo_address")?;
+    }
+    if let Some(f) = &c.topology_file {
+        Topology::from_file(f).map_err(|e| XappError::E2t(e.to_string()))?;
+    }
+    Ok(())
+}
+
 /// Runs the E2T client until `cancel`: the topology, then one task per E2 node.
 pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), XappError> {
     let Some(addr) = shared.config.e2t_address.clone() else {
@@ -103,13 +120,25 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             ));
         }
     };
+    // `max_e2_streams` bounds the subscriptions as it bounds the own endpoint's streams.
+    let max = shared.config.max_e2_streams;
+    if topology.nodes.len() > max {
+        tracing::warn!(
+            listed = topology.nodes.len(),
+            max,
+            "more E2 nodes than max_e2_streams: subscribing to the first {max}"
+        );
+        for _ in max..topology.nodes.len() {
+            Metrics::reason(&shared.metrics.connections_refused, "max-e2-streams");
+        }
+    }
     tracing::info!(
         e2t = %addr,
-        nodes = topology.nodes.len(),
+        nodes = topology.nodes.len().min(max),
         "E2T client: subscribing to every E2 node"
     );
     let mut tasks = Vec::new();
-    for node in topology.nodes {
+    for node in topology.nodes.into_iter().take(max) {
         tasks.push(tokio::spawn(node_loop(
             shared.clone(),
             e2t_channel.clone(),
@@ -223,7 +252,12 @@ async fn subscription(
         _ = cancel.cancelled() => return Ok(false),
         r = subs.subscribe(req) => r.map_err(|s| format!("Subscribe: {s}"))?,
     };
-    let pace = response.metadata().get(e2::PACING_HEADER).is_some();
+    // The emulator's pacing offer names the subscription (see `pacing.proto`).
+    let pace = response
+        .metadata()
+        .get(e2::PACING_HEADER)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok());
     let mut stream = response.into_inner();
     let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
     let info = NodeInfo {
@@ -242,6 +276,7 @@ async fn subscription(
     let result = handle(
         shared,
         ch,
+        subs,
         control,
         node,
         &served,
@@ -260,12 +295,13 @@ async fn subscription(
 async fn handle(
     shared: &Arc<Shared>,
     ch: Channel,
+    subs: e2t::subscription_service_client::SubscriptionServiceClient<Channel>,
     control: e2t::control_service_client::ControlServiceClient<Channel>,
     node: &NodeTopology,
     served: &[usize],
     neighbours: &[usize],
     connection: u64,
-    pace: bool,
+    pace: Option<u64>,
     stream: &mut tonic::Streaming<e2t::SubscribeResponse>,
     cancel: &CancellationToken,
 ) -> Result<bool, String> {
@@ -277,7 +313,10 @@ async fn handle(
     let (mut indications, mut controls) = (0u64, 0u64);
     loop {
         let next = tokio::select! {
-            _ = cancel.cancelled() => return Ok(indications > 0),
+            _ = cancel.cancelled() => {
+                unsubscribe(subs, &node.id).await;
+                return Ok(indications > 0);
+            }
             a = answers.recv() => {
                 match a {
                     Some(Answer::Ack(a)) => worker.on_control_ack(&a),
@@ -317,19 +356,37 @@ async fn handle(
                 node.id.clone(),
                 c,
                 timeout,
+                pace,
                 answers_tx.clone(),
             ));
         }
-        if pace {
+        if let Some(subscription) = pace {
             let note = pacing::ProcessedRequest {
                 e2_node_id: node.id.clone(),
                 indications,
                 controls,
+                subscription,
             };
             if let Err(s) = pacing.processed(note).await {
                 return Err(format!("pacing: {s}"));
             }
         }
+    }
+}
+
+/// Ends the subscription at E2T on shutdown (best effort, 1 s), so that it does not outlive the
+/// xApp until its transaction timeout.
+async fn unsubscribe(
+    mut subs: e2t::subscription_service_client::SubscriptionServiceClient<Channel>,
+    node: &str,
+) {
+    let mut req = tonic::Request::new(e2t::UnsubscribeRequest {
+        headers: Some(headers(node, sm::KPM_SM)),
+        transaction_id: format!("{APP_ID}-kpm"),
+    });
+    req.set_timeout(Duration::from_secs(1));
+    if let Err(s) = subs.unsubscribe(req).await {
+        tracing::info!(node, "E2T Unsubscribe: {s}");
     }
 }
 
@@ -366,6 +423,7 @@ async fn send_control(
     node: String,
     c: pb::RicControlRequest,
     timeout: Duration,
+    paced: Option<u64>,
     answers: mpsc::UnboundedSender<Answer>,
 ) {
     let failure = |value: &str, detail: String| {
@@ -398,6 +456,12 @@ async fn send_control(
         call_process_id: Vec::new(),
     });
     req.set_timeout(timeout);
+    if let Some(s) = paced {
+        req.metadata_mut().insert(
+            e2::SUBSCRIPTION_HEADER,
+            tonic::metadata::MetadataValue::from(s),
+        );
+    }
     let answer = match client.control(req).await {
         Ok(_) => Answer::Ack(pb::RicControlAcknowledge {
             ric_request_id: c.ric_request_id,
@@ -414,6 +478,30 @@ async fn send_control(
         Err(s) => failure_of(&c, &s),
     };
     let _ = answers.send(answer);
+}
+
+/// An onos RIC cause by its E2AP name (E2AP §9.2.1 CauseRICrequest, spaces as dashes), the
+/// names [`e2::KNOWN_CAUSE_VALUES`] keeps as metric labels.
+fn e2ap_ric_cause(t: e2t::error::cause::ric::Type) -> &'static str {
+    use e2t::error::cause::ric::Type as T;
+    match t {
+        T::Unspecified => "unspecified",
+        T::RanFunctionIdInvalid => "ran-function-id-invalid",
+        T::ActionNotSupported => "action-not-supported",
+        T::ExcessiveActions => "excessive-actions",
+        T::DuplicateAction => "duplicate-action",
+        T::DuplicateEvent => "duplicate-event-trigger",
+        T::FunctionResourceLimit => "function-resource-limit",
+        T::RequestIdUnknown => "request-id-unknown",
+        T::InconsistentActionSubsequentActionSequence => {
+            "inconsistent-action-subsequent-action-sequence"
+        }
+        T::ControlMessageInvalid => "control-message-invalid",
+        T::CallProcessIdInvalid => "ric-call-process-id-invalid",
+        T::ControlTimerExpired => "control-timer-expired",
+        T::ControlFailedToExecute => "control-failed-to-execute",
+        T::ControlSystemNotReady => "system-not-ready",
+    }
 }
 
 /// A failed control call as the E2AP failure it reports: the cause from the
@@ -435,8 +523,9 @@ fn failure_of(c: &pb::RicControlRequest, s: &tonic::Status) -> Answer {
         Some(K::Ric(r)) => (
             pb::cause::Group::RicRequest,
             e2t::error::cause::ric::Type::try_from(r.r#type)
-                .map(|t| t.as_str_name().to_ascii_lowercase().replace('_', "-"))
-                .unwrap_or_else(|_| "unspecified".into()),
+                .map(e2ap_ric_cause)
+                .unwrap_or("unspecified")
+                .to_string(),
         ),
         Some(K::Misc(m)) => (
             pb::cause::Group::Misc,

@@ -140,6 +140,7 @@ pub async fn run(
     let e2 = pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
         .max_decoding_message_size(shared.config.max_e2_message_bytes);
     let security = security::Security::load(&shared.config)?;
+    e2t::check(&shared)?;
     let keepalive = Duration::from_secs(shared.config.e2_keepalive_s);
     let mut builder = tonic::transport::Server::builder();
     if let Some(tls) = security.e2_tls.clone() {
