@@ -180,8 +180,15 @@ async fn node_loop(
     cancel: CancellationToken,
 ) {
     let mut backoff = Duration::from_millis(20);
+    // Answers to control calls outlive a subscription: an acknowledgement of a command sent on
+    // one that has ended is handled by the next (the same node's key matches it).
+    let (answers_tx, mut answers) = mpsc::unbounded_channel::<Answer>();
     while !cancel.is_cancelled() {
-        match subscription(&shared, ch.clone(), &node, &cancel).await {
+        let link = Link {
+            answers_tx: &answers_tx,
+            answers: &mut answers,
+        };
+        match subscription(&shared, ch.clone(), &node, link, &cancel).await {
             Ok(true) => backoff = Duration::from_millis(20),
             Ok(false) => {}
             Err(why) => {
@@ -204,11 +211,18 @@ enum Answer {
     Failure(pb::RicControlFailure),
 }
 
+/// The node's answer channel, lent to each subscription in turn.
+struct Link<'a> {
+    answers_tx: &'a mpsc::UnboundedSender<Answer>,
+    answers: &'a mut mpsc::UnboundedReceiver<Answer>,
+}
+
 /// One subscription's life; `Ok(true)` when it delivered indications before ending.
 async fn subscription(
     shared: &Arc<Shared>,
     ch: Channel,
     node: &NodeTopology,
+    link: Link<'_>,
     cancel: &CancellationToken,
 ) -> Result<bool, String> {
     let cells = |v: &[crate::e2::topology::CgiText]| -> Vec<usize> {
@@ -284,6 +298,7 @@ async fn subscription(
         connection,
         pace,
         &mut stream,
+        link,
         cancel,
     )
     .await;
@@ -303,12 +318,16 @@ async fn handle(
     connection: u64,
     pace: Option<u64>,
     stream: &mut tonic::Streaming<e2t::SubscribeResponse>,
+    link: Link<'_>,
     cancel: &CancellationToken,
 ) -> Result<bool, String> {
     let mut worker = NodeWorker::new(shared.clone(), connection, &node.id, served, neighbours)
         .map_err(|e| e.to_string())?;
     let mut pacing = pacing::pacing_client::PacingClient::new(ch);
-    let (answers_tx, mut answers) = mpsc::unbounded_channel::<Answer>();
+    let Link {
+        answers_tx,
+        answers,
+    } = link;
     let timeout = Duration::from_millis(shared.config.control_timeout_ms);
     let (mut indications, mut controls) = (0u64, 0u64);
     loop {
