@@ -116,3 +116,28 @@ fn the_dashboard_and_alert_rules_use_only_metrics_the_xapp_exports() {
         assert!(used > 5, "{file} names only {used} metrics");
     }
 }
+
+#[test]
+fn the_sd_ran_manifest_configures_an_e2t_client_the_xapp_accepts() {
+    let text = std::fs::read_to_string("deploy/sd-ran/uav-handover.yaml").unwrap();
+    // The ConfigMap's `config-file.json: |` block, up to the next document.
+    let block: String = text
+        .split("config-file.json: |")
+        .nth(1)
+        .and_then(|rest| rest.split("\n---").next())
+        .expect("the ConfigMap carries config-file.json")
+        .lines()
+        .map(str::trim)
+        .collect();
+    let v: serde_json::Value = serde_json::from_str(&block).expect("config-file.json is JSON");
+    let validator = jsonschema::draft7::new(&json("deploy/controls-schema.json")).unwrap();
+    assert!(validator.is_valid(&v["controls"]), "{}", v["controls"]);
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("config-file.json");
+    std::fs::write(&f, block).unwrap();
+    let c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
+    assert!(c.validate().is_empty(), "{:?}", c.validate());
+    assert_eq!(c.e2t_address.as_deref(), Some("onos-e2t:5150"));
+    assert_eq!(c.topo_address.as_deref(), Some("onos-topo:5150"));
+    assert!(c.e2t_ca_file.is_some() && c.e2t_cert_file.is_some());
+}
