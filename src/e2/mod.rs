@@ -31,6 +31,20 @@ pub mod pacing {
     tonic::include_proto!("uav_handover.emulator.v1");
 }
 
+/// `google.rpc.Status`, the shape of gRPC's `grpc-status-details-bin`.
+#[derive(Clone, PartialEq, prost::Message)]
+pub struct RpcStatus {
+    /// The status code.
+    #[prost(int32, tag = "1")]
+    pub code: i32,
+    /// The message.
+    #[prost(string, tag = "2")]
+    pub message: String,
+    /// Typed details.
+    #[prost(message, repeated, tag = "3")]
+    pub details: Vec<prost_types::Any>,
+}
+
 /// Response header by which the emulator's E2T offers the pacing side channel (its value names
 /// the subscription).
 pub const PACING_HEADER: &str = "uav-handover-pacing";

@@ -382,7 +382,7 @@ pub fn failure_status(cause: Option<&pb::Cause>) -> Status {
     let err = e2t::Error {
         cause: Some(C { cause: Some(kind) }),
     };
-    let details = RpcStatus {
+    let details = e2::RpcStatus {
         code: tonic::Code::Aborted as i32,
         message: "an E2AP failure occurred".into(),
         details: vec![prost_types::Any {
@@ -398,20 +398,6 @@ pub fn failure_status(cause: Option<&pb::Cause>) -> Status {
         ),
         details.encode_to_vec().into(),
     )
-}
-
-/// `google.rpc.Status`, the shape of gRPC's `grpc-status-details-bin`.
-#[derive(Clone, PartialEq, prost::Message)]
-pub struct RpcStatus {
-    /// The status code.
-    #[prost(int32, tag = "1")]
-    pub code: i32,
-    /// The message.
-    #[prost(string, tag = "2")]
-    pub message: String,
-    /// Typed details.
-    #[prost(message, repeated, tag = "3")]
-    pub details: Vec<prost_types::Any>,
 }
 
 #[derive(Clone)]

@@ -527,7 +527,7 @@ fn e2ap_ric_cause(t: e2t::error::cause::ric::Type) -> &'static str {
 /// `onos.e2t.e2.v1beta1.Error` detail when there is one.
 fn failure_of(c: &pb::RicControlRequest, s: &tonic::Status) -> Answer {
     use prost::Message;
-    let cause = crate::emulator::e2t::RpcStatus::decode(s.details())
+    let cause = e2::RpcStatus::decode(s.details())
         .ok()
         .and_then(|st| {
             st.details
