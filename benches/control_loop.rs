@@ -148,29 +148,7 @@ fn e2sm_codec(c: &mut Criterion) {
     c.bench_function(&format!("e2sm_kpm_indication_aper/decode/{UES}_ues"), |b| {
         b.iter(|| black_box(sm::decode_indication(black_box(&h), black_box(&m)).unwrap()))
     });
-    let own = pb::RicIndication {
-        ric_request_id: None,
-        ran_function_id: e2::KPM_FUNCTION_ID,
-        sequence_number: 1,
-        collection_time_ms: T0_MS,
-        ue_reports: ind
-            .ues
-            .iter()
-            .map(|u| pb::UeReport {
-                ue_id: u.ue.to_string(),
-                serving: Some(u.serving.to_pb()),
-                cells: u
-                    .cells
-                    .iter()
-                    .map(|c| pb::CellMeasurement {
-                        cgi: Some(c.cgi.to_pb()),
-                        ss_rsrp_dbm: c.rsrp_dbm,
-                        ss_sinr_db: c.sinr_db,
-                    })
-                    .collect(),
-            })
-            .collect(),
-    };
+    let own = e2::indication_to_pb(&ind, 1);
     let bytes = own.encode_to_vec();
     eprintln!(
         "own protobuf indication, {UES} UEs x 5 cells: {} B",

@@ -114,10 +114,12 @@ class RpcStatus(betterproto.Message):
 
 class RpcStatusCodec(StatusDetailsCodecBase):
     """grpclib decodes status details only with googleapis-common-protos installed; this
-    decodes them with betterproto instead (GRPCError.details is then an RpcStatus)."""
+    decodes them with betterproto instead (GRPCError.details is then an RpcStatus), and writes
+    a GRPCError's details (a list of Any) as google.rpc.Status, as onos-e2t does (the server in
+    check_xapp_vs_onos_server.py)."""
 
     def encode(self, status, message, details):
-        raise NotImplementedError
+        return bytes(RpcStatus(code=status.value, message=message or "", details=list(details)))
 
     def decode(self, status, message, data):
         return RpcStatus().parse(data)

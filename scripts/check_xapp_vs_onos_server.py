@@ -62,16 +62,14 @@ import asyncio
 import json
 import os
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import time
 import urllib.error
 import urllib.request
-from dataclasses import dataclass
 from datetime import datetime, timezone
-from typing import Dict, List
+from typing import Dict
 
 VENV_DIR = "/tmp/e2t-venv"
 VENV_PY = VENV_DIR + "/bin/python"
@@ -82,7 +80,6 @@ try:
     import grpclib.const
     from grpclib import GRPCError
     from grpclib.const import Status
-    from grpclib.encoding.base import StatusDetailsCodecBase
     from grpclib.server import Server, Stream
     from betterproto.lib.google.protobuf import Any as PbAny
     import onos_api.e2t.e2.v1beta1 as e2
@@ -96,11 +93,12 @@ except ImportError as e:
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import check_e2sm as sm  # noqa: E402  (asn1tools builders and readers; exits if it is missing)
+# The forward check's shared pieces: its result tally, port picker, service-model names, and the grpclib
+# codec that reads and writes google.rpc.Status.
+from check_e2t_onos import (  # noqa: E402
+    KPM_SM, PERIOD_MS, RC_SM, Checks, RpcStatusCodec, free_port)
 
 APP_ID = "uav-handover"  # src/xapp/e2t.rs APP_ID
-KPM_SM = ("oran-e2sm-kpm", "v3")  # src/e2/sm/mod.rs KPM_SM
-RC_SM = ("oran-e2sm-rc", "v1")  # RC_SM
-PERIOD_MS = 100
 PLMN = sm.TEST_PLMN  # 00 f1 10
 
 
@@ -117,21 +115,6 @@ RSRP = {0: -92.5, 1: -101.0, 2: -104.75, 3: -71.5, 4: -99.0}  # dBm
 MAX_REPORTS = 20  # reports streamed at most per phase while waiting for a Control
 METRIC = "uav_handover_handover_commands_acknowledged_total"
 
-
-class Checks:
-    def __init__(self):
-        self.failed, self.passed = [], []
-
-    def check(self, cond, what):
-        (self.passed if cond else self.failed).append(what)
-        print(f"{'ok  ' if cond else 'FAIL'} {what}", flush=True)
-        return cond
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def rfc3339(unix_ms):
@@ -168,26 +151,6 @@ def topo_objects():
                 id=f"{node}/contains/{cid}", type=topo.ObjectType.RELATION,
                 relation=topo.Relation(kind_id="contains", src_entity_id=node, tgt_entity_id=cid)))
     return objs
-
-
-# ---- google.rpc.Status in grpc-status-details-bin, without googleapis-common-protos ----
-
-@dataclass(eq=False, repr=False)
-class RpcStatus(betterproto.Message):
-    code: int = betterproto.int32_field(1)
-    message: str = betterproto.string_field(2)
-    details: List[PbAny] = betterproto.message_field(3)
-
-
-class RpcStatusCodec(StatusDetailsCodecBase):
-    """Writes a GRPCError's details (a list of Any) as google.rpc.Status, as onos-e2t does
-    (its errors carry an onos.e2t.e2.v1beta1.Error with the E2AP cause)."""
-
-    def encode(self, status, message, details):
-        return bytes(RpcStatus(code=status.value, message=message or "", details=list(details)))
-
-    def decode(self, status, message, data):
-        return RpcStatus().parse(data)
 
 
 def e2_error(ric_type):

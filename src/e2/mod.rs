@@ -251,6 +251,72 @@ pub fn cell_index(cgi: Cgi, n_cells: usize) -> Option<usize> {
     (index < n_cells && cell_cgi(index) == cgi).then_some(index)
 }
 
+/// The own E2's indication carrying the reports of `ind` (UE ids in decimal): what the
+/// decision loop reads, whichever E2 path the reports came on.
+pub fn indication_to_pb(ind: &sm::Indication, sequence: u64) -> pb::RicIndication {
+    pb::RicIndication {
+        ric_request_id: None,
+        ran_function_id: KPM_FUNCTION_ID,
+        sequence_number: sequence,
+        collection_time_ms: ind.collection_time_ms,
+        ue_reports: ind
+            .ues
+            .iter()
+            .map(|u| pb::UeReport {
+                ue_id: u.ue.to_string(),
+                serving: Some(u.serving.to_pb()),
+                cells: u
+                    .cells
+                    .iter()
+                    .map(|c| pb::CellMeasurement {
+                        cgi: Some(c.cgi.to_pb()),
+                        ss_rsrp_dbm: c.rsrp_dbm,
+                        ss_sinr_db: c.sinr_db,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    }
+}
+
+/// The KPM payload's values of an own-E2 indication (UE ids must be AMF UE NGAP IDs: a report
+/// whose UE id is not a number is left out, logged); `None` when no report is left.
+pub fn indication_from_pb(ind: &pb::RicIndication) -> Option<sm::Indication> {
+    let mut ues = Vec::with_capacity(ind.ue_reports.len());
+    for r in &ind.ue_reports {
+        let Ok(ue) = r.ue_id.parse::<u64>() else {
+            tracing::warn!(
+                "UE {:?} left out of the E2T indication: over E2T a UE is its AMF UE NGAP ID (a number)",
+                r.ue_id
+            );
+            continue;
+        };
+        let cgi = |c: Option<&pb::NrCgi>| Cgi::from_pb(c, "cgi").ok();
+        let Some(serving) = cgi(r.serving.as_ref()) else {
+            continue;
+        };
+        ues.push(sm::UeReport {
+            ue,
+            serving,
+            cells: r
+                .cells
+                .iter()
+                .filter_map(|c| {
+                    Some(sm::CellMeasurement {
+                        cgi: cgi(c.cgi.as_ref())?,
+                        rsrp_dbm: c.ss_rsrp_dbm,
+                        sinr_db: c.ss_sinr_db,
+                    })
+                })
+                .collect(),
+        });
+    }
+    (!ues.is_empty()).then_some(sm::Indication {
+        collection_time_ms: ind.collection_time_ms,
+        ues,
+    })
+}
+
 /// A cause (E2AP section 9.2.1).
 pub fn cause(group: pb::cause::Group, value: &str, detail: impl Into<String>) -> pb::Cause {
     pb::Cause {

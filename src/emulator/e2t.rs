@@ -26,7 +26,7 @@ use tonic::{Request, Response, Status};
 use super::node::{NodeEvent, NodeHandle};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{CgiText, NodeTopology, Topology};
-use crate::e2::{self, Cgi, pacing, pb, sm};
+use crate::e2::{self, pacing, pb, sm};
 
 /// Events the flight loop receives: (node index, generation, event).
 pub type Events = mpsc::UnboundedSender<(usize, u32, NodeEvent)>;
@@ -270,7 +270,9 @@ async fn forward(
     while let Some(m) = from_loop.recv().await {
         match m.msg {
             Some(Msg::Indication(ind)) => {
-                let Some(i) = to_sm(&ind) else { continue };
+                let Some(i) = e2::indication_from_pb(&ind) else {
+                    continue;
+                };
                 let (header, payload) = match sm::encode_indication(&i, &sender) {
                     Ok(x) => x,
                     Err(e) => {
@@ -321,44 +323,6 @@ async fn forward(
             "E2 node {sender} disconnected"
         ))))
         .await;
-}
-
-/// A loop-side indication as the KPM payload's values (UE ids are AMF UE NGAP IDs: a report
-/// whose UE id is not a number is left out, logged).
-fn to_sm(ind: &pb::RicIndication) -> Option<sm::Indication> {
-    let mut ues = Vec::with_capacity(ind.ue_reports.len());
-    for r in &ind.ue_reports {
-        let Ok(ue) = r.ue_id.parse::<u64>() else {
-            tracing::warn!(
-                "UE {:?} left out of the E2T indication: over E2T a UE is its AMF UE NGAP ID (a number)",
-                r.ue_id
-            );
-            continue;
-        };
-        let cgi = |c: Option<&pb::NrCgi>| Cgi::from_pb(c, "cgi").ok();
-        let Some(serving) = cgi(r.serving.as_ref()) else {
-            continue;
-        };
-        ues.push(sm::UeReport {
-            ue,
-            serving,
-            cells: r
-                .cells
-                .iter()
-                .filter_map(|c| {
-                    Some(sm::CellMeasurement {
-                        cgi: cgi(c.cgi.as_ref())?,
-                        rsrp_dbm: c.ss_rsrp_dbm,
-                        sinr_db: c.ss_sinr_db,
-                    })
-                })
-                .collect(),
-        });
-    }
-    (!ues.is_empty()).then_some(sm::Indication {
-        collection_time_ms: ind.collection_time_ms,
-        ues,
-    })
 }
 
 /// A RIC CONTROL FAILURE as onos-e2t answers it: `ABORTED` with an

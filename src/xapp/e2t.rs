@@ -367,7 +367,7 @@ async fn handle(
                 return Err(format!("indication: {e}"));
             }
         };
-        let commands = worker.on_indication(&to_pb(&decoded, indications));
+        let commands = worker.on_indication(&e2::indication_to_pb(&decoded, indications));
         controls += commands.len() as u64;
         for c in commands {
             tokio::spawn(send_control(
@@ -406,33 +406,6 @@ async fn unsubscribe(
     req.set_timeout(Duration::from_secs(1));
     if let Err(s) = subs.unsubscribe(req).await {
         tracing::info!(node, "E2T Unsubscribe: {s}");
-    }
-}
-
-/// A decoded indication as the worker's message (UE ids in decimal).
-fn to_pb(ind: &sm::Indication, sequence: u64) -> pb::RicIndication {
-    pb::RicIndication {
-        ric_request_id: None,
-        ran_function_id: e2::KPM_FUNCTION_ID,
-        sequence_number: sequence,
-        collection_time_ms: ind.collection_time_ms,
-        ue_reports: ind
-            .ues
-            .iter()
-            .map(|u| pb::UeReport {
-                ue_id: u.ue.to_string(),
-                serving: Some(u.serving.to_pb()),
-                cells: u
-                    .cells
-                    .iter()
-                    .map(|c| pb::CellMeasurement {
-                        cgi: Some(c.cgi.to_pb()),
-                        ss_rsrp_dbm: c.rsrp_dbm,
-                        ss_sinr_db: c.sinr_db,
-                    })
-                    .collect(),
-            })
-            .collect(),
     }
 }
 
