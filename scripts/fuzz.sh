@@ -23,7 +23,18 @@ if ! cargo +nightly fuzz build --release >/tmp/uav-handover-fuzz-build.log 2>&1;
   exit 0
 fi
 failed=0
-for t in indication flight_plan telemetry config_toml; do
+# Seeds for the E2SM target: the codec's own fixtures, as <header length><header><message>.
+seed_e2sm() { # header file, message file, seed name
+  local d=fuzz/corpus/e2sm_indication h
+  mkdir -p "$d"
+  h=$(stat -c %s "$1")
+  { printf "\\$(printf '%03o' "$h")"; cat "$1" "$2"; } > "$d/$3"
+}
+fx=tests/fixtures/e2sm/rust
+seed_e2sm "$fx/kpm_indication_header.per" "$fx/kpm_indication_message.per" seed-indication
+seed_e2sm "$fx/rc_control_header.per" "$fx/rc_control_message.per" seed-control
+seed_e2sm "$fx/kpm_event_trigger.per" "$fx/kpm_action_definition.per" seed-subscription
+for t in indication e2sm_indication flight_plan telemetry config_toml; do
   echo "== fuzz target $t (${SECONDS_PER_TARGET} s)"
   mkdir -p "fuzz/corpus/$t"
   log=$(mktemp)

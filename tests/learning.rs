@@ -22,6 +22,7 @@ fn options(algo: Algo) -> TrainOptions {
     hyper.train_freq = 8;
     TrainOptions {
         world_seed: 1,
+        worlds: 1,
         scenario,
         hyper,
         paths: vec![0, 1],
@@ -48,6 +49,25 @@ fn the_same_command_gives_the_same_weights() {
     o2.hyper.seed = 4;
     let c = pipeline::run(&o2, &|_| {}).unwrap();
     assert_ne!(a.global, c.global);
+}
+
+#[test]
+fn training_in_two_worlds_is_reproducible_and_learns_from_the_second_world() {
+    // The paper preset has no world fields (every world is the same): use the realistic one.
+    let mut one = options(Algo::Ddqn);
+    one.scenario.radio.preset = Preset::ThreeGppUmi;
+    let mut two = one.clone();
+    two.worlds = 2;
+    let a = pipeline::run(&two, &|_| {}).unwrap();
+    let b = pipeline::run(&two, &|_| {}).unwrap();
+    assert_eq!(a.global, b.global);
+    // Episode 1 of each path flew world 2 instead of world 1.
+    let c = pipeline::run(&one, &|_| {}).unwrap();
+    assert_ne!(a.global, c.global);
+    let mut none = one.clone();
+    none.worlds = 0;
+    let err = pipeline::run(&none, &|_| {}).unwrap_err().to_string();
+    assert!(err.contains("--worlds"), "{err}");
 }
 
 #[test]

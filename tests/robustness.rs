@@ -172,3 +172,62 @@ proptest! {
         let _ = XappConfig::from_toml_str(&format!("max_plan_duration_s = {value}\nreport_period_ms = {value}\n"));
     }
 }
+
+/// A valid E2SM-KPM indication of `ues` UEs over 5 cells (what the emulator's E2T sends).
+fn kpm_indication(ues: usize) -> (Vec<u8>, Vec<u8>) {
+    use uav_handover::e2::sm;
+    let ind = sm::Indication {
+        collection_time_ms: 1_797_195_600_000,
+        ues: (0..ues as u64)
+            .map(|u| sm::UeReport {
+                ue: u + 1,
+                serving: e2::cell_cgi(0),
+                cells: (0..5)
+                    .map(|k| sm::CellMeasurement {
+                        cgi: e2::cell_cgi(k),
+                        rsrp_dbm: -90.0 - k as f64,
+                        sinr_db: 3.5 - k as f64,
+                    })
+                    .collect(),
+            })
+            .collect(),
+    };
+    sm::encode_indication(&ind, "e2:1/1").unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    /// What an E2T peer controls on the SD-RAN path: the ASN.1 APER payloads. Random bytes and
+    /// valid encodings with bytes overwritten, inserted or cut: each decoder answers a value or
+    /// an error, never a panic (rasn's decoders run on peer bytes in the xApp's E2T client).
+    #[test]
+    fn arbitrary_and_mutated_e2sm_payloads_are_refused_without_panicking(
+        header in proptest::collection::vec(any::<u8>(), 0..64),
+        message in proptest::collection::vec(any::<u8>(), 0..512),
+        edits in proptest::collection::vec((any::<u16>(), any::<u8>(), 0u8..3), 1..12),
+        cut in any::<u16>(),
+        ues in 1usize..6,
+    ) {
+        use uav_handover::e2::sm;
+        let _ = sm::decode_indication(&header, &message);
+        let _ = sm::decode_handover(&header, &message);
+        let _ = sm::decode_kpm_subscription(&header, &message);
+        let (mut h, mut m) = kpm_indication(ues);
+        for &(at, byte, op) in &edits {
+            let target = if at % 5 == 0 { &mut h } else { &mut m };
+            let i = usize::from(at) % target.len().max(1);
+            match op {
+                0 if i < target.len() => target[i] = byte,
+                1 => target.insert(i.min(target.len()), byte),
+                _ if i < target.len() => { target.remove(i); }
+                _ => {}
+            }
+        }
+        m.truncate(usize::from(cut).max(1) % (m.len() + 1));
+        if let Ok(ind) = sm::decode_indication(&h, &m) {
+            // Whatever decodes is bounded by the bytes it came from.
+            prop_assert!(ind.ues.len() <= m.len());
+        }
+    }
+}

@@ -59,6 +59,11 @@ pub struct TrainArgs {
     /// World the agents train in; default: the scenario's `seeds.world_seed`.
     #[arg(long)]
     world_seed: Option<u64>,
+    /// Train in this many worlds, `--world-seed` and the next ones (episode `e` of a path flies
+    /// in world `e mod N`; selection scores every world). Keep the worlds you evaluate on
+    /// "unseen" out of this range.
+    #[arg(long, default_value_t = 1)]
+    worlds: usize,
     /// Average the per-path models every N episodes and restart each from the average
     /// (multi-round FedAvg); 0 averages once at the end, as the paper does.
     #[arg(long, default_value_t = 0)]
@@ -166,6 +171,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
     let mut results: Vec<(Algo, TrainOutput)> = Vec::new();
     let base = TrainOptions {
         world_seed: a.world_seed.unwrap_or(scenario.seeds.world_seed),
+        worlds: a.worlds,
         scenario: scenario.clone(),
         hyper: Hyper::defaults(Algo::Ddqn),
         paths: paths.clone(),
@@ -297,6 +303,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             "select_every": a.select_every,
             "checkpoints": out.checkpoints,
             "world_seed": opts.world_seed,
+            "worlds": opts.worlds,
             "flight_seed": opts.flight_seed,
             "seed": a.seed,
             "wall_s": {"total": wall, "individual": out.wall_s.0, "fine_tune": out.wall_s.1},

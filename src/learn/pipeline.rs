@@ -53,8 +53,12 @@ pub struct TrainOptions {
     pub fine_tune: FineTune,
     /// The reward's handover penalty.
     pub reward: RewardKind,
-    /// World the agents train in.
+    /// First world the agents train in.
     pub world_seed: u64,
+    /// Worlds trained in: `world_seed`, `world_seed + 1`, ... (at least 1). Each path's agent
+    /// flies episode `e` in world `e mod worlds`, so more worlds cost no more episodes; checkpoint
+    /// selection scores every world, fine-tuning uses the first.
+    pub worlds: usize,
     /// Flight-plan generator seed.
     pub flight_seed: u64,
     /// Per-flight seed of the training flights.
@@ -206,21 +210,24 @@ fn individual_spec(id: usize) -> RunSpec {
     }
 }
 
-/// What every phase shares: the world, the prepared paths, the reward, the options.
+/// What every phase shares: the worlds, the prepared paths, the reward, the options.
 struct Setup<'a> {
     o: &'a TrainOptions,
-    channel: Channel,
-    train_paths: Vec<PreparedPath>,
+    /// One channel per training world (the first is `world_seed`'s).
+    channels: Vec<Channel>,
+    /// The training paths, per world (`train_paths[w][i]` flies `o.paths[i]` in world `w`).
+    train_paths: Vec<Vec<PreparedPath>>,
+    /// The fine-tuning paths, in the first world.
     tune_paths: Vec<PreparedPath>,
     reward: RewardConfig,
 }
 
 impl Setup<'_> {
-    /// A training environment on `p`.
-    fn env<'e>(&'e self, p: &'e PreparedPath) -> Env<'e> {
+    /// A training environment on `p`, prepared in world `w`.
+    fn env<'e>(&'e self, w: usize, p: &'e PreparedPath) -> Env<'e> {
         let s = &self.o.scenario;
         Env::new(
-            &self.channel,
+            &self.channels[w],
             p,
             s.handover_params(),
             self.reward,
@@ -236,9 +243,16 @@ impl Setup<'_> {
         )
     }
 
-    /// One environment per path of `paths`.
-    fn envs<'e>(&'e self, paths: &'e [PreparedPath]) -> Vec<Env<'e>> {
-        paths.iter().map(|p| self.env(p)).collect()
+    /// One environment per path of `paths`, prepared in world `w`.
+    fn envs<'e>(&'e self, w: usize, paths: &'e [PreparedPath]) -> Vec<Env<'e>> {
+        paths.iter().map(|p| self.env(w, p)).collect()
+    }
+
+    /// One environment per training path and world (what checkpoint selection scores).
+    fn train_envs(&self) -> Vec<Env<'_>> {
+        (0..self.train_paths.len())
+            .flat_map(|w| self.envs(w, &self.train_paths[w]))
+            .collect()
     }
 }
 
@@ -303,34 +317,38 @@ fn individual_and_average(
     } else {
         o.sync_every
     };
-    let mut runs: Vec<(usize, Trainer, Env<'_>)> = st
-        .train_paths
-        .iter()
-        .map(|p| {
+    // Per training path: its trainer and one environment per world.
+    let mut runs: Vec<(usize, Trainer, Vec<Env<'_>>)> = (0..o.paths.len())
+        .map(|i| {
+            let p = &st.train_paths[0][i];
             let total = episodes * p.positions.len().saturating_sub(1);
+            let envs = (0..st.train_paths.len())
+                .map(|w| st.env(w, &st.train_paths[w][i]))
+                .collect();
             (
                 p.id,
                 Trainer::new(&o.hyper, &individual_spec(p.id), total),
-                st.env(p),
+                envs,
             )
         })
         .collect();
     let mut val = if o.select_every > 0 {
-        st.envs(&st.train_paths)
+        st.train_envs()
     } else {
         Vec::new()
     };
     let mut selection = Selection::new("global");
-    let average_of = |runs: &[(usize, Trainer, Env<'_>)]| {
+    let average_of = |runs: &[(usize, Trainer, Vec<Env<'_>>)]| {
         let models: Vec<QNet> = runs.iter().map(|(_, t, _)| t.online().clone()).collect();
         average(&models).ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))
     };
     let mut done = 0;
     while done < episodes {
         let n = round.min(episodes - done);
-        runs.par_iter_mut().for_each(|(id, t, e)| {
-            for _ in 0..n {
-                t.run_episode(e, *id, on_episode);
+        runs.par_iter_mut().for_each(|(id, t, envs)| {
+            for i in 0..n {
+                let w = (done + i) % envs.len();
+                t.run_episode(&mut envs[w], *id, on_episode);
             }
         });
         done += n;
@@ -383,13 +401,13 @@ fn fine_tune(
         episode_offset: FINE_TUNE_EPISODE_OFFSET,
         stream: ft.stream,
     };
-    let mut envs = st.envs(&st.tune_paths);
+    let mut envs = st.envs(0, &st.tune_paths);
     let total_steps: usize = (0..h.episodes)
         .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
         .sum();
     let mut t = Trainer::new(&h, &spec, total_steps);
     let mut val = if o.select_every > 0 {
-        st.envs(&st.tune_paths)
+        st.envs(0, &st.tune_paths)
     } else {
         Vec::new()
     };
@@ -431,18 +449,22 @@ pub fn run(
             plans.len() - 1
         );
     }
-    let channel = Channel::new(&o.scenario, o.world_seed);
+    anyhow::ensure!(o.worlds >= 1, "--worlds: at least one world");
+    let channels: Vec<Channel> = (0..o.worlds as u64)
+        .map(|w| Channel::new(&o.scenario, o.world_seed + w))
+        .collect();
     let step_s = o.scenario.uav.step_s;
-    let prepare = |ids: &[usize]| -> Vec<PreparedPath> {
+    let prepare = |channel: &Channel, ids: &[usize]| -> Vec<PreparedPath> {
         ids.par_iter()
-            .map(|&p| PreparedPath::new(&channel, &plans[p], step_s))
+            .map(|&p| PreparedPath::new(channel, &plans[p], step_s))
             .collect()
     };
-    let (train_paths, tune_paths) = (prepare(&o.paths), prepare(&o.fine_tune.paths));
+    let train_paths = channels.iter().map(|c| prepare(c, &o.paths)).collect();
+    let tune_paths = prepare(&channels[0], &o.fine_tune.paths);
     let st = Setup {
         o,
         reward: RewardConfig::from_scenario(&o.scenario, o.reward),
-        channel,
+        channels,
         train_paths,
         tune_paths,
     };

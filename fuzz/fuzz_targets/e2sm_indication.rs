@@ -1,0 +1,47 @@
+//! Bytes from an E2T peer (SD-RAN's path): E2SM-KPM APER header and message, decoded as the
+//! xApp's E2T client decodes them and fed to the control loop; the same bytes also as the
+//! E2SM-RC control and KPM subscription the emulator's E2T decodes. The first byte splits the
+//! input into header and message.
+#![no_main]
+
+use std::sync::{Arc, OnceLock};
+
+use libfuzzer_sys::fuzz_target;
+use uav_handover::e2::{self, sm};
+use uav_handover::scenario::Scenario;
+use uav_handover::wire::plan::parse_plans;
+use uav_handover::xapp::control::NodeWorker;
+use uav_handover::xapp::{Shared, XappConfig};
+
+fn shared() -> Arc<Shared> {
+    static SHARED: OnceLock<Arc<Shared>> = OnceLock::new();
+    SHARED
+        .get_or_init(|| {
+            let config = XappConfig {
+                policy: "greedy".into(),
+                ..XappConfig::default()
+            };
+            let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+            let plan = br#"{"ue_id": "1", "waypoints": [
+                {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
+                {"x": 900, "y": 100, "z": 40, "time": "2026-12-13T21:01:20Z"}]}"#;
+            sh.store_plans(parse_plans(plan, &sh.scenario, "j").unwrap())
+                .unwrap();
+            sh
+        })
+        .clone()
+}
+
+fuzz_target!(|data: &[u8]| {
+    let Some((&split, rest)) = data.split_first() else {
+        return;
+    };
+    let (header, message) = rest.split_at(usize::from(split).min(rest.len()));
+    let _ = sm::decode_handover(header, message);
+    let _ = sm::decode_kpm_subscription(header, message);
+    let Ok(ind) = sm::decode_indication(header, message) else {
+        return;
+    };
+    let mut w = NodeWorker::new(shared(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
+    w.on_indication(&e2::indication_to_pb(&ind, 1));
+});
