@@ -31,7 +31,43 @@ pub enum XappError {
     /// The E2T client cannot be set up (its keys named).
     #[error("{0}")]
     E2t(String),
-    /// A listener or server failed.
-    #[error("{0}")]
-    Io(String),
+    /// A listener's address could not be read.
+    #[error("{which} listener: {source}")]
+    Listener {
+        /// Which listener (`e2_listen`, `http_listen`).
+        which: &'static str,
+        /// What the operating system said.
+        source: std::io::Error,
+    },
+    /// The gRPC reflection service could not be built (a bug: the descriptor sets are ours).
+    #[error("gRPC reflection: {0}")]
+    Reflection(#[from] tonic_reflection::server::Error),
+    /// The E2 server's TLS configuration was refused.
+    #[error("tls_cert_file / tls_key_file: {0}")]
+    Tls(#[source] tonic::transport::Error),
+    /// The plans in the state file could not be restored within this configuration's limits.
+    #[error("state_dir: restoring plans: {0}")]
+    RestorePlans(#[source] crate::xapp::state::StoreError),
+    /// A server failed while serving.
+    #[error("{which}: {detail}")]
+    Serve {
+        /// Which server.
+        which: &'static str,
+        /// Its error.
+        detail: String,
+    },
+    /// A server's task panicked or was cancelled.
+    #[error("{which}: task failed: {source}")]
+    Task {
+        /// Which server.
+        which: &'static str,
+        /// The join error.
+        source: tokio::task::JoinError,
+    },
+    /// A server stopped although nobody asked it to.
+    #[error("{which} stopped before shutdown")]
+    Stopped {
+        /// Which server.
+        which: &'static str,
+    },
 }

@@ -116,11 +116,17 @@ pub async fn run(
     let e2_addr = listeners
         .e2
         .local_addr()
-        .map_err(|e| XappError::Io(e.to_string()))?;
+        .map_err(|source| XappError::Listener {
+            which: "e2_listen",
+            source,
+        })?;
     let http_addr = listeners
         .http
         .local_addr()
-        .map_err(|e| XappError::Io(e.to_string()))?;
+        .map_err(|source| XappError::Listener {
+            which: "http_listen",
+            source,
+        })?;
 
     let (health, health_service) = tonic_health::server::health_reporter();
     health
@@ -131,12 +137,8 @@ pub async fn run(
             .register_encoded_file_descriptor_set(crate::e2::FILE_DESCRIPTOR_SET)
             .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
     };
-    let reflection_v1 = reflection()
-        .build_v1()
-        .map_err(|e| XappError::Io(format!("reflection: {e}")))?;
-    let reflection_v1alpha = reflection()
-        .build_v1alpha()
-        .map_err(|e| XappError::Io(format!("reflection: {e}")))?;
+    let reflection_v1 = reflection().build_v1()?;
+    let reflection_v1alpha = reflection().build_v1alpha()?;
     let e2 = pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
         .max_decoding_message_size(shared.config.max_e2_message_bytes);
     let security = security::Security::load(&shared.config)?;
@@ -144,9 +146,7 @@ pub async fn run(
     let keepalive = Duration::from_secs(shared.config.e2_keepalive_s);
     let mut builder = tonic::transport::Server::builder();
     if let Some(tls) = security.e2_tls.clone() {
-        builder = builder
-            .tls_config(tls)
-            .map_err(|e| XappError::Io(format!("tls_cert_file: {e}")))?;
+        builder = builder.tls_config(tls).map_err(XappError::Tls)?;
     }
     let grpc = builder
         .tcp_nodelay(true)
@@ -240,11 +240,9 @@ pub async fn run(
     let _ = map_snapshots.await;
     for (which, done) in [("E2 (gRPC) server", grpc_done), ("HTTP server", http_done)] {
         match done {
-            Some(Ok(Err(e))) => return Err(XappError::Io(format!("{which}: {e}"))),
-            Some(Err(e)) => return Err(XappError::Io(format!("{which}: task failed: {e}"))),
-            Some(Ok(Ok(()))) if !by_caller => {
-                return Err(XappError::Io(format!("{which} stopped before shutdown")));
-            }
+            Some(Ok(Err(detail))) => return Err(XappError::Serve { which, detail }),
+            Some(Err(source)) => return Err(XappError::Task { which, source }),
+            Some(Ok(Ok(()))) if !by_caller => return Err(XappError::Stopped { which }),
             _ => {}
         }
     }

@@ -340,7 +340,7 @@ impl Shared {
         let (n_plans, n_sessions) = (loaded.plans.len(), loaded.sessions.len());
         // Plans already on disk: store them in memory only (limits as for a post).
         self.insert_plans(loaded.plans, false)
-            .map_err(|e| XappError::Io(format!("state_dir: restoring plans: {e}")))?;
+            .map_err(XappError::RestorePlans)?;
         for (ue, st) in loaded.sessions {
             if let Some(s) = self.sessions.shard(&ue).get_mut(&ue) {
                 if s.serving.is_none() && st.serving.is_some() {
