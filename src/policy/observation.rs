@@ -32,7 +32,9 @@
 //!
 //! [`Layout::Map`] (`map-ddqn`) reads the radio map through the map-planner's
 //! [`Advice`](super::map_planner::Advice), and nothing that only memorises a world (no
-//! position, no cell index): 18 features, 6 per candidate `j` (serving, strongest other, second):
+//! position, no cell index): 18 features, 6 per candidate `j`. Where the next step is mapped the
+//! candidates are serving and the two others the programme likes best
+//! ([`candidates_by_advice`]); elsewhere serving and the two strongest reports, as above:
 //!
 //! | index | feature | normalisation |
 //! |---|---|---|
@@ -60,7 +62,7 @@ pub const LAYOUT_VERSION: &str = "uav-handover.observation.v1";
 /// Width of [`Layout::Map`].
 pub const MAP_OBS_DIM: usize = 18;
 /// Version of the map layout.
-pub const MAP_LAYOUT_VERSION: &str = "uav-handover.observation.map.v1";
+pub const MAP_LAYOUT_VERSION: &str = "uav-handover.observation.map.v2";
 /// Version of the predicted layout.
 pub const PREDICTED_LAYOUT_VERSION: &str = "uav-handover.observation.predicted.v1";
 /// Default look-ahead horizon of [`Layout::Predicted`], steps (30 s at 100 ms).
@@ -304,7 +306,8 @@ pub struct Observation {
     pub features: [f32; MAX_OBS_DIM],
     /// How many features the layout has.
     pub dim: usize,
-    /// Serving cell, strongest other, second strongest other.
+    /// Serving cell first, then the two other candidates ([`candidates`], or
+    /// [`candidates_by_advice`] where the map layout is mapped).
     pub candidates: [CellId; 3],
 }
 
@@ -313,6 +316,28 @@ impl Observation {
     pub fn state(&self) -> &[f32] {
         &self.features[..self.dim]
     }
+}
+
+/// The candidates of [`Layout::Map`] where the next step is mapped: serving first, then the two
+/// others the programme likes best (lowest `relative`, the stronger report on ties). Ranking by
+/// report instead would hide the programme's choice whenever its best cell is weak now but
+/// lasts: restricted to the report's candidates, the map-planner costs 138.1 instead of 131.4
+/// on the training paths 0-7 (K = 1, 30 episodes, world 1).
+pub fn candidates_by_advice(relative: &[f64], sinr_db: &[f64], serving: CellId) -> [CellId; 3] {
+    let better = |a: CellId, b: CellId| {
+        relative[a] < relative[b] || (relative[a] == relative[b] && sinr_db[a] > sinr_db[b])
+    };
+    let (mut first, mut second): (Option<CellId>, Option<CellId>) = (None, None);
+    for k in (0..relative.len()).filter(|&k| k != serving) {
+        if first.is_none_or(|f| better(k, f)) {
+            second = first;
+            first = Some(k);
+        } else if second.is_none_or(|s| better(k, s)) {
+            second = Some(k);
+        }
+    }
+    let first = first.unwrap_or(serving);
+    [serving, first, second.unwrap_or(first)]
 }
 
 /// The candidates of a report: serving first, then the two strongest others.
@@ -343,7 +368,12 @@ pub fn observe(
     ahead: Option<&Lookahead>,
     advice: Option<&Advice>,
 ) -> Observation {
-    let c = candidates(m.sinr_db, m.serving);
+    let c = match advice {
+        Some(a) if n.layout == Layout::Map && a.mapped && a.relative.len() == m.sinr_db.len() => {
+            candidates_by_advice(&a.relative, m.sinr_db, m.serving)
+        }
+        _ => candidates(m.sinr_db, m.serving),
+    };
     let cell = |k: CellId| (k as f64 / (n.n_cells.max(2) - 1) as f64) as f32;
     let norm_sinr = |v: f64| ((v.clamp(-40.0, 40.0) - n.sinr_offset_db) / n.sinr_scale_db) as f32;
     let sinr = |k: CellId| norm_sinr(m.sinr_db[k]);
@@ -518,6 +548,36 @@ mod tests {
         );
         assert!(u.state()[6..].iter().all(|&v| v == 0.0));
         assert_eq!(u.state()[..6], a.state()[..6]);
+    }
+
+    #[test]
+    fn where_mapped_the_candidates_are_the_cells_the_programme_likes_best() {
+        let s = Scenario::default_scenario();
+        let n = Normalisation::for_scenario(&s, Layout::Map);
+        // Cell 4 is the weakest report but the programme's choice; cell 1 the strongest.
+        let sinr = [0.0, 9.0, -3.0, 7.0, -6.0];
+        let m = Measurement {
+            step: 3,
+            serving: 2,
+            sinr_db: &sinr,
+        };
+        let mut a = Advice {
+            mapped: true,
+            live: sinr.to_vec(),
+            next_mean: sinr.to_vec(),
+            min_ahead: sinr.to_vec(),
+            count: vec![3; 5],
+            row: vec![0.0; 5],
+            relative: vec![1.0, 0.5, 0.0, 0.5, -4.0],
+        };
+        let step = crate::policy::testutil::step(3);
+        let o = observe(&m, &step, &n, None, Some(&a));
+        // 4 first; 1 and 3 tie on advice, the stronger report (1) wins.
+        assert_eq!(o.candidates, [2, 4, 1]);
+        assert_eq!(decision(1, &o), Decision::HandoverTo(4));
+        // Unmapped, the report ranks them as the paper's layout does.
+        a.mapped = false;
+        assert_eq!(observe(&m, &step, &n, None, Some(&a)).candidates, [2, 1, 3]);
     }
 
     #[test]
