@@ -51,6 +51,49 @@ fn descriptor_controls_are_a_valid_xapp_configuration() {
     assert_eq!(c.e2_listen, "0.0.0.0:36421");
 }
 
+/// The ports the onboarder's `xapp-std/templates/service-rmr.yaml` (ric-plt-appmgr) puts in the
+/// rmr Service: the one named `rmrdata`, then every other whose name contains `rmr`.
+fn rmr_service_ports(descriptor: &serde_json::Value) -> Vec<(String, u64)> {
+    let ports = descriptor["messaging"]["ports"].as_array().unwrap();
+    let named = |p: &serde_json::Value| p["name"].as_str().unwrap_or("").to_string();
+    let data = ports.iter().filter(|p| named(p) == "rmrdata");
+    let others = ports
+        .iter()
+        .filter(|p| named(p) != "rmrdata" && named(p).contains("rmr"));
+    data.chain(others)
+        .map(|p| (named(p), p["port"].as_u64().unwrap()))
+        .collect()
+}
+
+#[test]
+fn the_onboarders_rmr_service_renders_with_ports_the_xapp_does_not_use() {
+    let d = json("xapp-descriptor.json");
+    // Without an rmr* port the template renders `ports:` empty, which Kubernetes refuses.
+    let rmr = rmr_service_ports(&d);
+    assert!(!rmr.is_empty(), "the rmr Service would have no ports");
+    let c = &d["controls"];
+    for (name, port) in &rmr {
+        for key in ["e2_listen", "http_listen"] {
+            let listen = c[key].as_str().unwrap();
+            assert!(
+                !listen.ends_with(&format!(":{port}")),
+                "{name} ({port}) collides with {key} {listen}"
+            );
+        }
+    }
+    // Each declared port names the xApp's container (the deployment template matches on it).
+    let container = d["containers"][0]["name"].as_str().unwrap();
+    for p in d["messaging"]["ports"].as_array().unwrap() {
+        assert_eq!(p["container"], container, "{p}");
+    }
+    let mut without = d.clone();
+    without["messaging"]["ports"]
+        .as_array_mut()
+        .unwrap()
+        .retain(|p| !p["name"].as_str().unwrap().contains("rmr"));
+    assert!(rmr_service_ports(&without).is_empty());
+}
+
 #[test]
 fn the_controls_schema_offers_exactly_the_policies_the_xapp_runs() {
     let schema = json("deploy/controls-schema.json");
