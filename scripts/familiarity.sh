@@ -4,7 +4,8 @@
 # training world and at worlds never trained on, with position jitter and with fast fading.
 # Each case writes docs/results/familiarity/<case>/{report.json,table.md,familiarity.png,...}.
 #
-#   scripts/familiarity.sh [EPISODES]        (default 500; ~10 min on 2 cores)
+#   scripts/familiarity.sh [EPISODES]        (default 500; about an hour on 2 cores)
+#   ONLY="heldout-8-9 fading-heldout" scripts/familiarity.sh [EPISODES]   (just those cases)
 #
 # The map policies' maps are built inside each run from earlier flights (src/sim/mapping.rs):
 # the first training flight of each training path 0-7, plus K earlier flights of the evaluated
@@ -12,13 +13,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 episodes="${1:-500}"
-bin=target/release/uav-handover
+bin="${UAV_HANDOVER_BIN:-target/release/uav-handover}"
 [ -x "$bin" ] || cargo build --release
 out=docs/results/familiarity
 mkdir -p "$out" /tmp/uav-familiarity
 
 case_run() { # name, then evaluate flags
   local name="$1"; shift
+  if [ -n "${ONLY:-}" ] && [[ " $ONLY " != *" $name "* ]]; then return 0; fi
   echo "== $name" >&2
   mkdir -p "$out/$name"
   "$bin" evaluate --preset 3gpp-umi --episodes "${EPISODES_OVERRIDE:-$episodes}" --prior-flights 0,1,2,5 \

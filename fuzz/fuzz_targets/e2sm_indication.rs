@@ -8,28 +8,14 @@ use std::sync::{Arc, OnceLock};
 
 use libfuzzer_sys::fuzz_target;
 use uav_handover::e2::{self, sm};
-use uav_handover::scenario::Scenario;
-use uav_handover::wire::plan::parse_plans;
+use uav_handover::xapp::Shared;
 use uav_handover::xapp::control::NodeWorker;
-use uav_handover::xapp::{Shared, XappConfig};
+
+mod common;
 
 fn shared() -> Arc<Shared> {
     static SHARED: OnceLock<Arc<Shared>> = OnceLock::new();
-    SHARED
-        .get_or_init(|| {
-            let config = XappConfig {
-                policy: "greedy".into(),
-                ..XappConfig::default()
-            };
-            let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
-            let plan = br#"{"ue_id": "1", "waypoints": [
-                {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
-                {"x": 900, "y": 100, "z": 40, "time": "2026-12-13T21:01:20Z"}]}"#;
-            sh.store_plans(parse_plans(plan, &sh.scenario, "j").unwrap())
-                .unwrap();
-            sh
-        })
-        .clone()
+    SHARED.get_or_init(|| common::shared_with_plan("1")).clone()
 }
 
 fuzz_target!(|data: &[u8]| {
