@@ -407,6 +407,72 @@ async fn http_connections_beyond_the_limit_are_closed_and_counted() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn clients_that_stop_reading_are_closed_after_the_write_timeout_and_free_their_slots() {
+    use tokio::io::AsyncWriteExt;
+    let x = start(XappConfig {
+        max_http_connections: 3,
+        http_write_timeout_ms: 300,
+        ..a3()
+    })
+    .await;
+    // Three slow readers take every slot: each pipelines far more /metrics responses than
+    // the socket buffers hold, and never reads one.
+    let burst = "GET /metrics HTTP/1.1\r\nHost: x\r\n\r\n".repeat(20_000);
+    let mut readers = Vec::new();
+    for _ in 0..3 {
+        let mut s = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+        s.write_all(burst.as_bytes()).await.unwrap();
+        readers.push(s);
+    }
+    // Still held open by the clients; the xApp closes them once their responses stall, and a
+    // well-behaved client is served again.
+    let t = std::time::Instant::now();
+    let served = loop {
+        if let Ok((200, _)) = tokio::time::timeout(
+            std::time::Duration::from_secs(1),
+            request_status(&x.http, "/ric/v1/health/alive"),
+        )
+        .await
+        {
+            break true;
+        }
+        if t.elapsed() > std::time::Duration::from_secs(10) {
+            break false;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    };
+    assert!(
+        served,
+        "the slow readers still hold every connection after 10 s"
+    );
+    assert!(
+        x.metric("uav_handover_connections_refused_total{reason=\"http-write-timeout\"}") >= 1.0
+    );
+    drop(readers);
+    x.stop().await;
+}
+
+/// Status and body of a plain HTTP/1.0 GET; (0, "") when the connection is closed unanswered.
+async fn request_status(http: &str, path: &str) -> (u16, String) {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let Ok(mut s) = tokio::net::TcpStream::connect(http).await else {
+        return (0, String::new());
+    };
+    let req = format!("GET {path} HTTP/1.0\r\nHost: x\r\n\r\n");
+    if s.write_all(req.as_bytes()).await.is_err() {
+        return (0, String::new());
+    }
+    let mut out = String::new();
+    let _ = s.read_to_string(&mut out).await;
+    let code = out
+        .split_whitespace()
+        .nth(1)
+        .and_then(|c| c.parse().ok())
+        .unwrap_or(0);
+    (code, out)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn e2_streams_beyond_the_limit_are_refused_and_counted() {
     let x = start(XappConfig {
         max_e2_streams: 1,

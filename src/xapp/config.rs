@@ -91,6 +91,10 @@ pub struct XappConfig {
     /// Longest wait for a request's headers on the HTTP side, ms; a connection that has not
     /// sent them by then is closed. 10 s: a slow client, not a slowloris.
     pub http_header_read_timeout_ms: u64,
+    /// Longest a response may stay unwritten because the client stops reading, ms; the
+    /// connection is then closed (counted, `http-write-timeout`), so clients that never read
+    /// cannot hold the connection slots. 10 s: a slow link, not a stalled reader.
+    pub http_write_timeout_ms: u64,
     /// Most HTTP connections open at once; more are closed on accept (counted). 1024.
     pub max_http_connections: usize,
     /// The xApp's TLS certificate chain (PEM) for E2 and HTTP; with `tls_key_file`. Unset:
@@ -161,6 +165,7 @@ impl Default for XappConfig {
             max_sessions: 100_000,
             session_idle_expiry_s: 3600,
             http_header_read_timeout_ms: 10_000,
+            http_write_timeout_ms: 10_000,
             max_http_connections: 1024,
             tls_cert_file: None,
             tls_key_file: None,
@@ -343,6 +348,7 @@ impl XappConfig {
                 "http_header_read_timeout_ms",
                 self.http_header_read_timeout_ms,
             ),
+            ("http_write_timeout_ms", self.http_write_timeout_ms),
             ("state_snapshot_ms", self.state_snapshot_ms),
             ("map_snapshot_ms", self.map_snapshot_ms),
         ] {

@@ -1,21 +1,29 @@
 //! Serving the HTTP side (axum's router over hyper), with what `axum::serve` does not offer: a
 //! header-read timeout (a client that has not sent its headers within
 //! `http_header_read_timeout_ms` is closed, so slow-header connections cannot pile up), a cap on
-//! open connections (`max_http_connections`; more are closed on accept and counted), and a
+//! open connections (`max_http_connections`; more are closed on accept and counted), a write
+//! timeout (a response the client stops reading for `http_write_timeout_ms` ends the
+//! connection, counted: clients that never read cannot hold the connection slots), and a
 //! graceful drain of the open connections on shutdown.
 
+use std::future::Future;
+use std::io;
+use std::pin::Pin;
 use std::sync::Arc;
+use std::task::{Context, Poll};
 use std::time::Duration;
 
 use axum::Router;
 use hyper_util::rt::{TokioIo, TokioTimer};
 use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
+use prometheus_client::metrics::{counter::Counter, family::Family};
+use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
 use tokio::net::TcpListener;
 use tokio::sync::Semaphore;
 use tokio_util::sync::CancellationToken;
 
-use crate::xapp::metrics::Metrics;
+use crate::xapp::metrics::{Metrics, ReasonLabel};
 use crate::xapp::state::Shared;
 
 /// Serves `app` on `listener` until `shutdown` fires, then waits for the open connections to
@@ -29,6 +37,7 @@ pub async fn serve(
 ) -> Result<(), std::io::Error> {
     let c = &shared.config;
     let header_timeout = Duration::from_millis(c.http_header_read_timeout_ms);
+    let write_timeout = Duration::from_millis(c.http_write_timeout_ms);
     let permits = Arc::new(Semaphore::new(c.max_http_connections));
     let graceful = GracefulShutdown::new();
     loop {
@@ -50,6 +59,11 @@ pub async fn serve(
             continue;
         };
         let _ = stream.set_nodelay(true);
+        let stream = WriteStall::new(
+            stream,
+            write_timeout,
+            shared.metrics.connections_refused.clone(),
+        );
         let service = TowerToHyperService::new(app.clone());
         let builder = {
             let mut b = hyper::server::conn::http1::Builder::new();
@@ -93,4 +107,108 @@ pub async fn serve(
     }
     graceful.shutdown().await;
     Ok(())
+}
+
+/// A connection whose writes may stay pending at most `limit`: a write or flush that cannot
+/// progress that long (the client stopped reading, its window is full) fails with `TimedOut`,
+/// which ends the connection; counted once as `http-write-timeout`. Reads are not bounded here
+/// (the header-read timeout bounds a request's start).
+struct WriteStall<S> {
+    inner: S,
+    limit: Duration,
+    stalled: Option<Pin<Box<tokio::time::Sleep>>>,
+    refused: Option<Family<ReasonLabel, Counter>>,
+}
+
+impl<S> WriteStall<S> {
+    fn new(inner: S, limit: Duration, refused: Family<ReasonLabel, Counter>) -> Self {
+        WriteStall {
+            inner,
+            limit,
+            stalled: None,
+            refused: Some(refused),
+        }
+    }
+
+    /// The inner write was pending: start (or keep) the stall clock; past `limit`, fail.
+    fn pending<T>(&mut self, cx: &mut Context<'_>) -> Poll<io::Result<T>> {
+        let limit = self.limit;
+        let sleep = self
+            .stalled
+            .get_or_insert_with(|| Box::pin(tokio::time::sleep(limit)));
+        match sleep.as_mut().poll(cx) {
+            Poll::Pending => Poll::Pending,
+            Poll::Ready(()) => {
+                if let Some(f) = self.refused.take() {
+                    Metrics::reason(&f, "http-write-timeout");
+                }
+                Poll::Ready(Err(io::Error::new(
+                    io::ErrorKind::TimedOut,
+                    "the client stopped reading (http_write_timeout_ms)",
+                )))
+            }
+        }
+    }
+
+    /// The inner write finished (or failed): the stall, if any, is over.
+    fn ready<T>(&mut self, r: io::Result<T>) -> Poll<io::Result<T>> {
+        self.stalled = None;
+        Poll::Ready(r)
+    }
+}
+
+impl<S: AsyncRead + Unpin> AsyncRead for WriteStall<S> {
+    fn poll_read(
+        self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &mut ReadBuf<'_>,
+    ) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.get_mut().inner).poll_read(cx, buf)
+    }
+}
+
+impl<S: AsyncWrite + Unpin> AsyncWrite for WriteStall<S> {
+    fn poll_write(
+        self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        buf: &[u8],
+    ) -> Poll<io::Result<usize>> {
+        let this = self.get_mut();
+        match Pin::new(&mut this.inner).poll_write(cx, buf) {
+            Poll::Ready(r) => this.ready(r),
+            Poll::Pending => this.pending(cx),
+        }
+    }
+
+    fn poll_write_vectored(
+        self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+        bufs: &[io::IoSlice<'_>],
+    ) -> Poll<io::Result<usize>> {
+        let this = self.get_mut();
+        match Pin::new(&mut this.inner).poll_write_vectored(cx, bufs) {
+            Poll::Ready(r) => this.ready(r),
+            Poll::Pending => this.pending(cx),
+        }
+    }
+
+    fn is_write_vectored(&self) -> bool {
+        self.inner.is_write_vectored()
+    }
+
+    fn poll_flush(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        let this = self.get_mut();
+        match Pin::new(&mut this.inner).poll_flush(cx) {
+            Poll::Ready(r) => this.ready(r),
+            Poll::Pending => this.pending(cx),
+        }
+    }
+
+    fn poll_shutdown(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
+        let this = self.get_mut();
+        match Pin::new(&mut this.inner).poll_shutdown(cx) {
+            Poll::Ready(r) => this.ready(r),
+            Poll::Pending => this.pending(cx),
+        }
+    }
 }

@@ -72,7 +72,7 @@ pub struct Metrics {
     /// the duration and count limits; `memory`: 507, `max_plan_memory_bytes`).
     pub plans_refused: Family<ReasonLabel, Counter>,
     /// Connections and streams refused at a limit, by reason (`max-http-connections`,
-    /// `max-e2-streams`).
+    /// `max-e2-streams`; `http-write-timeout`: closed, the client stopped reading).
     pub connections_refused: Family<ReasonLabel, Counter>,
     /// UAV sessions removed after `session_idle_expiry_s` idle with their plan over.
     pub sessions_expired: Counter,
