@@ -428,11 +428,10 @@ async fn clients_that_stop_reading_are_closed_after_the_write_timeout_and_free_t
     // well-behaved client is served again.
     let t = std::time::Instant::now();
     let served = loop {
-        if let Ok((200, _)) = tokio::time::timeout(
-            std::time::Duration::from_secs(1),
-            request_status(&x.http, "/ric/v1/health/alive"),
-        )
-        .await
+        let health =
+            common::try_request(&x.http, hyper::Method::GET, "/ric/v1/health/alive", vec![]);
+        if let Ok(Ok((200, _))) =
+            tokio::time::timeout(std::time::Duration::from_secs(1), health).await
         {
             break true;
         }
@@ -450,26 +449,6 @@ async fn clients_that_stop_reading_are_closed_after_the_write_timeout_and_free_t
     );
     drop(readers);
     x.stop().await;
-}
-
-/// Status and body of a plain HTTP/1.0 GET; (0, "") when the connection is closed unanswered.
-async fn request_status(http: &str, path: &str) -> (u16, String) {
-    use tokio::io::{AsyncReadExt, AsyncWriteExt};
-    let Ok(mut s) = tokio::net::TcpStream::connect(http).await else {
-        return (0, String::new());
-    };
-    let req = format!("GET {path} HTTP/1.0\r\nHost: x\r\n\r\n");
-    if s.write_all(req.as_bytes()).await.is_err() {
-        return (0, String::new());
-    }
-    let mut out = String::new();
-    let _ = s.read_to_string(&mut out).await;
-    let code = out
-        .split_whitespace()
-        .nth(1)
-        .and_then(|c| c.parse().ok())
-        .unwrap_or(0);
-    (code, out)
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

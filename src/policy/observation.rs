@@ -324,11 +324,20 @@ impl Observation {
 /// lasts: restricted to the report's candidates, the map-planner costs 138.1 instead of 131.4
 /// on the training paths 0-7 (K = 1, 30 episodes, world 1).
 pub fn candidates_by_advice(relative: &[f64], sinr_db: &[f64], serving: CellId) -> [CellId; 3] {
-    let better = |a: CellId, b: CellId| {
+    serving_and_best_two(relative.len(), serving, |a, b| {
         relative[a] < relative[b] || (relative[a] == relative[b] && sinr_db[a] > sinr_db[b])
-    };
+    })
+}
+
+/// Serving first, then the two other cells of `0..n` ranked first by `better(a, b)` ("a before
+/// b"; the earlier cell on ties); with one other cell it is repeated, with none serving is.
+fn serving_and_best_two(
+    n: usize,
+    serving: CellId,
+    better: impl Fn(CellId, CellId) -> bool,
+) -> [CellId; 3] {
     let (mut first, mut second): (Option<CellId>, Option<CellId>) = (None, None);
-    for k in (0..relative.len()).filter(|&k| k != serving) {
+    for k in (0..n).filter(|&k| k != serving) {
         if first.is_none_or(|f| better(k, f)) {
             second = first;
             first = Some(k);
@@ -342,20 +351,7 @@ pub fn candidates_by_advice(relative: &[f64], sinr_db: &[f64], serving: CellId) 
 
 /// The candidates of a report: serving first, then the two strongest others.
 pub fn candidates(sinr_db: &[f64], serving: CellId) -> [CellId; 3] {
-    let (mut first, mut second): (Option<CellId>, Option<CellId>) = (None, None);
-    for (k, &v) in sinr_db.iter().enumerate() {
-        if k == serving {
-            continue;
-        }
-        if first.is_none_or(|f| v > sinr_db[f]) {
-            second = first;
-            first = Some(k);
-        } else if second.is_none_or(|s| v > sinr_db[s]) {
-            second = Some(k);
-        }
-    }
-    let first = first.unwrap_or(serving);
-    [serving, first, second.unwrap_or(first)]
+    serving_and_best_two(sinr_db.len(), serving, |a, b| sinr_db[a] > sinr_db[b])
 }
 
 /// Computes the observation of report `m` at `ctx`. `ahead` is read only by

@@ -130,8 +130,17 @@ impl<S> WriteStall<S> {
         }
     }
 
-    /// The inner write was pending: start (or keep) the stall clock; past `limit`, fail.
-    fn pending<T>(&mut self, cx: &mut Context<'_>) -> Poll<io::Result<T>> {
+    /// What the inner write, flush or shutdown answered: done ends a stall; pending starts
+    /// (or keeps) the stall clock, and past `limit` it fails.
+    fn track<T>(
+        &mut self,
+        cx: &mut Context<'_>,
+        polled: Poll<io::Result<T>>,
+    ) -> Poll<io::Result<T>> {
+        if polled.is_ready() {
+            self.stalled = None;
+            return polled;
+        }
         let limit = self.limit;
         let sleep = self
             .stalled
@@ -148,12 +157,6 @@ impl<S> WriteStall<S> {
                 )))
             }
         }
-    }
-
-    /// The inner write finished (or failed): the stall, if any, is over.
-    fn ready<T>(&mut self, r: io::Result<T>) -> Poll<io::Result<T>> {
-        self.stalled = None;
-        Poll::Ready(r)
     }
 }
 
@@ -174,10 +177,8 @@ impl<S: AsyncWrite + Unpin> AsyncWrite for WriteStall<S> {
         buf: &[u8],
     ) -> Poll<io::Result<usize>> {
         let this = self.get_mut();
-        match Pin::new(&mut this.inner).poll_write(cx, buf) {
-            Poll::Ready(r) => this.ready(r),
-            Poll::Pending => this.pending(cx),
-        }
+        let polled = Pin::new(&mut this.inner).poll_write(cx, buf);
+        this.track(cx, polled)
     }
 
     fn poll_write_vectored(
@@ -186,10 +187,8 @@ impl<S: AsyncWrite + Unpin> AsyncWrite for WriteStall<S> {
         bufs: &[io::IoSlice<'_>],
     ) -> Poll<io::Result<usize>> {
         let this = self.get_mut();
-        match Pin::new(&mut this.inner).poll_write_vectored(cx, bufs) {
-            Poll::Ready(r) => this.ready(r),
-            Poll::Pending => this.pending(cx),
-        }
+        let polled = Pin::new(&mut this.inner).poll_write_vectored(cx, bufs);
+        this.track(cx, polled)
     }
 
     fn is_write_vectored(&self) -> bool {
@@ -198,17 +197,13 @@ impl<S: AsyncWrite + Unpin> AsyncWrite for WriteStall<S> {
 
     fn poll_flush(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
         let this = self.get_mut();
-        match Pin::new(&mut this.inner).poll_flush(cx) {
-            Poll::Ready(r) => this.ready(r),
-            Poll::Pending => this.pending(cx),
-        }
+        let polled = Pin::new(&mut this.inner).poll_flush(cx);
+        this.track(cx, polled)
     }
 
     fn poll_shutdown(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
         let this = self.get_mut();
-        match Pin::new(&mut this.inner).poll_shutdown(cx) {
-            Poll::Ready(r) => this.ready(r),
-            Poll::Pending => this.pending(cx),
-        }
+        let polled = Pin::new(&mut this.inner).poll_shutdown(cx);
+        this.track(cx, polled)
     }
 }

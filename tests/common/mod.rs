@@ -112,6 +112,18 @@ pub async fn request(
     path: &str,
     body: Vec<u8>,
 ) -> (u16, serde_json::Value) {
+    try_request(http, method, path, body)
+        .await
+        .unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// [`request`], with a refused or closed connection as an error instead of a panic.
+pub async fn try_request(
+    http: &str,
+    method: hyper::Method,
+    path: &str,
+    body: Vec<u8>,
+) -> Result<(u16, serde_json::Value), String> {
     use http_body_util::{BodyExt, Full};
     let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
         .build_http::<Full<hyper::body::Bytes>>();
@@ -121,11 +133,16 @@ pub async fn request(
         .header("content-type", "application/json")
         .body(Full::new(body.into()))
         .unwrap();
-    let resp = client.request(req).await.unwrap();
+    let resp = client.request(req).await.map_err(|e| e.to_string())?;
     let code = resp.status().as_u16();
-    let bytes = resp.into_body().collect().await.unwrap().to_bytes();
-    (
+    let bytes = resp
+        .into_body()
+        .collect()
+        .await
+        .map_err(|e| e.to_string())?
+        .to_bytes();
+    Ok((
         code,
         serde_json::from_slice(&bytes).unwrap_or(serde_json::Value::Null),
-    )
+    ))
 }
