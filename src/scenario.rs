@@ -197,6 +197,12 @@ pub struct Handover {
     /// margin on the training paths 0-7 (see `config/default.toml` for the sweep).
     #[serde(default = "default_tuned_margin_db")]
     pub tuned_margin_db: f64,
+    /// Event A2 gate on `greedy` and `greedy-tuned` (and so on `map-planner`'s unmapped
+    /// steps), in dB: hand over only while the serving cell's report is below this (TS 38.331
+    /// §5.5.4.3 event A2, "serving becomes worse than threshold", gating the A3-like margin
+    /// rule). Unset (the default): no gate, the paper's greedy.
+    #[serde(default)]
+    pub greedy_a2_threshold_db: Option<f64>,
     /// `map-planner`: standard deviation of one report around a square's value, in dB, used
     /// below two reports in a square.
     #[serde(default = "default_map_prior_sd_db")]
@@ -441,6 +447,9 @@ impl Scenario {
         }
         p.range("handover.ping_pong_s", h.ping_pong_s, 0.0, 60.0);
         p.range("handover.tuned_margin_db", h.tuned_margin_db, 0.0, 30.0);
+        if let Some(g) = h.greedy_a2_threshold_db {
+            p.range("handover.greedy_a2_threshold_db", g, -50.0, 50.0);
+        }
         p.range("handover.map_prior_sd_db", h.map_prior_sd_db, 0.01, 30.0);
         p.range("handover.map_live_weight", h.map_live_weight, 0.0, 1.0);
         p.range("handover.map_step_sd_db", h.map_step_sd_db, 0.01, 100.0);
@@ -512,6 +521,7 @@ impl Scenario {
             beta: self.cost.beta,
             l3_filter_k: self.radio.l3_filter_k,
             tuned_margin_db: self.handover.tuned_margin_db,
+            greedy_a2_threshold_db: self.handover.greedy_a2_threshold_db,
             map_prior_sd_db: self.handover.map_prior_sd_db,
             map_live_weight: self.handover.map_live_weight,
             map_step_sd_db: self.handover.map_step_sd_db,
@@ -550,6 +560,8 @@ pub struct HandoverParams {
     pub l3_filter_k: u32,
     /// Margin of `greedy-tuned` and of `map-planner`'s unmapped steps, dB.
     pub tuned_margin_db: f64,
+    /// Event A2 gate of the greedy rules, dB (`None`: ungated).
+    pub greedy_a2_threshold_db: Option<f64>,
     /// `map-planner`: one report's standard deviation around a square's value, dB.
     pub map_prior_sd_db: f64,
     /// `map-planner`: scale of the live report's gain in the next step's estimate (0: never).

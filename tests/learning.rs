@@ -32,6 +32,7 @@ fn options(algo: Algo) -> TrainOptions {
         seed: 3,
         sync_every: 0,
         select_every: 0,
+        familiarity: uav_handover::learn::pipeline::DEFAULT_FAMILIARITY.to_vec(),
     }
 }
 

@@ -73,6 +73,11 @@ pub struct TrainArgs {
     /// fine-tuned model that acts best on validation flights of the fine-tuning paths. 0: off.
     #[arg(long, default_value_t = 0)]
     select_every: usize,
+    /// Familiarity levels of `--observation map` training, comma separated: each episode's map
+    /// holds K earlier flights of its path, K drawn uniformly from the list (repeat a level to
+    /// weight it up, e.g. `0,0,1,2,5` for more never-flown episodes). At most 8.
+    #[arg(long, value_delimiter = ',', default_values_t = pipeline::DEFAULT_FAMILIARITY)]
+    familiarity: Vec<usize>,
     /// The observation: `paper` (the paper's 13-float state) or `predicted` (plus, per
     /// candidate, the predicted good run and next-step SINR along the flight plan; see
     /// `policy::observation`).
@@ -148,6 +153,12 @@ pub fn run(a: TrainArgs) -> Result<()> {
         "--buffer: {} is not 64..10000000 (at least one minibatch)",
         a.buffer
     );
+    anyhow::ensure!(
+        !a.familiarity.is_empty() && a.familiarity.iter().all(|&k| k <= 8),
+        "--familiarity: give 1 to 8 levels, each 0..=8 (a training episode's map holds at most \
+         8 earlier flights of its path), got {:?}",
+        a.familiarity
+    );
     let observation: Layout = a
         .observation
         .parse()
@@ -192,6 +203,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         seed: a.seed,
         sync_every: a.sync_every,
         select_every: a.select_every,
+        familiarity: a.familiarity.clone(),
     };
     let map = pipeline::build_radio_map(&base, a.map_flights);
     write_file(&dir.join(models::RADIO_MAP_FILE), map.to_json().as_bytes())?;
@@ -301,6 +313,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             "frozen_layers": a.frozen,
             "sync_every": a.sync_every,
             "select_every": a.select_every,
+            "familiarity": opts.familiarity,
             "checkpoints": out.checkpoints,
             "world_seed": opts.world_seed,
             "worlds": opts.worlds,

@@ -71,7 +71,14 @@ pub struct TrainOptions {
     /// as the global model; while fine-tuning, score on validation flights of the fine-tuning
     /// paths. 0: off (the last model is kept).
     pub select_every: usize,
+    /// Familiarity levels of map training (`--observation map`): before each episode the map
+    /// holds `K` earlier flights of the path, `K` drawn uniformly from this list per episode
+    /// (repeat a level to weight it up), the same for checkpoint selection's flights.
+    pub familiarity: Vec<usize>,
 }
+
+/// The default familiarity levels of map training: never flown, once, twice, five times.
+pub const DEFAULT_FAMILIARITY: [usize; 4] = [0, 1, 2, 5];
 
 /// Fine-tuning (paper Algorithm "Transfer Learning Adaptation"): the global model trained
 /// further on held-out paths. Every value here is saved in the training summary
@@ -237,7 +244,7 @@ impl Setup<'_> {
                 super::env::MapTraining {
                     config: s.map.clone(),
                     network_hash: s.network_hash(),
-                    levels: vec![0, 1, 2, 5],
+                    levels: self.o.familiarity.clone(),
                 }
             }),
         )

@@ -1,6 +1,12 @@
 //! Greedy handover (paper, "Greedy Handover Scheme"): hand over to the strongest neighbour as
 //! soon as its SINR exceeds the serving cell's by more than the margin `Psi`:
 //! `gamma_i(t) > gamma_k(t) + Psi`.
+//!
+//! Optionally gated by event A2 (TS 38.331 §5.5.4.3, "serving becomes worse than threshold"):
+//! with a gate `G` it hands over only while `gamma_k(t) < G`, as networks that configure A2 to
+//! start the neighbour evaluation do. Under `3gpp-umi` on the training paths 0-7 a gate of -5 dB
+//! with a 5 dB margin costs 307.4 against 314.2 for the best ungated margin (README,
+//! "Familiarity").
 
 use super::{
     Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext, best_other,
@@ -11,6 +17,7 @@ use super::{
 pub struct Greedy {
     margin_db: f64,
     kind: PolicyKind,
+    gate_db: Option<f64>,
 }
 
 impl Greedy {
@@ -19,6 +26,7 @@ impl Greedy {
         Greedy {
             margin_db,
             kind: PolicyKind::Greedy,
+            gate_db: None,
         }
     }
 
@@ -27,7 +35,13 @@ impl Greedy {
         Greedy {
             margin_db,
             kind: PolicyKind::GreedyTuned,
+            gate_db: None,
         }
+    }
+
+    /// The same rule gated by event A2 at `gate_db` (`None`: ungated).
+    pub fn gated(self, gate_db: Option<f64>) -> Self {
+        Greedy { gate_db, ..self }
     }
 }
 
@@ -39,6 +53,9 @@ impl Policy for Greedy {
         Ok(())
     }
     fn decide(&mut self, m: &Measurement<'_>, _ctx: &StepContext) -> Decision {
+        if self.gate_db.is_some_and(|g| m.sinr_db[m.serving] >= g) {
+            return Decision::Stay;
+        }
         match best_other(m.sinr_db, m.serving) {
             Some(k) if m.sinr_db[k] > m.sinr_db[m.serving] + self.margin_db => {
                 Decision::HandoverTo(k)
@@ -74,6 +91,40 @@ mod tests {
             sinr_db: &above,
         };
         assert_eq!(g.decide(&m, &step(0)), Decision::HandoverTo(1));
+    }
+
+    #[test]
+    fn an_a2_gate_holds_the_serving_cell_while_it_is_above_the_gate() {
+        let mut g = Greedy::new(3.0).gated(Some(-5.0));
+        let above = [-5.0, 10.0];
+        let m = Measurement {
+            step: 0,
+            serving: 0,
+            sinr_db: &above,
+        };
+        assert_eq!(
+            g.decide(&m, &step(0)),
+            Decision::Stay,
+            "at the gate: A2 not met"
+        );
+        let below = [-5.1, 10.0];
+        let m = Measurement {
+            step: 0,
+            serving: 0,
+            sinr_db: &below,
+        };
+        assert_eq!(g.decide(&m, &step(0)), Decision::HandoverTo(1));
+        let close = [-6.0, -3.5];
+        let m = Measurement {
+            step: 0,
+            serving: 0,
+            sinr_db: &close,
+        };
+        assert_eq!(
+            g.decide(&m, &step(0)),
+            Decision::Stay,
+            "the margin still applies"
+        );
     }
 
     #[test]

@@ -96,6 +96,14 @@ pub const SESSIONS_EXPIRED_TOTAL: &str = "uav_handover_sessions_expired_total";
 pub const LOG_LINES_SUPPRESSED: &str = "log_lines_suppressed";
 /// `uav_handover_log_lines_suppressed_total`, as exported.
 pub const LOG_LINES_SUPPRESSED_TOTAL: &str = "uav_handover_log_lines_suppressed_total";
+/// Registered name of `uav_handover_indications_shed_total`.
+pub const INDICATIONS_SHED: &str = "indications_shed";
+/// `uav_handover_indications_shed_total`, as exported.
+pub const INDICATIONS_SHED_TOTAL: &str = "uav_handover_indications_shed_total";
+/// Registered name of `uav_handover_report_age_seconds`.
+pub const REPORT_AGE: &str = "report_age";
+/// `uav_handover_report_age_seconds`, as exported.
+pub const REPORT_AGE_SECONDS: &str = "uav_handover_report_age_seconds";
 /// Registered name of `uav_handover_map_squares`.
 pub const MAP_SQUARES: &str = "map_squares";
 /// `uav_handover_map_squares`, as exported.
@@ -157,4 +165,6 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (CONNECTIONS_REFUSED, CONNECTIONS_REFUSED_TOTAL, "_total"),
     (SESSIONS_EXPIRED, SESSIONS_EXPIRED_TOTAL, "_total"),
     (LOG_LINES_SUPPRESSED, LOG_LINES_SUPPRESSED_TOTAL, "_total"),
+    (INDICATIONS_SHED, INDICATIONS_SHED_TOTAL, "_total"),
+    (REPORT_AGE, REPORT_AGE_SECONDS, "_seconds"),
 ];

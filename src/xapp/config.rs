@@ -95,6 +95,14 @@ pub struct XappConfig {
     /// connection is then closed (counted, `http-write-timeout`), so clients that never read
     /// cannot hold the connection slots. 10 s: a slow link, not a stalled reader.
     pub http_write_timeout_ms: u64,
+    /// Oldest indication the xApp still decides on, ms, by its KPM collection time (E2SM-KPM
+    /// §8.3.12, an NTP timestamp: the node's and the xApp's clocks must be NTP-synchronised);
+    /// an older one is shed unread (counted, `indications_shed_total`) so that an xApp that fell
+    /// behind catches up on fresh reports instead of working through a backlog. 1000 ms: the
+    /// near-RT RIC's control-loop bound (O-RAN WG3: 10 ms to 1 s); at 10 m/s a UAV has moved
+    /// 10 m by then, where the SINR has decorrelated (8 dB rms per metre under 3gpp-umi). 0: off.
+    /// Not applied when the emulator paces the run (`--speed max`: simulated time).
+    pub max_report_age_ms: u64,
     /// Most HTTP connections open at once; more are closed on accept (counted). 1024.
     pub max_http_connections: usize,
     /// The xApp's TLS certificate chain (PEM) for E2 and HTTP; with `tls_key_file`. Unset:
@@ -166,6 +174,7 @@ impl Default for XappConfig {
             session_idle_expiry_s: 3600,
             http_header_read_timeout_ms: 10_000,
             http_write_timeout_ms: 10_000,
+            max_report_age_ms: 1000,
             max_http_connections: 1024,
             tls_cert_file: None,
             tls_key_file: None,

@@ -360,6 +360,19 @@ async fn handle(
             continue;
         };
         indications += 1;
+        // Unpaced (a real E2T), an indication collected longer ago than `max_report_age_ms` is
+        // shed before its message is decoded (the costly part): an xApp that fell behind
+        // catches up on fresh reports. Paced, the emulator's clock is simulated.
+        let max_age = shared.config.max_report_age_ms;
+        let age_ms = match (pace, sm::decode_indication_time(&ind.header)) {
+            (None, Ok(t)) => Some(unix_ms() - t),
+            _ => None,
+        };
+        if max_age > 0 && age_ms.is_some_and(|a| a > max_age as i64) {
+            shared.metrics.indications_received.inc();
+            Metrics::reason(&shared.metrics.indications_shed, "stale");
+            continue;
+        }
         let decoded = match sm::decode_indication(&ind.header, &ind.payload) {
             Ok(d) => d,
             Err(e) => {
@@ -368,6 +381,14 @@ async fn handle(
             }
         };
         let commands = worker.on_indication(&e2::indication_to_pb(&decoded, indications));
+        if age_ms.is_some() {
+            // The age of the data behind these decisions (clocks NTP-synchronised).
+            let decided = unix_ms() - decoded.collection_time_ms;
+            shared
+                .metrics
+                .report_age_seconds
+                .observe(decided.max(0) as f64 / 1e3);
+        }
         controls += commands.len() as u64;
         for c in commands {
             tokio::spawn(send_control(
@@ -391,6 +412,13 @@ async fn handle(
             }
         }
     }
+}
+
+/// The xApp's clock, Unix ms (what KPM collection times are compared with).
+fn unix_ms() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as i64)
 }
 
 /// Ends the subscription at E2T on shutdown (best effort, 1 s), so that it does not outlive the

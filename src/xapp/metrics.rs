@@ -78,6 +78,10 @@ pub struct Metrics {
     pub sessions_expired: Counter,
     /// Log lines about peers not written (over the budget of 20 per 10 s).
     pub log_lines_suppressed: Counter,
+    /// Indications shed unread, by reason (`stale`: older than `max_report_age_ms`).
+    pub indications_shed: Family<ReasonLabel, Counter>,
+    /// Collection time of an indication decided on to its decisions, seconds (unpaced runs).
+    pub report_age_seconds: Histogram,
     /// Squares the radio map holds.
     pub map_squares: Gauge,
     /// Memory the radio map's tables take, bytes.
@@ -124,6 +128,8 @@ impl Metrics {
             connections_refused: Family::default(),
             sessions_expired: Counter::default(),
             log_lines_suppressed: Counter::default(),
+            indications_shed: Family::default(),
+            report_age_seconds: Histogram::new(buckets()),
             map_squares: Gauge::default(),
             map_memory_bytes: Gauge::default(),
             map_reports: Counter::default(),
@@ -237,6 +243,17 @@ impl Metrics {
             names::LOG_LINES_SUPPRESSED,
             "Log lines about peers not written, over the log budget",
             m.log_lines_suppressed.clone(),
+        );
+        r.register(
+            names::INDICATIONS_SHED,
+            "RIC indications shed unread, by reason",
+            m.indications_shed.clone(),
+        );
+        r.register_with_unit(
+            names::REPORT_AGE,
+            "KPM collection time of an indication decided on to its decisions",
+            prometheus_client::registry::Unit::Seconds,
+            m.report_age_seconds.clone(),
         );
         r.register(
             names::MAP_SQUARES,
@@ -361,6 +378,7 @@ mod tests {
         Metrics::reason(&m.protocol_errors, "setup-refused");
         Metrics::reason(&m.plans_refused, "memory");
         Metrics::reason(&m.connections_refused, "max-e2-streams");
+        Metrics::reason(&m.indications_shed, "stale");
         m.map_decisions
             .get_or_create(&StepLabel {
                 step: "mapped".into(),

@@ -432,16 +432,22 @@ pub fn encode_indication(ind: &Indication, sender: &str) -> Result<(Vec<u8>, Vec
     ))
 }
 
-/// Decodes an indication. A UE report whose measurements do not follow the naming above is an
-/// error naming the UE; the serving cell is the cell of the `serving` measurements.
-pub fn decode_indication(header: &[u8], message: &[u8]) -> Result<Indication, SmError> {
+/// Decodes only an indication header's collection start time, Unix ms (the cheap part: what
+/// the xApp reads to shed a stale indication without decoding its message).
+pub fn decode_indication_time(header: &[u8]) -> Result<i64, SmError> {
     let h: k::E2SMKPMIndicationHeader = decode("E2SM-KPM-IndicationHeader", header)?;
     let k::E2SMKPMIndicationHeaderIndicationHeaderFormats::indicationHeader_Format1(h1) =
         h.indication_header_formats;
     let ts = h1.collet_start_time.0;
     let secs = i64::from(u32::from_be_bytes([ts[0], ts[1], ts[2], ts[3]])) - NTP_UNIX_OFFSET_S;
     let frac = u64::from(u32::from_be_bytes([ts[4], ts[5], ts[6], ts[7]]));
-    let collection_time_ms = secs * 1000 + ((frac * 1000) >> 32) as i64;
+    Ok(secs * 1000 + ((frac * 1000) >> 32) as i64)
+}
+
+/// Decodes an indication. A UE report whose measurements do not follow the naming above is an
+/// error naming the UE; the serving cell is the cell of the `serving` measurements.
+pub fn decode_indication(header: &[u8], message: &[u8]) -> Result<Indication, SmError> {
+    let collection_time_ms = decode_indication_time(header)?;
     let m: k::E2SMKPMIndicationMessage = decode("E2SM-KPM-IndicationMessage", message)?;
     const WHAT: &str = "E2SM-KPM-IndicationMessage";
     let k::E2SMKPMIndicationMessageIndicationMessageFormats::indicationMessage_Format3(f3) =
@@ -718,6 +724,7 @@ mod tests {
             };
             let (h, m) = encode_indication(&ind, "x").unwrap();
             assert_eq!(decode_indication(&h, &m).unwrap().collection_time_ms, ms);
+            assert_eq!(decode_indication_time(&h).unwrap(), ms, "header alone");
         }
     }
 
