@@ -1,6 +1,8 @@
 //! State that survives a restart: `serve --state-dir` is killed with SIGKILL after a flight and
 //! started again; its plans, sessions (serving cell, counters) and metric counters are back, and
-//! a second flight against the restarted xApp still ends with counters = ground truth.
+//! a second flight against the restarted xApp still ends with counters = ground truth. Over
+//! E2T, a SIGKILL in the middle of a flight: the emulator's E2T takes the restarted xApp's new
+//! subscriptions, and the flight ends with no plan and no session lost.
 
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -20,23 +22,37 @@ fn free() -> String {
         .to_string()
 }
 
-fn serve(state: &std::path::Path, e2: &str, http: &str) -> Child {
-    let child = Command::new(env!("CARGO_BIN_EXE_uav-handover"))
-        .args([
-            "serve",
-            "--policy",
-            "greedy",
-            "--e2-listen",
-            e2,
-            "--http-listen",
-            http,
-        ])
-        .arg("--state-dir")
-        .arg(state)
-        .stdout(Stdio::null())
+/// `serve --state-dir state` (over E2T at `e2t` when given), not yet ready.
+fn spawn(state: &std::path::Path, e2: &str, http: &str, e2t: Option<&str>) -> Child {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_uav-handover"));
+    c.args([
+        "serve",
+        "--policy",
+        "greedy",
+        "--e2-listen",
+        e2,
+        "--http-listen",
+        http,
+    ])
+    .arg("--state-dir")
+    .arg(state);
+    if let Some(a) = e2t {
+        c.args(["--e2t", a]);
+    }
+    c.stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
-        .unwrap();
+        .unwrap()
+}
+
+fn serve(state: &std::path::Path, e2: &str, http: &str) -> Child {
+    let child = spawn(state, e2, http, None);
+    ready(http);
+    child
+}
+
+/// Waits for `serve` at `http` to answer ready.
+fn ready(http: &str) {
     let t = Instant::now();
     while get(http, "/ric/v1/health/ready").map(|(c, _)| c) != Some(200) {
         assert!(
@@ -45,7 +61,6 @@ fn serve(state: &std::path::Path, e2: &str, http: &str) -> Child {
         );
         std::thread::sleep(Duration::from_millis(50));
     }
-    child
 }
 
 /// A plain HTTP/1.0 GET; status and body.
@@ -122,4 +137,101 @@ fn sigkill_and_restart_lose_no_plan_no_session_and_no_counter() {
     assert!(r2.ground_truth_match);
     second.kill().unwrap();
     second.wait().unwrap();
+}
+
+#[test]
+fn sigkill_mid_flight_over_e2t_loses_no_plan_and_no_session() {
+    use std::sync::Mutex;
+    use uav_handover::emulator::e2t::E2tEndpoint;
+    let dir = tempfile::tempdir().unwrap();
+    let (e2, http) = (free(), free());
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .unwrap();
+    let ep = rt.block_on(E2tEndpoint::bind("127.0.0.1:0")).unwrap();
+    let e2t = ep.local_addr().unwrap().to_string();
+    let first = spawn(dir.path(), &e2, &http, Some(&e2t));
+    ready(&http);
+    let child = Mutex::new(first);
+    // The emulator reports progress every 50 steps; once past step 300 a killer thread sends
+    // SIGKILL (no drain, no final snapshot) at once, so mostly in the middle of a step, and
+    // starts `serve` again on the same state directory. The emulator's E2T waits for the new
+    // process to subscribe and sends it the step's indications again.
+    let reached = std::sync::atomic::AtomicUsize::new(0);
+    let killed_at = std::sync::atomic::AtomicUsize::new(0);
+    let progress = |t: usize, _: usize| reached.store(t, std::sync::atomic::Ordering::SeqCst);
+    let killer = || {
+        use std::sync::atomic::Ordering::SeqCst;
+        while reached.load(SeqCst) < 300 {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        let mut c = child.lock().unwrap();
+        c.kill().unwrap();
+        killed_at.store(reached.load(SeqCst), SeqCst);
+        c.wait().unwrap();
+        *c = spawn(dir.path(), &e2, &http, Some(&e2t));
+    };
+    let mut o = common::fleet(&e2, &http, vec![4, 8], 600);
+    o.ue_prefix = String::new();
+    let s = Scenario::default_scenario();
+    let r = std::thread::scope(|scope| {
+        scope.spawn(killer);
+        rt.block_on(emulator::run_with(
+            &s,
+            o,
+            Some(ep),
+            CancellationToken::new(),
+            &progress,
+        ))
+        .unwrap()
+    });
+    let kill_at = killed_at.load(std::sync::atomic::Ordering::SeqCst);
+    assert!(kill_at >= 300, "the xApp was not killed");
+    // Every UAV flew its whole plan, and the restarted xApp went on commanding handovers.
+    assert_eq!(r.steps, 600);
+    let after_kill: usize = r
+        .uavs
+        .iter()
+        .map(|u| {
+            assert_eq!(u.serving.len(), 600, "UAV {} did not finish", u.ue_id);
+            u.serving[kill_at..]
+                .windows(2)
+                .filter(|w| w[0] != w[1])
+                .count()
+        })
+        .sum();
+    assert!(after_kill > 0, "no handover after the restart");
+    // No plan and no session lost; each session's serving cell is where its UAV ended.
+    let (_, uavs) = get(&http, "/v1/uavs").unwrap();
+    let uavs: serde_json::Value = serde_json::from_str(&uavs).unwrap();
+    let uavs = uavs.as_array().unwrap();
+    assert_eq!(uavs.len(), 2, "{uavs:?}");
+    for (view, truth) in uavs.iter().zip(&r.uavs) {
+        assert_eq!(view["ue_id"], truth.ue_id.as_str());
+        assert_eq!(
+            view["serving_cell"].as_u64(),
+            truth.serving.last().map(|&c| c as u64),
+            "{view}"
+        );
+    }
+    let (_, metrics) = get(&http, "/metrics").unwrap();
+    assert_eq!(sample(&metrics, "uav_handover_flight_plans"), Some(2.0));
+    // Counters: never more acknowledgements than handovers happened. Those acknowledged to the
+    // killed process after its last snapshot (1 s) are lost with it: exact counters across a
+    // kill would need each acknowledgement written ahead (issue "Hardening", open).
+    let acked = sample(
+        &metrics,
+        "uav_handover_handover_commands_acknowledged_total",
+    )
+    .unwrap();
+    eprintln!(
+        "killed after step {kill_at}: {} handovers happened, {acked} acknowledged by the xApp's \
+         counters ({} lost with the killed process); {after_kill} after the restart",
+        r.handovers_applied,
+        r.handovers_applied as f64 - acked
+    );
+    assert!(acked <= r.handovers_applied as f64);
+    child.into_inner().unwrap().kill().unwrap();
 }

@@ -242,7 +242,7 @@ impl E2tServer {
             slots[index].controls = 0;
         }
         let (tx, rx) = mpsc::channel::<pb::E2NodeMessage>(1024);
-        tokio::spawn(forward(self.hub.clone(), index, rx, s.stream));
+        tokio::spawn(forward(self.hub.clone(), index, generation, rx, s.stream));
         Ok(NodeHandle {
             index,
             tx,
@@ -258,16 +258,28 @@ impl E2tServer {
 
 /// Forwards what the flight loop sends node `index` to the xApp: indications on the
 /// subscription's stream, answers to the pending control calls. Ends the stream
-/// (`UNAVAILABLE`, as E2T does when a node goes) when the loop drops the node.
+/// (`UNAVAILABLE`, as E2T does when a node goes) when the loop drops the node; when the xApp
+/// ends the subscription (it went away), tells the loop (`NodeEvent::Closed` of `generation`),
+/// which waits for the xApp to subscribe again.
 async fn forward(
     hub: Arc<Hub>,
     index: usize,
+    generation: u32,
     mut from_loop: mpsc::Receiver<pb::E2NodeMessage>,
     stream: mpsc::Sender<Result<e2t::SubscribeResponse, Status>>,
 ) {
     use pb::e2_node_message::Msg;
     let sender = node_id(index);
-    while let Some(m) = from_loop.recv().await {
+    loop {
+        let m = tokio::select! {
+            m = from_loop.recv() => m,
+            _ = stream.closed() => {
+                let why = format!("the xApp ended its subscription to E2 node {sender}");
+                let _ = hub.events.send((index, generation, NodeEvent::Closed(why)));
+                return;
+            }
+        };
+        let Some(m) = m else { break };
         match m.msg {
             Some(Msg::Indication(ind)) => {
                 let Some(i) = e2::indication_from_pb(&ind) else {
@@ -293,7 +305,9 @@ async fn forward(
                     )),
                 };
                 if stream.send(Ok(r)).await.is_err() {
-                    break;
+                    let why = format!("the xApp ended its subscription to E2 node {sender}");
+                    let _ = hub.events.send((index, generation, NodeEvent::Closed(why)));
+                    return;
                 }
             }
             Some(Msg::ControlAcknowledge(a)) => {

@@ -202,7 +202,12 @@ pub async fn run_with(
     if let Some(ue) = &o.faults.unknown_ue {
         send_unknown_ue(&mut nodes[0], ue, n_cells, epoch_ms).await;
         if pace {
-            wait_processed(&mut ev_rx, &[0], &mut nodes, &mut lp, 0).await?;
+            let mut relink = Relink {
+                server: None,
+                layout: &layout,
+                step_msgs: &[],
+            };
+            wait_processed(&mut ev_rx, &[0], &mut nodes, &mut lp, 0, &mut relink).await?;
         }
     }
 
@@ -264,6 +269,9 @@ pub async fn run_with(
         }
         lp.fleet.step(t, report_every, &mut by_node);
         let mut sent_to = Vec::new();
+        // This step's indications, kept to send again to a node the xApp subscribes to anew
+        // (over E2T, after the xApp restarted mid-step).
+        let mut step_msgs: Vec<(usize, pb::RicIndication)> = Vec::new();
         for (n, reports) in by_node.iter_mut().enumerate() {
             reports_sent += reports.len() as u64;
             let mut rest = std::mem::take(reports);
@@ -282,17 +290,38 @@ pub async fn run_with(
                     collection_time_ms: epoch_ms + at_ms(t),
                     ue_reports: std::mem::replace(&mut rest, tail),
                 };
-                if !h.send(pb::e2_node_message::Msg::Indication(ind)).await {
-                    return Err(EmulatorError::Stalled(format!(
-                        "node {n}: the xApp closed the stream"
-                    )));
+                step_msgs.push((n, ind.clone()));
+                if !h
+                    .send(pb::e2_node_message::Msg::Indication(ind.clone()))
+                    .await
+                {
+                    // Over E2T the xApp went away and subscribes again when it is back.
+                    let Some(s) = server.as_mut() else {
+                        return Err(EmulatorError::Stalled(format!(
+                            "node {n}: the xApp closed the stream"
+                        )));
+                    };
+                    resubscribe(s, &mut nodes, &layout, n, t).await?;
+                    if !nodes[n]
+                        .send(pb::e2_node_message::Msg::Indication(ind))
+                        .await
+                    {
+                        return Err(EmulatorError::Stalled(format!(
+                            "node {n}: the xApp closed the stream again"
+                        )));
+                    }
                 }
                 sent_to.push(n);
             }
         }
         lp.processed.clear();
         if pace {
-            wait_processed(&mut ev_rx, &sent_to, &mut nodes, &mut lp, t).await?;
+            let mut relink = Relink {
+                server: server.as_mut(),
+                layout: &layout,
+                step_msgs: &step_msgs,
+            };
+            wait_processed(&mut ev_rx, &sent_to, &mut nodes, &mut lp, t, &mut relink).await?;
         } else {
             let due = start + Duration::from_millis(at_ms(t + 1) as u64);
             loop {
@@ -382,13 +411,47 @@ async fn send_unknown_ue(n: &mut NodeHandle, ue: &str, n_cells: usize, epoch_ms:
     n.send(pb::e2_node_message::Msg::Indication(ind)).await;
 }
 
-/// Handles the xApp's messages until it has processed every indication in `sent_to`.
+/// What a paced step needs to take the xApp back when, over E2T, it restarted mid-step.
+struct Relink<'a> {
+    /// The emulator's E2T (none on the own E2, where a node's lost stream stalls the run).
+    server: Option<&'a mut e2t::E2tServer>,
+    layout: &'a [(Vec<usize>, Vec<usize>)],
+    /// The step's indications, by node.
+    step_msgs: &'a [(usize, pb::RicIndication)],
+}
+
+/// Over E2T, the xApp's subscription to node `n` ended mid-run (the xApp went away): waits up to
+/// [`SUBSCRIBE_WAIT`] for it to subscribe again and replaces the node's handle (a new
+/// generation, so that answers on the old subscription are not counted).
+async fn resubscribe(
+    server: &mut e2t::E2tServer,
+    nodes: &mut [NodeHandle],
+    layout: &[(Vec<usize>, Vec<usize>)],
+    n: usize,
+    t: usize,
+) -> Result<(), EmulatorError> {
+    let generation = nodes[n].generation + 1;
+    let (served, neigh) = layout[n].clone();
+    let (closed, _) = mpsc::channel(1);
+    drop(std::mem::replace(&mut nodes[n].tx, closed));
+    nodes[n] = server
+        .node(n, generation, served, neigh, SUBSCRIBE_WAIT)
+        .await
+        .map_err(EmulatorError::Stalled)?;
+    tracing::info!(node = n, step = t, "the xApp subscribed again");
+    Ok(())
+}
+
+/// Handles the xApp's messages until it has processed every indication in `sent_to`. Over
+/// E2T, a node whose subscription the xApp ended is subscribed again and sent its indications
+/// of this step again.
 async fn wait_processed(
     ev_rx: &mut mpsc::UnboundedReceiver<(usize, u32, NodeEvent)>,
     sent_to: &[usize],
     nodes: &mut [NodeHandle],
     lp: &mut Loop<'_>,
     t: usize,
+    relink: &mut Relink<'_>,
 ) -> Result<(), EmulatorError> {
     // One IndicationProcessed per indication sent since the last clear.
     while lp.processed.len() < sent_to.len() {
@@ -403,10 +466,32 @@ async fn wait_processed(
             return Err(EmulatorError::Stalled("every node stream ended".into()));
         };
         if let NodeEvent::Closed(why) = &ev {
-            if nodes.get(n).is_some_and(|h| h.generation == g) && sent_to.contains(&n) {
-                return Err(EmulatorError::Stalled(format!(
-                    "node {n}: stream ended: {why}"
-                )));
+            if nodes.get(n).is_some_and(|h| h.generation == g) {
+                match relink.server.as_deref_mut() {
+                    Some(s) => {
+                        tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
+                        resubscribe(s, nodes, relink.layout, n, t).await?;
+                        if sent_to.contains(&n) {
+                            // What the old subscription processed is processed again.
+                            lp.processed.retain(|&k| k != n);
+                            for (_, ind) in relink.step_msgs.iter().filter(|(k, _)| *k == n) {
+                                let m = pb::e2_node_message::Msg::Indication(ind.clone());
+                                if !nodes[n].send(m).await {
+                                    return Err(EmulatorError::Stalled(format!(
+                                        "node {n}: the xApp closed the stream again"
+                                    )));
+                                }
+                            }
+                        }
+                        continue;
+                    }
+                    None if sent_to.contains(&n) => {
+                        return Err(EmulatorError::Stalled(format!(
+                            "node {n}: stream ended: {why}"
+                        )));
+                    }
+                    None => {}
+                }
             }
         }
         for (n, m) in handle_event(lp, nodes, n, g, ev, t) {
