@@ -288,9 +288,9 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_overloaded_xapp_sheds_stale_indications_counts_each_and_decides_on_fresh_ones() {
     let max_age_ms = 100;
-    // 5 indications of 100 UEs a millisecond: 500,000 UE reports/s offered, against the
-    // ~28,000 UE decisions/s the xApp reaches over E2T in `bench` (about 18x).
-    let r = overload(max_age_ms, 5, 3).await;
+    // 10 indications of 100 UEs a millisecond: 1,000,000 UE reports/s offered, against the
+    // ~28,000 UE decisions/s the xApp reaches over E2T in `bench` (about 35x).
+    let r = overload(max_age_ms, 10, 3).await;
     let decided = r.received - r.shed;
     eprintln!(
         "offered {} indications in {:.1} s ({:.0}/s), {} dropped by the fake E2T's queue, \
@@ -302,7 +302,7 @@ async fn an_overloaded_xapp_sheds_stale_indications_counts_each_and_decides_on_f
         r.dropped_at_e2t,
         r.delivered,
         decided / r.wall_s,
-        r.offered as f64 / (decided / r.wall_s).max(1.0),
+        r.offered as f64 / decided.max(1.0),
         r.shed,
         r.age_p99_ms,
         r.probe_worst_ms,
@@ -329,7 +329,7 @@ async fn an_overloaded_xapp_sheds_stale_indications_counts_each_and_decides_on_f
 
     // The same offer with shedding off: the xApp works through the E2T's backlog, every
     // decision on reports older than the queue is long.
-    let off = overload(0, 5, 3).await;
+    let off = overload(0, 10, 3).await;
     eprintln!(
         "shedding off: decided on {} of {} delivered, p99 age {:?} ms",
         off.received, off.delivered, off.age_p99_ms

@@ -159,17 +159,29 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_and_no_session() {
     // SIGKILL (no drain, no final snapshot) at once, so mostly in the middle of a step, and
     // starts `serve` again on the same state directory. The emulator's E2T waits for the new
     // process to subscribe and sends it the step's indications again.
-    let reached = std::sync::atomic::AtomicUsize::new(0);
-    let killed_at = std::sync::atomic::AtomicUsize::new(0);
-    let progress = |t: usize, _: usize| reached.store(t, std::sync::atomic::Ordering::SeqCst);
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering::SeqCst};
+    let reached = AtomicUsize::new(0);
+    let killed = AtomicBool::new(false);
+    let done = AtomicBool::new(false);
+    // The first step reported after the kill: every handover from there on was commanded by
+    // the restarted process.
+    let after = AtomicUsize::new(usize::MAX);
+    let progress = |t: usize, _: usize| {
+        reached.store(t, SeqCst);
+        if killed.load(SeqCst) && after.load(SeqCst) == usize::MAX {
+            after.store(t, SeqCst);
+        }
+    };
     let killer = || {
-        use std::sync::atomic::Ordering::SeqCst;
         while reached.load(SeqCst) < 300 {
+            if done.load(SeqCst) {
+                return; // the flight ended (or failed) before step 300: asserted below
+            }
             std::thread::sleep(Duration::from_millis(1));
         }
         let mut c = child.lock().unwrap();
         c.kill().unwrap();
-        killed_at.store(reached.load(SeqCst), SeqCst);
+        killed.store(true, SeqCst);
         c.wait().unwrap();
         *c = spawn(dir.path(), &e2, &http, Some(&e2t));
     };
@@ -178,17 +190,20 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_and_no_session() {
     let s = Scenario::default_scenario();
     let r = std::thread::scope(|scope| {
         scope.spawn(killer);
-        rt.block_on(emulator::run_with(
+        let r = rt.block_on(emulator::run_with(
             &s,
             o,
             Some(ep),
             CancellationToken::new(),
             &progress,
-        ))
-        .unwrap()
-    });
-    let kill_at = killed_at.load(std::sync::atomic::Ordering::SeqCst);
-    assert!(kill_at >= 300, "the xApp was not killed");
+        ));
+        done.store(true, SeqCst);
+        r
+    })
+    .unwrap();
+    assert!(killed.load(SeqCst), "the xApp was not killed");
+    let kill_at = after.load(SeqCst);
+    assert!(kill_at < 600, "no step reported after the kill");
     // Every UAV flew its whole plan, and the restarted xApp went on commanding handovers.
     assert_eq!(r.steps, 600);
     let after_kill: usize = r
@@ -227,11 +242,13 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_and_no_session() {
     )
     .unwrap();
     eprintln!(
-        "killed after step {kill_at}: {} handovers happened, {acked} acknowledged by the xApp's \
+        "killed before step {kill_at}: {} handovers happened, {acked} acknowledged by the xApp's \
          counters ({} lost with the killed process); {after_kill} after the restart",
         r.handovers_applied,
         r.handovers_applied as f64 - acked
     );
     assert!(acked <= r.handovers_applied as f64);
-    child.into_inner().unwrap().kill().unwrap();
+    let mut last = child.into_inner().unwrap();
+    last.kill().unwrap();
+    last.wait().unwrap();
 }

@@ -155,8 +155,8 @@ pub fn run(a: TrainArgs) -> Result<()> {
     );
     anyhow::ensure!(
         !a.familiarity.is_empty() && a.familiarity.iter().all(|&k| k <= 8),
-        "--familiarity: give 1 to 8 levels, each 0..=8 (a training episode's map holds at most \
-         8 earlier flights of its path), got {:?}",
+        "--familiarity: give at least one level, each 0..=8 (a training episode's map holds at \
+         most 8 earlier flights of its path), got {:?}",
         a.familiarity
     );
     let observation: Layout = a

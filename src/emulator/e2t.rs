@@ -260,7 +260,8 @@ impl E2tServer {
 /// subscription's stream, answers to the pending control calls. Ends the stream
 /// (`UNAVAILABLE`, as E2T does when a node goes) when the loop drops the node; when the xApp
 /// ends the subscription (it went away), tells the loop (`NodeEvent::Closed` of `generation`),
-/// which waits for the xApp to subscribe again.
+/// which waits for the xApp to subscribe again, and goes on answering the control calls (an
+/// xApp that ended one subscription may still be waiting for them) until the loop drops it.
 async fn forward(
     hub: Arc<Hub>,
     index: usize,
@@ -270,17 +271,23 @@ async fn forward(
 ) {
     use pb::e2_node_message::Msg;
     let sender = node_id(index);
+    let mut open = true;
+    let closed = |hub: &Hub| {
+        let why = format!("the xApp ended its subscription to E2 node {sender}");
+        let _ = hub.events.send((index, generation, NodeEvent::Closed(why)));
+    };
     loop {
         let m = tokio::select! {
             m = from_loop.recv() => m,
-            _ = stream.closed() => {
-                let why = format!("the xApp ended its subscription to E2 node {sender}");
-                let _ = hub.events.send((index, generation, NodeEvent::Closed(why)));
-                return;
+            _ = stream.closed(), if open => {
+                open = false;
+                closed(&hub);
+                continue;
             }
         };
         let Some(m) = m else { break };
         match m.msg {
+            Some(Msg::Indication(_)) if !open => {}
             Some(Msg::Indication(ind)) => {
                 let Some(i) = e2::indication_from_pb(&ind) else {
                     continue;
@@ -304,10 +311,9 @@ async fn forward(
                         },
                     )),
                 };
-                if stream.send(Ok(r)).await.is_err() {
-                    let why = format!("the xApp ended its subscription to E2 node {sender}");
-                    let _ = hub.events.send((index, generation, NodeEvent::Closed(why)));
-                    return;
+                if open && stream.send(Ok(r)).await.is_err() {
+                    open = false;
+                    closed(&hub);
                 }
             }
             Some(Msg::ControlAcknowledge(a)) => {

@@ -130,24 +130,8 @@ pub async fn run_with(
         }
     }
 
-    // 2. UTM: every plan before take-off.
-    let http = utm::Http::new(&o.xapp_http);
-    let epoch_ms = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map(|d| d.as_millis() as i64)
-        .unwrap_or(0);
-    let assigned: Vec<Assignment> = fleet.uavs.iter().map(|u| u.assignment.clone()).collect();
-    utm::post_plans(
-        &http,
-        &assigned,
-        &plans,
-        epoch_ms as i128 * 1_000_000,
-        o.plan_frame,
-        scenario,
-    )
-    .await?;
-
-    // 3. E2 nodes.
+    // 2. E2 nodes (first: subscriptions may take seconds, and the plans' clock starts with
+    // the posting, so that a real-time run's collection times are not already old).
     let pace = o.speed == Speed::Max;
     let (ev_tx, mut ev_rx) = mpsc::unbounded_channel();
     let mut nodes: Vec<NodeHandle> = Vec::with_capacity(layout.len());
@@ -179,6 +163,23 @@ pub async fn run_with(
         };
         nodes.push(h);
     }
+    // 3. UTM: every plan, just before take-off.
+    let http = utm::Http::new(&o.xapp_http);
+    let epoch_ms = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_millis() as i64)
+        .unwrap_or(0);
+    let assigned: Vec<Assignment> = fleet.uavs.iter().map(|u| u.assignment.clone()).collect();
+    utm::post_plans(
+        &http,
+        &assigned,
+        &plans,
+        epoch_ms as i128 * 1_000_000,
+        o.plan_frame,
+        scenario,
+    )
+    .await?;
+
     // Report at the period the xApp subscribed to, in whole simulation steps.
     let period_ms = nodes.first().map_or(step_ms, |n| n.report_period_ms as i64);
     let report_every = ((period_ms as f64 / step_ms as f64).round() as usize).max(1);
@@ -291,10 +292,7 @@ pub async fn run_with(
                     ue_reports: std::mem::replace(&mut rest, tail),
                 };
                 step_msgs.push((n, ind.clone()));
-                if !h
-                    .send(pb::e2_node_message::Msg::Indication(ind.clone()))
-                    .await
-                {
+                if !h.send(pb::e2_node_message::Msg::Indication(ind)).await {
                     // Over E2T the xApp went away and subscribes again when it is back.
                     let Some(s) = server.as_mut() else {
                         return Err(EmulatorError::Stalled(format!(
@@ -302,13 +300,15 @@ pub async fn run_with(
                         )));
                     };
                     resubscribe(s, &mut nodes, &layout, n, t).await?;
-                    if !nodes[n]
-                        .send(pb::e2_node_message::Msg::Indication(ind))
-                        .await
-                    {
-                        return Err(EmulatorError::Stalled(format!(
-                            "node {n}: the xApp closed the stream again"
-                        )));
+                    // Every chunk of this step for the node (the earlier ones went to the
+                    // old subscription, whose notes no longer count), this one included.
+                    for (_, ind) in step_msgs.iter().filter(|(k, _)| *k == n) {
+                        let m = pb::e2_node_message::Msg::Indication(ind.clone());
+                        if !nodes[n].send(m).await {
+                            return Err(EmulatorError::Stalled(format!(
+                                "node {n}: the xApp closed the stream again"
+                            )));
+                        }
                     }
                 }
                 sent_to.push(n);

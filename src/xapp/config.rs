@@ -101,7 +101,8 @@ pub struct XappConfig {
     /// behind catches up on fresh reports instead of working through a backlog. 1000 ms: the
     /// near-RT RIC's control-loop bound (O-RAN WG3: 10 ms to 1 s); at 10 m/s a UAV has moved
     /// 10 m by then, where the SINR has decorrelated (8 dB rms per metre under 3gpp-umi). 0: off.
-    /// Not applied when the emulator paces the run (`--speed max`: simulated time).
+    /// Not applied when the emulator paces the run (`--speed max`: simulated time). Over E2T
+    /// only: the own E2 protocol (`uav_handover.e2.v1`) does not shed. At most 1 h.
     pub max_report_age_ms: u64,
     /// Most HTTP connections open at once; more are closed on accept (counted). 1024.
     pub max_http_connections: usize,
@@ -148,6 +149,9 @@ pub struct XappConfig {
     /// The private key (PEM) of `e2t_cert_file`.
     pub e2t_key_file: Option<PathBuf>,
 }
+
+/// Largest accepted `max_report_age_ms`: an hour (a report older than that is no report).
+pub const MAX_REPORT_AGE_LIMIT_MS: u64 = 3_600_000;
 
 impl Default for XappConfig {
     fn default() -> Self {
@@ -296,6 +300,12 @@ impl XappConfig {
         }
         if self.report_period_ms == 0 {
             p.push("report_period_ms: must be > 0".into());
+        }
+        if self.max_report_age_ms > MAX_REPORT_AGE_LIMIT_MS {
+            p.push(format!(
+                "max_report_age_ms: at most {MAX_REPORT_AGE_LIMIT_MS} (1 h; 0 turns shedding off), got {}",
+                self.max_report_age_ms
+            ));
         }
         if self.control_timeout_ms == 0 {
             p.push("control_timeout_ms: must be > 0".into());

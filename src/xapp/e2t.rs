@@ -370,6 +370,7 @@ async fn handle(
         };
         if max_age > 0 && age_ms.is_some_and(|a| a > max_age as i64) {
             shared.metrics.indications_received.inc();
+            shared.node_indication(connection);
             Metrics::reason(&shared.metrics.indications_shed, "stale");
             continue;
         }
