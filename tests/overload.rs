@@ -124,21 +124,6 @@ fn header(ms: i64) -> Vec<u8> {
         .0
 }
 
-fn indication(header: Vec<u8>, payload: Vec<u8>) -> e2t::SubscribeResponse {
-    e2t::SubscribeResponse {
-        headers: Some(e2t::ResponseHeaders {
-            encoding: e2t::Encoding::Asn1Per as i32,
-        }),
-        message: Some(e2t::subscribe_response::Message::Indication(
-            e2t::Indication {
-                header,
-                payload,
-                call_process_id: Vec::new(),
-            },
-        )),
-    }
-}
-
 /// What one overload run measured.
 #[derive(Debug)]
 struct Run {
@@ -228,7 +213,10 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
             offered += 1;
             // An overloaded E2T drops what it cannot buffer (counted here, not by the xApp).
             if tx
-                .try_send(Ok(indication(h.clone(), payload.clone())))
+                .try_send(Ok(emulator::e2t::indication_response(
+                    h.clone(),
+                    payload.clone(),
+                )))
                 .is_err()
             {
                 dropped += 1;
@@ -249,9 +237,12 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
     }
     // A fresh indication after the overload is decided on.
     let reports_before = counted(names::UE_REPORTS_RECEIVED_TOTAL);
-    tx.send(Ok(indication(header(unix_ms()), payload.clone())))
-        .await
-        .unwrap();
+    tx.send(Ok(emulator::e2t::indication_response(
+        header(unix_ms()),
+        payload.clone(),
+    )))
+    .await
+    .unwrap();
     let deadline = Instant::now() + Duration::from_secs(10);
     while counted(names::UE_REPORTS_RECEIVED_TOTAL) < reports_before + UES as f64
         && Instant::now() < deadline

@@ -256,6 +256,23 @@ impl E2tServer {
     }
 }
 
+/// An indication on a subscription's stream, as onos-e2t relays it: the E2SM header and message
+/// (`ASN1_PER`).
+pub fn indication_response(header: Vec<u8>, payload: Vec<u8>) -> e2t::SubscribeResponse {
+    e2t::SubscribeResponse {
+        headers: Some(e2t::ResponseHeaders {
+            encoding: e2t::Encoding::Asn1Per as i32,
+        }),
+        message: Some(e2t::subscribe_response::Message::Indication(
+            e2t::Indication {
+                header,
+                payload,
+                call_process_id: Vec::new(),
+            },
+        )),
+    }
+}
+
 /// Forwards what the flight loop sends node `index` to the xApp: indications on the
 /// subscription's stream, answers to the pending control calls. Ends the stream
 /// (`UNAVAILABLE`, as E2T does when a node goes) when the loop drops the node; when the xApp
@@ -299,18 +316,7 @@ async fn forward(
                         continue;
                     }
                 };
-                let r = e2t::SubscribeResponse {
-                    headers: Some(e2t::ResponseHeaders {
-                        encoding: e2t::Encoding::Asn1Per as i32,
-                    }),
-                    message: Some(e2t::subscribe_response::Message::Indication(
-                        e2t::Indication {
-                            header,
-                            payload,
-                            call_process_id: Vec::new(),
-                        },
-                    )),
-                };
+                let r = indication_response(header, payload);
                 if open && stream.send(Ok(r)).await.is_err() {
                     open = false;
                     closed(&hub);

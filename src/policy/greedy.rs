@@ -70,58 +70,41 @@ mod tests {
     use super::*;
     use crate::policy::testutil::step;
 
+    /// `g`'s decision on a report `r` served by cell 0.
+    fn decide(g: &mut Greedy, r: &[f64]) -> Decision {
+        let m = Measurement {
+            step: 0,
+            serving: 0,
+            sinr_db: r,
+        };
+        g.decide(&m, &step(0))
+    }
+
     #[test]
     fn greedy_switches_exactly_above_the_margin() {
         let mut g = Greedy::new(3.0);
-        let at = [0.0, 3.0, -5.0];
-        let m = Measurement {
-            step: 0,
-            serving: 0,
-            sinr_db: &at,
-        };
         assert_eq!(
-            g.decide(&m, &step(0)),
+            decide(&mut g, &[0.0, 3.0, -5.0]),
             Decision::Stay,
             "exactly at the margin stays"
         );
-        let above = [0.0, 3.0001, -5.0];
-        let m = Measurement {
-            step: 0,
-            serving: 0,
-            sinr_db: &above,
-        };
-        assert_eq!(g.decide(&m, &step(0)), Decision::HandoverTo(1));
+        assert_eq!(
+            decide(&mut g, &[0.0, 3.0001, -5.0]),
+            Decision::HandoverTo(1)
+        );
     }
 
     #[test]
     fn an_a2_gate_holds_the_serving_cell_while_it_is_above_the_gate() {
         let mut g = Greedy::new(3.0).gated(Some(-5.0));
-        let above = [-5.0, 10.0];
-        let m = Measurement {
-            step: 0,
-            serving: 0,
-            sinr_db: &above,
-        };
         assert_eq!(
-            g.decide(&m, &step(0)),
+            decide(&mut g, &[-5.0, 10.0]),
             Decision::Stay,
             "at the gate: A2 not met"
         );
-        let below = [-5.1, 10.0];
-        let m = Measurement {
-            step: 0,
-            serving: 0,
-            sinr_db: &below,
-        };
-        assert_eq!(g.decide(&m, &step(0)), Decision::HandoverTo(1));
-        let close = [-6.0, -3.5];
-        let m = Measurement {
-            step: 0,
-            serving: 0,
-            sinr_db: &close,
-        };
+        assert_eq!(decide(&mut g, &[-5.1, 10.0]), Decision::HandoverTo(1));
         assert_eq!(
-            g.decide(&m, &step(0)),
+            decide(&mut g, &[-6.0, -3.5]),
             Decision::Stay,
             "the margin still applies"
         );
@@ -130,12 +113,6 @@ mod tests {
     #[test]
     fn greedy_picks_the_strongest_neighbour() {
         let mut g = Greedy::new(3.0);
-        let r = [0.0, 4.0, 9.0];
-        let m = Measurement {
-            step: 0,
-            serving: 0,
-            sinr_db: &r,
-        };
-        assert_eq!(g.decide(&m, &step(0)), Decision::HandoverTo(2));
+        assert_eq!(decide(&mut g, &[0.0, 4.0, 9.0]), Decision::HandoverTo(2));
     }
 }
