@@ -2,20 +2,15 @@
 //! longest allowed) until the plan memory limit refuses them grows the resident set by about
 //! the limit, not more. Alone in its test binary, so that no other test shares the process.
 
+mod common;
+
 use uav_handover::scenario::Scenario;
 use uav_handover::wire::plan::parse_plans;
 use uav_handover::xapp::{Shared, XappConfig};
 
-/// Resident set size of this process, bytes (Linux `/proc/self/statm`, pages of 4 KiB).
-fn rss_bytes() -> Option<u64> {
-    let statm = std::fs::read_to_string("/proc/self/statm").ok()?;
-    let pages: u64 = statm.split_whitespace().nth(1)?.parse().ok()?;
-    Some(pages * 4096)
-}
-
 #[test]
 fn the_worst_allowed_plans_keep_rss_within_the_plan_memory_limit() {
-    let Some(before) = rss_bytes() else {
+    let Some(before) = common::rss_bytes() else {
         eprintln!("no /proc/self/statm here: skipping the RSS measurement");
         return;
     };
@@ -45,7 +40,7 @@ fn the_worst_allowed_plans_keep_rss_within_the_plan_memory_limit() {
         "{stored} stored, {refused} refused"
     );
     assert!(sh.held_plan_bytes() <= cap);
-    let after = rss_bytes().unwrap();
+    let after = common::rss_bytes().unwrap();
     let grown = after.saturating_sub(before);
     eprintln!(
         "{stored} plans of 2 h held ({} bytes counted), RSS grew {grown} bytes",

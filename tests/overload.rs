@@ -70,13 +70,6 @@ const QUEUE: usize = 512;
 /// UEs per indication (each one decoded by the xApp: about 11 us a UE of 5 cells).
 const UES: u64 = 100;
 
-/// Resident set size of this process, bytes (Linux `/proc/self/statm`, pages of 4 KiB).
-fn rss_bytes() -> Option<u64> {
-    let statm = std::fs::read_to_string("/proc/self/statm").ok()?;
-    let pages: u64 = statm.split_whitespace().nth(1)?.parse().ok()?;
-    Some(pages * 4096)
-}
-
 fn unix_ms() -> i64 {
     std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
@@ -176,7 +169,7 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
         tokio::time::sleep(Duration::from_millis(10)).await;
     };
     let (_, payload) = encoded(unix_ms());
-    let rss_before = rss_bytes();
+    let rss_before = common::rss_bytes();
     // The probes an orchestrator sends stay answered through the overload.
     let probe_worst_us = Arc::new(AtomicU64::new(0));
     let probe_failures = Arc::new(AtomicU64::new(0));
@@ -223,7 +216,7 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
             }
         }
         if offered % 1000 < rate_per_ms {
-            peak_rss = peak_rss.max(rss_bytes().unwrap_or(0));
+            peak_rss = peak_rss.max(common::rss_bytes().unwrap_or(0));
         }
     }
     let wall_s = start.elapsed().as_secs_f64();

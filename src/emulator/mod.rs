@@ -299,17 +299,8 @@ pub async fn run_with(
                             "node {n}: the xApp closed the stream"
                         )));
                     };
-                    resubscribe(s, &mut nodes, &layout, n, t).await?;
-                    // Every chunk of this step for the node (the earlier ones went to the
-                    // old subscription, whose notes no longer count), this one included.
-                    for (_, ind) in step_msgs.iter().filter(|(k, _)| *k == n) {
-                        let m = pb::e2_node_message::Msg::Indication(ind.clone());
-                        if !nodes[n].send(m).await {
-                            return Err(EmulatorError::Stalled(format!(
-                                "node {n}: the xApp closed the stream again"
-                            )));
-                        }
-                    }
+                    // Every chunk of this step for the node goes again, this one included.
+                    resubscribe(s, &mut nodes, &layout, n, t, &step_msgs).await?;
                 }
                 sent_to.push(n);
             }
@@ -421,14 +412,16 @@ struct Relink<'a> {
 }
 
 /// Over E2T, the xApp's subscription to node `n` ended mid-run (the xApp went away): waits up to
-/// [`SUBSCRIBE_WAIT`] for it to subscribe again and replaces the node's handle (a new
-/// generation, so that answers on the old subscription are not counted).
+/// [`SUBSCRIBE_WAIT`] for it to subscribe again, replaces the node's handle (a new generation,
+/// so that answers on the old subscription are not counted) and sends it the node's
+/// indications of this step in `step_msgs` again (those sent before went to the old one).
 async fn resubscribe(
     server: &mut e2t::E2tServer,
     nodes: &mut [NodeHandle],
     layout: &[(Vec<usize>, Vec<usize>)],
     n: usize,
     t: usize,
+    step_msgs: &[(usize, pb::RicIndication)],
 ) -> Result<(), EmulatorError> {
     let generation = nodes[n].generation + 1;
     let (served, neigh) = layout[n].clone();
@@ -439,6 +432,14 @@ async fn resubscribe(
         .await
         .map_err(EmulatorError::Stalled)?;
     tracing::info!(node = n, step = t, "the xApp subscribed again");
+    for (_, ind) in step_msgs.iter().filter(|(k, _)| *k == n) {
+        let m = pb::e2_node_message::Msg::Indication(ind.clone());
+        if !nodes[n].send(m).await {
+            return Err(EmulatorError::Stalled(format!(
+                "node {n}: the xApp closed the stream again"
+            )));
+        }
+    }
     Ok(())
 }
 
@@ -470,19 +471,9 @@ async fn wait_processed(
                 match relink.server.as_deref_mut() {
                     Some(s) => {
                         tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
-                        resubscribe(s, nodes, relink.layout, n, t).await?;
-                        if sent_to.contains(&n) {
-                            // What the old subscription processed is processed again.
-                            lp.processed.retain(|&k| k != n);
-                            for (_, ind) in relink.step_msgs.iter().filter(|(k, _)| *k == n) {
-                                let m = pb::e2_node_message::Msg::Indication(ind.clone());
-                                if !nodes[n].send(m).await {
-                                    return Err(EmulatorError::Stalled(format!(
-                                        "node {n}: the xApp closed the stream again"
-                                    )));
-                                }
-                            }
-                        }
+                        resubscribe(s, nodes, relink.layout, n, t, relink.step_msgs).await?;
+                        // What the old subscription processed is processed again.
+                        lp.processed.retain(|&k| k != n);
                         continue;
                     }
                     None if sent_to.contains(&n) => {

@@ -11,6 +11,7 @@
 use super::{
     Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext, best_other,
 };
+use crate::scenario::HandoverParams;
 
 /// The greedy scheme.
 #[derive(Debug, Clone)]
@@ -42,6 +43,17 @@ impl Greedy {
     /// The same rule gated by event A2 at `gate_db` (`None`: ungated).
     pub fn gated(self, gate_db: Option<f64>) -> Self {
         Greedy { gate_db, ..self }
+    }
+
+    /// `greedy` as the scenario configures it: `margin_db`, and the A2 gate if set.
+    pub fn from_params(p: &HandoverParams) -> Self {
+        Greedy::new(p.margin_db).gated(p.greedy_a2_threshold_db)
+    }
+
+    /// `greedy-tuned` as the scenario configures it: `tuned_margin_db`, and the A2 gate if
+    /// set (also map-planner's rule where its map knows nothing).
+    pub fn tuned_from_params(p: &HandoverParams) -> Self {
+        Greedy::tuned(p.tuned_margin_db).gated(p.greedy_a2_threshold_db)
     }
 }
 

@@ -128,7 +128,7 @@ impl MapPlanner {
     pub fn new(map: Arc<dyn MapView>, params: &HandoverParams) -> Self {
         MapPlanner {
             live: Defilter::new(params.l3_filter_k, map.n_cells()),
-            fallback: Greedy::new(params.tuned_margin_db).gated(params.greedy_a2_threshold_db),
+            fallback: Greedy::tuned_from_params(params),
             map,
             params: params.clone(),
             episode: None,

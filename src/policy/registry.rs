@@ -200,12 +200,8 @@ pub fn build(
         message: format!("needs {what} (see `uav-handover train`)"),
     };
     Ok(match kind {
-        PolicyKind::Greedy => {
-            Box::new(greedy::Greedy::new(params.margin_db).gated(params.greedy_a2_threshold_db))
-        }
-        PolicyKind::GreedyTuned => Box::new(
-            greedy::Greedy::tuned(params.tuned_margin_db).gated(params.greedy_a2_threshold_db),
-        ),
+        PolicyKind::Greedy => Box::new(greedy::Greedy::from_params(params)),
+        PolicyKind::GreedyTuned => Box::new(greedy::Greedy::tuned_from_params(params)),
         PolicyKind::A3 => Box::new(A3::from_params(params)),
         PolicyKind::Mop => Box::new(mop::Mop::new()),
         PolicyKind::Planner => Box::new(planner::Planner::new()),

@@ -363,32 +363,29 @@ async fn handle(
         // Unpaced (a real E2T), an indication collected longer ago than `max_report_age_ms` is
         // shed before its message is decoded (the costly part): an xApp that fell behind
         // catches up on fresh reports. Paced, the emulator's clock is simulated.
-        let max_age = shared.config.max_report_age_ms;
-        let age_ms = match (pace, sm::decode_indication_time(&ind.header)) {
-            (None, Ok(t)) => Some(unix_ms() - t),
-            _ => None,
+        let undecodable = |e: sm::SmError| {
+            Metrics::reason(&shared.metrics.protocol_errors, "undecodable-indication");
+            format!("indication: {e}")
         };
-        if max_age > 0 && age_ms.is_some_and(|a| a > max_age as i64) {
+        // The header once: its collection time decides shedding, and dates the reports.
+        let collected_ms = sm::decode_indication_time(&ind.header).map_err(undecodable)?;
+        let max_age = shared.config.max_report_age_ms as i64;
+        if pace.is_none() && max_age > 0 && unix_ms() - collected_ms > max_age {
             shared.metrics.indications_received.inc();
             shared.node_indication(connection);
             Metrics::reason(&shared.metrics.indications_shed, "stale");
             continue;
         }
-        let decoded = match sm::decode_indication(&ind.header, &ind.payload) {
-            Ok(d) => d,
-            Err(e) => {
-                Metrics::reason(&shared.metrics.protocol_errors, "undecodable-indication");
-                return Err(format!("indication: {e}"));
-            }
-        };
+        let decoded =
+            sm::decode_indication_message(collected_ms, &ind.payload).map_err(undecodable)?;
         let commands = worker.on_indication(&e2::indication_to_pb(&decoded, indications));
-        if age_ms.is_some() {
+        if pace.is_none() {
             // The age of the data behind these decisions (clocks NTP-synchronised).
-            let decided = unix_ms() - decoded.collection_time_ms;
+            let age_ms = (unix_ms() - collected_ms).max(0);
             shared
                 .metrics
                 .report_age_seconds
-                .observe(decided.max(0) as f64 / 1e3);
+                .observe(age_ms as f64 / 1e3);
         }
         controls += commands.len() as u64;
         for c in commands {

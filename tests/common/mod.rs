@@ -12,6 +12,14 @@ use uav_handover::wire::plan::PlanFrame;
 use uav_handover::wire::prometheus::sample;
 use uav_handover::xapp::{self, Listeners, Shared, XappConfig};
 
+/// Resident set size of this process, bytes (Linux `/proc/self/statm`, pages of 4 KiB); `None`
+/// where there is no `/proc`.
+pub fn rss_bytes() -> Option<u64> {
+    let statm = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let pages: u64 = statm.split_whitespace().nth(1)?.parse().ok()?;
+    Some(pages * 4096)
+}
+
 /// An xApp serving on loopback.
 pub struct Running {
     /// Its state.

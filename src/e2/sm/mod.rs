@@ -447,7 +447,16 @@ pub fn decode_indication_time(header: &[u8]) -> Result<i64, SmError> {
 /// Decodes an indication. A UE report whose measurements do not follow the naming above is an
 /// error naming the UE; the serving cell is the cell of the `serving` measurements.
 pub fn decode_indication(header: &[u8], message: &[u8]) -> Result<Indication, SmError> {
-    let collection_time_ms = decode_indication_time(header)?;
+    decode_indication_message(decode_indication_time(header)?, message)
+}
+
+/// Decodes an indication's message (format 3) into the reports collected at
+/// `collection_time_ms` (from [`decode_indication_time`]: a caller that read the header
+/// already does not decode it twice).
+pub fn decode_indication_message(
+    collection_time_ms: i64,
+    message: &[u8],
+) -> Result<Indication, SmError> {
     let m: k::E2SMKPMIndicationMessage = decode("E2SM-KPM-IndicationMessage", message)?;
     const WHAT: &str = "E2SM-KPM-IndicationMessage";
     let k::E2SMKPMIndicationMessageIndicationMessageFormats::indicationMessage_Format3(f3) =
