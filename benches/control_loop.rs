@@ -9,6 +9,9 @@
 //! ASN.1 aligned PER (rasn, what the E2T path carries) beside the same reports as the own
 //! protobuf (prost), encode and decode each, and one E2SM-RC handover.
 //!
+//! And one write-ahead journal record (`--state-dir`: each handover command and answer is
+//! appended before it counts), to set beside an indication's cost.
+//!
 //! Run: `cargo bench --bench control_loop`.
 
 use std::hint::black_box;
@@ -173,5 +176,27 @@ fn e2sm_codec(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, control_loop, e2sm_codec);
+fn journal(c: &mut Criterion) {
+    use uav_handover::xapp::journal::{Event, Journal, Replay};
+    let dir = tempfile::tempdir().unwrap();
+    let j = Journal::open(dir.path(), &Replay::default(), 0).unwrap();
+    let sent = Event::Sent {
+        target: 3,
+        instance: 0x5eed_1234,
+        after_ms: T0_MS,
+    };
+    let mut n = 0u64;
+    c.bench_function("journal/append_one_command", |b| {
+        b.iter(|| {
+            n = j.append(black_box("uav-0042"), sent, || {});
+            // A snapshot's rotation, as every `state_snapshot_ms`, keeps the file small.
+            if n % 100_000 == 0 {
+                let (_, g, ()) = j.rotate(|| {}).unwrap();
+                j.remove_before(g).unwrap();
+            }
+        })
+    });
+}
+
+criterion_group!(benches, control_loop, e2sm_codec, journal);
 criterion_main!(benches);

@@ -140,7 +140,7 @@ fn sigkill_and_restart_lose_no_plan_no_session_and_no_counter() {
 }
 
 #[test]
-fn sigkill_mid_flight_over_e2t_loses_no_plan_and_no_session() {
+fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
     use std::sync::Mutex;
     use uav_handover::emulator::e2t::E2tEndpoint;
     let dir = tempfile::tempdir().unwrap();
@@ -233,21 +233,37 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_and_no_session() {
     }
     let (_, metrics) = get(&http, "/metrics").unwrap();
     assert_eq!(sample(&metrics, "uav_handover_flight_plans"), Some(2.0));
-    // Counters: never more acknowledgements than handovers happened. Those acknowledged to the
-    // killed process after its last snapshot (1 s) are lost with it: exact counters across a
-    // kill would need each acknowledgement written ahead (issue "Hardening", open).
+    // Counters = ground truth across the kill: every command and answer was written ahead to
+    // the journal, and a command whose answer died with the killed process was settled by the
+    // first report after it.
     let acked = sample(
         &metrics,
         "uav_handover_handover_commands_acknowledged_total",
     )
     .unwrap();
+    let confirmed = sample(
+        &metrics,
+        "uav_handover_handovers_confirmed_after_restart_total",
+    )
+    .unwrap_or(0.0);
     eprintln!(
         "killed before step {kill_at}: {} handovers happened, {acked} acknowledged by the xApp's \
-         counters ({} lost with the killed process); {after_kill} after the restart",
-        r.handovers_applied,
-        r.handovers_applied as f64 - acked
+         counters ({confirmed} confirmed by a report after the restart); {after_kill} after the \
+         restart",
+        r.handovers_applied
     );
-    assert!(acked <= r.handovers_applied as f64);
+    assert_eq!(
+        acked, r.handovers_applied as f64,
+        "counters != ground truth"
+    );
+    for (view, truth) in uavs.iter().zip(&r.uavs) {
+        let happened = truth.serving.windows(2).filter(|w| w[0] != w[1]).count();
+        assert_eq!(
+            view["stats"]["handovers"].as_u64(),
+            Some(happened as u64),
+            "{view}"
+        );
+    }
     let mut last = child.into_inner().unwrap();
     last.kill().unwrap();
     last.wait().unwrap();

@@ -15,6 +15,11 @@ pub const HANDOVER_COMMANDS_ACKNOWLEDGED: &str = "handover_commands_acknowledged
 /// `uav_handover_handover_commands_acknowledged_total`, as exported.
 pub const HANDOVER_COMMANDS_ACKNOWLEDGED_TOTAL: &str =
     "uav_handover_handover_commands_acknowledged_total";
+/// Registered name of `uav_handover_handovers_confirmed_after_restart_total`.
+pub const HANDOVERS_CONFIRMED_AFTER_RESTART: &str = "handovers_confirmed_after_restart";
+/// `uav_handover_handovers_confirmed_after_restart_total`, as exported.
+pub const HANDOVERS_CONFIRMED_AFTER_RESTART_TOTAL: &str =
+    "uav_handover_handovers_confirmed_after_restart_total";
 /// Registered name of `uav_handover_handover_commands_failed_total`.
 pub const HANDOVER_COMMANDS_FAILED: &str = "handover_commands_failed";
 /// `uav_handover_handover_commands_failed_total`, as exported.

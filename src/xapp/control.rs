@@ -22,6 +22,7 @@ use crate::policy::ddqn::QBatch;
 use crate::policy::{CellId, Decision, Measurement, Policy, Proposal, StepContext};
 use crate::xapp::config::UnplannedUes;
 use crate::xapp::error::XappError;
+use crate::xapp::journal::Event;
 use crate::xapp::metrics::{Metrics, StepLabel};
 use crate::xapp::sessions::Pending;
 use crate::xapp::state::Shared;
@@ -200,11 +201,33 @@ impl NodeWorker {
                 n_outage += 1;
                 s.stats.outage_reports += 1;
             }
+            // A command restored after a restart is settled by the first report collected
+            // after it: it was executed when the UE is on its target.
+            if let Some(p) = s
+                .pending
+                .filter(|p| p.restored && ind.collection_time_ms > p.after_ms)
+            {
+                s.pending = None;
+                if serving == p.target {
+                    s.journal_seq = sh.journal(&r.ue_id, Event::Acked { target: p.target }, || {
+                        m.handover_commands_acknowledged.inc();
+                        m.handovers_confirmed_after_restart.inc();
+                    });
+                    s.stats.handovers += 1;
+                } else {
+                    s.journal_seq = sh.journal(&r.ue_id, Event::Failed, || {
+                        m.failed("xapp/restart".into());
+                    });
+                    s.stats.commands_failed += 1;
+                }
+            }
             if s.note_serving(serving) {
                 m.active_uavs.inc();
             }
             if s.expire_pending(timeout) {
-                m.failed("xapp/timeout".into());
+                s.journal_seq = sh.journal(&r.ue_id, Event::Failed, || {
+                    m.failed("xapp/timeout".into());
+                });
             }
             let located = s.locate(report_ns, sh.params.step_s, max_age_ns);
             if let Some(l) = located {
@@ -295,7 +318,6 @@ impl NodeWorker {
         }
         self.infer(ind, &mut decided);
         let controls = self.commands(ind, decided);
-        m.handover_commands_sent.inc_by(controls.len() as u64);
         m.decision_latency_seconds
             .observe(received.elapsed().as_secs_f64());
         controls
@@ -365,11 +387,21 @@ impl NodeWorker {
                 continue;
             }
             let instance = sh.next_instance();
+            let sent = Event::Sent {
+                target,
+                instance,
+                after_ms: ind.collection_time_ms,
+            };
+            s.journal_seq = sh.journal(ue, sent, || {
+                m.handover_commands_sent.inc();
+            });
             s.pending = Some(Pending {
                 target,
                 instance,
                 sent: Instant::now(),
                 node: self.node_id,
+                after_ms: ind.collection_time_ms,
+                restored: false,
             });
             controls.push(pb::RicControlRequest {
                 ric_request_id: Some(pb::RicRequestId {
@@ -397,18 +429,21 @@ impl NodeWorker {
             return;
         };
         let ours = |p: &Pending| Some(p.instance) == instance && p.node == self.node_id;
-        if let Some(p) = s.pending.filter(ours) {
+        let target = if let Some(p) = s.pending.filter(ours) {
             s.serving = Some(p.target);
             s.pending = None;
+            p.target
         } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
-            s.awaiting_ack.swap_remove(pos);
+            s.awaiting_ack.swap_remove(pos).target
         } else {
             let reason = stray_reason(s, instance, "ack-for-unknown-control");
             Metrics::reason(&sh.metrics.protocol_errors, reason);
             return;
-        }
+        };
+        s.journal_seq = sh.journal(&ack.ue_id, Event::Acked { target }, || {
+            sh.metrics.handover_commands_acknowledged.inc();
+        });
         s.stats.handovers += 1;
-        sh.metrics.handover_commands_acknowledged.inc();
     }
 
     /// Handles a control failure: counted by cause; the policy may decide again.
@@ -432,8 +467,9 @@ impl NodeWorker {
             Metrics::reason(&sh.metrics.protocol_errors, reason);
             return;
         }
+        let cause = e2::cause_metric_label(f.cause.as_ref());
+        s.journal_seq = sh.journal(&f.ue_id, Event::Failed, || sh.metrics.failed(cause));
         s.stats.commands_failed += 1;
-        sh.metrics.failed(e2::cause_metric_label(f.cause.as_ref()));
     }
 }
 
@@ -539,6 +575,118 @@ mod tests {
             metric(&sh, "uav_handover_handover_decisions_suppressed_total"),
             Some(1.0)
         );
+    }
+
+    fn durable(policy: &str, dir: &std::path::Path) -> Arc<Shared> {
+        let config = XappConfig {
+            policy: policy.into(),
+            state_dir: Some(dir.to_path_buf()),
+            ..XappConfig::default()
+        };
+        Shared::new(config, Scenario::default_scenario(), None).unwrap()
+    }
+
+    /// A process that commanded a handover to cell 1 of `u1` and, for `ack`, had it
+    /// acknowledged, then died without a snapshot (as under `kill -9`).
+    fn killed_after_a_command(dir: &std::path::Path, ack: bool) {
+        let sh = durable("greedy", dir);
+        sh.store_plans(vec![plan("u1")]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
+        let c = w.on_indication(&indication(
+            T0_MS,
+            vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+        ));
+        assert_eq!(c.len(), 1);
+        if ack {
+            w.on_control_ack(&pb::RicControlAcknowledge {
+                ric_request_id: c[0].ric_request_id,
+                ran_function_id: e2::RC_FUNCTION_ID,
+                ue_id: "u1".into(),
+            });
+        }
+    }
+
+    #[test]
+    fn commands_and_acks_since_the_last_snapshot_survive_a_kill() {
+        let dir = tempfile::tempdir().unwrap();
+        killed_after_a_command(dir.path(), true);
+        let sh = durable("greedy", dir.path());
+        assert_eq!(
+            metric(&sh, "uav_handover_handover_commands_sent_total"),
+            Some(1.0)
+        );
+        assert_eq!(
+            metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
+            Some(1.0)
+        );
+        let v = sh.session_view("u1").unwrap();
+        assert_eq!((v.serving_cell, v.stats.handovers), (Some(1), 1));
+        assert_eq!(v.pending_target, None);
+        // A snapshot takes the journal's records in and starts a new generation, so a
+        // second restart counts each once.
+        sh.snapshot().unwrap();
+        drop(sh);
+        let sh = durable("greedy", dir.path());
+        assert_eq!(
+            metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
+            Some(1.0)
+        );
+        assert_eq!(sh.session_view("u1").unwrap().stats.handovers, 1);
+    }
+
+    #[test]
+    fn a_deleted_and_refiled_uav_does_not_inherit_its_earlier_sessions_journal() {
+        let dir = tempfile::tempdir().unwrap();
+        killed_after_a_command(dir.path(), true);
+        let sh = durable("greedy", dir.path());
+        assert!(sh.remove_uav("u1"));
+        sh.store_plans(vec![plan("u1")]).unwrap();
+        drop(sh);
+        let sh = durable("greedy", dir.path());
+        let v = sh.session_view("u1").unwrap();
+        assert_eq!((v.serving_cell, v.stats.handovers), (None, 0));
+        // The counters keep what happened.
+        assert_eq!(
+            metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
+            Some(1.0)
+        );
+    }
+
+    #[test]
+    fn a_command_whose_answer_died_with_the_process_is_settled_by_the_next_report() {
+        for executed in [true, false] {
+            let dir = tempfile::tempdir().unwrap();
+            killed_after_a_command(dir.path(), false);
+            let sh = durable("greedy", dir.path());
+            assert_eq!(sh.session_view("u1").unwrap().pending_target, Some(1));
+            let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1], &[2, 3, 4]).unwrap();
+            // The node sends the same indication again: it says nothing about the command,
+            // which stays pending (no second command).
+            let c = w.on_indication(&indication(
+                T0_MS,
+                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+            ));
+            assert!(c.is_empty());
+            assert_eq!(sh.session_view("u1").unwrap().pending_target, Some(1));
+            // The next report shows whether the node executed it.
+            let serving = if executed { 1 } else { 0 };
+            w.on_indication(&indication(
+                T0_MS + 100,
+                vec![report("u1", serving, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+            ));
+            let v = sh.session_view("u1").unwrap();
+            let acked = metric(&sh, "uav_handover_handover_commands_acknowledged_total");
+            let confirmed = metric(&sh, "uav_handover_handovers_confirmed_after_restart_total");
+            let text = crate::xapp::metrics::render(&sh.registry);
+            if executed {
+                assert_eq!((acked, confirmed), (Some(1.0), Some(1.0)));
+                assert_eq!(v.stats.handovers, 1);
+            } else {
+                assert_eq!((acked, confirmed), (Some(0.0), Some(0.0)));
+                assert_eq!(v.stats.commands_failed, 1);
+                assert!(text.contains("cause=\"xapp/restart\"} 1"), "{text}");
+            }
+        }
     }
 
     #[test]

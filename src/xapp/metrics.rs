@@ -32,6 +32,10 @@ pub struct Metrics {
     pub handover_commands_sent: Counter,
     /// Handover commands acknowledged by the node (the handover happened).
     pub handover_commands_acknowledged: Counter,
+    /// Commands sent before a restart whose execution the first report after it showed
+    /// (counted in `handover_commands_acknowledged` too: their acknowledgement died with the
+    /// process).
+    pub handovers_confirmed_after_restart: Counter,
     /// Handover commands that failed, by cause (the node's cause, or `xapp/timeout`).
     pub handover_commands_failed: Family<CauseLabel, Counter>,
     /// UE reports whose serving-cell SINR is below the outage threshold.
@@ -108,6 +112,7 @@ impl Metrics {
         let m = Metrics {
             handover_commands_sent: Counter::default(),
             handover_commands_acknowledged: Counter::default(),
+            handovers_confirmed_after_restart: Counter::default(),
             handover_commands_failed: Family::default(),
             outage_reports: Counter::default(),
             indications_received: Counter::default(),
@@ -145,6 +150,12 @@ impl Metrics {
             names::HANDOVER_COMMANDS_ACKNOWLEDGED,
             "Handover commands acknowledged by the E2 node",
             m.handover_commands_acknowledged.clone(),
+        );
+        r.register(
+            names::HANDOVERS_CONFIRMED_AFTER_RESTART,
+            "Handover commands sent before a restart that the first report after it showed \
+             executed (also counted acknowledged)",
+            m.handovers_confirmed_after_restart.clone(),
         );
         r.register(
             names::HANDOVER_COMMANDS_FAILED,
@@ -279,8 +290,12 @@ impl Metrics {
     }
 
     /// The unlabelled counters the durable state keeps across restarts, by registered name.
-    fn durable(&self) -> [(&'static str, &Counter); 8] {
+    fn durable(&self) -> [(&'static str, &Counter); 9] {
         [
+            (
+                names::HANDOVERS_CONFIRMED_AFTER_RESTART,
+                &self.handovers_confirmed_after_restart,
+            ),
             (names::HANDOVER_COMMANDS_SENT, &self.handover_commands_sent),
             (
                 names::HANDOVER_COMMANDS_ACKNOWLEDGED,

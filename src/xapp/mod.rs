@@ -28,6 +28,7 @@ pub mod control;
 pub mod e2t;
 pub mod error;
 pub mod http;
+pub mod journal;
 pub mod metrics;
 pub mod security;
 pub mod server;

@@ -28,6 +28,12 @@ pub struct Pending {
     /// stream or, after a reconnect, on its next one (a second stream cannot claim a
     /// registered id).
     pub node: u32,
+    /// Collection time of the indication it answers, Unix ms.
+    pub after_ms: i64,
+    /// Restored from the state directory: its answer died with the process that sent it, so
+    /// the first report collected after `after_ms` settles it (acknowledged when the UE is on
+    /// the target, else failed with `xapp/restart`), and it does not time out.
+    pub restored: bool,
 }
 
 /// Counters of one UAV.
@@ -67,6 +73,9 @@ pub struct UavSession {
     pub awaiting_ack: Vec<Pending>,
     /// Counters.
     pub stats: SessionStats,
+    /// Sequence number of the last journal record applied to it
+    /// ([`crate::xapp::journal`]).
+    pub journal_seq: u64,
     /// Last telemetry, overriding the plan's position while fresh.
     pub telemetry: Option<Telemetry>,
     /// Memory the held plan takes, bytes (counted against `max_plan_memory_bytes`).
@@ -107,6 +116,7 @@ impl UavSession {
             pending: None,
             awaiting_ack: Vec::new(),
             stats: SessionStats::default(),
+            journal_seq: 0,
             telemetry: None,
             plan_bytes: 0,
             last_seen: Instant::now(),
@@ -136,7 +146,7 @@ impl UavSession {
     /// answers that will not come (e.g. the node dropped).
     pub fn expire_pending(&mut self, timeout: Duration) -> bool {
         let mut expired = false;
-        if let Some(p) = self.pending {
+        if let Some(p) = self.pending.filter(|p| !p.restored) {
             if p.sent.elapsed() > timeout {
                 self.stats.commands_failed += 1;
                 self.pending = None;

@@ -16,8 +16,10 @@ use crate::wire::plan::PlanRecord;
 use crate::wire::telemetry::Telemetry;
 use crate::xapp::config::{ConfigError, XappConfig};
 use crate::xapp::error::XappError;
+use crate::xapp::journal::{self, Event, Journal};
 use crate::xapp::metrics::Metrics;
-use crate::xapp::sessions::{SessionView, UavSession, plan_context};
+use crate::xapp::sessions::{Pending, SessionView, UavSession, plan_context};
+use crate::xapp::store::Loaded;
 
 /// A budget for log lines about peers (stream ends, protocol errors, refused setups): at most
 /// [`PeerLog::LINES`] per [`PeerLog::WINDOW`], the rest counted and summarised, so that many
@@ -153,6 +155,11 @@ pub struct Shared {
     sessions_held: AtomicUsize,
     /// The durable state, with `state_dir`.
     store: Option<crate::xapp::store::Store>,
+    /// The write-ahead journal of handover commands, with `state_dir`.
+    journal: Option<Journal>,
+    /// Held by a snapshot from its journal rotation to its commit: two at once (the periodic
+    /// one and the one at shutdown) would delete each other's journal generations.
+    snapshotting: Mutex<()>,
     /// The budget of log lines about peers.
     peer_log: PeerLog,
     /// Control requests sent so far (hashed into their instance ids).
@@ -167,6 +174,19 @@ impl std::fmt::Debug for Shared {
         f.debug_struct("Shared")
             .field("policy", &self.policy)
             .finish_non_exhaustive()
+    }
+}
+
+/// A command restored from the state directory: no node may answer it (its answer died with
+/// the process that sent it); the first report collected after `after_ms` settles it.
+fn restored_pending(target: CellId, instance: u32, after_ms: i64) -> Pending {
+    Pending {
+        target,
+        instance,
+        sent: std::time::Instant::now(),
+        node: u32::MAX,
+        after_ms,
+        restored: true,
     }
 }
 
@@ -276,6 +296,16 @@ impl Shared {
             )?),
             None => None,
         };
+        // What was saved: the snapshot, and the journal records after it.
+        let (loaded, replay, journal) = match (&store, &config.state_dir) {
+            (Some(st), Some(dir)) => {
+                let loaded = st.load()?;
+                let replay = journal::read(dir)?;
+                let j = Journal::open(dir, &replay, loaded.journal_seq)?;
+                (Some(loaded), replay, Some(j))
+            }
+            _ => (None, journal::Replay::default(), None),
+        };
         let shared = Arc::new(Shared {
             params,
             config,
@@ -295,20 +325,24 @@ impl Shared {
             instances: AtomicU64::new(0),
             instance_key: std::collections::hash_map::RandomState::new(),
             store,
+            journal,
+            snapshotting: Mutex::new(()),
             peer_log: PeerLog::new(),
             scenario,
         });
-        shared.restore()?;
+        if let Some(loaded) = loaded {
+            shared.restore(loaded, replay)?;
+        }
         Ok(shared)
     }
 
-    /// Restores the durable state (plans, then each session's serving cell and counters, then
-    /// the metric counters): what readiness waits for.
-    fn restore(&self) -> Result<(), XappError> {
+    /// Restores the durable state (plans, then each session's serving cell, pending command and
+    /// counters, then the metric counters, then the journal records after the snapshot): what
+    /// readiness waits for.
+    fn restore(&self, loaded: Loaded, replay: journal::Replay) -> Result<(), XappError> {
         let Some(store) = &self.store else {
             return Ok(());
         };
-        let loaded = store.load()?;
         // The map first: the restored plans' map policies are reset on it.
         if let Some(text) = &loaded.map {
             let map =
@@ -348,6 +382,10 @@ impl Shared {
                 }
                 s.serving = st.serving;
                 s.stats = st.stats;
+                s.journal_seq = st.journal_seq;
+                s.pending = st
+                    .pending
+                    .map(|p| restored_pending(p.target, p.instance, p.after_ms));
             }
         }
         for (name, v) in loaded.counters {
@@ -355,13 +393,78 @@ impl Shared {
                 c.inc_by(v);
             }
         }
+        let replayed = replay
+            .records
+            .iter()
+            .filter(|r| r.seq > loaded.journal_seq)
+            .count();
+        for r in &replay.records {
+            self.replay(r, r.seq > loaded.journal_seq);
+        }
         tracing::info!(
             file = %store.path().display(),
             plans = n_plans,
             sessions = n_sessions,
+            journal_records = replayed,
             "durable state restored"
         );
         Ok(())
+    }
+
+    /// Applies one journal record: to the global counters when the snapshot does not hold it
+    /// (`counters`), to its session when the session's snapshot does not.
+    fn replay(&self, r: &journal::Record, counters: bool) {
+        let m = &self.metrics;
+        if counters {
+            match r.event {
+                Event::Sent { .. } => {
+                    m.handover_commands_sent.inc();
+                }
+                Event::Acked { .. } => {
+                    m.handover_commands_acknowledged.inc();
+                }
+                Event::Failed | Event::Started => {}
+            }
+        }
+        let mut shard = self.sessions.shard(&r.ue);
+        let Some(s) = shard.get_mut(&r.ue).filter(|s| r.seq > s.journal_seq) else {
+            return;
+        };
+        s.journal_seq = r.seq;
+        match r.event {
+            Event::Sent {
+                target,
+                instance,
+                after_ms,
+            } => s.pending = Some(restored_pending(target, instance, after_ms)),
+            Event::Acked { target } => {
+                s.stats.handovers += 1;
+                s.serving = Some(target);
+                s.pending = None;
+            }
+            Event::Failed => {
+                s.stats.commands_failed += 1;
+                s.pending = None;
+            }
+            Event::Started => {
+                s.serving = None;
+                s.stats = Default::default();
+                s.pending = None;
+            }
+        }
+    }
+
+    /// Writes `event` of `ue` ahead to the journal (with `state_dir`) and runs `apply`, the
+    /// global counters' change, with it; the caller holds `ue`'s session and stores the
+    /// returned sequence number in it.
+    pub(crate) fn journal(&self, ue: &str, event: Event, apply: impl FnOnce()) -> u64 {
+        match &self.journal {
+            Some(j) => j.append(ue, event, apply),
+            None => {
+                apply();
+                0
+            }
+        }
     }
 
     /// Maps a batch of de-filtered measurements (`values`: `n_cells` per position), under one
@@ -412,9 +515,14 @@ impl Shared {
     /// Writes the sessions' serving cells and counters and the metric counters to the state
     /// file (no-op without `state_dir`).
     pub fn snapshot(&self) -> Result<(), crate::xapp::store::StateFileError> {
-        let Some(store) = &self.store else {
+        let (Some(store), Some(journal)) = (&self.store, &self.journal) else {
             return Ok(());
         };
+        let _one = lock(&self.snapshotting);
+        // The counters and the journal position together; sessions after (each holds the
+        // journal records applied to it: every record up to `seq` is, as the record and the
+        // session change are made under the session's lock).
+        let (seq, generation, counters) = journal.rotate(|| self.metrics.durable_counters())?;
         let mut sessions = Vec::with_capacity(self.session_count());
         for shard in self.sessions.each() {
             sessions.extend(shard.values().filter(|s| s.plan.is_some()).map(|s| {
@@ -423,11 +531,18 @@ impl Shared {
                     crate::xapp::store::StoredSession {
                         serving: s.serving,
                         stats: s.stats,
+                        pending: s.pending.map(|p| crate::xapp::store::StoredPending {
+                            target: p.target,
+                            instance: p.instance,
+                            after_ms: p.after_ms,
+                        }),
+                        journal_seq: s.journal_seq,
                     },
                 )
             }));
         }
-        store.snapshot(&sessions, &self.metrics.durable_counters())
+        store.snapshot(&sessions, &counters, seq)?;
+        journal.remove_before(generation)
     }
 
     /// Whether a log line about a peer may be written now ([`PeerLog`]).
@@ -554,8 +669,14 @@ impl Shared {
                     s.pending = old.pending;
                     s.awaiting_ack = old.awaiting_ack;
                     s.telemetry = old.telemetry;
+                    s.journal_seq = old.journal_seq;
                 }
                 None => {
+                    // A new session: journal records of an earlier one of the same UE (deleted
+                    // since) must not replay onto it.
+                    if durable {
+                        s.journal_seq = self.journal(&ue, Event::Started, || {});
+                    }
                     self.sessions_held.fetch_add(1, Ordering::AcqRel);
                     self.metrics.flight_plans.inc();
                 }

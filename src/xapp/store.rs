@@ -8,7 +8,11 @@
 //! - plans: in the request that stores or deletes them, before it answers (write-through; a
 //!   plan answered 204 is on disk, so no plan is lost);
 //! - sessions and counters: snapshotted every `state_snapshot_ms` and on shutdown (they change
-//!   on every report; a crash loses at most one period of them);
+//!   on every report; a crash loses at most one period of the report counters). Handover
+//!   commands and their answers (the pending command, the handover and failure counts, the
+//!   sent and acknowledged counters) are also written ahead to the journal
+//!   ([`crate::xapp::journal`]), so a `kill -9` loses none of them: the snapshot records the
+//!   last journal record it holds, the rest is replayed at start;
 //! - the radio map (versioned JSON, `src/radio/map.rs`): every `map_snapshot_ms` when it
 //!   changed, and on shutdown.
 //!
@@ -33,6 +37,8 @@ const PLANS: TableDefinition<&str, &[u8]> = TableDefinition::new("plans");
 const SESSIONS: TableDefinition<&str, &[u8]> = TableDefinition::new("sessions");
 const COUNTERS: TableDefinition<&str, u64> = TableDefinition::new("counters");
 const MAP: TableDefinition<&str, &[u8]> = TableDefinition::new("radio_map");
+/// The [`META`] row of the last journal record the counters hold.
+const JOURNAL_SEQ: &str = "journal_seq";
 /// The one row of [`MAP`].
 const MAP_KEY: &str = "map";
 
@@ -56,6 +62,17 @@ fn io(e: impl std::fmt::Display) -> StateFileError {
     StateFileError::Io(e.to_string())
 }
 
+/// A command in flight when the snapshot was taken.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+pub struct StoredPending {
+    /// Target cell.
+    pub target: usize,
+    /// RIC request instance id.
+    pub instance: u32,
+    /// Collection time of the indication it answers, Unix ms.
+    pub after_ms: i64,
+}
+
 /// One session's durable part.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct StoredSession {
@@ -63,6 +80,12 @@ pub struct StoredSession {
     pub serving: Option<usize>,
     /// Its counters.
     pub stats: SessionStats,
+    /// The command in flight.
+    #[serde(default)]
+    pub pending: Option<StoredPending>,
+    /// The last journal record applied to it.
+    #[serde(default)]
+    pub journal_seq: u64,
 }
 
 /// Everything loaded at start.
@@ -76,6 +99,8 @@ pub struct Loaded {
     pub counters: Vec<(String, u64)>,
     /// The radio map's JSON, when one was saved.
     pub map: Option<String>,
+    /// The last journal record the counters hold (0: none).
+    pub journal_seq: u64,
 }
 
 /// The open state file.
@@ -156,6 +181,14 @@ impl Store {
     pub fn load(&self) -> Result<Loaded, StateFileError> {
         let r = self.db.begin_read().map_err(io)?;
         let mut out = Loaded::default();
+        if let Ok(t) = r.open_table(META) {
+            if let Some(v) = t.get(JOURNAL_SEQ).map_err(io)? {
+                out.journal_seq = v.value().parse().map_err(|_| StateFileError::Open {
+                    path: self.path.clone(),
+                    detail: format!("{JOURNAL_SEQ} `{}` is not a number", v.value()),
+                })?;
+            }
+        }
         let bad = |what: &str, k: &str, e: serde_json::Error| StateFileError::Open {
             path: self.path.clone(),
             detail: format!("{what} `{k}` does not decode ({e}): the file is damaged"),
@@ -228,14 +261,19 @@ impl Store {
         w.commit().map_err(io)
     }
 
-    /// Replaces the stored sessions and counters with these.
+    /// Replaces the stored sessions and counters with these; the counters hold the journal's
+    /// records up to `journal_seq`.
     pub fn snapshot(
         &self,
         sessions: &[(String, StoredSession)],
         counters: &[(&str, u64)],
+        journal_seq: u64,
     ) -> Result<(), StateFileError> {
         let w = self.db.begin_write().map_err(io)?;
         {
+            let mut m = w.open_table(META).map_err(io)?;
+            m.insert(JOURNAL_SEQ, journal_seq.to_string().as_str())
+                .map_err(io)?;
             let mut s = w.open_table(SESSIONS).map_err(io)?;
             s.retain(|_, _| false).map_err(io)?;
             for (ue, st) in sessions {
@@ -272,8 +310,15 @@ mod tests {
                     handovers: 4,
                     ..SessionStats::default()
                 },
+                pending: Some(StoredPending {
+                    target: 2,
+                    instance: 9,
+                    after_ms: 5,
+                }),
+                journal_seq: 11,
             };
-            s.snapshot(&[("u1".into(), st)], &[("acked", 4)]).unwrap();
+            s.snapshot(&[("u1".into(), st)], &[("acked", 4)], 12)
+                .unwrap();
         }
         let s = Store::open(dir.path(), "net-1").unwrap();
         let l = s.load().unwrap();
@@ -281,7 +326,10 @@ mod tests {
         assert_eq!(l.plans[0].ue_id, "u1");
         assert_eq!(l.plans[0].plan.waypoints, plan("u1").plan.waypoints);
         assert_eq!(l.sessions[0].1.serving, Some(3));
+        assert_eq!(l.sessions[0].1.pending.map(|p| p.target), Some(2));
+        assert_eq!(l.sessions[0].1.journal_seq, 11);
         assert_eq!(l.counters, vec![("acked".to_string(), 4)]);
+        assert_eq!(l.journal_seq, 12);
     }
 
     #[test]

@@ -1,0 +1,285 @@
+//! The write-ahead journal of handover commands under `--state-dir`: every command sent, every
+//! answer that settles one (acknowledged, failed, timed out), and the start of each new session
+//! are appended as one JSON line *before* the counters and the session change, so that a `kill -9` between two
+//! snapshots loses none of them. A snapshot ([`crate::xapp::store::Store::snapshot`]) records
+//! the last sequence number it holds; at start the records after it are replayed onto the
+//! snapshot's sessions and counters.
+//!
+//! Why a journal beside redb and not a redb commit per answer: a redb commit is an `fsync`
+//! (redb 3 has no "eventual" durability), milliseconds on a busy disk, on the control path.
+//! An append is one `write(2)` of ~100 bytes to the page cache, which a killed process cannot
+//! lose; what it does not survive is the machine losing power before the kernel writes it back
+//! (then up to one snapshot period of commands is lost, as without a journal).
+//!
+//! Files: `journal-<generation>.jsonl`. A snapshot switches appends to the next generation
+//! (under the journal's lock, while it reads the counters) and, once committed, deletes the
+//! older ones, so the journal holds at most about one snapshot period of records. A torn last
+//! line (a kill in the middle of a write) is skipped; a damaged line elsewhere is refused at
+//! start naming the file and line.
+
+use std::fs::{File, OpenOptions};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use serde::{Deserialize, Serialize};
+
+use crate::policy::CellId;
+use crate::xapp::store::StateFileError;
+
+/// What happened to a UE's command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(tag = "event", rename_all = "kebab-case")]
+pub enum Event {
+    /// A handover command was sent (about to be).
+    Sent {
+        /// Target cell.
+        target: CellId,
+        /// RIC request instance id.
+        instance: u32,
+        /// Collection time of the indication it answers, Unix ms: a report collected later
+        /// shows whether it was executed.
+        after_ms: i64,
+    },
+    /// A handover was acknowledged (or, after a restart, confirmed by a report).
+    Acked {
+        /// The cell the UE moved to.
+        target: CellId,
+    },
+    /// A command failed, timed out, or was lost with a restart.
+    Failed,
+    /// A new session began (a plan for a UE the xApp held no session of): what an earlier
+    /// session of the same UE journalled does not apply to it.
+    Started,
+}
+
+/// One journal line.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Record {
+    /// Sequence number, increasing over the journal's life (across restarts).
+    pub seq: u64,
+    /// The UE.
+    pub ue: String,
+    /// What happened.
+    #[serde(flatten)]
+    pub event: Event,
+}
+
+/// Everything read from the journal files at start.
+#[derive(Debug, Default)]
+pub struct Replay {
+    /// The records, by sequence number.
+    pub records: Vec<Record>,
+    /// The highest generation found (0: none).
+    pub generation: u64,
+}
+
+impl Replay {
+    /// The highest sequence number read (0: none).
+    pub fn last_seq(&self) -> u64 {
+        self.records.last().map_or(0, |r| r.seq)
+    }
+}
+
+fn file_name(generation: u64) -> String {
+    format!("journal-{generation}.jsonl")
+}
+
+fn generation_of(name: &str) -> Option<u64> {
+    name.strip_prefix("journal-")?
+        .strip_suffix(".jsonl")?
+        .parse()
+        .ok()
+}
+
+fn io(path: &Path, e: impl std::fmt::Display) -> StateFileError {
+    StateFileError::Io(format!("{}: {e}", path.display()))
+}
+
+/// The journal files in `dir`, by generation.
+fn files(dir: &Path) -> Result<Vec<(u64, PathBuf)>, StateFileError> {
+    let mut out = Vec::new();
+    let entries = match std::fs::read_dir(dir) {
+        Ok(e) => e,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(out),
+        Err(e) => return Err(io(dir, e)),
+    };
+    for entry in entries {
+        let entry = entry.map_err(|e| io(dir, e))?;
+        if let Some(g) = entry.file_name().to_str().and_then(generation_of) {
+            out.push((g, entry.path()));
+        }
+    }
+    out.sort();
+    Ok(out)
+}
+
+/// Reads every journal file in `dir`.
+pub fn read(dir: &Path) -> Result<Replay, StateFileError> {
+    let mut replay = Replay::default();
+    let files = files(dir)?;
+    let last_file = files.len().saturating_sub(1);
+    for (i, (generation, path)) in files.iter().enumerate() {
+        replay.generation = *generation;
+        let text = std::fs::read_to_string(path).map_err(|e| io(path, e))?;
+        let lines: Vec<&str> = text.lines().collect();
+        for (n, line) in lines.iter().enumerate() {
+            match serde_json::from_str::<Record>(line) {
+                Ok(r) => replay.records.push(r),
+                // A kill in the middle of the last append leaves a torn last line.
+                Err(_) if i == last_file && n + 1 == lines.len() && !text.ends_with('\n') => {
+                    tracing::warn!(file = %path.display(), "torn last journal line skipped");
+                }
+                Err(e) => {
+                    return Err(StateFileError::Open {
+                        path: path.clone(),
+                        detail: format!(
+                            "line {} does not decode ({e}): the journal is damaged; move it away \
+                             to start from the last snapshot",
+                            n + 1
+                        ),
+                    });
+                }
+            }
+        }
+    }
+    replay.records.sort_by_key(|r| r.seq);
+    Ok(replay)
+}
+
+struct Inner {
+    file: File,
+    generation: u64,
+    seq: u64,
+}
+
+/// The open journal (appends go to its current generation).
+pub struct Journal {
+    dir: PathBuf,
+    inner: Mutex<Inner>,
+}
+
+impl std::fmt::Debug for Journal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Journal").field("dir", &self.dir).finish()
+    }
+}
+
+fn create(dir: &Path, generation: u64) -> Result<File, StateFileError> {
+    let path = dir.join(file_name(generation));
+    OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&path)
+        .map_err(|e| io(&path, e))
+}
+
+impl Journal {
+    /// Opens a new generation after `replay`'s, numbering records after `last_seq`.
+    pub fn open(dir: &Path, replay: &Replay, last_seq: u64) -> Result<Self, StateFileError> {
+        let generation = replay.generation + 1;
+        Ok(Journal {
+            dir: dir.to_path_buf(),
+            inner: Mutex::new(Inner {
+                file: create(dir, generation)?,
+                generation,
+                seq: last_seq.max(replay.last_seq()),
+            }),
+        })
+    }
+
+    /// Appends `event` of `ue` and then runs `apply` (the global counters' change), both under
+    /// the journal's lock, so that a snapshot sees either both or neither. The caller holds
+    /// the UE's session lock and records the returned sequence number in the session. A write
+    /// that fails is logged and the event still applied: the journal then cannot replay it.
+    pub fn append(&self, ue: &str, event: Event, apply: impl FnOnce()) -> u64 {
+        let mut g = crate::xapp::state::lock(&self.inner);
+        g.seq += 1;
+        let rec = Record {
+            seq: g.seq,
+            ue: ue.to_string(),
+            event,
+        };
+        let mut line = serde_json::to_vec(&rec).unwrap_or_default();
+        line.push(b'\n');
+        // One write(2): the page cache keeps it through a kill of this process.
+        if let Err(e) = g.file.write_all(&line) {
+            tracing::warn!(dir = %self.dir.display(), "journal append failed: {e}");
+        }
+        apply();
+        g.seq
+    }
+
+    /// Starts the next generation and runs `read` (the counters to snapshot) under the lock.
+    /// Returns the last sequence number `read` saw the effect of, the new generation (older
+    /// ones may go once the snapshot is committed: [`Self::remove_before`]) and `read`'s value.
+    pub fn rotate<T>(&self, read: impl FnOnce() -> T) -> Result<(u64, u64, T), StateFileError> {
+        let mut g = crate::xapp::state::lock(&self.inner);
+        let next = g.generation + 1;
+        g.file = create(&self.dir, next)?;
+        g.generation = next;
+        Ok((g.seq, next, read()))
+    }
+
+    /// Deletes the generations before `generation` (their records are in a committed
+    /// snapshot).
+    pub fn remove_before(&self, generation: u64) -> Result<(), StateFileError> {
+        for (g, path) in files(&self.dir)? {
+            if g < generation {
+                std::fs::remove_file(&path).map_err(|e| io(&path, e))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn records_survive_reopening_in_order_and_a_torn_last_line_is_skipped() {
+        let dir = tempfile::tempdir().unwrap();
+        let j = Journal::open(dir.path(), &Replay::default(), 0).unwrap();
+        let sent = Event::Sent {
+            target: 3,
+            instance: 7,
+            after_ms: 100,
+        };
+        assert_eq!(j.append("u1", sent, || {}), 1);
+        let (seq, g, ()) = j.rotate(|| {}).unwrap();
+        assert_eq!((seq, g), (1, 2));
+        assert_eq!(j.append("u1", Event::Acked { target: 3 }, || {}), 2);
+        drop(j);
+        // A kill in the middle of an append.
+        let mut f = OpenOptions::new()
+            .append(true)
+            .open(dir.path().join(file_name(2)))
+            .unwrap();
+        f.write_all(br#"{"seq":3,"ue":"u1","ev"#).unwrap();
+        let r = read(dir.path()).unwrap();
+        assert_eq!(r.generation, 2);
+        let seqs: Vec<u64> = r.records.iter().map(|r| r.seq).collect();
+        assert_eq!(seqs, [1, 2]);
+        assert_eq!(r.records[0].event, sent);
+        // The next journal numbers on and writes a new generation.
+        let j = Journal::open(dir.path(), &r, 0).unwrap();
+        assert_eq!(j.append("u2", Event::Failed, || {}), 3);
+        j.remove_before(3).unwrap();
+        let r = read(dir.path()).unwrap();
+        assert_eq!(r.records.len(), 1);
+        assert_eq!(r.records[0].ue, "u2");
+    }
+
+    #[test]
+    fn a_damaged_line_before_the_last_is_refused_naming_the_file_and_line() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(
+            dir.path().join(file_name(1)),
+            "garbage\n{\"seq\":2,\"ue\":\"u\",\"event\":\"failed\"}\n",
+        )
+        .unwrap();
+        let e = read(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("journal-1.jsonl") && e.contains("line 1"), "{e}");
+    }
+}
