@@ -69,7 +69,10 @@ if [ "${BUILD_STAGE:-0}" = 1 ]; then
   fi
   echo "== the whole Dockerfile (build stage: cargo build --release --locked in $rust_image)"
   start=$(date +%s)
+  # This machine's CA bundle for the build's RUN steps only (not baked into either stage):
+  # where egress passes through a TLS-inspecting proxy, its CA is in the host's bundle.
   buildah bud --pull=never --isolation chroot --layers=false -t localhost/uav-handover:check \
+    --volume /etc/ssl/certs/ca-certificates.crt:/etc/ssl/certs/ca-certificates.crt:ro \
     -f Dockerfile . > "$work/build.log" 2>&1 || { tail -40 "$work/build.log" >&2; exit 1; }
   grep -E "Finished|Compiling uav-handover" "$work/build.log" || true
   echo "built in $(( $(date +%s) - start )) s"

@@ -181,7 +181,10 @@ impl NodeWorker {
             } else {
                 if !shard.contains_key(&r.ue_id) {
                     match sh.unplanned_session(&r.ue_id) {
-                        Some(new) => {
+                        Some(mut new) => {
+                            // A new session: what an earlier one of this UE journalled does
+                            // not apply to it (nor to a plan filed for it later).
+                            new.journal_seq = sh.journal(&r.ue_id, Event::Started, || {});
                             shard.insert(r.ue_id.clone(), new);
                         }
                         None => {
@@ -203,19 +206,29 @@ impl NodeWorker {
             }
             // A command restored after a restart is settled by the first report collected
             // after it: it was executed when the UE is on its target.
-            if let Some(p) = s
-                .pending
-                .filter(|p| p.restored && ind.collection_time_ms > p.after_ms)
-            {
+            // (or the third report since the restart, whatever its time: a peer's clock
+            // cannot keep it pending).
+            if let Some(p) = s.pending.as_mut().filter(|p| p.restored) {
+                p.restored_reports += 1;
+            }
+            if let Some(p) = s.pending.filter(|p| {
+                p.restored && (ind.collection_time_ms > p.after_ms || p.restored_reports >= 3)
+            }) {
                 s.pending = None;
+                let instance = p.instance;
                 if serving == p.target {
-                    s.journal_seq = sh.journal(&r.ue_id, Event::Acked { target: p.target }, || {
+                    let acked = Event::Acked {
+                        target: p.target,
+                        instance,
+                        confirmed: true,
+                    };
+                    s.journal_seq = sh.journal(&r.ue_id, acked, || {
                         m.handover_commands_acknowledged.inc();
                         m.handovers_confirmed_after_restart.inc();
                     });
                     s.stats.handovers += 1;
                 } else {
-                    s.journal_seq = sh.journal(&r.ue_id, Event::Failed, || {
+                    s.journal_seq = sh.journal(&r.ue_id, Event::Failed { instance }, || {
                         m.failed("xapp/restart".into());
                     });
                     s.stats.commands_failed += 1;
@@ -224,8 +237,8 @@ impl NodeWorker {
             if s.note_serving(serving) {
                 m.active_uavs.inc();
             }
-            if s.expire_pending(timeout) {
-                s.journal_seq = sh.journal(&r.ue_id, Event::Failed, || {
+            if let Some(instance) = s.expire_pending(timeout) {
+                s.journal_seq = sh.journal(&r.ue_id, Event::Failed { instance }, || {
                     m.failed("xapp/timeout".into());
                 });
             }
@@ -402,6 +415,8 @@ impl NodeWorker {
                 node: self.node_id,
                 after_ms: ind.collection_time_ms,
                 restored: false,
+                restored_reports: 0,
+                seen: false,
             });
             controls.push(pb::RicControlRequest {
                 ric_request_id: Some(pb::RicRequestId {
@@ -429,18 +444,24 @@ impl NodeWorker {
             return;
         };
         let ours = |p: &Pending| Some(p.instance) == instance && p.node == self.node_id;
-        let target = if let Some(p) = s.pending.filter(ours) {
+        let (target, instance) = if let Some(p) = s.pending.filter(ours) {
             s.serving = Some(p.target);
             s.pending = None;
-            p.target
+            (p.target, p.instance)
         } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
-            s.awaiting_ack.swap_remove(pos).target
+            let p = s.awaiting_ack.swap_remove(pos);
+            (p.target, p.instance)
         } else {
             let reason = stray_reason(s, instance, "ack-for-unknown-control");
             Metrics::reason(&sh.metrics.protocol_errors, reason);
             return;
         };
-        s.journal_seq = sh.journal(&ack.ue_id, Event::Acked { target }, || {
+        let acked = Event::Acked {
+            target,
+            instance,
+            confirmed: false,
+        };
+        s.journal_seq = sh.journal(&ack.ue_id, acked, || {
             sh.metrics.handover_commands_acknowledged.inc();
         });
         s.stats.handovers += 1;
@@ -456,8 +477,9 @@ impl NodeWorker {
             return;
         };
         let ours = |p: &Pending| Some(p.instance) == instance && p.node == self.node_id;
-        if s.pending.is_some_and(|p| ours(&p)) {
+        let failed = if let Some(p) = s.pending.filter(ours) {
             s.pending = None;
+            p.instance
         } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
             // Already counted as timed out; the node's answer settles it.
             s.awaiting_ack.swap_remove(pos);
@@ -466,9 +488,10 @@ impl NodeWorker {
             let reason = stray_reason(s, instance, "failure-for-unknown-control");
             Metrics::reason(&sh.metrics.protocol_errors, reason);
             return;
-        }
+        };
         let cause = e2::cause_metric_label(f.cause.as_ref());
-        s.journal_seq = sh.journal(&f.ue_id, Event::Failed, || sh.metrics.failed(cause));
+        let event = Event::Failed { instance: failed };
+        s.journal_seq = sh.journal(&f.ue_id, event, || sh.metrics.failed(cause));
         s.stats.commands_failed += 1;
     }
 }
@@ -632,6 +655,101 @@ mod tests {
             Some(1.0)
         );
         assert_eq!(sh.session_view("u1").unwrap().stats.handovers, 1);
+    }
+
+    fn ack(w: &mut NodeWorker, c: &pb::RicControlRequest) {
+        w.on_control_ack(&pb::RicControlAcknowledge {
+            ric_request_id: c.ric_request_id,
+            ran_function_id: e2::RC_FUNCTION_ID,
+            ue_id: c.ue_id.clone(),
+        });
+    }
+
+    #[test]
+    fn a_replayed_late_ack_does_not_clear_a_newer_command() {
+        let dir = tempfile::tempdir().unwrap();
+        {
+            let sh = durable("greedy", dir.path());
+            sh.store_plans(vec![plan("u1")]).unwrap();
+            let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1], &[2, 3, 4]).unwrap();
+            let a = w.on_indication(&indication(
+                T0_MS,
+                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+            ));
+            // A report shows the UE on A's target before A's ack; greedy then commands B.
+            let b = w.on_indication(&indication(
+                T0_MS + 100,
+                vec![report("u1", 1, &[0.0, 10.0, 20.0, -5.0, -5.0])],
+            ));
+            assert_eq!((a.len(), b.len()), (1, 1));
+            ack(&mut w, &a[0]);
+            assert_eq!(sh.session_view("u1").unwrap().pending_target, Some(2));
+        }
+        let sh = durable("greedy", dir.path());
+        let v = sh.session_view("u1").unwrap();
+        assert_eq!((v.pending_target, v.stats.handovers), (Some(2), 1));
+    }
+
+    #[test]
+    fn a_command_a_report_showed_done_before_the_snapshot_counts_after_a_kill() {
+        let dir = tempfile::tempdir().unwrap();
+        {
+            let sh = durable("greedy", dir.path());
+            sh.store_plans(vec![plan("u1")]).unwrap();
+            let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1], &[2, 3, 4]).unwrap();
+            let a = w.on_indication(&indication(
+                T0_MS,
+                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+            ));
+            assert_eq!(a.len(), 1);
+            w.on_indication(&indication(
+                T0_MS + 100,
+                vec![report("u1", 1, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+            ));
+            sh.snapshot().unwrap();
+            // Killed before the acknowledgement.
+        }
+        let sh = durable("greedy", dir.path());
+        assert_eq!(
+            metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
+            Some(1.0)
+        );
+        assert_eq!(
+            metric(&sh, "uav_handover_handovers_confirmed_after_restart_total"),
+            Some(1.0)
+        );
+        assert_eq!(sh.session_view("u1").unwrap().stats.handovers, 1);
+        assert_eq!(metric(&sh, "uav_handover_active_uavs"), Some(1.0));
+        // Counted once: the settlement is journalled.
+        drop(sh);
+        let sh = durable("greedy", dir.path());
+        assert_eq!(sh.session_view("u1").unwrap().stats.handovers, 1);
+        assert_eq!(
+            metric(&sh, "uav_handover_handovers_confirmed_after_restart_total"),
+            Some(1.0)
+        );
+    }
+
+    #[test]
+    fn a_peers_clock_cannot_keep_a_restored_command_pending() {
+        let dir = tempfile::tempdir().unwrap();
+        killed_after_a_command(dir.path(), false);
+        let sh = durable("greedy", dir.path());
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
+        // Three reports all dated at (or before) the command: the third settles it.
+        for k in 0..3 {
+            assert_eq!(
+                sh.session_view("u1").unwrap().pending_target,
+                Some(1),
+                "{k}"
+            );
+            w.on_indication(&indication(
+                T0_MS - 100 * k,
+                vec![report("u1", 0, &[0.0, -5.0, -5.0, -5.0, -5.0])],
+            ));
+        }
+        let v = sh.session_view("u1").unwrap();
+        assert_eq!((v.pending_target, v.stats.commands_failed), (None, 1));
     }
 
     #[test]

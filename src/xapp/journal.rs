@@ -45,9 +45,17 @@ pub enum Event {
     Acked {
         /// The cell the UE moved to.
         target: CellId,
+        /// The command's instance id: it clears the pending command only if it is that one.
+        instance: u32,
+        /// Confirmed by a report after a restart, not by an acknowledgement.
+        #[serde(default)]
+        confirmed: bool,
     },
     /// A command failed, timed out, or was lost with a restart.
-    Failed,
+    Failed {
+        /// The command's instance id.
+        instance: u32,
+    },
     /// A new session began (a plan for a UE the xApp held no session of): what an earlier
     /// session of the same UE journalled does not apply to it.
     Started,
@@ -117,17 +125,16 @@ fn files(dir: &Path) -> Result<Vec<(u64, PathBuf)>, StateFileError> {
 /// Reads every journal file in `dir`.
 pub fn read(dir: &Path) -> Result<Replay, StateFileError> {
     let mut replay = Replay::default();
-    let files = files(dir)?;
-    let last_file = files.len().saturating_sub(1);
-    for (i, (generation, path)) in files.iter().enumerate() {
-        replay.generation = *generation;
-        let text = std::fs::read_to_string(path).map_err(|e| io(path, e))?;
+    for (generation, path) in files(dir)? {
+        replay.generation = generation;
+        let text = std::fs::read_to_string(&path).map_err(|e| io(&path, e))?;
         let lines: Vec<&str> = text.lines().collect();
         for (n, line) in lines.iter().enumerate() {
             match serde_json::from_str::<Record>(line) {
                 Ok(r) => replay.records.push(r),
-                // A kill in the middle of the last append leaves a torn last line.
-                Err(_) if i == last_file && n + 1 == lines.len() && !text.ends_with('\n') => {
+                // A kill in the middle of an append leaves a torn last line (in this file, or
+                // in an older one when a later process was killed before its first snapshot).
+                Err(_) if n + 1 == lines.len() && !text.ends_with('\n') => {
                     tracing::warn!(file = %path.display(), "torn last journal line skipped");
                 }
                 Err(e) => {
@@ -149,6 +156,9 @@ pub fn read(dir: &Path) -> Result<Replay, StateFileError> {
 
 struct Inner {
     file: File,
+    /// Bytes in `file`: a failed write is cut back to it, so no torn line is followed by
+    /// whole ones.
+    len: u64,
     generation: u64,
     seq: u64,
 }
@@ -182,6 +192,7 @@ impl Journal {
             dir: dir.to_path_buf(),
             inner: Mutex::new(Inner {
                 file: create(dir, generation)?,
+                len: 0,
                 generation,
                 seq: last_seq.max(replay.last_seq()),
             }),
@@ -203,8 +214,18 @@ impl Journal {
         let mut line = serde_json::to_vec(&rec).unwrap_or_default();
         line.push(b'\n');
         // One write(2): the page cache keeps it through a kill of this process.
-        if let Err(e) = g.file.write_all(&line) {
-            tracing::warn!(dir = %self.dir.display(), "journal append failed: {e}");
+        match g.file.write_all(&line) {
+            Ok(()) => g.len += line.len() as u64,
+            Err(e) => {
+                // E.g. a full disk: cut a partial line off, so that later lines stay whole.
+                let len = g.len;
+                let cut = g.file.set_len(len);
+                tracing::warn!(
+                    dir = %self.dir.display(),
+                    cut_back = cut.is_ok(),
+                    "journal append failed, this record will not be replayed: {e}"
+                );
+            }
         }
         apply();
         g.seq
@@ -217,6 +238,7 @@ impl Journal {
         let mut g = crate::xapp::state::lock(&self.inner);
         let next = g.generation + 1;
         g.file = create(&self.dir, next)?;
+        g.len = 0;
         g.generation = next;
         Ok((g.seq, next, read()))
     }
@@ -249,7 +271,12 @@ mod tests {
         assert_eq!(j.append("u1", sent, || {}), 1);
         let (seq, g, ()) = j.rotate(|| {}).unwrap();
         assert_eq!((seq, g), (1, 2));
-        assert_eq!(j.append("u1", Event::Acked { target: 3 }, || {}), 2);
+        let acked = Event::Acked {
+            target: 3,
+            instance: 7,
+            confirmed: false,
+        };
+        assert_eq!(j.append("u1", acked, || {}), 2);
         drop(j);
         // A kill in the middle of an append.
         let mut f = OpenOptions::new()
@@ -264,7 +291,9 @@ mod tests {
         assert_eq!(r.records[0].event, sent);
         // The next journal numbers on and writes a new generation.
         let j = Journal::open(dir.path(), &r, 0).unwrap();
-        assert_eq!(j.append("u2", Event::Failed, || {}), 3);
+        assert_eq!(j.append("u2", Event::Failed { instance: 1 }, || {}), 3);
+        // The torn line is now in an older generation: still skipped.
+        assert_eq!(read(dir.path()).unwrap().records.len(), 3);
         j.remove_before(3).unwrap();
         let r = read(dir.path()).unwrap();
         assert_eq!(r.records.len(), 1);
@@ -276,7 +305,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         std::fs::write(
             dir.path().join(file_name(1)),
-            "garbage\n{\"seq\":2,\"ue\":\"u\",\"event\":\"failed\"}\n",
+            "garbage\n{\"seq\":2,\"ue\":\"u\",\"event\":\"failed\",\"instance\":1}\n",
         )
         .unwrap();
         let e = read(dir.path()).unwrap_err().to_string();

@@ -34,6 +34,13 @@ pub struct Pending {
     /// the first report collected after `after_ms` settles it (acknowledged when the UE is on
     /// the target, else failed with `xapp/restart`), and it does not time out.
     pub restored: bool,
+    /// Reports of the UE since it was restored: a restored command is settled at the third
+    /// at the latest, whatever the reports' collection times (a peer's clock cannot keep it
+    /// pending).
+    pub restored_reports: u32,
+    /// Moved to `awaiting_ack` because a report showed the UE on the target (not because it
+    /// timed out): the handover happened.
+    pub seen: bool,
 }
 
 /// Counters of one UAV.
@@ -133,25 +140,26 @@ impl UavSession {
             return false;
         }
         let first = self.serving.is_none();
-        if let Some(p) = self.pending.filter(|p| p.target == serving) {
-            self.awaiting_ack.push(p);
+        // A restored command is settled by the control loop, not here.
+        if let Some(p) = self.pending.filter(|p| p.target == serving && !p.restored) {
+            self.awaiting_ack.push(Pending { seen: true, ..p });
             self.pending = None;
         }
         self.serving = Some(serving);
         first
     }
 
-    /// Expires the command in flight after `timeout` (true when it did: counted failed; a late
-    /// acknowledgement still means the handover happened, so it stays matchable), and forgets
-    /// answers that will not come (e.g. the node dropped).
-    pub fn expire_pending(&mut self, timeout: Duration) -> bool {
-        let mut expired = false;
+    /// Expires the command in flight after `timeout` (its instance id when it did: counted
+    /// failed; a late acknowledgement still means the handover happened, so it stays
+    /// matchable), and forgets answers that will not come (e.g. the node dropped).
+    pub fn expire_pending(&mut self, timeout: Duration) -> Option<u32> {
+        let mut expired = None;
         if let Some(p) = self.pending.filter(|p| !p.restored) {
             if p.sent.elapsed() > timeout {
                 self.stats.commands_failed += 1;
                 self.pending = None;
                 self.awaiting_ack.push(p);
-                expired = true;
+                expired = Some(p.instance);
             }
         }
         self.awaiting_ack

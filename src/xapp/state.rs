@@ -19,7 +19,7 @@ use crate::xapp::error::XappError;
 use crate::xapp::journal::{self, Event, Journal};
 use crate::xapp::metrics::Metrics;
 use crate::xapp::sessions::{Pending, SessionView, UavSession, plan_context};
-use crate::xapp::store::Loaded;
+use crate::xapp::store::{Loaded, StoredPending};
 
 /// A budget for log lines about peers (stream ends, protocol errors, refused setups): at most
 /// [`PeerLog::LINES`] per [`PeerLog::WINDOW`], the rest counted and summarised, so that many
@@ -157,8 +157,8 @@ pub struct Shared {
     store: Option<crate::xapp::store::Store>,
     /// The write-ahead journal of handover commands, with `state_dir`.
     journal: Option<Journal>,
-    /// Held by a snapshot from its journal rotation to its commit: two at once (the periodic
-    /// one and the one at shutdown) would delete each other's journal generations.
+    /// Held by a snapshot from its journal rotation to its commit: two at once would delete
+    /// each other's journal generations (the server runs one at a time; `snapshot` is public).
     snapshotting: Mutex<()>,
     /// The budget of log lines about peers.
     peer_log: PeerLog,
@@ -187,6 +187,8 @@ fn restored_pending(target: CellId, instance: u32, after_ms: i64) -> Pending {
         node: u32::MAX,
         after_ms,
         restored: true,
+        restored_reports: 0,
+        seen: false,
     }
 }
 
@@ -301,7 +303,25 @@ impl Shared {
             (Some(st), Some(dir)) => {
                 let loaded = st.load()?;
                 let replay = journal::read(dir)?;
-                let j = Journal::open(dir, &replay, loaded.journal_seq)?;
+                if st.created() && !replay.records.is_empty() {
+                    return Err(crate::xapp::store::StateFileError::Open {
+                        path: dir.clone(),
+                        detail: format!(
+                            "journal files without the state file {} they belong to: move \
+                             the journal-*.jsonl files away too",
+                            crate::xapp::store::STATE_FILE
+                        ),
+                    }
+                    .into());
+                }
+                // Numbered after every record held anywhere: the snapshot, its sessions (which
+                // may hold records written after its rotation) and the files.
+                let last = loaded
+                    .sessions
+                    .iter()
+                    .map(|(_, s)| s.journal_seq)
+                    .fold(loaded.journal_seq, u64::max);
+                let j = Journal::open(dir, &replay, last)?;
                 (Some(loaded), replay, Some(j))
             }
             _ => (None, journal::Replay::default(), None),
@@ -383,9 +403,19 @@ impl Shared {
                 s.serving = st.serving;
                 s.stats = st.stats;
                 s.journal_seq = st.journal_seq;
-                s.pending = st
-                    .pending
-                    .map(|p| restored_pending(p.target, p.instance, p.after_ms));
+                let n_cells = self.scenario.cells.len();
+                let restored =
+                    |p: StoredPending| restored_pending(p.target, p.instance, p.after_ms);
+                s.pending = st.pending.filter(|p| p.target < n_cells).map(restored);
+                s.awaiting_ack = st
+                    .seen
+                    .into_iter()
+                    .filter(|p| p.target < n_cells)
+                    .map(|p| Pending {
+                        seen: true,
+                        ..restored(p)
+                    })
+                    .collect();
             }
         }
         for (name, v) in loaded.counters {
@@ -401,6 +431,14 @@ impl Shared {
         for r in &replay.records {
             self.replay(r, r.seq > loaded.journal_seq);
         }
+        self.settle_seen();
+        // The replay moved serving cells: count the active UAVs again.
+        let active: usize = self
+            .sessions
+            .each()
+            .map(|sh| sh.values().filter(|s| s.serving.is_some()).count())
+            .sum();
+        self.metrics.active_uavs.set(active as i64);
         tracing::info!(
             file = %store.path().display(),
             plans = n_plans,
@@ -420,10 +458,13 @@ impl Shared {
                 Event::Sent { .. } => {
                     m.handover_commands_sent.inc();
                 }
-                Event::Acked { .. } => {
+                Event::Acked { confirmed, .. } => {
                     m.handover_commands_acknowledged.inc();
+                    if confirmed {
+                        m.handovers_confirmed_after_restart.inc();
+                    }
                 }
-                Event::Failed | Event::Started => {}
+                Event::Failed { .. } | Event::Started => {}
             }
         }
         let mut shard = self.sessions.shard(&r.ue);
@@ -431,25 +472,59 @@ impl Shared {
             return;
         };
         s.journal_seq = r.seq;
+        let n_cells = self.scenario.cells.len();
+        let is = |p: &Option<Pending>, instance: u32| p.is_some_and(|p| p.instance == instance);
         match r.event {
+            // A record naming a cell this scenario does not have changes no session.
+            Event::Sent { target, .. } | Event::Acked { target, .. } if target >= n_cells => {}
             Event::Sent {
                 target,
                 instance,
                 after_ms,
             } => s.pending = Some(restored_pending(target, instance, after_ms)),
-            Event::Acked { target } => {
+            Event::Acked {
+                target, instance, ..
+            } => {
                 s.stats.handovers += 1;
-                s.serving = Some(target);
-                s.pending = None;
+                if is(&s.pending, instance) {
+                    s.serving = Some(target);
+                    s.pending = None;
+                }
+                s.awaiting_ack.retain(|p| p.instance != instance);
             }
-            Event::Failed => {
+            Event::Failed { instance } => {
                 s.stats.commands_failed += 1;
-                s.pending = None;
+                if is(&s.pending, instance) {
+                    s.pending = None;
+                }
             }
             Event::Started => {
                 s.serving = None;
                 s.stats = Default::default();
                 s.pending = None;
+                s.awaiting_ack.clear();
+            }
+        }
+    }
+
+    /// After the replay: a command a report had shown done before the process died, whose
+    /// acknowledgement died with it, is counted acknowledged now (journalled as confirmed).
+    fn settle_seen(&self) {
+        let m = &self.metrics;
+        for mut shard in self.sessions.each() {
+            for s in shard.values_mut() {
+                for p in std::mem::take(&mut s.awaiting_ack) {
+                    let acked = Event::Acked {
+                        target: p.target,
+                        instance: p.instance,
+                        confirmed: true,
+                    };
+                    s.journal_seq = self.journal(&s.ue_id, acked, || {
+                        m.handover_commands_acknowledged.inc();
+                        m.handovers_confirmed_after_restart.inc();
+                    });
+                    s.stats.handovers += 1;
+                }
             }
         }
     }
@@ -523,6 +598,11 @@ impl Shared {
         // journal records applied to it: every record up to `seq` is, as the record and the
         // session change are made under the session's lock).
         let (seq, generation, counters) = journal.rotate(|| self.metrics.durable_counters())?;
+        let stored = |p: Pending| StoredPending {
+            target: p.target,
+            instance: p.instance,
+            after_ms: p.after_ms,
+        };
         let mut sessions = Vec::with_capacity(self.session_count());
         for shard in self.sessions.each() {
             sessions.extend(shard.values().filter(|s| s.plan.is_some()).map(|s| {
@@ -531,11 +611,13 @@ impl Shared {
                     crate::xapp::store::StoredSession {
                         serving: s.serving,
                         stats: s.stats,
-                        pending: s.pending.map(|p| crate::xapp::store::StoredPending {
-                            target: p.target,
-                            instance: p.instance,
-                            after_ms: p.after_ms,
-                        }),
+                        pending: s.pending.map(stored),
+                        seen: s
+                            .awaiting_ack
+                            .iter()
+                            .filter(|p| p.seen)
+                            .map(|&p| stored(p))
+                            .collect(),
                         journal_seq: s.journal_seq,
                     },
                 )

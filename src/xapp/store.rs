@@ -86,6 +86,9 @@ pub struct StoredSession {
     /// The last journal record applied to it.
     #[serde(default)]
     pub journal_seq: u64,
+    /// Commands a report showed done whose acknowledgement had not come.
+    #[serde(default)]
+    pub seen: Vec<StoredPending>,
 }
 
 /// Everything loaded at start.
@@ -107,6 +110,7 @@ pub struct Loaded {
 pub struct Store {
     db: Database,
     path: PathBuf,
+    created: bool,
 }
 
 impl std::fmt::Debug for Store {
@@ -129,9 +133,10 @@ impl Store {
                 "not a uav-handover state file ({e}); move it away or pick another --state-dir"
             ))
         })?;
-        let store = Store {
+        let mut store = Store {
             db,
             path: path.clone(),
+            created: false,
         };
         let (version, hash) = {
             let r = store.db.begin_read().map_err(io)?;
@@ -155,6 +160,7 @@ impl Store {
                     t.insert("network_hash", network_hash).map_err(io)?;
                 }
                 w.commit().map_err(io)?;
+                store.created = true;
             }
             (Some(v), _) if v != STATE_VERSION => {
                 return Err(open_err(format!(
@@ -170,6 +176,11 @@ impl Store {
             _ => {}
         }
         Ok(store)
+    }
+
+    /// Whether this open created the state (no file, or an empty one, was there).
+    pub fn created(&self) -> bool {
+        self.created
     }
 
     /// The file.
@@ -316,6 +327,7 @@ mod tests {
                     after_ms: 5,
                 }),
                 journal_seq: 11,
+                seen: Vec::new(),
             };
             s.snapshot(&[("u1".into(), st)], &[("acked", 4)], 12)
                 .unwrap();
