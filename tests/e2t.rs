@@ -18,20 +18,8 @@ async fn over_e2t(
     paths: Vec<usize>,
     steps: usize,
 ) -> (common::Running, E2tEndpoint, EmulatorOptions) {
-    let ep = E2tEndpoint::bind("127.0.0.1:0").await.unwrap();
-    let addr = ep.local_addr().unwrap().to_string();
-    let x = common::start(
-        XappConfig {
-            policy: policy.into(),
-            e2t_address: Some(addr.clone()),
-            topo_address: Some(addr),
-            ..XappConfig::default()
-        },
-        None,
-    )
-    .await;
-    let mut o = common::fleet(&x.e2, &x.http, paths, steps);
-    o.ue_prefix = String::new();
+    let (x, ep) = common::start_over_e2t(common::policy(policy), None).await;
+    let o = common::e2t_fleet(&x, paths, steps);
     (x, ep, o)
 }
 
@@ -57,17 +45,7 @@ fn divergence(
     out
 }
 
-async fn fly_e2t(o: EmulatorOptions, ep: E2tEndpoint) -> emulator::EmulatorReport {
-    emulator::run_with(
-        &Scenario::default_scenario(),
-        o,
-        Some(ep),
-        CancellationToken::new(),
-        &|_, _| {},
-    )
-    .await
-    .unwrap()
-}
+use common::fly_over_e2t as fly_e2t;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_closed_loop_over_e2t_with_aper_payloads_is_the_offline_episode() {
@@ -312,4 +290,62 @@ async fn the_closed_loop_runs_over_mutual_tls_toward_e2t_and_a_stranger_is_refus
         .list(topo::ListRequest::default())
         .await;
     assert!(listed.is_err(), "a stranger's certificate was accepted");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn nodes_beyond_the_subscription_limit_are_not_subscribed_and_are_counted() {
+    // Five nodes listed, `max_e2_streams = 2`: the xApp subscribes to the first two only.
+    let ep = E2tEndpoint::bind("127.0.0.1:0").await.unwrap();
+    let addr = ep.local_addr().unwrap().to_string();
+    let layout: Vec<(Vec<usize>, Vec<usize>)> = (0..5)
+        .map(|c| (vec![c], (0..5).filter(|&k| k != c).collect()))
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("topology.json");
+    let json = serde_json::to_string(&emulator::e2t::topology(&layout)).unwrap();
+    std::fs::write(&file, json).unwrap();
+    let x = common::start(
+        XappConfig {
+            policy: "greedy".into(),
+            e2t_address: Some(addr),
+            topology_file: Some(file),
+            max_e2_streams: 2,
+            ..XappConfig::default()
+        },
+        None,
+    )
+    .await;
+    let refused = "uav_handover_connections_refused_total{reason=\"max-e2-streams\"}";
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+    while x.metric(refused) < 3.0 && std::time::Instant::now() < deadline {
+        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+    }
+    assert_eq!(x.metric(refused), 3.0);
+    // The emulator's E2T, serving all five, sees two subscriptions.
+    let mut server = emulator::e2t::E2tServer::start(
+        ep,
+        &layout,
+        false,
+        tokio::sync::mpsc::unbounded_channel().0,
+    )
+    .unwrap();
+    for (n, (served, neighbours)) in layout.iter().take(2).enumerate() {
+        let wait = std::time::Duration::from_secs(10);
+        server
+            .node(n, 0, served.clone(), neighbours.clone(), wait)
+            .await
+            .unwrap();
+    }
+    let third = server
+        .node(
+            2,
+            0,
+            layout[2].0.clone(),
+            layout[2].1.clone(),
+            std::time::Duration::from_millis(500),
+        )
+        .await;
+    assert!(third.is_err(), "node 2 was subscribed");
+    assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 2.0);
+    x.stop().await;
 }

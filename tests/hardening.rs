@@ -600,6 +600,41 @@ async fn chaos_100_node_drops_mid_flight_lose_nothing() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
+    use uav_handover::policy::{Artefacts, PolicyKind};
+    let (x, ep) = common::start_over_e2t(common::policy("greedy"), None).await;
+    let s = Scenario::default_scenario();
+    let mut o = common::e2t_fleet(&x, (0..10).collect(), 1500);
+    // Every 15 steps the emulator's E2T ends one node's subscription (UNAVAILABLE) and waits
+    // for the xApp to subscribe again: 99 drops in 1,500 steps.
+    o.faults.drop_every = Some(15);
+    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let r = common::fly_over_e2t(o, ep).await;
+    assert!(
+        r.handovers_applied > 50,
+        "greedy hands over: {}",
+        r.handovers_applied
+    );
+    assert!(
+        r.ground_truth_match,
+        "acknowledged {} applied {}",
+        r.xapp_acknowledged, r.handovers_applied
+    );
+    assert_eq!(
+        emulator::report::agreeing(&r.uavs, &offline),
+        10,
+        "every UAV's episode equals the offline evaluator's despite 99 drops"
+    );
+    assert_eq!(x.metric("uav_handover_protocol_errors_total"), 0.0);
+    assert_eq!(x.shared.session_count(), 10);
+    eprintln!(
+        "chaos over E2T: {} handovers through 99 subscription drops; decision latency p99 {:?} ms",
+        r.handovers_applied, r.decision_latency_p99_ms
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn many_bad_streams_cannot_flood_the_log() {
     let x = start(a3()).await;
     let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))

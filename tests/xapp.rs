@@ -1,12 +1,15 @@
 //! The xApp and the E2 node emulator over loopback: the closed loop, its ground truth, and the
 //! unhappy paths (a node that drops, bad flight plans, unknown UEs, refused commands, a
-//! protocol violation).
+//! protocol violation). Over SD-RAN's E2T API (the xApp a client of the emulator's onos-e2t,
+//! APER payloads) unless a test is about the own E2 endpoint (`uav_handover.e2.v1`, to be
+//! retired: `closed_loop_handovers_equal_metrics_and_the_offline_episode`, the node drop, the
+//! protocol violation, gRPC health).
 
 use std::sync::Arc;
 
 use tokio_stream::wrappers::ReceiverStream;
 use uav_handover::e2::{self, pb};
-use uav_handover::emulator::{self, EmulatorOptions, Speed};
+use uav_handover::emulator::{self, EmulatorOptions, Speed, e2t::E2tEndpoint};
 use uav_handover::policy::ddqn::QModel;
 use uav_handover::policy::{Artefacts, PolicyKind};
 use uav_handover::scenario::Scenario;
@@ -30,6 +33,20 @@ async fn start_with(policy: &str, model: Option<QModel>) -> Running {
 fn options(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
     common::fleet(&x.e2, &x.http, paths, max_steps)
 }
+
+/// An xApp running `policy` (with `model`) over the emulator's E2T, and that E2T.
+async fn start_e2t(policy: &str, model: Option<QModel>) -> (Running, E2tEndpoint) {
+    common::start_over_e2t(common::policy(policy), model).await
+}
+
+/// The shipped model of the default scenario's preset.
+fn shipped() -> QModel {
+    let scenario = Scenario::default_scenario();
+    let (bytes, label) = uav_handover::models::embedded_ddqn(scenario.radio.preset).unwrap();
+    QModel::from_bytes(bytes, &scenario, label).unwrap()
+}
+
+use common::{e2t_fleet, fly_over_e2t};
 
 use common::fly;
 
@@ -64,8 +81,8 @@ async fn closed_loop_handovers_equal_metrics_and_the_offline_episode() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_shipped_ddqn_runs_in_the_loop_batched_through_tract() {
-    let x = start("ddqn").await;
-    let r = fly(options(&x, vec![0, 4], 600)).await;
+    let (x, ep) = start_e2t("ddqn", Some(shipped())).await;
+    let r = fly_over_e2t(e2t_fleet(&x, vec![0, 4], 600), ep).await;
     assert!(r.ground_truth_match);
     assert!(x.metric("uav_handover_inference_latency_seconds_count") > 0.0);
     assert_eq!(x.metric("uav_handover_fallback_decisions_total"), 0.0);
@@ -116,14 +133,14 @@ async fn a_model_reading_the_predicted_observation_matches_the_offline_episode_i
     let bytes = predicted_rule_model(&s);
     let model = QModel::from_bytes(&bytes, &s, "predicted-rule").unwrap();
     let offline_model = Arc::new(QModel::from_bytes(&bytes, &s, "predicted-rule").unwrap());
-    let x = start_with("ddqn", Some(model)).await;
-    let o = options(&x, vec![4], 1500);
+    let (x, ep) = start_e2t("ddqn", Some(model)).await;
+    let o = e2t_fleet(&x, vec![4], 1500);
     let expected = offline_handovers(
         &o,
         PolicyKind::Ddqn,
         &Artefacts::with_model(PolicyKind::Ddqn, offline_model),
     );
-    let r = fly(o).await;
+    let r = fly_over_e2t(o, ep).await;
     assert!(expected > 0, "the predicted rule hands over on path 4");
     assert!(r.ground_truth_match);
     assert_eq!(x.metric("uav_handover_fallback_decisions_total"), 0.0);
@@ -136,9 +153,22 @@ async fn a_model_reading_the_predicted_observation_matches_the_offline_episode_i
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_second_emulation_against_the_same_xapp_compares_only_its_own_counters() {
-    let x = start("greedy").await;
-    let first = fly(options(&x, vec![4], 600)).await;
-    let second = fly(options(&x, vec![4], 600)).await;
+    let (x, ep) = start_e2t("greedy", None).await;
+    let addr = ep.local_addr().unwrap().to_string();
+    let first = fly_over_e2t(e2t_fleet(&x, vec![4], 600), ep).await;
+    // A second emulator on the same address, once the first has drained its connections:
+    // the xApp subscribes to it again.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+    let ep = loop {
+        match E2tEndpoint::bind(&addr).await {
+            Ok(ep) => break ep,
+            Err(_) if std::time::Instant::now() < deadline => {
+                tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+            }
+            Err(e) => panic!("{addr} still taken: {e}"),
+        }
+    };
+    let second = fly_over_e2t(e2t_fleet(&x, vec![4], 600), ep).await;
     assert!(first.ground_truth_match && second.ground_truth_match);
     assert_eq!(second.xapp_acknowledged as u64, second.handovers_applied);
     x.stop().await;
@@ -186,10 +216,10 @@ async fn a_node_that_drops_and_reconnects_keeps_the_uav_session() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn refused_commands_are_counted_by_cause_and_ground_truth_still_matches() {
-    let x = start("greedy").await;
-    let mut o = options(&x, vec![4, 6], 1500);
+    let (x, ep) = start_e2t("greedy", None).await;
+    let mut o = e2t_fleet(&x, vec![4, 6], 1500);
     o.faults.reject_every = Some(2);
-    let r = fly(o).await;
+    let r = fly_over_e2t(o, ep).await;
     let refused = r
         .commands_refused
         .get("e2-node/control-processing-overload")
@@ -197,8 +227,10 @@ async fn refused_commands_are_counted_by_cause_and_ground_truth_still_matches() 
         .unwrap_or(0);
     assert!(refused > 0);
     assert!(r.ground_truth_match);
+    // onos-e2t's error model carries the node's overload as E2AP CauseMisc
+    // control-processing-overload.
     assert_eq!(
-        x.metric("uav_handover_handover_commands_failed_total{cause=\"e2-node/control-processing-overload\"}") as u64,
+        x.metric("uav_handover_handover_commands_failed_total{cause=\"misc/control-processing-overload\"}") as u64,
         refused
     );
     assert_eq!(
@@ -210,13 +242,14 @@ async fn refused_commands_are_counted_by_cause_and_ground_truth_still_matches() 
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_indication_for_an_unknown_ue_is_counted_and_ignored() {
-    let x = start("greedy").await;
-    let mut o = options(&x, vec![0], 50);
-    o.faults.unknown_ue = Some("phone-42".into());
-    let r = fly(o).await;
+    let (x, ep) = start_e2t("greedy", None).await;
+    let mut o = e2t_fleet(&x, vec![0], 50);
+    // An AMF UE NGAP ID nobody filed a plan for.
+    o.faults.unknown_ue = Some("4242".into());
+    let r = fly_over_e2t(o, ep).await;
     assert!(r.ground_truth_match);
     assert_eq!(x.metric("uav_handover_unknown_ue_reports_total"), 1.0);
-    assert!(x.shared.session_view("phone-42").is_none());
+    assert!(x.shared.session_view("4242").is_none());
     // Its strong neighbour would have made greedy hand over: nothing was commanded for it.
     assert_eq!(
         x.metric("uav_handover_handover_commands_sent_total") as u64,
@@ -372,12 +405,12 @@ async fn grpc_health_and_reflection_are_served() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn realtime_speed_without_pacing_still_matches_ground_truth() {
-    let x = start("greedy").await;
-    let mut o = options(&x, vec![4], 25);
+    let (x, ep) = start_e2t("greedy", None).await;
+    let mut o = e2t_fleet(&x, vec![4], 25);
     o.speed = Speed::Realtime;
     o.ho_delay_steps = 1;
     let started = std::time::Instant::now();
-    let r = fly(o).await;
+    let r = fly_over_e2t(o, ep).await;
     // 25 steps of 100 ms of wall time each.
     assert!(started.elapsed() >= std::time::Duration::from_millis(2400));
     assert!(r.ground_truth_match);

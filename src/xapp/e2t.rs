@@ -188,9 +188,15 @@ async fn node_loop(
             answers_tx: &answers_tx,
             answers: &mut answers,
         };
-        match subscription(&shared, ch.clone(), &node, link, &cancel).await {
-            Ok(true) => backoff = Duration::from_millis(20),
-            Ok(false) => {}
+        let mut delivered = false;
+        let result = subscription(&shared, ch.clone(), &node, link, &cancel, &mut delivered).await;
+        // A subscription that delivered indications was healthy, however it ended (a node
+        // drop ends it with UNAVAILABLE): the next attempt starts from the shortest backoff.
+        if delivered {
+            backoff = Duration::from_millis(20);
+        }
+        match result {
+            Ok(_) => {}
             Err(why) => {
                 if shared.peer_log() {
                     tracing::info!(node = %node.id, "E2T subscription: {}", why.escape_debug());
@@ -217,13 +223,15 @@ struct Link<'a> {
     answers: &'a mut mpsc::UnboundedReceiver<Answer>,
 }
 
-/// One subscription's life; `Ok(true)` when it delivered indications before ending.
+/// One subscription's life; `Ok(true)` when it delivered indications before ending, and
+/// `delivered` set when it did, whether it ended well or not.
 async fn subscription(
     shared: &Arc<Shared>,
     ch: Channel,
     node: &NodeTopology,
     link: Link<'_>,
     cancel: &CancellationToken,
+    delivered: &mut bool,
 ) -> Result<bool, String> {
     let cells = |v: &[crate::e2::topology::CgiText]| -> Vec<usize> {
         v.iter().filter_map(|c| shared.cell_of(c.0)).collect()
@@ -302,6 +310,10 @@ async fn subscription(
         cancel,
     )
     .await;
+    *delivered = shared
+        .nodes()
+        .iter()
+        .any(|n| n.connection == connection && n.indications > 0);
     shared.node_disconnected(connection);
     result
 }

@@ -92,6 +92,45 @@ pub async fn fly(o: EmulatorOptions) -> uav_handover::emulator::EmulatorReport {
     .unwrap()
 }
 
+/// An xApp that is a client of an emulator E2T bound here (SD-RAN's path: it lists the
+/// topology there and subscribes per node), and that E2T, to fly with [`fly_over_e2t`].
+pub async fn start_over_e2t(
+    mut config: XappConfig,
+    model: Option<QModel>,
+) -> (Running, uav_handover::emulator::e2t::E2tEndpoint) {
+    let ep = uav_handover::emulator::e2t::E2tEndpoint::bind("127.0.0.1:0")
+        .await
+        .unwrap();
+    let addr = ep.local_addr().unwrap().to_string();
+    config.e2t_address = Some(addr.clone());
+    config.topo_address = Some(addr);
+    (start(config, model).await, ep)
+}
+
+/// [`fleet`] for an xApp over E2T: UEs are named by AMF UE NGAP IDs (decimal), no prefix.
+pub fn e2t_fleet(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
+    let mut o = fleet(&x.e2, &x.http, paths, max_steps);
+    o.ue_prefix = String::new();
+    o
+}
+
+/// Flies `o` with the emulator serving E2T on `ep` (the default scenario, no progress
+/// output).
+pub async fn fly_over_e2t(
+    o: EmulatorOptions,
+    ep: uav_handover::emulator::e2t::E2tEndpoint,
+) -> uav_handover::emulator::EmulatorReport {
+    uav_handover::emulator::run_with(
+        &Scenario::default_scenario(),
+        o,
+        Some(ep),
+        CancellationToken::new(),
+        &|_, _| {},
+    )
+    .await
+    .unwrap()
+}
+
 /// The configuration running `policy` with every other key at its default.
 pub fn policy(policy: &str) -> XappConfig {
     XappConfig {
