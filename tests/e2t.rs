@@ -4,6 +4,8 @@
 
 mod common;
 
+use common::fake_e2t::FakeE2t;
+
 use tokio_util::sync::CancellationToken;
 use uav_handover::e2::onos::{e2t, topo};
 use uav_handover::e2::topology::Topology;
@@ -347,5 +349,169 @@ async fn nodes_beyond_the_subscription_limit_are_not_subscribed_and_are_counted(
         .await;
     assert!(third.is_err(), "node 2 was subscribed");
     assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 2.0);
+    x.stop().await;
+}
+
+/// An xApp subscribed through the fake E2T (`tests/common/fake_e2t.rs`) to two nodes, serving
+/// cells 0-2 and 3-4; the fake and the directory of its topology file.
+async fn over_fake_e2t(config: XappConfig) -> (common::Running, FakeE2t, tempfile::TempDir) {
+    let (fake, addr) = FakeE2t::serve(64).await;
+    let dir = tempfile::tempdir().unwrap();
+    let layout = vec![(vec![0, 1, 2], vec![3, 4]), (vec![3, 4], vec![0, 1, 2])];
+    let topology = common::fake_e2t::topology_file(dir.path(), &layout);
+    let x = common::start(
+        XappConfig {
+            e2t_address: Some(addr),
+            topology_file: Some(topology),
+            ..config
+        },
+        None,
+    )
+    .await;
+    (x, fake, dir)
+}
+
+/// A well-formed indication from node `node` (UE 1 on its first cell), collected now.
+fn good_indication(node: usize, serving: usize) -> e2t::SubscribeResponse {
+    use uav_handover::e2::sm::{self, CellMeasurement, Indication, UeReport};
+    let now_ms = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_millis() as i64;
+    let ind = Indication {
+        collection_time_ms: now_ms,
+        ues: vec![UeReport {
+            ue: 1,
+            serving: uav_handover::e2::cell_cgi(serving),
+            cells: vec![CellMeasurement {
+                cgi: uav_handover::e2::cell_cgi(serving),
+                rsrp_dbm: -90.0,
+                sinr_db: 3.0,
+            }],
+        }],
+    };
+    let (h, m) = sm::encode_indication(&ind, &emulator::e2t::node_id(node)).unwrap();
+    emulator::e2t::indication_response(h, m)
+}
+
+/// Waits up to 5 s for `metric` of `x` to reach `value`.
+async fn wait_metric(x: &common::Running, metric: &str, value: f64) {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+    while x.metric(metric) < value && std::time::Instant::now() < deadline {
+        tokio::time::sleep(std::time::Duration::from_millis(10)).await;
+    }
+    assert_eq!(x.metric(metric), value, "{metric}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_undecodable_indication_ends_that_subscription_only_and_is_counted() {
+    let (x, fake, _dir) = over_fake_e2t(common::policy("a3")).await;
+    let (a, b) = (emulator::e2t::node_id(0), emulator::e2t::node_id(1));
+    let ta = fake.subscription(&a, 1).await;
+    let tb = fake.subscription(&b, 1).await;
+    let garbage = emulator::e2t::indication_response(vec![0xff; 7], vec![0xff; 9]);
+    ta.send(Ok(garbage)).await.unwrap();
+    wait_metric(
+        &x,
+        "uav_handover_protocol_errors_total{reason=\"undecodable-indication\"}",
+        1.0,
+    )
+    .await;
+    // Node a is subscribed again; node b's subscription never ended and still delivers.
+    fake.subscription(&a, 2).await;
+    tb.send(Ok(good_indication(1, 3))).await.unwrap();
+    wait_metric(&x, "uav_handover_indications_received_total", 1.0).await;
+    assert_eq!(fake.subscriptions(&b), 1);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_indication_above_the_message_limit_ends_that_subscription_only() {
+    let (x, fake, _dir) = over_fake_e2t(XappConfig {
+        max_e2_message_bytes: 64 << 10,
+        ..common::policy("a3")
+    })
+    .await;
+    let (a, b) = (emulator::e2t::node_id(0), emulator::e2t::node_id(1));
+    let ta = fake.subscription(&a, 1).await;
+    let tb = fake.subscription(&b, 1).await;
+    // 100 kB: over the 64 KiB limit, refused before it is decoded.
+    let big = emulator::e2t::indication_response(vec![0; 8], vec![0; 100_000]);
+    ta.send(Ok(big)).await.unwrap();
+    wait_metric(
+        &x,
+        "uav_handover_protocol_errors_total{reason=\"undecodable-message\"}",
+        1.0,
+    )
+    .await;
+    fake.subscription(&a, 2).await;
+    tb.send(Ok(good_indication(1, 4))).await.unwrap();
+    wait_metric(&x, "uav_handover_indications_received_total", 1.0).await;
+    assert_eq!(fake.subscriptions(&b), 1);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn many_bad_subscriptions_cannot_flood_the_log() {
+    let (x, fake, _dir) = over_fake_e2t(common::policy("a3")).await;
+    let a = emulator::e2t::node_id(0);
+    for k in 1..=60 {
+        let tx = fake.subscription(&a, k).await;
+        // A good indication first (a subscription that delivered is retried at once), then
+        // one that ends it.
+        tx.send(Ok(good_indication(0, 0))).await.unwrap();
+        let garbage = emulator::e2t::indication_response(vec![0xff; 7], vec![0xff; 9]);
+        tx.send(Ok(garbage)).await.unwrap();
+    }
+    wait_metric(&x, "uav_handover_protocol_errors_total", 60.0).await;
+    // Each end is logged within the budget of 20 lines per 10 s, the rest counted.
+    assert!(
+        x.metric("uav_handover_log_lines_suppressed_total") >= 40.0,
+        "{}",
+        x.metric("uav_handover_log_lines_suppressed_total")
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_xapp_refuses_an_e2t_whose_certificate_is_not_from_its_ca() {
+    use tonic::transport::{Identity, ServerTlsConfig};
+    let (_ca, ca_pem) = pki();
+    // The E2T presents a certificate of another CA (an impostor on the E2T's address).
+    let (other_ca, _) = pki();
+    let (cert, key) = leaf(&other_ca, &["127.0.0.1", "localhost"]);
+    let ep = E2tEndpoint::bind("127.0.0.1:0")
+        .await
+        .unwrap()
+        .with_tls(ServerTlsConfig::new().identity(Identity::from_pem(&cert, &key)));
+    let addr = ep.local_addr().unwrap().to_string();
+    let layout: Vec<(Vec<usize>, Vec<usize>)> = vec![(vec![0, 1, 2, 3, 4], Vec::new())];
+    let dir = tempfile::tempdir().unwrap();
+    let ca_file = dir.path().join("ca.pem");
+    std::fs::write(&ca_file, &ca_pem).unwrap();
+    let x = common::start(
+        XappConfig {
+            policy: "a3".into(),
+            e2t_address: Some(addr),
+            topology_file: Some(common::fake_e2t::topology_file(dir.path(), &layout)),
+            e2t_ca_file: Some(ca_file),
+            ..XappConfig::default()
+        },
+        None,
+    )
+    .await;
+    let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
+    let mut server = emulator::e2t::E2tServer::start(ep, &layout, false, tx).unwrap();
+    let subscribed = server
+        .node(
+            0,
+            0,
+            layout[0].0.clone(),
+            Vec::new(),
+            std::time::Duration::from_secs(2),
+        )
+        .await;
+    assert!(subscribed.is_err(), "the xApp subscribed to an impostor");
+    assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 0.0);
     x.stop().await;
 }

@@ -3,7 +3,7 @@
 //! on fresh reports, accounts for every indication it was given, keeps its memory bounded and
 //! keeps answering its probes. Alone in its test binary, so that the RSS it reads is its own.
 //!
-//! The E2T here is a minimal fake (`onos.e2t.e2.v1beta1.SubscriptionService` only) that sends
+//! The E2T here is a minimal fake (`tests/common/fake_e2t.rs`: `SubscriptionService` only) that sends
 //! pre-encoded E2SM-KPM indications, so that offering one costs far less than decoding it; the
 //! emulator's E2T encodes each one, at about the xApp's decode cost, and could not overload it.
 
@@ -13,57 +13,12 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
-use tokio::sync::{Mutex, mpsc};
-use tokio_stream::wrappers::ReceiverStream;
-use tonic::{Request, Response, Status};
 use uav_handover::e2::cell_cgi;
-use uav_handover::e2::onos::e2t;
 use uav_handover::e2::sm::{self, CellMeasurement, Indication, UeReport};
 use uav_handover::emulator;
 use uav_handover::wire::metric_names as names;
 use uav_handover::wire::prometheus::{histogram_quantile, sample};
 use uav_handover::xapp::{self, XappConfig};
-
-type Tx = mpsc::Sender<Result<e2t::SubscribeResponse, Status>>;
-
-/// The fake E2T: each subscription's stream sender, for the test to drive.
-#[derive(Clone, Default)]
-struct FakeE2t {
-    subscribed: Arc<Mutex<Option<Tx>>>,
-}
-
-#[tonic::async_trait]
-impl e2t::subscription_service_server::SubscriptionService for FakeE2t {
-    type SubscribeStream = ReceiverStream<Result<e2t::SubscribeResponse, Status>>;
-
-    async fn subscribe(
-        &self,
-        _request: Request<e2t::SubscribeRequest>,
-    ) -> Result<Response<Self::SubscribeStream>, Status> {
-        // Room for a backlog: what an E2T buffers for a slow subscriber.
-        let (tx, rx) = mpsc::channel(QUEUE);
-        let ack = e2t::SubscribeResponse {
-            headers: Some(e2t::ResponseHeaders::default()),
-            message: Some(e2t::subscribe_response::Message::Ack(
-                e2t::Acknowledgement {
-                    channel_id: "fake".into(),
-                },
-            )),
-        };
-        let _ = tx.send(Ok(ack)).await;
-        *self.subscribed.lock().await = Some(tx);
-        Ok(Response::new(ReceiverStream::new(rx)))
-    }
-
-    async fn unsubscribe(
-        &self,
-        _request: Request<e2t::UnsubscribeRequest>,
-    ) -> Result<Response<e2t::UnsubscribeResponse>, Status> {
-        Ok(Response::new(e2t::UnsubscribeResponse {
-            headers: Some(e2t::ResponseHeaders::default()),
-        }))
-    }
-}
 
 /// Indications the fake E2T holds for a subscriber that reads slowly; beyond, it drops.
 const QUEUE: usize = 512;
@@ -136,16 +91,7 @@ struct Run {
 /// Offers indications at `rate_per_ms` for `secs` to an xApp with `max_age_ms`, then one more
 /// after the backlog has drained; returns what the xApp counted.
 async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
-    let fake = FakeE2t::default();
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let addr = listener.local_addr().unwrap().to_string();
-    let server = tokio::spawn(
-        tonic::transport::Server::builder()
-            .add_service(
-                e2t::subscription_service_server::SubscriptionServiceServer::new(fake.clone()),
-            )
-            .serve_with_incoming(tokio_stream::wrappers::TcpListenerStream::new(listener)),
-    );
+    let (fake, addr) = common::fake_e2t::FakeE2t::serve(QUEUE).await;
     let dir = tempfile::tempdir().unwrap();
     let topo = dir.path().join("topology.json");
     let layout = vec![((0..5).collect::<Vec<usize>>(), Vec::new())];
@@ -162,12 +108,7 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
         None,
     )
     .await;
-    let tx = loop {
-        if let Some(tx) = fake.subscribed.lock().await.clone() {
-            break tx;
-        }
-        tokio::time::sleep(Duration::from_millis(10)).await;
-    };
+    let tx = fake.subscription(&emulator::e2t::node_id(0), 1).await;
     let (_, payload) = encoded(unix_ms());
     let rss_before = common::rss_bytes();
     // The probes an orchestrator sends stay answered through the overload.
@@ -265,7 +206,6 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
     };
     drop(tx);
     x.stop().await;
-    server.abort();
     run
 }
 

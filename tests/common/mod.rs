@@ -2,6 +2,8 @@
 //! small HTTP client. Each test crate uses part of it.
 #![allow(dead_code)]
 
+pub mod fake_e2t;
+
 use std::sync::Arc;
 
 use tokio_util::sync::CancellationToken;
