@@ -403,21 +403,20 @@ async fn wait_metric(x: &common::Running, metric: &str, value: f64) {
     assert_eq!(x.metric(metric), value, "{metric}");
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_undecodable_indication_ends_that_subscription_only_and_is_counted() {
-    let (x, fake, _dir) = over_fake_e2t(common::policy("a3")).await;
+/// Sends `bad` on node a's subscription: it ends that subscription only, counted as protocol
+/// error `reason`; node a is subscribed again, node b's subscription goes on delivering.
+async fn ends_that_subscription_only(
+    config: XappConfig,
+    bad: e2t::SubscribeResponse,
+    reason: &str,
+) {
+    let (x, fake, _dir) = over_fake_e2t(config).await;
     let (a, b) = (emulator::e2t::node_id(0), emulator::e2t::node_id(1));
     let ta = fake.subscription(&a, 1).await;
     let tb = fake.subscription(&b, 1).await;
-    let garbage = emulator::e2t::indication_response(vec![0xff; 7], vec![0xff; 9]);
-    ta.send(Ok(garbage)).await.unwrap();
-    wait_metric(
-        &x,
-        "uav_handover_protocol_errors_total{reason=\"undecodable-indication\"}",
-        1.0,
-    )
-    .await;
-    // Node a is subscribed again; node b's subscription never ended and still delivers.
+    ta.send(Ok(bad)).await.unwrap();
+    let counted = format!("uav_handover_protocol_errors_total{{reason=\"{reason}\"}}");
+    wait_metric(&x, &counted, 1.0).await;
     fake.subscription(&a, 2).await;
     tb.send(Ok(good_indication(1, 3))).await.unwrap();
     wait_metric(&x, "uav_handover_indications_received_total", 1.0).await;
@@ -426,29 +425,20 @@ async fn an_undecodable_indication_ends_that_subscription_only_and_is_counted() 
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_undecodable_indication_ends_that_subscription_only_and_is_counted() {
+    let garbage = emulator::e2t::indication_response(vec![0xff; 7], vec![0xff; 9]);
+    ends_that_subscription_only(common::policy("a3"), garbage, "undecodable-indication").await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_indication_above_the_message_limit_ends_that_subscription_only() {
-    let (x, fake, _dir) = over_fake_e2t(XappConfig {
+    let config = XappConfig {
         max_e2_message_bytes: 64 << 10,
         ..common::policy("a3")
-    })
-    .await;
-    let (a, b) = (emulator::e2t::node_id(0), emulator::e2t::node_id(1));
-    let ta = fake.subscription(&a, 1).await;
-    let tb = fake.subscription(&b, 1).await;
+    };
     // 100 kB: over the 64 KiB limit, refused before it is decoded.
     let big = emulator::e2t::indication_response(vec![0; 8], vec![0; 100_000]);
-    ta.send(Ok(big)).await.unwrap();
-    wait_metric(
-        &x,
-        "uav_handover_protocol_errors_total{reason=\"undecodable-message\"}",
-        1.0,
-    )
-    .await;
-    fake.subscription(&a, 2).await;
-    tb.send(Ok(good_indication(1, 4))).await.unwrap();
-    wait_metric(&x, "uav_handover_indications_received_total", 1.0).await;
-    assert_eq!(fake.subscriptions(&b), 1);
-    x.stop().await;
+    ends_that_subscription_only(config, big, "undecodable-message").await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

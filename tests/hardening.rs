@@ -554,6 +554,26 @@ fn log_format_json_writes_one_json_object_per_line() {
     }
 }
 
+/// A chaos run lost nothing: handovers happened, counters = ground truth, and each of the 10
+/// UAVs' episodes is the offline evaluator's despite the drops.
+fn assert_lost_nothing(r: &emulator::EmulatorReport, offline: &[uav_handover::sim::kpis::Kpis]) {
+    assert!(
+        r.handovers_applied > 50,
+        "greedy hands over: {}",
+        r.handovers_applied
+    );
+    assert!(
+        r.ground_truth_match,
+        "acknowledged {} applied {}",
+        r.xapp_acknowledged, r.handovers_applied
+    );
+    assert_eq!(
+        emulator::report::agreeing(&r.uavs, offline),
+        10,
+        "every UAV's episode equals the offline evaluator's despite 99 drops"
+    );
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn chaos_100_node_drops_mid_flight_lose_nothing() {
     use uav_handover::policy::{Artefacts, PolicyKind};
@@ -569,21 +589,7 @@ async fn chaos_100_node_drops_mid_flight_lose_nothing() {
     let r = emulator::run(&s, o, CancellationToken::new(), &|_, _| {})
         .await
         .unwrap();
-    assert!(
-        r.handovers_applied > 50,
-        "greedy hands over: {}",
-        r.handovers_applied
-    );
-    assert!(
-        r.ground_truth_match,
-        "acknowledged {} applied {}",
-        r.xapp_acknowledged, r.handovers_applied
-    );
-    assert_eq!(
-        emulator::report::agreeing(&r.uavs, &offline),
-        10,
-        "every UAV's episode equals the offline evaluator's despite 99 drops"
-    );
+    assert_lost_nothing(&r, &offline);
     assert_eq!(
         x.metric("uav_handover_protocol_errors_total{reason=\"answer-from-another-node\"}"),
         0.0
@@ -610,21 +616,7 @@ async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
     o.faults.drop_every = Some(15);
     let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
     let r = common::fly_over_e2t(o, ep).await;
-    assert!(
-        r.handovers_applied > 50,
-        "greedy hands over: {}",
-        r.handovers_applied
-    );
-    assert!(
-        r.ground_truth_match,
-        "acknowledged {} applied {}",
-        r.xapp_acknowledged, r.handovers_applied
-    );
-    assert_eq!(
-        emulator::report::agreeing(&r.uavs, &offline),
-        10,
-        "every UAV's episode equals the offline evaluator's despite 99 drops"
-    );
+    assert_lost_nothing(&r, &offline);
     assert_eq!(x.metric("uav_handover_protocol_errors_total"), 0.0);
     assert_eq!(x.shared.session_count(), 10);
     eprintln!(
