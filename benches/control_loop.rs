@@ -7,7 +7,8 @@
 //!
 //! And the E2 payload codecs per indication of 500 UEs x 5 cells: the E2SM-KPM indication in
 //! ASN.1 aligned PER (rasn, what the E2T path carries) beside the same reports as the own
-//! protobuf (prost), encode and decode each, and one E2SM-RC handover.
+//! protobuf (prost), encode and decode each, and one E2SM-RC handover; and the E2T adapter's
+//! copy of a decoded indication into the control loop's messages.
 //!
 //! And one write-ahead journal record (`--state-dir`: each handover command and answer is
 //! appended before it counts), to set beside an indication's cost.
@@ -150,6 +151,11 @@ fn e2sm_codec(c: &mut Criterion) {
     });
     c.bench_function(&format!("e2sm_kpm_indication_aper/decode/{UES}_ues"), |b| {
         b.iter(|| black_box(sm::decode_indication(black_box(&h), black_box(&m)).unwrap()))
+    });
+    // The E2T adapter's copy of a decoded indication into the control loop's messages.
+    let decoded = sm::decode_indication(&h, &m).unwrap();
+    c.bench_function(&format!("e2t_adapter/indication_to_pb/{UES}_ues"), |b| {
+        b.iter(|| black_box(e2::indication_to_pb(black_box(&decoded), 1)))
     });
     let own = e2::indication_to_pb(&ind, 1);
     let bytes = own.encode_to_vec();
