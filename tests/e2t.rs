@@ -303,9 +303,7 @@ async fn nodes_beyond_the_subscription_limit_are_not_subscribed_and_are_counted(
         .map(|c| (vec![c], (0..5).filter(|&k| k != c).collect()))
         .collect();
     let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("topology.json");
-    let json = serde_json::to_string(&emulator::e2t::topology(&layout)).unwrap();
-    std::fs::write(&file, json).unwrap();
+    let file = common::fake_e2t::topology_file(dir.path(), &layout);
     let x = common::start(
         XappConfig {
             policy: "greedy".into(),
@@ -331,12 +329,16 @@ async fn nodes_beyond_the_subscription_limit_are_not_subscribed_and_are_counted(
         tokio::sync::mpsc::unbounded_channel().0,
     )
     .unwrap();
+    // Held, so that the two subscriptions stay open while node 2 is waited for.
+    let mut held = Vec::new();
     for (n, (served, neighbours)) in layout.iter().take(2).enumerate() {
         let wait = std::time::Duration::from_secs(10);
-        server
-            .node(n, 0, served.clone(), neighbours.clone(), wait)
-            .await
-            .unwrap();
+        held.push(
+            server
+                .node(n, 0, served.clone(), neighbours.clone(), wait)
+                .await
+                .unwrap(),
+        );
     }
     let third = server
         .node(
@@ -442,24 +444,52 @@ async fn an_indication_above_the_message_limit_ends_that_subscription_only() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn many_bad_subscriptions_cannot_flood_the_log() {
+async fn a_flapping_e2t_cannot_flood_the_log() {
+    let started = std::time::Instant::now();
     let (x, fake, _dir) = over_fake_e2t(common::policy("a3")).await;
     let a = emulator::e2t::node_id(0);
     for k in 1..=60 {
         let tx = fake.subscription(&a, k).await;
-        // A good indication first (a subscription that delivered is retried at once), then
-        // one that ends it.
+        // A subscription that delivers and is then ended by E2T (as a node drop ends it): the
+        // xApp subscribes again after the shortest backoff (20 ms), logging the end.
         tx.send(Ok(good_indication(0, 0))).await.unwrap();
-        let garbage = emulator::e2t::indication_response(vec![0xff; 7], vec![0xff; 9]);
-        tx.send(Ok(garbage)).await.unwrap();
+        tx.send(Err(tonic::Status::unavailable("E2 node gone")))
+            .await
+            .unwrap();
     }
-    wait_metric(&x, "uav_handover_protocol_errors_total", 60.0).await;
-    // Each end is logged within the budget of 20 lines per 10 s, the rest counted.
+    fake.subscription(&a, 61).await;
+    assert_eq!(x.metric("uav_handover_protocol_errors_total"), 0.0);
+    // 60 ends, logged within the budget of 20 lines per 10 s window (a run may span a
+    // window's boundary), the rest counted.
+    let windows = started.elapsed().as_secs() / 10 + 2;
+    let written = 60.0 - x.metric("uav_handover_log_lines_suppressed_total");
     assert!(
-        x.metric("uav_handover_log_lines_suppressed_total") >= 40.0,
-        "{}",
-        x.metric("uav_handover_log_lines_suppressed_total")
+        written <= (20 * windows) as f64,
+        "{written} lines in {windows} windows"
     );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_e2t_that_sends_garbage_is_retried_with_a_growing_backoff() {
+    let (x, fake, _dir) = over_fake_e2t(common::policy("a3")).await;
+    let a = emulator::e2t::node_id(0);
+    let garbage = || emulator::e2t::indication_response(vec![0xff; 7], vec![0xff; 9]);
+    let tx = fake.subscription(&a, 1).await;
+    let t = std::time::Instant::now();
+    tx.send(Ok(garbage())).await.unwrap();
+    for k in 2..=5 {
+        let tx = fake.subscription(&a, k).await;
+        tx.send(Ok(garbage())).await.unwrap();
+    }
+    fake.subscription(&a, 6).await;
+    // 20 + 40 + 80 + 160 + 320 ms at least; a fixed 20 ms would take about 100 ms.
+    assert!(
+        t.elapsed() >= std::time::Duration::from_millis(600),
+        "{:?}",
+        t.elapsed()
+    );
+    assert_eq!(x.metric("uav_handover_protocol_errors_total"), 5.0);
     x.stop().await;
 }
 

@@ -615,8 +615,16 @@ async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
     // for the xApp to subscribe again: 99 drops in 1,500 steps.
     o.faults.drop_every = Some(15);
     let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let started = std::time::Instant::now();
     let r = common::fly_over_e2t(o, ep).await;
     assert_lost_nothing(&r, &offline);
+    // Each drop is followed by a subscription at the shortest backoff (about 6 s in all here;
+    // 324 s when the backoff doubled with every drop).
+    assert!(
+        started.elapsed() < std::time::Duration::from_secs(90),
+        "{:?}",
+        started.elapsed()
+    );
     assert_eq!(x.metric("uav_handover_protocol_errors_total"), 0.0);
     assert_eq!(x.shared.session_count(), 10);
     eprintln!(

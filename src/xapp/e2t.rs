@@ -188,15 +188,17 @@ async fn node_loop(
             answers_tx: &answers_tx,
             answers: &mut answers,
         };
-        let mut delivered = false;
-        let result = subscription(&shared, ch.clone(), &node, link, &cancel, &mut delivered).await;
-        // A subscription that delivered indications was healthy, however it ended (a node
-        // drop ends it with UNAVAILABLE): the next attempt starts from the shortest backoff.
-        if delivered {
+        let mut healthy = false;
+        let result = subscription(&shared, ch.clone(), &node, link, &cancel, &mut healthy).await;
+        // A subscription that delivered indications and was ended by E2T (a node drop ends it
+        // with UNAVAILABLE) was healthy: the next attempt starts from the shortest backoff. One
+        // the xApp ended for a protocol error keeps doubling: the same E2T would likely send
+        // the same again.
+        if healthy {
             backoff = Duration::from_millis(20);
         }
         match result {
-            Ok(_) => {}
+            Ok(()) => {}
             Err(why) => {
                 if shared.peer_log() {
                     tracing::info!(node = %node.id, "E2T subscription: {}", why.escape_debug());
@@ -223,16 +225,16 @@ struct Link<'a> {
     answers: &'a mut mpsc::UnboundedReceiver<Answer>,
 }
 
-/// One subscription's life; `Ok(true)` when it delivered indications before ending, and
-/// `delivered` set when it did, whether it ended well or not.
+/// One subscription's life; `healthy` set when it delivered indications and did not end for a
+/// protocol error of E2T's (an undecodable or oversized message).
 async fn subscription(
     shared: &Arc<Shared>,
     ch: Channel,
     node: &NodeTopology,
     link: Link<'_>,
     cancel: &CancellationToken,
-    delivered: &mut bool,
-) -> Result<bool, String> {
+    healthy: &mut bool,
+) -> Result<(), String> {
     let cells = |v: &[crate::e2::topology::CgiText]| -> Vec<usize> {
         v.iter().filter_map(|c| shared.cell_of(c.0)).collect()
     };
@@ -271,7 +273,7 @@ async fn subscription(
         }),
     };
     let response = tokio::select! {
-        _ = cancel.cancelled() => return Ok(false),
+        _ = cancel.cancelled() => return Ok(()),
         r = subs.subscribe(req) => r.map_err(|s| format!("Subscribe: {s}"))?,
     };
     // The emulator's pacing offer names the subscription (see `pacing.proto`).
@@ -310,12 +312,23 @@ async fn subscription(
         cancel,
     )
     .await;
-    *delivered = shared
-        .nodes()
-        .iter()
-        .any(|n| n.connection == connection && n.indications > 0);
     shared.node_disconnected(connection);
+    let (delivered, result) = match result {
+        Ok(indications) => (indications > 0, Ok(())),
+        Err(end) => (end.indications > 0 && !end.protocol, Err(end.why)),
+    };
+    *healthy = delivered;
     result
+}
+
+/// Why a subscription's handling ended with an error.
+struct Ended {
+    /// Indications delivered before.
+    indications: u64,
+    /// A protocol error of the peer's (counted in `protocol_errors_total`).
+    protocol: bool,
+    /// What happened.
+    why: String,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -332,9 +345,14 @@ async fn handle(
     stream: &mut tonic::Streaming<e2t::SubscribeResponse>,
     link: Link<'_>,
     cancel: &CancellationToken,
-) -> Result<bool, String> {
+) -> Result<u64, Ended> {
+    let ended = |indications: u64, protocol: bool, why: String| Ended {
+        indications,
+        protocol,
+        why,
+    };
     let mut worker = NodeWorker::new(shared.clone(), connection, &node.id, served, neighbours)
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| ended(0, false, e.to_string()))?;
     let mut pacing = pacing::pacing_client::PacingClient::new(ch);
     let Link {
         answers_tx,
@@ -346,7 +364,7 @@ async fn handle(
         let next = tokio::select! {
             _ = cancel.cancelled() => {
                 unsubscribe(subs, &node.id).await;
-                return Ok(indications > 0);
+                return Ok(indications);
             }
             a = answers.recv() => {
                 match a {
@@ -360,12 +378,14 @@ async fn handle(
         };
         let m = match next {
             Ok(Some(m)) => m,
-            Ok(None) => return Ok(indications > 0),
+            Ok(None) => return Ok(indications),
             Err(s) => {
-                if s.message().contains("too large") || s.code() == tonic::Code::Internal {
+                let protocol =
+                    s.message().contains("too large") || s.code() == tonic::Code::Internal;
+                if protocol {
                     Metrics::reason(&shared.metrics.protocol_errors, "undecodable-message");
                 }
-                return Err(format!("stream ended: {s}"));
+                return Err(ended(indications, protocol, format!("stream ended: {s}")));
             }
         };
         let Some(e2t::subscribe_response::Message::Indication(ind)) = m.message else {
@@ -377,7 +397,7 @@ async fn handle(
         // catches up on fresh reports. Paced, the emulator's clock is simulated.
         let undecodable = |e: sm::SmError| {
             Metrics::reason(&shared.metrics.protocol_errors, "undecodable-indication");
-            format!("indication: {e}")
+            ended(indications, true, format!("indication: {e}"))
         };
         // The header once: its collection time decides shedding, and dates the reports.
         let collected_ms = sm::decode_indication_time(&ind.header).map_err(undecodable)?;
@@ -418,7 +438,7 @@ async fn handle(
                 subscription,
             };
             if let Err(s) = pacing.processed(note).await {
-                return Err(format!("pacing: {s}"));
+                return Err(ended(indications, false, format!("pacing: {s}")));
             }
         }
     }
