@@ -535,3 +535,39 @@ async fn the_xapp_refuses_an_e2t_whose_certificate_is_not_from_its_ca() {
     assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 0.0);
     x.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn with_e2t_configured_the_own_e2_endpoint_is_not_served() {
+    use uav_handover::e2::pb;
+    let (x, _ep) = common::start_over_e2t(common::policy("a3"), None).await;
+    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
+        .await
+        .unwrap();
+    let (_tx, rx) = tokio::sync::mpsc::channel::<pb::E2NodeMessage>(1);
+    let r = client
+        .session(tokio_stream::wrappers::ReceiverStream::new(rx))
+        .await;
+    assert_eq!(
+        r.err().map(|s| s.code()),
+        Some(tonic::Code::Unimplemented),
+        "a peer could dial the own E2 endpoint beside E2T"
+    );
+    // The gRPC listener still answers health checks.
+    let channel = tonic::transport::Endpoint::from_shared(format!("http://{}", x.e2))
+        .unwrap()
+        .connect()
+        .await
+        .unwrap();
+    let mut health = tonic_health::pb::health_client::HealthClient::new(channel);
+    let status = health
+        .check(tonic_health::pb::HealthCheckRequest::default())
+        .await
+        .unwrap()
+        .into_inner()
+        .status;
+    assert_eq!(
+        status,
+        tonic_health::pb::health_check_response::ServingStatus::Serving as i32
+    );
+    x.stop().await;
+}

@@ -129,10 +129,16 @@ pub async fn run(
             source,
         })?;
 
+    // With `e2t_address` the xApp reaches its E2 nodes through E2T only, and its own E2
+    // endpoint is not served: a peer dialling it would share the node registry with E2T's
+    // nodes (and could claim one's id). The gRPC listener keeps health and reflection.
+    let own_e2 = shared.config.e2t_address.is_none();
     let (health, health_service) = tonic_health::server::health_reporter();
-    health
-        .set_serving::<pb::e2_server::E2Server<server::E2Service>>()
-        .await;
+    if own_e2 {
+        health
+            .set_serving::<pb::e2_server::E2Server<server::E2Service>>()
+            .await;
+    }
     let reflection = || {
         tonic_reflection::server::Builder::configure()
             .register_encoded_file_descriptor_set(crate::e2::FILE_DESCRIPTOR_SET)
@@ -140,8 +146,10 @@ pub async fn run(
     };
     let reflection_v1 = reflection().build_v1()?;
     let reflection_v1alpha = reflection().build_v1alpha()?;
-    let e2 = pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
-        .max_decoding_message_size(shared.config.max_e2_message_bytes);
+    let e2 = own_e2.then(|| {
+        pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
+            .max_decoding_message_size(shared.config.max_e2_message_bytes)
+    });
     let security = security::Security::load(&shared.config)?;
     e2t::check(&shared)?;
     let keepalive = Duration::from_secs(shared.config.e2_keepalive_s);
@@ -159,7 +167,7 @@ pub async fn run(
         .add_service(health_service)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
-        .add_service(e2)
+        .add_optional_service(e2)
         .serve_with_incoming_shutdown(
             TcpListenerStream::new(listeners.e2),
             shutdown.clone().cancelled_owned(),
@@ -178,6 +186,7 @@ pub async fn run(
     );
     tracing::info!(
         e2 = %e2_addr,
+        own_e2,
         http = %http_addr,
         policy = shared.policy.as_str(),
         tls = security.http_tls.is_some(),
