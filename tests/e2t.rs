@@ -186,9 +186,7 @@ async fn a_static_topology_file_replaces_the_topology_service() {
         .map(|c| (vec![c], (0..5).filter(|&k| k != c).collect()))
         .collect();
     let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("topology.json");
-    let json = serde_json::to_string(&emulator::e2t::topology(&layout)).unwrap();
-    std::fs::write(&file, json).unwrap();
+    let file = common::fake_e2t::topology_file(dir.path(), &layout);
     let x = common::start(
         XappConfig {
             policy: "greedy".into(),

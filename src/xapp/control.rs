@@ -609,23 +609,30 @@ mod tests {
         Shared::new(config, Scenario::default_scenario(), None).unwrap()
     }
 
-    /// A process that commanded a handover to cell 1 of `u1` and, for `ack`, had it
-    /// acknowledged, then died without a snapshot (as under `kill -9`).
-    fn killed_after_a_command(dir: &std::path::Path, ack: bool) {
+    /// A durable xApp in `dir` whose worker for a node serving `served` has just commanded
+    /// `u1`'s handover from cell 0 to cell 1.
+    fn commanded(
+        dir: &std::path::Path,
+        served: &[usize],
+    ) -> (Arc<Shared>, NodeWorker, pb::RicControlRequest) {
         let sh = durable("greedy", dir);
         sh.store_plans(vec![plan("u1")]).unwrap();
-        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
-        let c = w.on_indication(&indication(
+        let others: Vec<usize> = (0..5).filter(|c| !served.contains(c)).collect();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", served, &others).unwrap();
+        let mut c = w.on_indication(&indication(
             T0_MS,
             vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
         ));
         assert_eq!(c.len(), 1);
+        (sh, w, c.remove(0))
+    }
+
+    /// A process that commanded a handover to cell 1 of `u1` and, for `ack`, had it
+    /// acknowledged, then died without a snapshot (as under `kill -9`).
+    fn killed_after_a_command(dir: &std::path::Path, ack: bool) {
+        let (_sh, mut w, c) = commanded(dir, &[0]);
         if ack {
-            w.on_control_ack(&pb::RicControlAcknowledge {
-                ric_request_id: c[0].ric_request_id,
-                ran_function_id: e2::RC_FUNCTION_ID,
-                ue_id: "u1".into(),
-            });
+            self::ack(&mut w, &c);
         }
     }
 
@@ -669,20 +676,14 @@ mod tests {
     fn a_replayed_late_ack_does_not_clear_a_newer_command() {
         let dir = tempfile::tempdir().unwrap();
         {
-            let sh = durable("greedy", dir.path());
-            sh.store_plans(vec![plan("u1")]).unwrap();
-            let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1], &[2, 3, 4]).unwrap();
-            let a = w.on_indication(&indication(
-                T0_MS,
-                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-            ));
+            let (sh, mut w, a) = commanded(dir.path(), &[0, 1]);
             // A report shows the UE on A's target before A's ack; greedy then commands B.
             let b = w.on_indication(&indication(
                 T0_MS + 100,
                 vec![report("u1", 1, &[0.0, 10.0, 20.0, -5.0, -5.0])],
             ));
-            assert_eq!((a.len(), b.len()), (1, 1));
-            ack(&mut w, &a[0]);
+            assert_eq!(b.len(), 1);
+            ack(&mut w, &a);
             assert_eq!(sh.session_view("u1").unwrap().pending_target, Some(2));
         }
         let sh = durable("greedy", dir.path());
@@ -694,14 +695,7 @@ mod tests {
     fn a_command_a_report_showed_done_before_the_snapshot_counts_after_a_kill() {
         let dir = tempfile::tempdir().unwrap();
         {
-            let sh = durable("greedy", dir.path());
-            sh.store_plans(vec![plan("u1")]).unwrap();
-            let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1], &[2, 3, 4]).unwrap();
-            let a = w.on_indication(&indication(
-                T0_MS,
-                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-            ));
-            assert_eq!(a.len(), 1);
+            let (sh, mut w, _) = commanded(dir.path(), &[0, 1]);
             w.on_indication(&indication(
                 T0_MS + 100,
                 vec![report("u1", 1, &[0.0, 10.0, -5.0, -5.0, -5.0])],
