@@ -20,7 +20,7 @@ COPY --from=build /src/target/release/uav-handover /usr/local/bin/uav-handover
 COPY config /etc/uav-handover/
 USER 10001
 # E2 over gRPC, and HTTP (A1-EI, REST, health, metrics).
-EXPOSE 36421 8080
+EXPOSE 50051 8080
 ENV RUST_LOG=info
 ENTRYPOINT ["/usr/local/bin/uav-handover"]
 CMD ["serve", "--config", "/etc/uav-handover/xapp.toml"]

@@ -1,7 +1,7 @@
 //! Compiles `proto/` with protox (pure Rust: no system `protoc`) and tonic-prost-build, and
 //! writes the file descriptor set that gRPC server reflection serves.
 //!
-//! - `uav_handover/e2/v1/e2.proto`: the project's own E2 (being retired for the E2T API).
+//! - `uav_handover/control/v1/decoded.proto`: the control loop's decoded E2SM messages (no service).
 //! - `uav_handover/emulator/v1/pacing.proto`: the emulator-only pacing side channel.
 //! - `onos/e2t/e2/v1beta1/*.proto`, `onos/topo/*.proto`: SD-RAN's E2T northbound and topology
 //!   APIs, vendored from ONF `onos-api` (see `proto/VENDORED.md`).
@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use prost::Message;
 
 const PROTOS: [&str; 7] = [
-    "proto/uav_handover/e2/v1/e2.proto",
+    "proto/uav_handover/control/v1/decoded.proto",
     "proto/uav_handover/emulator/v1/pacing.proto",
     "proto/onos/e2t/e2/v1beta1/e2.proto",
     "proto/onos/e2t/e2/v1beta1/subscription.proto",

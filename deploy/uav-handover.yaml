@@ -15,7 +15,7 @@ data:
       "version": "0.1.0",
       "controls": {
         "policy": "ddqn",
-        "e2_listen": "0.0.0.0:36421",
+        "grpc_listen": "0.0.0.0:50051",
         "http_listen": "0.0.0.0:8080",
         "report_period_ms": 100,
         "control_timeout_ms": 2000,
@@ -26,7 +26,7 @@ data:
         "max_e2_message_bytes": 4194304,
         "tls_cert_file": "/opt/ric/tls/tls.crt",
         "tls_key_file": "/opt/ric/tls/tls.key",
-        "e2_client_ca_file": "/opt/ric/tls/ca.crt",
+        "grpc_client_ca_file": "/opt/ric/tls/ca.crt",
         "api_token_file": "/opt/ric/api/token",
         "state_dir": "/var/lib/uav-handover"
       }

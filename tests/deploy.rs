@@ -48,7 +48,7 @@ fn descriptor_controls_are_a_valid_xapp_configuration() {
     std::fs::write(&f, json("xapp-descriptor.json").to_string()).unwrap();
     let c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
     assert!(c.validate().is_empty(), "{:?}", c.validate());
-    assert_eq!(c.e2_listen, "0.0.0.0:36421");
+    assert_eq!(c.grpc_listen, "0.0.0.0:50051");
 }
 
 /// The ports the onboarder's `xapp-std/templates/service-rmr.yaml` (ric-plt-appmgr) puts in the
@@ -73,7 +73,7 @@ fn the_onboarders_rmr_service_renders_with_ports_the_xapp_does_not_use() {
     assert!(!rmr.is_empty(), "the rmr Service would have no ports");
     let c = &d["controls"];
     for (name, port) in &rmr {
-        for key in ["e2_listen", "http_listen"] {
+        for key in ["grpc_listen", "http_listen"] {
             let listen = c[key].as_str().unwrap();
             assert!(
                 !listen.ends_with(&format!(":{port}")),

@@ -129,7 +129,7 @@ fn tls_config(pki: &Pki, mtls: bool) -> (XappConfig, String) {
         policy: "a3".into(),
         tls_cert_file: Some(cert),
         tls_key_file: Some(key),
-        e2_client_ca_file: mtls.then(|| pki.ca_file()),
+        grpc_client_ca_file: mtls.then(|| pki.ca_file()),
         ..XappConfig::default()
     };
     (config, pki.ca.pem())

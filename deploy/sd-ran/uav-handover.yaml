@@ -16,7 +16,7 @@ data:
       "version": "0.1.0",
       "controls": {
         "policy": "ddqn",
-        "e2_listen": "127.0.0.1:36421",
+        "grpc_listen": "127.0.0.1:50051",
         "http_listen": "0.0.0.0:8080",
         "e2t_address": "onos-e2t:5150",
         "topo_address": "onos-topo:5150",

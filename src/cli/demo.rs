@@ -20,7 +20,7 @@ use uav_handover::wire::metric_names as names;
 use uav_handover::xapp;
 
 use super::common::write_file;
-use super::emulate::{E2Path, FlightArgs, bind_e2t, fly, summary, write_json};
+use super::emulate::{FlightArgs, bind_e2t, fly, summary, write_json};
 use super::serve::{loopback, runtime, start};
 
 /// `demo` flags.
@@ -103,32 +103,25 @@ fn closed_loop(
         .flatten();
     let mut serve = loopback(&a.flight, policy, model);
     rt.block_on(async {
-        // Over E2T the emulator serves on one loopback port, bound anew each round.
-        let mut e2t = match a.flight.e2 {
-            E2Path::E2t => Some(bind_e2t("127.0.0.1:0").await?),
-            E2Path::Own => None,
-        };
-        let e2t_addr = match &e2t {
-            Some(ep) => Some(ep.local_addr()?.to_string()),
-            None => None,
-        };
-        serve.e2t = e2t_addr.clone();
+        // The emulator serves E2T on one loopback port, bound anew each round.
+        let first = bind_e2t("127.0.0.1:0").await?;
+        let e2t_addr = first.local_addr()?.to_string();
+        let mut e2t = Some(first);
+        serve.e2t = Some(e2t_addr.clone());
         let (shared, listeners) = start(&serve).await?;
-        let e2 = listeners.e2.local_addr()?.to_string();
         let http = listeners.http.local_addr()?.to_string();
         let cancel = CancellationToken::new();
         let server = tokio::spawn(xapp::run(shared.clone(), listeners, cancel.clone()));
-        let base = a.flight.options(s, e2, http)?;
+        let base = a.flight.options(s, http)?;
         let every_step =
             (f64::from(shared.config.report_period_ms) - s.uav.step_s * 1000.0).abs() < 0.5;
         let mut out = Vec::new();
         let mut flown = Vec::new();
         for r in 0..a.rounds {
             let o = round_options(&base, r);
-            let endpoint = match (e2t.take(), &e2t_addr) {
-                (Some(ep), _) => Some(ep),
-                (None, Some(addr)) => Some(bind_e2t(addr).await?),
-                (None, None) => None,
+            let endpoint = match e2t.take() {
+                Some(ep) => ep,
+                None => bind_e2t(&e2t_addr).await?,
             };
             let mut artefacts = shared.artefacts().clone();
             if shared.policy.uses_map() {
@@ -208,7 +201,7 @@ pub fn demo(a: DemoArgs) -> Result<()> {
     // The floor: the oracle on the same realisations, offline (it needs the future).
     let floor: Vec<(usize, f64, f64)> = (0..a.rounds)
         .map(|r| {
-            let o = round_options(&a.flight.options(&s, String::new(), String::new())?, r);
+            let o = round_options(&a.flight.options(&s, String::new())?, r);
             let k = emulator::offline_kpis(&s, &o, PolicyKind::Oracle, &Artefacts::none())?;
             let ks: Vec<&Kpis> = k.iter().collect();
             anyhow::Ok((
@@ -331,19 +324,13 @@ pub fn bench(a: BenchArgs) -> Result<()> {
     let s = a.flight.scenario()?;
     let mut serve = loopback(&a.flight, &a.policy, a.model.clone());
     let (r, offline) = runtime()?.block_on(async {
-        let e2t = match a.flight.e2 {
-            E2Path::E2t => Some(bind_e2t("127.0.0.1:0").await?),
-            E2Path::Own => None,
-        };
-        if let Some(ep) = &e2t {
-            serve.e2t = Some(ep.local_addr()?.to_string());
-        }
+        let e2t = bind_e2t("127.0.0.1:0").await?;
+        serve.e2t = Some(e2t.local_addr()?.to_string());
         let (shared, listeners) = start(&serve).await?;
-        let e2 = listeners.e2.local_addr()?.to_string();
         let http = listeners.http.local_addr()?.to_string();
         let cancel = CancellationToken::new();
         let server = tokio::spawn(xapp::run(shared.clone(), listeners, cancel.clone()));
-        let o = a.flight.options(&s, e2, http)?;
+        let o = a.flight.options(&s, http)?;
         let offline = if a.check_offline {
             Some(emulator::offline_kpis(
                 &s,

@@ -1,5 +1,5 @@
-//! `uav-handover emulate`: E2 nodes and UTM flying UAVs against a running xApp, and the flags
-//! `demo` and `bench` share with it.
+//! `uav-handover emulate`: E2 nodes behind an emulated SD-RAN E2T, and UTM, flying UAVs
+//! against a running xApp, and the flags `demo` and `bench` share with it.
 
 use std::path::PathBuf;
 
@@ -16,12 +16,9 @@ use super::common::{ScenarioArgs, parse_paths, progress_bar, write_file};
 /// `emulate` flags.
 #[derive(Args, Debug, Clone)]
 pub struct EmulateArgs {
-    /// The xApp's own E2 endpoint (with `--e2 own`).
-    #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:36421")]
-    pub xapp: String,
-    /// Where the emulator serves SD-RAN's E2T and topology APIs (with `--e2 e2t`, the
-    /// default); start the xApp with `e2t_address` and `topo_address` set to it
-    /// (`serve --e2t HOST:PORT`).
+    /// Where the emulator serves SD-RAN's E2T and topology APIs (it plays onos-e2t and
+    /// onos-topo, ASN.1 APER payloads); start the xApp with `e2t_address` and `topo_address`
+    /// set to it (`serve --e2t HOST:PORT`).
     #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:5150")]
     pub e2t_listen: String,
     /// The xApp's HTTP (A1-EI, metrics) endpoint.
@@ -33,15 +30,6 @@ pub struct EmulateArgs {
     /// Write the report (figures, per-UAV ground truth) as JSON.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
-}
-
-/// The E2 path between the xApp and the emulator.
-#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum E2Path {
-    /// SD-RAN's E2T northbound API (the emulator serves it).
-    E2t,
-    /// The project's own E2 (the emulator dials the xApp).
-    Own,
 }
 
 /// What to fly, shared by `emulate` and `demo`.
@@ -59,11 +47,6 @@ pub struct FlightArgs {
     /// realtime (one report period per step) or max (paced by the xApp, deterministic).
     #[arg(long, value_enum, default_value_t = Speed::Max)]
     pub speed: Speed,
-    /// Which E2 the xApp and the emulator speak: `e2t` (SD-RAN's E2T northbound API, the
-    /// emulator plays onos-e2t and onos-topo; ASN.1 APER payloads) or `own` (the project's
-    /// `uav_handover.e2.v1`, the emulator dials the xApp).
-    #[arg(long, value_enum, default_value_t = E2Path::E2t)]
-    pub e2: E2Path,
     /// One E2 node per cell, or one for all.
     #[arg(long, value_enum, default_value_t = NodeLayout::PerCell)]
     pub e2_nodes: NodeLayout,
@@ -88,10 +71,11 @@ pub struct FlightArgs {
     /// Fault: refuse every N-th valid handover command (E2 node overload).
     #[arg(long, value_name = "N")]
     pub reject_every: Option<u32>,
-    /// Fault: drop node N's stream at step S and reconnect it, `N@S`.
+    /// Fault: drop node N at step S (E2T ends the xApp's subscription to it, UNAVAILABLE) and
+    /// bring it back at once, `N@S`.
     #[arg(long, value_name = "N@S")]
     pub drop_node: Option<String>,
-    /// Chaos: every N steps, drop the next node's stream (in turn) and reconnect it.
+    /// Chaos: every N steps, drop the next node (in turn) and bring it back.
     #[arg(long, value_name = "N")]
     pub drop_every: Option<usize>,
     /// Split each node's reports of a step into indications of at most N UEs (0: one
@@ -109,13 +93,8 @@ impl FlightArgs {
         self.scenario.load()
     }
 
-    /// The emulator options, against the xApp at `xapp_e2` / `xapp_http`.
-    pub fn options(
-        &self,
-        s: &Scenario,
-        xapp_e2: String,
-        xapp_http: String,
-    ) -> Result<EmulatorOptions> {
+    /// The emulator options, against the xApp whose HTTP endpoint is `xapp_http`.
+    pub fn options(&self, s: &Scenario, xapp_http: String) -> Result<EmulatorOptions> {
         let drop_node_at = match &self.drop_node {
             None => None,
             Some(v) => {
@@ -133,7 +112,6 @@ impl FlightArgs {
             }
         };
         Ok(EmulatorOptions {
-            xapp_e2,
             xapp_http,
             uavs: self.uavs,
             paths: parse_paths(&self.paths)?,
@@ -151,22 +129,18 @@ impl FlightArgs {
                 drop_every: self.drop_every,
                 unknown_ue: None,
             },
-            // Over E2T a UE is its AMF UE NGAP ID: numeric ids.
-            ue_prefix: match self.e2 {
-                E2Path::E2t => String::new(),
-                E2Path::Own => "uav-".into(),
-            },
             flight_seed: self.scenario.flight_seed,
             ues_per_indication: self.ues_per_indication,
         })
     }
 }
 
-/// Flies `o` against the xApp, with a progress bar unless `quiet`.
+/// Flies `o` against the xApp, the emulator serving E2T on `e2t`, with a progress bar unless
+/// `quiet`.
 pub async fn fly(
     s: &Scenario,
     o: EmulatorOptions,
-    e2t: Option<emulator::e2t::E2tEndpoint>,
+    e2t: emulator::e2t::E2tEndpoint,
     quiet: bool,
 ) -> Result<EmulatorReport> {
     let bar = progress_bar(
@@ -180,7 +154,7 @@ pub async fn fly(
         b.set_length(total as u64);
         b.set_position(t as u64);
     };
-    let r = emulator::run_with(s, o, e2t, CancellationToken::new(), &progress).await;
+    let r = emulator::run(s, o, e2t, CancellationToken::new(), &progress).await;
     bar.finish_and_clear();
     Ok(r?)
 }
@@ -252,12 +226,9 @@ pub fn write_json(path: &std::path::Path, r: &EmulatorReport) -> Result<()> {
 /// `uav-handover emulate`.
 pub fn run(a: EmulateArgs) -> Result<()> {
     let s = a.flight.scenario()?;
-    let o = a.flight.options(&s, a.xapp.clone(), a.http.clone())?;
+    let o = a.flight.options(&s, a.http.clone())?;
     let r = super::serve::runtime()?.block_on(async {
-        let e2t = match a.flight.e2 {
-            E2Path::E2t => Some(bind_e2t(&a.e2t_listen).await?),
-            E2Path::Own => None,
-        };
+        let e2t = bind_e2t(&a.e2t_listen).await?;
         fly(&s, o, e2t, a.flight.quiet).await
     })?;
     print!("{}", summary(&r));

@@ -35,15 +35,16 @@ pub struct ServeArgs {
     /// Policy: ddqn, dqn, a3, greedy, mop, planner (the oracle needs the future).
     #[arg(long)]
     pub policy: Option<String>,
-    /// E2 (gRPC) listen address (default 0.0.0.0:36421; port 0 = any free port).
+    /// gRPC listen address: health and reflection (default 0.0.0.0:50051; port 0 = any free
+    /// port). The xApp serves no E2 itself: see --e2t.
     #[arg(long, value_name = "ADDR")]
-    pub e2_listen: Option<String>,
+    pub grpc_listen: Option<String>,
     /// HTTP listen address (default 0.0.0.0:8080; port 0 = any free port).
     #[arg(long, value_name = "ADDR")]
     pub http_listen: Option<String>,
-    /// SD-RAN: subscribe through the E2T northbound API at HOST:PORT and list the topology
-    /// there too (config `e2t_address` and `topo_address`; e.g. the emulator's
-    /// `--e2t-listen`).
+    /// SD-RAN's E2T: subscribe through the E2T northbound API at HOST:PORT and list the
+    /// topology there too (config `e2t_address` and `topo_address`; e.g. the emulator's
+    /// `--e2t-listen`). The xApp's only E2 path: without it, no E2 node reports.
     #[arg(long, value_name = "HOST:PORT")]
     pub e2t: Option<String>,
     /// Keep flight plans, sessions and counters in DIR across restarts (config `state_dir`).
@@ -71,8 +72,8 @@ impl ServeArgs {
         if let Some(v) = &self.policy {
             c.policy = v.clone();
         }
-        if let Some(v) = &self.e2_listen {
-            c.e2_listen = v.clone();
+        if let Some(v) = &self.grpc_listen {
+            c.grpc_listen = v.clone();
         }
         if let Some(v) = &self.http_listen {
             c.http_listen = v.clone();
@@ -121,13 +122,13 @@ pub async fn start(args: &ServeArgs) -> Result<(Arc<Shared>, Listeners)> {
     let (c, s) = args.resolve()?;
     let model = model_for(&c, &s)?;
     let shared = Shared::new(c.clone(), s, model)?;
-    let e2 = tokio::net::TcpListener::bind(&c.e2_listen)
+    let grpc = tokio::net::TcpListener::bind(&c.grpc_listen)
         .await
-        .with_context(|| format!("e2_listen: cannot bind {}", c.e2_listen))?;
+        .with_context(|| format!("grpc_listen: cannot bind {}", c.grpc_listen))?;
     let http = tokio::net::TcpListener::bind(&c.http_listen)
         .await
         .with_context(|| format!("http_listen: cannot bind {}", c.http_listen))?;
-    Ok((shared, Listeners { e2, http }))
+    Ok((shared, Listeners { grpc, http }))
 }
 
 /// The multi-threaded async runtime the network subcommands run on.
@@ -188,7 +189,7 @@ pub fn loopback(
         preset: flight.scenario.preset,
         model,
         policy: Some(policy.to_string()),
-        e2_listen: Some("127.0.0.1:0".into()),
+        grpc_listen: Some("127.0.0.1:0".into()),
         http_listen: Some("127.0.0.1:0".into()),
         config: None,
         state_dir: None,

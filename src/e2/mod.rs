@@ -1,5 +1,7 @@
-//! The E2 protocol as generated from `proto/uav_handover/e2/v1/e2.proto`, and its conversions to
-//! domain types: NR CGI (validated), causes, and the cell identities of a scenario.
+//! E2 as the xApp speaks it through SD-RAN's E2T: the generated E2T and topology APIs, the
+//! E2SM-KPM / E2SM-RC codecs ([`sm`]), the topology ([`topology`]), the control loop's decoded
+//! messages ([`pb`], from `proto/uav_handover/control/v1/decoded.proto`) and their conversions
+//! to domain types: NR CGI (validated), causes, and the cell identities of a scenario.
 //!
 //! Both ends derive a scenario cell's NR CGI with [`cell_cgi`]: PLMN 001-01 (MCC 001 is reserved
 //! for test networks by ITU-T E.212) and NR cell identity
@@ -8,9 +10,10 @@
 
 #![allow(missing_docs)] // generated code
 
-/// Generated protobuf messages and the tonic client and server of `uav_handover.e2.v1`.
+/// The control loop's decoded E2SM messages (`uav_handover.control.v1`: generated protobuf
+/// types, no service; nothing puts them on a wire).
 pub mod pb {
-    tonic::include_proto!("uav_handover.e2.v1");
+    tonic::include_proto!("uav_handover.control.v1");
 }
 
 /// SD-RAN's E2T northbound and topology APIs, generated from the vendored `onos-api` protos
@@ -251,8 +254,7 @@ pub fn cell_index(cgi: Cgi, n_cells: usize) -> Option<usize> {
     (index < n_cells && cell_cgi(index) == cgi).then_some(index)
 }
 
-/// The own E2's indication carrying the reports of `ind` (UE ids in decimal): what the
-/// decision loop reads, whichever E2 path the reports came on.
+/// The control loop's decoded indication carrying the reports of `ind` (UE ids in decimal).
 pub fn indication_to_pb(ind: &sm::Indication, sequence: u64) -> pb::RicIndication {
     pb::RicIndication {
         ric_request_id: None,

@@ -4,8 +4,7 @@
 //! emulator-only pacing side channel (`uav_handover.emulator.v1.Pacing`).
 //!
 //! The xApp dials this endpoint. Each accepted KPM subscription of node `i` becomes a
-//! [`NodeHandle`] exactly like a node that dialled the xApp, so the flight loop in
-//! [`super::run`] is the same for both E2 paths: what the loop sends the node as indications
+//! [`NodeHandle`] of the flight loop in [`super::run`]: what the loop sends the node as indications
 //! and control answers is encoded here (E2SM-KPM indication in APER on the subscription's
 //! stream; the pending `Control` call answered with an acknowledgement, or `ABORTED` with an
 //! `onos.e2t.e2.v1beta1.Error` cause as onos-e2t answers a RIC CONTROL FAILURE), and what the
@@ -23,7 +22,7 @@ use tokio_stream::wrappers::ReceiverStream;
 use tokio_util::sync::CancellationToken;
 use tonic::{Request, Response, Status};
 
-use super::node::{NodeEvent, NodeHandle};
+use super::node::{NodeEvent, NodeHandle, ToXapp};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{CgiText, NodeTopology, Topology};
 use crate::e2::{self, pacing, pb, sm};
@@ -38,7 +37,7 @@ pub fn node_id(i: usize) -> String {
 }
 
 /// A bound E2T endpoint, not yet serving: bind it first, give its address to the xApp, then
-/// pass it to [`super::run_with`].
+/// pass it to [`super::run`].
 #[derive(Debug)]
 pub struct E2tEndpoint {
     listener: tokio::net::TcpListener,
@@ -241,12 +240,11 @@ impl E2tServer {
             slots[index].serial = s.serial;
             slots[index].controls = 0;
         }
-        let (tx, rx) = mpsc::channel::<pb::E2NodeMessage>(1024);
+        let (tx, rx) = mpsc::channel::<ToXapp>(1024);
         tokio::spawn(forward(self.hub.clone(), index, generation, rx, s.stream));
         Ok(NodeHandle {
             index,
             tx,
-            subscription: pb::RicRequestId::default(),
             report_period_ms: s.period_ms,
             sequence: 0,
             served,
@@ -283,10 +281,9 @@ async fn forward(
     hub: Arc<Hub>,
     index: usize,
     generation: u32,
-    mut from_loop: mpsc::Receiver<pb::E2NodeMessage>,
+    mut from_loop: mpsc::Receiver<ToXapp>,
     stream: mpsc::Sender<Result<e2t::SubscribeResponse, Status>>,
 ) {
-    use pb::e2_node_message::Msg;
     let sender = node_id(index);
     let mut open = true;
     let closed = |hub: &Hub| {
@@ -303,9 +300,9 @@ async fn forward(
             }
         };
         let Some(m) = m else { break };
-        match m.msg {
-            Some(Msg::Indication(_)) if !open => {}
-            Some(Msg::Indication(ind)) => {
+        match m {
+            ToXapp::Indication(_) if !open => {}
+            ToXapp::Indication(ind) => {
                 let Some(i) = e2::indication_from_pb(&ind) else {
                     continue;
                 };
@@ -322,7 +319,7 @@ async fn forward(
                     closed(&hub);
                 }
             }
-            Some(Msg::ControlAcknowledge(a)) => {
+            ToXapp::Ack(a) => {
                 let instance = a.ric_request_id.map_or(0, |r| r.instance_id);
                 if let Some(call) = lock(&hub.pending).remove(&instance) {
                     let _ = call.send(Ok(e2t::ControlResponse {
@@ -335,13 +332,12 @@ async fn forward(
                     }));
                 }
             }
-            Some(Msg::ControlFailure(f)) => {
+            ToXapp::Failure(f) => {
                 let instance = f.ric_request_id.map_or(0, |r| r.instance_id);
                 if let Some(call) = lock(&hub.pending).remove(&instance) {
                     let _ = call.send(Err(failure_status(f.cause.as_ref())));
                 }
             }
-            _ => {}
         }
     }
     let _ = stream
@@ -533,9 +529,7 @@ impl e2t::control_service_server::ControlService for Svc {
             target_cell: Some(ho.target.to_pb()),
             ack_requested: true,
         };
-        let ev = NodeEvent::Message(pb::RicMessage {
-            msg: Some(pb::ric_message::Msg::ControlRequest(c)),
-        });
+        let ev = NodeEvent::Control(c);
         {
             // Under the lock: the event is queued before the count a pacing note waits for
             // moves (else the note could overtake the control into the flight loop).
@@ -599,15 +593,7 @@ impl pacing::pacing_server::Pacing for Svc {
                 )));
             }
         };
-        let ev = NodeEvent::Message(pb::RicMessage {
-            msg: Some(pb::ric_message::Msg::IndicationProcessed(
-                pb::IndicationProcessed {
-                    ric_request_id: None,
-                    sequence_number: req.indications,
-                },
-            )),
-        });
-        let _ = self.0.events.send((node, generation, ev));
+        let _ = self.0.events.send((node, generation, NodeEvent::Processed));
         Ok(Response::new(pacing::ProcessedResponse {}))
     }
 }

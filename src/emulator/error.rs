@@ -3,9 +3,6 @@
 /// Why the emulation failed.
 #[derive(Debug, thiserror::Error)]
 pub enum EmulatorError {
-    /// A node could not come up.
-    #[error(transparent)]
-    Node(#[from] super::node::NodeError),
     /// The xApp's HTTP endpoint failed.
     #[error("xApp HTTP at {addr}: {detail}")]
     Http {

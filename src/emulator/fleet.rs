@@ -21,13 +21,14 @@ use crate::sim::prepared::PreparedPath;
 
 use super::EmulatorError;
 use super::judge::{Refusal, UeState};
+use super::node::ToXapp;
 use super::options::EmulatorOptions;
 use super::report::UavOutcome;
 
 /// What one UAV flies.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Assignment {
-    /// Its E2 UE id (`uav-0000`, ...).
+    /// Its E2 UE id: the AMF UE NGAP ID in decimal (`1`, `2`, ...).
     pub ue_id: String,
     /// The path flown.
     pub path: usize,
@@ -41,12 +42,8 @@ pub fn assignments(o: &EmulatorOptions) -> Vec<Assignment> {
     let n = o.paths.len().max(1);
     (0..o.uavs)
         .map(|u| Assignment {
-            // An empty prefix names a UE by its AMF UE NGAP ID (1, 2, ...), as E2T reports it.
-            ue_id: if o.ue_prefix.is_empty() {
-                (1 + u).to_string()
-            } else {
-                format!("{}{u:04}", o.ue_prefix)
-            },
+            // A UE is named by its AMF UE NGAP ID (1, 2, ...), as E2T reports it.
+            ue_id: (1 + u).to_string(),
             path: o.paths[u % n],
             episode: o.episode + (u / n) as u64,
         })
@@ -294,7 +291,7 @@ impl Fleet {
         &mut self,
         t: usize,
         refused: &mut HashMap<String, u64>,
-    ) -> Vec<(usize, pb::e2_node_message::Msg)> {
+    ) -> Vec<(usize, ToXapp)> {
         let mut out = Vec::new();
         for u in self.uavs.iter_mut() {
             let Some(c) = u.pending else {
@@ -309,7 +306,7 @@ impl Fleet {
                     ran_function_id: e2::RC_FUNCTION_ID,
                     ue_id: u.assignment.ue_id.clone(),
                 };
-                out.push((c.via, pb::e2_node_message::Msg::ControlAcknowledge(ack)));
+                out.push((c.via, ToXapp::Ack(ack)));
             } else if t + 1 >= u.len {
                 // The flight ended first: the UE is gone.
                 let r = Refusal::UnknownUe;
@@ -320,7 +317,7 @@ impl Fleet {
                     cause: Some(e2::cause(r.group(), r.value(), "flight ended")),
                 };
                 *refused.entry(r.label()).or_default() += 1;
-                out.push((c.via, pb::e2_node_message::Msg::ControlFailure(f)));
+                out.push((c.via, ToXapp::Failure(f)));
                 u.pending = None;
             }
         }
@@ -358,7 +355,6 @@ mod tests {
 
     fn options(uavs: usize, paths: Vec<usize>) -> EmulatorOptions {
         EmulatorOptions {
-            xapp_e2: String::new(),
             xapp_http: String::new(),
             uavs,
             paths,
@@ -371,7 +367,6 @@ mod tests {
             seed: 0,
             plan_frame: PlanFrame::Wgs84,
             faults: Faults::default(),
-            ue_prefix: "uav-".into(),
             flight_seed: 0,
             ues_per_indication: 0,
         }
@@ -382,7 +377,7 @@ mod tests {
         let a = assignments(&options(5, vec![8, 9]));
         let got: Vec<(usize, u64)> = a.iter().map(|a| (a.path, a.episode)).collect();
         assert_eq!(got, [(8, 5), (9, 5), (8, 6), (9, 6), (8, 7)]);
-        assert_eq!(a[4].ue_id, "uav-0004");
+        assert_eq!(a[4].ue_id, "5");
     }
 
     #[test]
@@ -397,6 +392,6 @@ mod tests {
         let offline = offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
         assert_eq!(offline.len(), 3);
         assert!(offline.iter().all(|k| k.steps == 40));
-        assert_eq!(fleet.index("uav-0002"), Some(2));
+        assert_eq!(fleet.index("3"), Some(2));
     }
 }

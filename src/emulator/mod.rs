@@ -1,6 +1,7 @@
-//! The E2 node emulator: flies UAVs along flight plans through the channel simulator, plays the
-//! E2 nodes (KPM indications every report period, handover commands applied after a delay and
-//! acknowledged, or refused with a cause) and UTM (posts every plan as an A1-EI job result
+//! The E2 node emulator: flies UAVs along flight plans through the channel simulator, plays
+//! SD-RAN's onos-e2t and onos-topo with E2 nodes behind them (KPM indications every report
+//! period, handover commands applied after a delay and acknowledged, or refused with a cause)
+//! and UTM (posts every plan as an A1-EI job result
 //! before take-off), and keeps the ground truth with the evaluator's KPI code. At the end it
 //! reads the xApp's `/metrics` and checks that its acknowledged handovers equal the handovers
 //! applied here.
@@ -10,12 +11,13 @@
 //! - [`fleet`]: who flies what ([`assignments`]), ground truth, executing handovers, and the
 //!   offline evaluator's KPIs of the same UAVs ([`offline_kpis`]).
 //! - [`utm`]: the UTM feeder (flight plans) and the HTTP client of the xApp.
-//! - [`node`]: one E2 node's stream (setup, subscription, messages).
+//! - [`e2t`]: the E2T and topology servers the xApp dials, one subscription per node.
+//! - [`node`]: what the flight loop and a node's subscription exchange.
 //! - [`judge`]: the rules a node applies to a control request (pure).
 //! - [`report`]: ground truth, counters read back, the table.
 //!
-//! [`run`] starts them in order: fleet, UTM, nodes, then the step loop; it stops them in
-//! reverse.
+//! [`run`] starts them in order: fleet, E2T and the xApp's subscriptions, UTM, then the step
+//! loop; it stops them in reverse.
 
 pub mod e2t;
 pub mod error;
@@ -45,7 +47,7 @@ pub use report::{EmulatorReport, UavOutcome, table};
 
 use fleet::{Accepted, Fleet};
 use judge::{Judge, Request};
-use node::{NodeEvent, NodeHandle};
+use node::{NodeEvent, NodeHandle, ToXapp};
 use report::Counters;
 
 /// The E2 nodes: which cells each serves and declares as neighbours, per `layout`.
@@ -76,27 +78,16 @@ struct Loop<'a> {
     processed: Vec<usize>,
 }
 
-/// Runs the emulation against the xApp at `o.xapp_e2` / `o.xapp_http`; `progress` is called
-/// with (step, total steps) now and then.
-pub async fn run(
-    scenario: &Scenario,
-    o: EmulatorOptions,
-    cancel: CancellationToken,
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<EmulatorReport, EmulatorError> {
-    run_with(scenario, o, None, cancel, progress).await
-}
-
 /// How long the emulator's E2T waits for the xApp to subscribe to a node.
 const SUBSCRIBE_WAIT: Duration = Duration::from_secs(30);
 
-/// [`run`], over the E2T API when `e2t` is given: the emulator serves SD-RAN's E2T and
-/// topology APIs on it ([`e2t`]) and waits for the xApp to subscribe to every node, instead of
-/// dialling the xApp's own E2 endpoint at `o.xapp_e2`.
-pub async fn run_with(
+/// Runs the emulation: serves SD-RAN's E2T and topology APIs on `e2t` ([`e2t`]), waits for the
+/// xApp (whose HTTP endpoint is `o.xapp_http`) to subscribe to every node, posts the plans and
+/// flies; `progress` is called with (step, total steps) now and then.
+pub async fn run(
     scenario: &Scenario,
     o: EmulatorOptions,
-    e2t: Option<e2t::E2tEndpoint>,
+    e2t: e2t::E2tEndpoint,
     cancel: CancellationToken,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<EmulatorReport, EmulatorError> {
@@ -130,37 +121,18 @@ pub async fn run_with(
         }
     }
 
-    // 2. E2 nodes (first: subscriptions may take seconds, and the plans' clock starts with
-    // the posting, so that a real-time run's collection times are not already old).
+    // 2. E2T and the xApp's subscriptions (first: they may take seconds, and the plans' clock
+    // starts with the posting, so that a real-time run's collection times are not already old).
     let pace = o.speed == Speed::Max;
     let (ev_tx, mut ev_rx) = mpsc::unbounded_channel();
     let mut nodes: Vec<NodeHandle> = Vec::with_capacity(layout.len());
-    let mut server = match e2t {
-        Some(ep) => Some(
-            e2t::E2tServer::start(ep, &layout, pace, ev_tx.clone())
-                .map_err(|e| EmulatorError::Options(format!("E2T TLS: {e}")))?,
-        ),
-        None => None,
-    };
+    let mut server = e2t::E2tServer::start(e2t, &layout, pace, ev_tx)
+        .map_err(|e| EmulatorError::Options(format!("E2T TLS: {e}")))?;
     for (i, (served, neigh)) in layout.iter().enumerate() {
-        let h = match server.as_mut() {
-            Some(s) => s
-                .node(i, 0, served.clone(), neigh.clone(), SUBSCRIBE_WAIT)
-                .await
-                .map_err(EmulatorError::Stalled)?,
-            None => {
-                node::connect(
-                    &o.xapp_e2,
-                    i,
-                    0,
-                    served.clone(),
-                    neigh.clone(),
-                    pace,
-                    ev_tx.clone(),
-                )
-                .await?
-            }
-        };
+        let h = server
+            .node(i, 0, served.clone(), neigh.clone(), SUBSCRIBE_WAIT)
+            .await
+            .map_err(EmulatorError::Stalled)?;
         nodes.push(h);
     }
     // 3. UTM: every plan, just before take-off.
@@ -204,7 +176,7 @@ pub async fn run_with(
         send_unknown_ue(&mut nodes[0], ue, n_cells, epoch_ms).await;
         if pace {
             let mut relink = Relink {
-                server: None,
+                server: &mut server,
                 layout: &layout,
                 step_msgs: &[],
             };
@@ -237,36 +209,17 @@ pub async fn run_with(
             _ => None,
         };
         if let Some(n) = drop_now {
-            {
-                let generation = nodes[n].generation + 1;
-                let (served, neigh) = layout[n].clone();
-                // Dropping the sender ends the stream (first, so that the xApp sees the old
-                // stream end before the new one claims the node's id); a new one performs
-                // setup again.
-                let (closed, _) = mpsc::channel(1);
-                drop(std::mem::replace(&mut nodes[n].tx, closed));
-                nodes[n] = match server.as_mut() {
-                    // Over E2T the subscription's stream ends (UNAVAILABLE) and the xApp
-                    // subscribes again.
-                    Some(s) => s
-                        .node(n, generation, served, neigh, SUBSCRIBE_WAIT)
-                        .await
-                        .map_err(EmulatorError::Stalled)?,
-                    None => {
-                        node::connect(
-                            &o.xapp_e2,
-                            n,
-                            generation,
-                            served,
-                            neigh,
-                            pace,
-                            ev_tx.clone(),
-                        )
-                        .await?
-                    }
-                };
-                tracing::info!(node = n, step = t, "E2 node dropped and reconnected");
-            }
+            let generation = nodes[n].generation + 1;
+            let (served, neigh) = layout[n].clone();
+            // Dropping the sender ends the subscription's stream (UNAVAILABLE, as E2T ends it
+            // when a node goes); the xApp subscribes again.
+            let (closed, _) = mpsc::channel(1);
+            drop(std::mem::replace(&mut nodes[n].tx, closed));
+            nodes[n] = server
+                .node(n, generation, served, neigh, SUBSCRIBE_WAIT)
+                .await
+                .map_err(EmulatorError::Stalled)?;
+            tracing::info!(node = n, step = t, "E2 node dropped and back");
         }
         lp.fleet.step(t, report_every, &mut by_node);
         let mut sent_to = Vec::new();
@@ -285,22 +238,17 @@ pub async fn run_with(
                 let h = &mut nodes[n];
                 h.sequence += 1;
                 let ind = pb::RicIndication {
-                    ric_request_id: Some(h.subscription),
+                    ric_request_id: None,
                     ran_function_id: e2::KPM_FUNCTION_ID,
                     sequence_number: h.sequence,
                     collection_time_ms: epoch_ms + at_ms(t),
                     ue_reports: std::mem::replace(&mut rest, tail),
                 };
                 step_msgs.push((n, ind.clone()));
-                if !h.send(pb::e2_node_message::Msg::Indication(ind)).await {
-                    // Over E2T the xApp went away and subscribes again when it is back.
-                    let Some(s) = server.as_mut() else {
-                        return Err(EmulatorError::Stalled(format!(
-                            "node {n}: the xApp closed the stream"
-                        )));
-                    };
-                    // Every chunk of this step for the node goes again, this one included.
-                    resubscribe(s, &mut nodes, &layout, n, t, &step_msgs).await?;
+                if !h.send(ToXapp::Indication(ind)).await {
+                    // The xApp went away and subscribes again when it is back: every chunk of
+                    // this step for the node goes again, this one included.
+                    resubscribe(&mut server, &mut nodes, &layout, n, t, &step_msgs).await?;
                 }
                 sent_to.push(n);
             }
@@ -308,7 +256,7 @@ pub async fn run_with(
         lp.processed.clear();
         if pace {
             let mut relink = Relink {
-                server: server.as_mut(),
+                server: &mut server,
                 layout: &layout,
                 step_msgs: &step_msgs,
             };
@@ -323,7 +271,7 @@ pub async fn run_with(
                             for (n, m) in handle_event(&mut lp, &nodes, n, g, ev, t) {
                                 // Realtime: send without waiting (a full channel drops the
                                 // answer, which the xApp then times out).
-                                let _ = nodes[n].tx.try_send(pb::E2NodeMessage { msg: Some(m) });
+                                let _ = nodes[n].tx.try_send(m);
                             }
                         }
                         None => break,
@@ -393,25 +341,25 @@ async fn send_unknown_ue(n: &mut NodeHandle, ue: &str, n_cells: usize, epoch_ms:
             .collect(),
     };
     let ind = pb::RicIndication {
-        ric_request_id: Some(n.subscription),
+        ric_request_id: None,
         ran_function_id: e2::KPM_FUNCTION_ID,
         sequence_number: n.sequence,
         collection_time_ms: epoch_ms,
         ue_reports: vec![rep],
     };
-    n.send(pb::e2_node_message::Msg::Indication(ind)).await;
+    n.send(ToXapp::Indication(ind)).await;
 }
 
-/// What a paced step needs to take the xApp back when, over E2T, it restarted mid-step.
+/// What a paced step needs to take the xApp back when it restarted mid-step.
 struct Relink<'a> {
-    /// The emulator's E2T (none on the own E2, where a node's lost stream stalls the run).
-    server: Option<&'a mut e2t::E2tServer>,
+    /// The emulator's E2T.
+    server: &'a mut e2t::E2tServer,
     layout: &'a [(Vec<usize>, Vec<usize>)],
     /// The step's indications, by node.
     step_msgs: &'a [(usize, pb::RicIndication)],
 }
 
-/// Over E2T, the xApp's subscription to node `n` ended mid-run (the xApp went away): waits up to
+/// The xApp's subscription to node `n` ended mid-run (the xApp went away): waits up to
 /// [`SUBSCRIBE_WAIT`] for it to subscribe again, replaces the node's handle (a new generation,
 /// so that answers on the old subscription are not counted) and sends it the node's
 /// indications of this step in `step_msgs` again (those sent before went to the old one).
@@ -433,8 +381,7 @@ async fn resubscribe(
         .map_err(EmulatorError::Stalled)?;
     tracing::info!(node = n, step = t, "the xApp subscribed again");
     for (_, ind) in step_msgs.iter().filter(|(k, _)| *k == n) {
-        let m = pb::e2_node_message::Msg::Indication(ind.clone());
-        if !nodes[n].send(m).await {
+        if !nodes[n].send(ToXapp::Indication(ind.clone())).await {
             return Err(EmulatorError::Stalled(format!(
                 "node {n}: the xApp closed the stream again"
             )));
@@ -443,9 +390,9 @@ async fn resubscribe(
     Ok(())
 }
 
-/// Handles the xApp's messages until it has processed every indication in `sent_to`. Over
-/// E2T, a node whose subscription the xApp ended is subscribed again and sent its indications
-/// of this step again.
+/// Handles the xApp's messages until it has processed every indication in `sent_to`. A node
+/// whose subscription the xApp ended is subscribed again and sent its indications of this step
+/// again.
 async fn wait_processed(
     ev_rx: &mut mpsc::UnboundedReceiver<(usize, u32, NodeEvent)>,
     sent_to: &[usize],
@@ -454,7 +401,7 @@ async fn wait_processed(
     t: usize,
     relink: &mut Relink<'_>,
 ) -> Result<(), EmulatorError> {
-    // One IndicationProcessed per indication sent since the last clear.
+    // One pacing note per indication sent since the last clear.
     while lp.processed.len() < sent_to.len() {
         let ev = tokio::time::timeout(Duration::from_secs(30), ev_rx.recv())
             .await
@@ -464,25 +411,16 @@ async fn wait_processed(
                 ))
             })?;
         let Some((n, g, ev)) = ev else {
-            return Err(EmulatorError::Stalled("every node stream ended".into()));
+            return Err(EmulatorError::Stalled("the E2T server stopped".into()));
         };
         if let NodeEvent::Closed(why) = &ev {
             if nodes.get(n).is_some_and(|h| h.generation == g) {
-                match relink.server.as_deref_mut() {
-                    Some(s) => {
-                        tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
-                        resubscribe(s, nodes, relink.layout, n, t, relink.step_msgs).await?;
-                        // What the old subscription processed is processed again.
-                        lp.processed.retain(|&k| k != n);
-                        continue;
-                    }
-                    None if sent_to.contains(&n) => {
-                        return Err(EmulatorError::Stalled(format!(
-                            "node {n}: stream ended: {why}"
-                        )));
-                    }
-                    None => {}
-                }
+                tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
+                let s = &mut *relink.server;
+                resubscribe(s, nodes, relink.layout, n, t, relink.step_msgs).await?;
+                // What the old subscription processed is processed again.
+                lp.processed.retain(|&k| k != n);
+                continue;
             }
         }
         for (n, m) in handle_event(lp, nodes, n, g, ev, t) {
@@ -501,18 +439,14 @@ fn handle_event(
     generation: u32,
     ev: NodeEvent,
     t: usize,
-) -> Vec<(usize, pb::e2_node_message::Msg)> {
-    use pb::ric_message::Msg;
+) -> Vec<(usize, ToXapp)> {
     let mut out = Vec::new();
-    let NodeEvent::Message(m) = ev else {
-        return out;
-    };
     let Some(h) = nodes.get(n).filter(|h| h.generation == generation) else {
         return out;
     };
-    match m.msg {
-        Some(Msg::IndicationProcessed(_)) => lp.processed.push(n),
-        Some(Msg::ControlRequest(c)) => {
+    match ev {
+        NodeEvent::Processed => lp.processed.push(n),
+        NodeEvent::Control(c) => {
             let id = c.ric_request_id.unwrap_or_default();
             let u = lp.fleet.index(&c.ue_id);
             let target = Cgi::from_pb(c.target_cell.as_ref(), "target_cell")
@@ -546,27 +480,11 @@ fn handle_event(
                         ue_id: c.ue_id.clone(),
                         cause: Some(e2::cause(refusal.group(), refusal.value(), detail)),
                     };
-                    out.push((n, pb::e2_node_message::Msg::ControlFailure(f)));
+                    out.push((n, ToXapp::Failure(f)));
                 }
             }
         }
-        Some(Msg::ErrorIndication(e)) => {
-            tracing::warn!(
-                node = n,
-                "xApp error indication: {}",
-                e2::cause_label(e.cause.as_ref()).escape_debug()
-            );
-        }
-        Some(Msg::SubscriptionDeleteRequest(d)) => out.push((
-            n,
-            pb::e2_node_message::Msg::SubscriptionDeleteResponse(
-                pb::RicSubscriptionDeleteResponse {
-                    ric_request_id: d.ric_request_id,
-                    ran_function_id: d.ran_function_id,
-                },
-            ),
-        )),
-        _ => {}
+        NodeEvent::Closed(_) => {}
     }
     out
 }

@@ -28,9 +28,10 @@ pub enum NodeLayout {
 pub struct Faults {
     /// Refuse every n-th valid handover command with `e2-node/control-processing-overload`.
     pub reject_every: Option<u32>,
-    /// Drop node `.0`'s stream at step `.1` and reconnect it (new E2 setup) at once.
+    /// Drop node `.0` at step `.1` (E2T ends the xApp's subscription) and bring it back at
+    /// once (the xApp subscribes again).
     pub drop_node_at: Option<(usize, usize)>,
-    /// Chaos: every this many steps, drop the next node's stream (in turn) and reconnect it.
+    /// Chaos: every this many steps, drop the next node (in turn) and bring it back.
     pub drop_every: Option<usize>,
     /// Before take-off, send one indication with a report of this unknown UE id.
     pub unknown_ue: Option<String>,
@@ -39,8 +40,6 @@ pub struct Faults {
 /// What to emulate.
 #[derive(Debug, Clone, Serialize)]
 pub struct EmulatorOptions {
-    /// The xApp's E2 endpoint, HOST:PORT.
-    pub xapp_e2: String,
     /// The xApp's HTTP endpoint, HOST:PORT.
     pub xapp_http: String,
     /// Number of UAVs.
@@ -65,8 +64,6 @@ pub struct EmulatorOptions {
     pub plan_frame: PlanFrame,
     /// Faults.
     pub faults: Faults,
-    /// UE id prefix (`uav-0000`, ...).
-    pub ue_prefix: String,
     /// Seed of the flight-plan generator (the evaluator's `--flight-seed`).
     pub flight_seed: u64,
     /// Split a node's reports of one step into indications of at most this many UEs (0: one

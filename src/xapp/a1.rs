@@ -200,7 +200,7 @@ async fn post_results(
     tracing::debug!(job, n = plans.len(), "flight plans received");
     // Sampling a plan and predicting the SINR along it (MOP, the planners, a model on the
     // predicted observation) is ~1 ms of CPU per plan: off the async workers, which carry the
-    // E2 streams.
+    // E2T subscriptions.
     let shared = st.shared.clone();
     tokio::task::spawn_blocking(move || shared.store_plans(plans))
         .await

@@ -39,9 +39,11 @@ pub struct XappConfig {
     /// embedded in the binary, so the container needs no volume; `dqn` needs a file (only the
     /// DDQN is embedded, so `dqn` never serves DDQN weights).
     pub model: Option<PathBuf>,
-    /// E2 (gRPC) listen address. Port 36421 is E2AP's SCTP port (O-RAN.WG3.E2GAP): where an
-    /// operator looks for it. Port 0 picks a free port.
-    pub e2_listen: String,
+    /// gRPC listen address: the standard health service (`grpc.health.v1.Health`, for gRPC
+    /// probes and `grpcurl`) and server reflection. The xApp serves no E2 here: it is a client of
+    /// E2T (`e2t_address`). 50051: gRPC's customary port (no RIC convention for an xApp's own
+    /// gRPC; 5150 is onos-e2t's, which the emulator plays on loopback). Port 0 picks a free port.
+    pub grpc_listen: String,
     /// HTTP listen address (A1-EI, REST, health, metrics). 8080 is the O-RAN SC xApp HTTP port.
     pub http_listen: String,
     /// KPM report period asked of each node, ms. 100 ms: the simulator's step and the paper's.
@@ -71,14 +73,16 @@ pub struct XappConfig {
     /// deployment's 1 GiB limit less the process (~60 MB) and per-session state; 33 M samples
     /// without a prediction (10,000 UAVs of 5-minute plans), 11 M with one.
     pub max_plan_memory_bytes: u64,
-    /// Largest E2 message the xApp decodes, bytes; larger ends that stream
-    /// (`RESOURCE_EXHAUSTED`). An indication of 10,000 UEs with 5 cells each is ~1.7 MB; 4 MiB
+    /// Largest E2T message the xApp decodes, bytes; larger ends that subscription's stream
+    /// (counted as a protocol error). An indication of 10,000 UEs with 5 cells each is ~1.7 MB; 4 MiB
     /// bounds the decoding memory per stream (it was 64 MiB: 1.4 GB peak per message).
     pub max_e2_message_bytes: usize,
-    /// Most E2 streams open at once; more are refused (`RESOURCE_EXHAUSTED`). 256: a Near-RT
-    /// RIC's E2 nodes behind one xApp (tens to a few hundred gNB-DU/CU).
+    /// Most E2 nodes the xApp subscribes to (one E2T subscription stream each); nodes beyond it
+    /// are not subscribed and are counted. 256: a Near-RT RIC's E2 nodes behind one xApp (tens
+    /// to a few hundred gNB-DU/CU).
     pub max_e2_streams: usize,
-    /// gRPC (HTTP/2) keepalive ping interval on E2 connections, seconds; a peer that does not
+    /// gRPC (HTTP/2) keepalive ping interval toward E2T and topo and on the gRPC listener,
+    /// seconds; a peer that does not
     /// answer within 10 s more is dropped, and the OS probes idle TCP connections as often. 30 s:
     /// a node lost without FIN is noticed within a minute, not never.
     pub e2_keepalive_s: u64,
@@ -101,19 +105,20 @@ pub struct XappConfig {
     /// behind catches up on fresh reports instead of working through a backlog. 1000 ms: the
     /// near-RT RIC's control-loop bound (O-RAN WG3: 10 ms to 1 s); at 10 m/s a UAV has moved
     /// 10 m by then, where the SINR has decorrelated (8 dB rms per metre under 3gpp-umi). 0: off.
-    /// Not applied when the emulator paces the run (`--speed max`: simulated time). Over E2T
-    /// only: the own E2 protocol (`uav_handover.e2.v1`) does not shed. At most 1 h.
+    /// Not applied when the emulator paces the run (`--speed max`: simulated time). At most 1 h.
     pub max_report_age_ms: u64,
     /// Most HTTP connections open at once; more are closed on accept (counted). 1024.
     pub max_http_connections: usize,
-    /// The xApp's TLS certificate chain (PEM) for E2 and HTTP; with `tls_key_file`. Unset:
+    /// The xApp's TLS certificate chain (PEM) for its gRPC and HTTP listeners; with
+    /// `tls_key_file`. Unset:
     /// plaintext, for a loopback demo; `deploy/` mounts one from a Secret.
     pub tls_cert_file: Option<PathBuf>,
     /// The private key (PEM) of `tls_cert_file`.
     pub tls_key_file: Option<PathBuf>,
-    /// CA certificate (PEM) E2 peers' client certificates must chain to (mutual TLS). Unset:
-    /// E2 peers are not authenticated (needs `tls_cert_file`).
-    pub e2_client_ca_file: Option<PathBuf>,
+    /// CA certificate (PEM) the gRPC listener's clients (health probes, `grpcurl`) must present
+    /// a certificate from (mutual TLS). Unset: its clients are not authenticated (needs
+    /// `tls_cert_file`). Toward E2T the xApp is the client: `e2t_ca_file` and friends.
+    pub grpc_client_ca_file: Option<PathBuf>,
     /// File holding the bearer token A1/REST writes (POST, DELETE) must present. Unset: writes
     /// are open (loopback demo).
     pub api_token_file: Option<PathBuf>,
@@ -131,8 +136,8 @@ pub struct XappConfig {
     /// `a = 1/2^(k/4)`): the map de-filters with it. 4 is `FilterConfig`'s default `fc4`.
     pub l3_filter_k: u32,
     /// SD-RAN's E2T northbound API (`onos-e2t:5150`), `HOST:PORT`: the xApp subscribes to
-    /// E2SM-KPM and sends E2SM-RC controls through it (`src/xapp/e2t.rs`). Unset: no E2T
-    /// client (the xApp's own E2 endpoint at `e2_listen` still serves).
+    /// E2SM-KPM and sends E2SM-RC controls through it (`src/xapp/e2t.rs`), its only E2 path.
+    /// Unset: no E2 at all (A1, REST, metrics and gRPC health only; a warning at start-up).
     pub e2t_address: Option<String>,
     /// SD-RAN's topology service (`onos-topo:5150`), `HOST:PORT`, where the E2 nodes, their
     /// cells and neighbours are listed. Needed with `e2t_address` unless `topology_file`.
@@ -160,7 +165,7 @@ impl Default for XappConfig {
             preset: None,
             policy: PolicyKind::Ddqn.as_str().into(),
             model: None,
-            e2_listen: "0.0.0.0:36421".into(),
+            grpc_listen: "0.0.0.0:50051".into(),
             http_listen: "0.0.0.0:8080".into(),
             report_period_ms: 100,
             control_timeout_ms: 2000,
@@ -182,7 +187,7 @@ impl Default for XappConfig {
             max_http_connections: 1024,
             tls_cert_file: None,
             tls_key_file: None,
-            e2_client_ca_file: None,
+            grpc_client_ca_file: None,
             api_token_file: None,
             state_dir: None,
             state_snapshot_ms: 1000,
@@ -289,7 +294,7 @@ impl XappConfig {
             ));
         }
         for (k, v) in [
-            ("e2_listen", &self.e2_listen),
+            ("grpc_listen", &self.grpc_listen),
             ("http_listen", &self.http_listen),
         ] {
             if v.parse::<SocketAddr>().is_err() {
@@ -357,8 +362,8 @@ impl XappConfig {
         if self.tls_cert_file.is_some() != self.tls_key_file.is_some() {
             p.push("tls_cert_file, tls_key_file: give both or neither".into());
         }
-        if self.e2_client_ca_file.is_some() && self.tls_cert_file.is_none() {
-            p.push("e2_client_ca_file: mutual TLS needs tls_cert_file and tls_key_file".into());
+        if self.grpc_client_ca_file.is_some() && self.tls_cert_file.is_none() {
+            p.push("grpc_client_ca_file: mutual TLS needs tls_cert_file and tls_key_file".into());
         }
         for (key, v) in [
             ("e2_keepalive_s", self.e2_keepalive_s),
@@ -430,13 +435,13 @@ mod tests {
     fn all_range_problems_are_reported_at_once() {
         let c = XappConfig {
             policy: "oracle".into(),
-            e2_listen: "nowhere".into(),
+            grpc_listen: "nowhere".into(),
             report_period_ms: 0,
             ..XappConfig::default()
         };
         let p = c.validate();
         assert_eq!(p.len(), 3, "{p:?}");
-        assert!(p[0].starts_with("policy:") && p[1].starts_with("e2_listen:"));
+        assert!(p[0].starts_with("policy:") && p[1].starts_with("grpc_listen:"));
     }
 
     #[test]

@@ -5,7 +5,7 @@
 //! as an E2SM-RC style 3 action 1 `Control` call; the call's answer is the node's (an
 //! acknowledgement, or `ABORTED` with the E2AP cause, or the deadline `control_timeout_ms`).
 //!
-//! The decision loop is the same [`NodeWorker`] the xApp's own E2 endpoint feeds: each
+//! The decision loop is a network-free [`NodeWorker`] per subscription: each
 //! indication is decoded from APER into the worker's messages, each command it returns is
 //! encoded to APER. An undecodable indication ends that subscription (counted in
 //! `protocol_errors_total`), which is opened again after a backoff, as is one the E2T ends;
@@ -32,8 +32,9 @@ pub const APP_ID: &str = "uav-handover";
 /// Longest wait between two attempts to reach E2T or the topology service.
 const MAX_BACKOFF: Duration = Duration::from_secs(5);
 
-/// Connection ids of E2T subscriptions start here, apart from the own E2 endpoint's.
-static NEXT_CONNECTION: AtomicU64 = AtomicU64::new(1 << 32);
+/// Connection ids of E2T subscriptions (one per subscription, so that a node's answers are
+/// bound to the subscription they were decided on).
+static NEXT_CONNECTION: AtomicU64 = AtomicU64::new(1);
 
 /// A channel to `addr` (`HOST:PORT`), with TLS when the configuration gives a CA (and mutual
 /// TLS with a client certificate).
@@ -86,6 +87,10 @@ fn headers(node: &str, model: (&str, &str)) -> e2t::RequestHeaders {
 pub fn check(shared: &Shared) -> Result<(), XappError> {
     let c = &shared.config;
     let Some(addr) = &c.e2t_address else {
+        tracing::warn!(
+            "e2t_address is not set: no E2 node will report (A1, REST, metrics and gRPC health \
+             only); set it to SD-RAN's onos-e2t (e.g. onos-e2t:5150, or `serve --e2t HOST:PORT`)"
+        );
         return Ok(());
     };
     endpoint(shared, addr, "e2t_address")?;
@@ -518,8 +523,7 @@ async fn send_control(
             ran_function_id: e2::RC_FUNCTION_ID,
             ue_id: c.ue_id.clone(),
         }),
-        // The deadline: the session's own timeout counts it (and a late ack stays matchable
-        // on the own E2 path only; over E2T the call is gone).
+        // The deadline: the session's own timeout counts it (the call is gone: no late ack).
         Err(s)
             if s.code() == tonic::Code::DeadlineExceeded || s.code() == tonic::Code::Cancelled =>
         {

@@ -34,7 +34,7 @@ pub enum XappError {
     /// A listener's address could not be read.
     #[error("{which} listener: {source}")]
     Listener {
-        /// Which listener (`e2_listen`, `http_listen`).
+        /// Which listener (`grpc_listen`, `http_listen`).
         which: &'static str,
         /// What the operating system said.
         source: std::io::Error,

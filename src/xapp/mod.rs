@@ -1,13 +1,13 @@
-//! The xApp service: an E2 endpoint (tonic) where E2 nodes stream E2SM-KPM reports and receive
-//! E2SM-RC handover commands, and an HTTP endpoint (axum) for A1-EI flight plans, REST views,
-//! health and metrics.
+//! The xApp service: a client of SD-RAN's E2T (subscriptions to E2SM-KPM reports, E2SM-RC
+//! handover controls, [`e2t`]), an HTTP endpoint (axum) for A1-EI flight plans, REST views,
+//! health and metrics, and a gRPC listener for the standard health and reflection services.
 //!
 //! - [`config`]: the configuration and its layers.
 //! - [`state`]: the shared state: the policy and its artefacts, the session store, the nodes.
 //! - [`sessions`]: per-UAV state and its operations (locate on the plan, expire a command).
 //! - [`control`]: the decision loop, one worker per E2 node (network-free).
 //! - [`error`]: why the xApp cannot start.
-//! - [`server`]: the E2 stream protocol.
+//! - [`e2t`]: the E2T and topology client, one subscription per E2 node.
 //! - [`a1`]: the HTTP routes.
 //! - [`metrics`]: the Prometheus metrics.
 //!
@@ -31,7 +31,6 @@ pub mod http;
 pub mod journal;
 pub mod metrics;
 pub mod security;
-pub mod server;
 pub mod sessions;
 pub mod state;
 pub mod store;
@@ -40,16 +39,14 @@ pub use config::XappConfig;
 pub use error::XappError;
 pub use state::{NodeInfo, Shared};
 
-use crate::e2::pb;
-
 /// How long shutdown waits for the servers to drain.
 pub const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
 /// The two bound listeners.
 #[derive(Debug)]
 pub struct Listeners {
-    /// E2 (gRPC).
-    pub e2: TcpListener,
+    /// gRPC: health and reflection (`grpc_listen`).
+    pub grpc: TcpListener,
     /// HTTP.
     pub http: TcpListener,
 }
@@ -114,11 +111,11 @@ pub async fn run(
     shutdown: CancellationToken,
 ) -> Result<(), XappError> {
     let ready = Arc::new(AtomicBool::new(false));
-    let e2_addr = listeners
-        .e2
+    let grpc_addr = listeners
+        .grpc
         .local_addr()
         .map_err(|source| XappError::Listener {
-            which: "e2_listen",
+            which: "grpc_listen",
             source,
         })?;
     let http_addr = listeners
@@ -129,32 +126,21 @@ pub async fn run(
             source,
         })?;
 
-    // With `e2t_address` the xApp reaches its E2 nodes through E2T only, and its own E2
-    // endpoint is not served: a peer dialling it would share the node registry with E2T's
-    // nodes (and could claim one's id). The gRPC listener keeps health and reflection.
-    let own_e2 = shared.config.e2t_address.is_none();
-    let (health, health_service) = tonic_health::server::health_reporter();
-    if own_e2 {
-        health
-            .set_serving::<pb::e2_server::E2Server<server::E2Service>>()
-            .await;
-    }
+    // The xApp serves no E2 itself (it is a client of E2T): the gRPC listener carries the
+    // standard health service (overall status "" SERVING while the listener runs) and
+    // reflection.
+    let (_health, health_service) = tonic_health::server::health_reporter();
     let reflection = || {
         tonic_reflection::server::Builder::configure()
-            .register_encoded_file_descriptor_set(crate::e2::FILE_DESCRIPTOR_SET)
             .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
     };
     let reflection_v1 = reflection().build_v1()?;
     let reflection_v1alpha = reflection().build_v1alpha()?;
-    let e2 = own_e2.then(|| {
-        pb::e2_server::E2Server::new(server::E2Service::new(shared.clone(), shutdown.clone()))
-            .max_decoding_message_size(shared.config.max_e2_message_bytes)
-    });
     let security = security::Security::load(&shared.config)?;
     e2t::check(&shared)?;
     let keepalive = Duration::from_secs(shared.config.e2_keepalive_s);
     let mut builder = tonic::transport::Server::builder();
-    if let Some(tls) = security.e2_tls.clone() {
+    if let Some(tls) = security.grpc_tls.clone() {
         builder = builder.tls_config(tls).map_err(XappError::Tls)?;
     }
     let grpc = builder
@@ -167,9 +153,8 @@ pub async fn run(
         .add_service(health_service)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
-        .add_optional_service(e2)
         .serve_with_incoming_shutdown(
-            TcpListenerStream::new(listeners.e2),
+            TcpListenerStream::new(listeners.grpc),
             shutdown.clone().cancelled_owned(),
         );
     let app = a1::app(a1::AppState {
@@ -185,12 +170,13 @@ pub async fn run(
         shutdown.clone(),
     );
     tracing::info!(
-        e2 = %e2_addr,
-        own_e2,
+        grpc = %grpc_addr,
+        e2t = shared.config.e2t_address.as_deref().unwrap_or("-"),
         http = %http_addr,
         policy = shared.policy.as_str(),
         tls = security.http_tls.is_some(),
-        e2_mtls = shared.config.e2_client_ca_file.is_some(),
+        e2t_tls = shared.config.e2t_ca_file.is_some(),
+        grpc_mtls = shared.config.grpc_client_ca_file.is_some(),
         api_token = security.api_token.is_some(),
         model = shared.model().map(|m| m.label()).unwrap_or("-"),
         "uav-handover xApp serving"
@@ -248,7 +234,7 @@ pub async fn run(
     // The last snapshot, after the streams have drained.
     let _ = snapshots.await;
     let _ = map_snapshots.await;
-    for (which, done) in [("E2 (gRPC) server", grpc_done), ("HTTP server", http_done)] {
+    for (which, done) in [("gRPC server", grpc_done), ("HTTP server", http_done)] {
         match done {
             Some(Ok(Err(detail))) => return Err(XappError::Serve { which, detail }),
             Some(Err(source)) => return Err(XappError::Task { which, source }),

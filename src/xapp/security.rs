@@ -1,9 +1,9 @@
-//! Who may talk to the xApp: TLS on both endpoints (rustls), mutual TLS for E2 peers, and a
+//! Who may talk to the xApp: TLS on both listeners (rustls), mutual TLS for gRPC clients, and a
 //! bearer token for the A1/REST writes. Off by default (a loopback demo needs none of it); on in
 //! `deploy/` (material mounted from a Secret).
 //!
-//! - `tls_cert_file` + `tls_key_file` (PEM): the xApp's identity on gRPC (E2) and HTTP.
-//! - `e2_client_ca_file` (PEM): E2 peers must present a certificate this CA signed; a stream
+//! - `tls_cert_file` + `tls_key_file` (PEM): the xApp's identity on its gRPC and HTTP listeners.
+//! - `grpc_client_ca_file` (PEM): gRPC clients must present a certificate this CA signed; a call
 //!   without one, or with another CA's, fails its TLS handshake.
 //! - `api_token_file`: POST and DELETE need `Authorization: Bearer <token>` (401 otherwise);
 //!   health, metrics and the read-only views stay open to the scraper and the probes.
@@ -45,8 +45,8 @@ pub enum SecurityError {
 /// The loaded material.
 #[derive(Clone)]
 pub struct Security {
-    /// tonic's TLS configuration of the E2 endpoint, if TLS is on.
-    pub e2_tls: Option<tonic::transport::ServerTlsConfig>,
+    /// tonic's TLS configuration of the gRPC listener, if TLS is on.
+    pub grpc_tls: Option<tonic::transport::ServerTlsConfig>,
     /// The HTTP endpoint's TLS acceptor, if TLS is on.
     pub http_tls: Option<tokio_rustls::TlsAcceptor>,
     /// The bearer token writes need, if one is configured.
@@ -57,7 +57,7 @@ impl std::fmt::Debug for Security {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Security")
             .field("tls", &self.http_tls.is_some())
-            .field("e2_mtls", &self.e2_tls.is_some())
+            .field("grpc_mtls", &self.grpc_tls.is_some())
             .field("api_token", &self.api_token.is_some())
             .finish()
     }
@@ -83,7 +83,7 @@ impl Security {
     /// Nothing on: plaintext, no token.
     pub fn none() -> Self {
         Security {
-            e2_tls: None,
+            grpc_tls: None,
             http_tls: None,
             api_token: None,
         }
@@ -124,16 +124,16 @@ impl Security {
                 })?;
             s.http_tls = Some(tokio_rustls::TlsAcceptor::from(Arc::new(http)));
             let identity = tonic::transport::Identity::from_pem(&cert_pem, &key_pem);
-            let mut e2 = tonic::transport::ServerTlsConfig::new().identity(identity);
-            if let Some(ca) = &config.e2_client_ca_file {
-                let ca_pem = read("e2_client_ca_file", ca)?;
+            let mut grpc = tonic::transport::ServerTlsConfig::new().identity(identity);
+            if let Some(ca) = &config.grpc_client_ca_file {
+                let ca_pem = read("grpc_client_ca_file", ca)?;
                 CertificateDer::pem_slice_iter(&ca_pem)
                     .next()
-                    .ok_or_else(|| invalid("e2_client_ca_file", ca, "no certificate in the file"))?
-                    .map_err(|e| invalid("e2_client_ca_file", ca, format!("not PEM: {e}")))?;
-                e2 = e2.client_ca_root(tonic::transport::Certificate::from_pem(ca_pem));
+                    .ok_or_else(|| invalid("grpc_client_ca_file", ca, "no certificate in the file"))?
+                    .map_err(|e| invalid("grpc_client_ca_file", ca, format!("not PEM: {e}")))?;
+                grpc = grpc.client_ca_root(tonic::transport::Certificate::from_pem(ca_pem));
             }
-            s.e2_tls = Some(e2);
+            s.grpc_tls = Some(grpc);
         }
         if let Some(path) = &config.api_token_file {
             let text = String::from_utf8(read("api_token_file", path)?)

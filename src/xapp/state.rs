@@ -1,5 +1,5 @@
 //! The xApp's shared state: built once at start-up ([`Shared::new`]: configuration, scenario,
-//! the policy and its artefacts), then shared by every E2 stream and HTTP handler: the sharded
+//! the policy and its artefacts), then shared by every E2T subscription and HTTP handler: the sharded
 //! session store (flight plans in, views out), the node registry, the metrics.
 
 use std::collections::HashMap;
