@@ -165,7 +165,7 @@ async fn a_missing_e2t_certificate_stops_start_up_naming_the_key() {
     };
     let shared = Shared::new(config, Scenario::default_scenario(), None).unwrap();
     let listeners = Listeners {
-        e2: tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap(),
+        grpc: tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap(),
         http: tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap(),
     };
     let e = xapp::run(shared, listeners, CancellationToken::new())
@@ -197,8 +197,7 @@ async fn a_static_topology_file_replaces_the_topology_service() {
         None,
     )
     .await;
-    let mut o = common::fleet(&x.e2, &x.http, vec![4], 300);
-    o.ue_prefix = String::new();
+    let o = common::fleet(&x.http, vec![4], 300);
     let r = fly_e2t(o, ep).await;
     assert!(r.ground_truth_match && r.handovers_applied > 0);
     x.stop().await;
@@ -256,8 +255,7 @@ async fn the_closed_loop_runs_over_mutual_tls_toward_e2t_and_a_stranger_is_refus
         None,
     )
     .await;
-    let mut o = common::fleet(&x.e2, &x.http, vec![4], 300);
-    o.ue_prefix = String::new();
+    let o = common::fleet(&x.http, vec![4], 300);
     let s = Scenario::default_scenario();
     let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
     let r = fly_e2t(o, ep).await;
@@ -531,41 +529,5 @@ async fn the_xapp_refuses_an_e2t_whose_certificate_is_not_from_its_ca() {
         .await;
     assert!(subscribed.is_err(), "the xApp subscribed to an impostor");
     assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 0.0);
-    x.stop().await;
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_e2t_configured_the_own_e2_endpoint_is_not_served() {
-    use uav_handover::e2::pb;
-    let (x, _ep) = common::start_over_e2t(common::policy("a3"), None).await;
-    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
-        .await
-        .unwrap();
-    let (_tx, rx) = tokio::sync::mpsc::channel::<pb::E2NodeMessage>(1);
-    let r = client
-        .session(tokio_stream::wrappers::ReceiverStream::new(rx))
-        .await;
-    assert_eq!(
-        r.err().map(|s| s.code()),
-        Some(tonic::Code::Unimplemented),
-        "a peer could dial the own E2 endpoint beside E2T"
-    );
-    // The gRPC listener still answers health checks.
-    let channel = tonic::transport::Endpoint::from_shared(format!("http://{}", x.e2))
-        .unwrap()
-        .connect()
-        .await
-        .unwrap();
-    let mut health = tonic_health::pb::health_client::HealthClient::new(channel);
-    let status = health
-        .check(tonic_health::pb::HealthCheckRequest::default())
-        .await
-        .unwrap()
-        .into_inner()
-        .status;
-    assert_eq!(
-        status,
-        tonic_health::pb::health_check_response::ServingStatus::Serving as i32
-    );
     x.stop().await;
 }

@@ -1,12 +1,9 @@
 //! Hardening (issue "bounded resources, authenticated peers, ..."): each finding of the
 //! red-team table has a test here, named for the behaviour it proves, over loopback.
 
-use tokio_stream::wrappers::ReceiverStream;
-use tokio_util::sync::CancellationToken;
-use uav_handover::e2::{self, pb};
 use uav_handover::emulator;
 use uav_handover::scenario::Scenario;
-use uav_handover::xapp::{self, XappConfig};
+use uav_handover::xapp::XappConfig;
 
 mod common;
 use common::{Running, request};
@@ -162,91 +159,6 @@ async fn the_body_limit_and_a_bad_path_answer_json_naming_the_field() {
     x.stop().await;
 }
 
-fn node_msg(m: pb::e2_node_message::Msg) -> pb::E2NodeMessage {
-    pb::E2NodeMessage { msg: Some(m) }
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_e2_message_above_the_limit_ends_that_stream_only() {
-    let x = start(XappConfig {
-        max_e2_message_bytes: 1 << 20,
-        ..a3()
-    })
-    .await;
-    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
-    let good = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1, 2, 3, 4], true, ev_tx)
-        .await
-        .unwrap();
-    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
-        .await
-        .unwrap()
-        .max_encoding_message_size(64 << 20);
-    let (tx, rx) = tokio::sync::mpsc::channel(4);
-    // 2 MiB of empty UE reports, before any setup.
-    let reports = vec![
-        pb::UeReport {
-            ue_id: "x".repeat(60),
-            ..Default::default()
-        };
-        2 << 20 >> 6
-    ];
-    tx.send(node_msg(pb::e2_node_message::Msg::Indication(
-        pb::RicIndication {
-            ue_reports: reports,
-            ..Default::default()
-        },
-    )))
-    .await
-    .unwrap();
-    let mut inbound = client
-        .session(ReceiverStream::new(rx))
-        .await
-        .unwrap()
-        .into_inner();
-    let first = inbound.message().await.unwrap().unwrap();
-    assert!(
-        matches!(first.msg, Some(pb::ric_message::Msg::ErrorIndication(_))),
-        "{first:?}"
-    );
-    assert!(inbound.message().await.is_err());
-    assert_eq!(
-        x.metric("uav_handover_protocol_errors_total{reason=\"message-too-large\"}"),
-        1.0
-    );
-    assert_eq!(
-        x.metric("uav_handover_connected_e2_nodes"),
-        1.0,
-        "the good node stays"
-    );
-    drop(good);
-    x.stop().await;
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_second_node_claiming_a_registered_gnb_id_is_refused() {
-    let x = start(a3()).await;
-    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
-    let first = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1], true, ev_tx.clone())
-        .await
-        .unwrap();
-    // The same global E2 node id (node index 0) from another stream, while the first holds it:
-    // the emulator's node retries for a second, then gives up.
-    let second = emulator::node::connect(&x.e2, 0, 1, vec![0], vec![1], true, ev_tx).await;
-    assert!(
-        matches!(
-            second,
-            Err(emulator::node::NodeError::StillRegistered { .. })
-        ),
-        "{second:?}"
-    );
-    assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 1.0);
-    assert!(x.metric("uav_handover_protocol_errors_total{reason=\"setup-refused\"}") >= 1.0);
-    let nodes = x.shared.nodes();
-    assert_eq!(nodes.len(), 1);
-    drop(first);
-    x.stop().await;
-}
-
 #[test]
 fn sigterm_drains_and_exits_cleanly_within_5_s() {
     use std::process::{Command, Stdio};
@@ -258,14 +170,14 @@ fn sigterm_drains_and_exits_cleanly_within_5_s() {
             .unwrap()
             .to_string()
     };
-    let (e2a, http) = (free(), free());
+    let (grpc, http) = (free(), free());
     let mut child = Command::new(env!("CARGO_BIN_EXE_uav-handover"))
         .args([
             "serve",
             "--policy",
             "a3",
-            "--e2-listen",
-            &e2a,
+            "--grpc-listen",
+            &grpc,
             "--http-listen",
             &http,
         ])
@@ -310,48 +222,6 @@ fn sigterm_drains_and_exits_cleanly_within_5_s() {
         .unwrap();
     assert!(status.success(), "{status:?}: {log}");
     assert!(log.contains("SIGTERM"), "{log}");
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn reports_with_an_oversized_ue_id_are_refused_and_counted() {
-    let x = start(XappConfig {
-        unplanned_ues: xapp::config::UnplannedUes::A3,
-        ..a3()
-    })
-    .await;
-    let (ev_tx, mut ev_rx) = tokio::sync::mpsc::unbounded_channel();
-    let node = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1, 2, 3, 4], true, ev_tx)
-        .await
-        .unwrap();
-    let report = |ue: String| pb::UeReport {
-        ue_id: ue,
-        serving: Some(e2::cell_cgi(0).to_pb()),
-        cells: (0..5)
-            .map(|k| pb::CellMeasurement {
-                cgi: Some(e2::cell_cgi(k).to_pb()),
-                ss_rsrp_dbm: -90.0,
-                ss_sinr_db: 0.0,
-            })
-            .collect(),
-    };
-    let ind = pb::RicIndication {
-        ric_request_id: Some(node.subscription),
-        ran_function_id: e2::KPM_FUNCTION_ID,
-        sequence_number: 1,
-        collection_time_ms: 0,
-        ue_reports: vec![report("k".repeat(1024)), report("fine".into())],
-    };
-    assert!(node.send(pb::e2_node_message::Msg::Indication(ind)).await);
-    let _processed = ev_rx.recv().await.unwrap();
-    assert_eq!(
-        x.metric("uav_handover_invalid_ue_reports_total{reason=\"bad-ue-id\"}"),
-        1.0
-    );
-    let views = x.shared.session_views();
-    assert_eq!(views.len(), 1, "only the well-formed UE got a session");
-    assert_eq!(views[0].ue_id, "fine");
-    drop(node);
-    x.stop().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -448,27 +318,6 @@ async fn clients_that_stop_reading_are_closed_after_the_write_timeout_and_free_t
         x.metric("uav_handover_connections_refused_total{reason=\"http-write-timeout\"}") >= 1.0
     );
     drop(readers);
-    x.stop().await;
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn e2_streams_beyond_the_limit_are_refused_and_counted() {
-    let x = start(XappConfig {
-        max_e2_streams: 1,
-        ..a3()
-    })
-    .await;
-    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
-    let first = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1], true, ev_tx.clone())
-        .await
-        .unwrap();
-    let second = emulator::node::connect(&x.e2, 1, 0, vec![1], vec![0], true, ev_tx).await;
-    assert!(second.is_err(), "{second:?}");
-    assert_eq!(
-        x.metric("uav_handover_connections_refused_total{reason=\"max-e2-streams\"}"),
-        1.0
-    );
-    drop(first);
     x.stop().await;
 }
 
@@ -575,37 +424,6 @@ fn assert_lost_nothing(r: &emulator::EmulatorReport, offline: &[uav_handover::si
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn chaos_100_node_drops_mid_flight_lose_nothing() {
-    use uav_handover::policy::{Artefacts, PolicyKind};
-    let x = start(XappConfig {
-        policy: "greedy".into(),
-        ..XappConfig::default()
-    })
-    .await;
-    let s = Scenario::default_scenario();
-    let mut o = common::fleet(&x.e2, &x.http, (0..10).collect(), 1500);
-    o.faults.drop_every = Some(15);
-    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
-    let r = emulator::run(&s, o, CancellationToken::new(), &|_, _| {})
-        .await
-        .unwrap();
-    assert_lost_nothing(&r, &offline);
-    assert_eq!(
-        x.metric("uav_handover_protocol_errors_total{reason=\"answer-from-another-node\"}"),
-        0.0
-    );
-    assert_eq!(x.shared.session_count(), 10);
-    // The emulator's streams close as `run` returns, so the registry is emptying now; it never
-    // holds a node twice (a second registration of an id is refused).
-    assert!(x.shared.nodes().len() <= 5, "{:?}", x.shared.nodes());
-    eprintln!(
-        "chaos: {} handovers through 99 node drops; decision latency p99 {:?} ms",
-        r.handovers_applied, r.decision_latency_p99_ms
-    );
-    x.stop().await;
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
     use uav_handover::policy::{Artefacts, PolicyKind};
     let (x, ep) = common::start_over_e2t(common::policy("greedy"), None).await;
@@ -630,42 +448,6 @@ async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
     eprintln!(
         "chaos over E2T: {} handovers through 99 subscription drops; decision latency p99 {:?} ms",
         r.handovers_applied, r.decision_latency_p99_ms
-    );
-    x.stop().await;
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn many_bad_streams_cannot_flood_the_log() {
-    let x = start(a3()).await;
-    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
-        .await
-        .unwrap();
-    for _ in 0..60 {
-        let (tx, rx) = tokio::sync::mpsc::channel(4);
-        tx.send(node_msg(pb::e2_node_message::Msg::Indication(
-            pb::RicIndication::default(),
-        )))
-        .await
-        .unwrap();
-        let mut inbound = client
-            .session(ReceiverStream::new(rx))
-            .await
-            .unwrap()
-            .into_inner();
-        while let Ok(Some(_)) = inbound.message().await {}
-    }
-    // Each stream's end is logged at most within the budget of 20 lines per 10 s.
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
-    while x.metric("uav_handover_protocol_errors_total") < 60.0
-        && std::time::Instant::now() < deadline
-    {
-        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
-    }
-    assert_eq!(x.metric("uav_handover_protocol_errors_total"), 60.0);
-    assert!(
-        x.metric("uav_handover_log_lines_suppressed_total") >= 40.0,
-        "{}",
-        x.metric("uav_handover_log_lines_suppressed_total")
     );
     x.stop().await;
 }

@@ -14,13 +14,13 @@ use uav_handover::wire::metric_names as names;
 use uav_handover::xapp::XappConfig;
 
 /// Two UAVs on the held-out paths, 300 steps, realisation `round`.
-fn round(e2: &str, http: &str, round: u64) -> EmulatorOptions {
-    let mut o = common::fleet(e2, http, vec![8, 9], 300);
+fn round(http: &str, round: u64) -> EmulatorOptions {
+    let mut o = common::fleet(http, vec![8, 9], 300);
     o.episode = round;
     o
 }
 
-use common::fly;
+use common::fly_over_e2t as fly;
 
 /// The offline twin of `o` on the map the flights of `before` build.
 fn offline(o: &EmulatorOptions, before: &[EmulatorOptions]) -> Vec<uav_handover::sim::Kpis> {
@@ -46,9 +46,9 @@ async fn the_online_map_equals_the_offline_map_and_decides_alike_across_a_restar
     let dir = tempfile::tempdir().unwrap();
 
     // Round 1: the map starts empty, so map-planner decides as tuned greedy throughout.
-    let x = common::start(config(dir.path()), None).await;
-    let r1 = round(&x.e2, &x.http, 0);
-    let report = fly(r1.clone()).await;
+    let (x, ep) = common::start_over_e2t(config(dir.path()), None).await;
+    let r1 = round(&x.http, 0);
+    let report = fly(r1.clone(), ep).await;
     assert!(report.ground_truth_match);
     let twin = offline(&r1, &[]);
     assert_eq!(emulator::report::agreeing(&report.uavs, &twin), 2);
@@ -67,14 +67,14 @@ async fn the_online_map_equals_the_offline_map_and_decides_alike_across_a_restar
     x.stop().await;
 
     // Restart on the same state: the map comes back whole.
-    let x = common::start(config(dir.path()), None).await;
+    let (x, ep) = common::start_over_e2t(config(dir.path()), None).await;
     assert_eq!(x.shared.map_json(), online);
     assert_eq!(x.metric(names::MAP_SQUARES_SAMPLE), squares);
 
     // Round 2 on the restored map: decisions as the offline twin's on round 1's map, and the
     // map decides (most steps mapped).
-    let r2 = round(&x.e2, &x.http, 1);
-    let report = fly(r2.clone()).await;
+    let r2 = round(&x.http, 1);
+    let report = fly(r2.clone(), ep).await;
     assert!(report.ground_truth_match);
     let twin = offline(&r2, std::slice::from_ref(&r1));
     assert_eq!(emulator::report::agreeing(&report.uavs, &twin), 2);

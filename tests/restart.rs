@@ -1,8 +1,8 @@
-//! State that survives a restart: `serve --state-dir` is killed with SIGKILL after a flight and
-//! started again; its plans, sessions (serving cell, counters) and metric counters are back, and
-//! a second flight against the restarted xApp still ends with counters = ground truth. Over
-//! E2T, a SIGKILL in the middle of a flight: the emulator's E2T takes the restarted xApp's new
-//! subscriptions, and the flight ends with no plan and no session lost.
+//! State that survives a restart: `serve --state-dir` (a client of the emulator's E2T) is killed
+//! with SIGKILL after a flight and started again; its plans, sessions (serving cell, counters)
+//! and metric counters are back, and a second flight against the restarted xApp still ends with
+//! counters = ground truth. A SIGKILL in the middle of a flight: the emulator's E2T takes the
+//! restarted xApp's new subscriptions, and the flight ends with no plan and no session lost.
 
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -22,31 +22,30 @@ fn free() -> String {
         .to_string()
 }
 
-/// `serve --state-dir state` (over E2T at `e2t` when given), not yet ready.
-fn spawn(state: &std::path::Path, e2: &str, http: &str, e2t: Option<&str>) -> Child {
+/// `serve --state-dir state` over E2T at `e2t`, not yet ready.
+fn spawn(state: &std::path::Path, grpc: &str, http: &str, e2t: &str) -> Child {
     let mut c = Command::new(env!("CARGO_BIN_EXE_uav-handover"));
     c.args([
         "serve",
         "--policy",
         "greedy",
-        "--e2-listen",
-        e2,
+        "--grpc-listen",
+        grpc,
         "--http-listen",
         http,
+        "--e2t",
+        e2t,
     ])
     .arg("--state-dir")
     .arg(state);
-    if let Some(a) = e2t {
-        c.args(["--e2t", a]);
-    }
     c.stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
         .unwrap()
 }
 
-fn serve(state: &std::path::Path, e2: &str, http: &str) -> Child {
-    let child = spawn(state, e2, http, None);
+fn serve(state: &std::path::Path, grpc: &str, http: &str, e2t: &str) -> Child {
+    let child = spawn(state, grpc, http, e2t);
     ready(http);
     child
 }
@@ -76,24 +75,38 @@ fn get(http: &str, path: &str) -> Option<(u16, String)> {
     Some((code, body))
 }
 
-fn fly(e2: &str, http: &str) -> emulator::EmulatorReport {
+/// Flies paths 4 and 8 with the emulator's E2T bound at `e2t` (where the xApp dials it).
+fn fly(e2t: &str, http: &str) -> emulator::EmulatorReport {
     let s = Scenario::default_scenario();
-    let o = common::fleet(e2, http, vec![4, 8], 600);
-    tokio::runtime::Builder::new_multi_thread()
+    let o = common::fleet(http, vec![4, 8], 600);
+    let rt = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
         .build()
-        .unwrap()
-        .block_on(emulator::run(&s, o, CancellationToken::new(), &|_, _| {}))
-        .unwrap()
+        .unwrap();
+    rt.block_on(async {
+        // The previous flight's listener on the same port may still be closing.
+        let t = Instant::now();
+        let ep = loop {
+            match emulator::e2t::E2tEndpoint::bind(e2t).await {
+                Ok(ep) => break ep,
+                Err(_) if t.elapsed() < Duration::from_secs(10) => {
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                }
+                Err(e) => panic!("{e2t}: {e}"),
+            }
+        };
+        emulator::run(&s, o, ep, CancellationToken::new(), &|_, _| {}).await
+    })
+    .unwrap()
 }
 
 #[test]
 fn sigkill_and_restart_lose_no_plan_no_session_and_no_counter() {
     let dir = tempfile::tempdir().unwrap();
-    let (e2, http) = (free(), free());
-    let mut first = serve(dir.path(), &e2, &http);
-    let r = fly(&e2, &http);
+    let (grpc, http, e2t) = (free(), free(), free());
+    let mut first = serve(dir.path(), &grpc, &http, &e2t);
+    let r = fly(&e2t, &http);
     assert!(r.ground_truth_match && r.handovers_applied > 0);
     // One snapshot period (1 s) for the sessions and counters.
     std::thread::sleep(Duration::from_millis(1500));
@@ -105,7 +118,7 @@ fn sigkill_and_restart_lose_no_plan_no_session_and_no_counter() {
     first.kill().unwrap(); // SIGKILL: no drain, no final snapshot
     first.wait().unwrap();
 
-    let mut second = serve(dir.path(), &e2, &http);
+    let mut second = serve(dir.path(), &grpc, &http, &e2t);
     let (_, uavs_after) = get(&http, "/v1/uavs").unwrap();
     let before: serde_json::Value = serde_json::from_str(&uavs_before).unwrap();
     let after: serde_json::Value = serde_json::from_str(&uavs_after).unwrap();
@@ -133,7 +146,7 @@ fn sigkill_and_restart_lose_no_plan_no_session_and_no_counter() {
         Some(2.0)
     );
     // The restarted xApp serves a new flight, its counters continuing.
-    let r2 = fly(&e2, &http);
+    let r2 = fly(&e2t, &http);
     assert!(r2.ground_truth_match);
     second.kill().unwrap();
     second.wait().unwrap();
@@ -144,7 +157,7 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
     use std::sync::Mutex;
     use uav_handover::emulator::e2t::E2tEndpoint;
     let dir = tempfile::tempdir().unwrap();
-    let (e2, http) = (free(), free());
+    let (grpc, http) = (free(), free());
     let rt = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
@@ -152,7 +165,7 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
         .unwrap();
     let ep = rt.block_on(E2tEndpoint::bind("127.0.0.1:0")).unwrap();
     let e2t = ep.local_addr().unwrap().to_string();
-    let first = spawn(dir.path(), &e2, &http, Some(&e2t));
+    let first = spawn(dir.path(), &grpc, &http, &e2t);
     ready(&http);
     let child = Mutex::new(first);
     // The emulator reports progress every 50 steps; once past step 300 a killer thread sends
@@ -183,17 +196,16 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
         c.kill().unwrap();
         killed.store(true, SeqCst);
         c.wait().unwrap();
-        *c = spawn(dir.path(), &e2, &http, Some(&e2t));
+        *c = spawn(dir.path(), &grpc, &http, &e2t);
     };
-    let mut o = common::fleet(&e2, &http, vec![4, 8], 600);
-    o.ue_prefix = String::new();
+    let o = common::fleet(&http, vec![4, 8], 600);
     let s = Scenario::default_scenario();
     let r = std::thread::scope(|scope| {
         scope.spawn(killer);
-        let r = rt.block_on(emulator::run_with(
+        let r = rt.block_on(emulator::run(
             &s,
             o,
-            Some(ep),
+            ep,
             CancellationToken::new(),
             &progress,
         ));

@@ -7,7 +7,6 @@
 use std::sync::Arc;
 
 use proptest::prelude::*;
-use prost::Message;
 use uav_handover::e2::{self, pb};
 use uav_handover::scenario::Scenario;
 use uav_handover::wire::plan::parse_plans;
@@ -27,19 +26,6 @@ fn shared() -> Arc<Shared> {
     sh.store_plans(parse_plans(plan, &sh.scenario, "j").unwrap())
         .unwrap();
     sh
-}
-
-/// Feeds one decoded node message to a worker as the E2 server would.
-fn feed(w: &mut NodeWorker, m: pb::E2NodeMessage) {
-    use pb::e2_node_message::Msg;
-    match m.msg {
-        Some(Msg::Indication(i)) => {
-            w.on_indication(&i);
-        }
-        Some(Msg::ControlAcknowledge(a)) => w.on_control_ack(&a),
-        Some(Msg::ControlFailure(f)) => w.on_control_failure(&f),
-        _ => {}
-    }
 }
 
 fn sinr() -> impl Strategy<Value = f64> {
@@ -89,15 +75,20 @@ fn report() -> impl Strategy<Value = pb::UeReport> {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
+    /// What an E2T peer sends, as the xApp's E2T client reads it: E2SM-KPM header and message
+    /// bytes, decoded and, where they decode, fed to the control loop.
     #[test]
-    fn arbitrary_bytes_as_e2_messages_never_panic_the_control_loop(
-        frames in proptest::collection::vec(proptest::collection::vec(any::<u8>(), 0..256), 1..8)
+    fn arbitrary_bytes_as_e2sm_kpm_indications_never_panic_the_control_loop(
+        frames in proptest::collection::vec(
+            (proptest::collection::vec(any::<u8>(), 0..32), proptest::collection::vec(any::<u8>(), 0..256)),
+            1..8,
+        )
     ) {
         let sh = shared();
         let mut w = NodeWorker::new(sh, 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
-        for f in frames {
-            if let Ok(m) = pb::E2NodeMessage::decode(f.as_slice()) {
-                feed(&mut w, m);
+        for (header, message) in frames {
+            if let Ok(ind) = e2::sm::decode_indication(&header, &message) {
+                w.on_indication(&e2::indication_to_pb(&ind, 1));
             }
         }
     }
@@ -226,8 +217,11 @@ proptest! {
         }
         m.truncate(usize::from(cut).max(1) % (m.len() + 1));
         if let Ok(ind) = sm::decode_indication(&h, &m) {
-            // Whatever decodes is bounded by the bytes it came from.
+            // Whatever decodes is bounded by the bytes it came from, and the control loop
+            // takes it without panicking.
             prop_assert!(ind.ues.len() <= m.len());
+            let mut w = NodeWorker::new(shared(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
+            w.on_indication(&e2::indication_to_pb(&ind, 1));
         }
     }
 }

@@ -1,14 +1,13 @@
-//! Authenticated peers: TLS on both endpoints, mutual TLS for E2, a bearer token for writes.
-//! Certificates are made per test run with rcgen (a CA, the xApp's server certificate, an E2
-//! node's client certificate, and a stranger's from another CA).
+//! Authenticated peers: TLS on both listeners, mutual TLS for the gRPC listener's clients, a
+//! bearer token for writes. Certificates are made per test run with rcgen (a CA, the xApp's
+//! server certificate, a client certificate, and a stranger's from another CA). Mutual TLS
+//! toward E2T, where the xApp is the client, is tested in `tests/e2t.rs`.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use rcgen::{BasicConstraints, CertificateParams, CertifiedIssuer, IsCa, KeyPair};
 use tokio_rustls::rustls;
-use tokio_stream::wrappers::ReceiverStream;
-use uav_handover::e2::{self, pb};
 use uav_handover::xapp::XappConfig;
 
 /// A CA, and PEM files of leaf certificates it signs.
@@ -64,13 +63,13 @@ async fn start(config: XappConfig) -> common::Running {
     x
 }
 
-/// Opens an E2 stream over TLS (trusting `ca_pem`, presenting `identity` if any) and sends an
-/// E2 SETUP; the first answer, or the error.
-async fn setup_over_tls(
+/// One gRPC health check on the xApp's gRPC listener over TLS (trusting `ca_pem`, presenting
+/// `identity` if any): the serving status, or the error.
+async fn health_over_tls(
     addr: &str,
     ca_pem: &str,
     identity: Option<(&str, &str)>,
-) -> Result<pb::RicMessage, String> {
+) -> Result<i32, String> {
     let mut tls = tonic::transport::ClientTlsConfig::new()
         .ca_certificate(tonic::transport::Certificate::from_pem(ca_pem))
         .domain_name("localhost");
@@ -84,43 +83,12 @@ async fn setup_over_tls(
         .connect()
         .await
         .map_err(|e| format!("connect: {e:?}"))?;
-    let mut client = pb::e2_client::E2Client::new(channel);
-    let (tx, rx) = tokio::sync::mpsc::channel(4);
-    tx.send(pb::E2NodeMessage {
-        msg: Some(pb::e2_node_message::Msg::SetupRequest(pb::E2SetupRequest {
-            transaction_id: 1,
-            global_e2_node_id: Some(pb::GlobalE2NodeId {
-                plmn_id: e2::TEST_PLMN.to_vec(),
-                gnb_id: 1,
-            }),
-            ran_functions: [
-                (e2::KPM_FUNCTION_ID, e2::KPM_OID),
-                (e2::RC_FUNCTION_ID, e2::RC_OID),
-            ]
-            .into_iter()
-            .map(|(id, oid)| pb::RanFunction {
-                ran_function_id: id,
-                oid: oid.into(),
-                revision: 1,
-            })
-            .collect(),
-            cells: vec![e2::cell_cgi(0).to_pb()],
-            neighbour_cells: vec![],
-            pace_indications: false,
-        })),
-    })
-    .await
-    .map_err(|e| e.to_string())?;
-    let mut inbound = client
-        .session(ReceiverStream::new(rx))
+    let mut health = tonic_health::pb::health_client::HealthClient::new(channel);
+    health
+        .check(tonic_health::pb::HealthCheckRequest::default())
         .await
-        .map_err(|e| format!("session: {e:?}"))?
-        .into_inner();
-    inbound
-        .message()
-        .await
-        .map_err(|e| format!("message: {e:?}"))?
-        .ok_or_else(|| "closed".to_string())
+        .map(|r| r.into_inner().status)
+        .map_err(|e| format!("check: {e:?}"))
 }
 
 fn tls_config(pki: &Pki, mtls: bool) -> (XappConfig, String) {
@@ -135,51 +103,63 @@ fn tls_config(pki: &Pki, mtls: bool) -> (XappConfig, String) {
     (config, pki.ca.pem())
 }
 
+const SERVING: i32 = tonic_health::pb::health_check_response::ServingStatus::Serving as i32;
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_e2_peer_with_a_client_certificate_from_the_ca_sets_up() {
+async fn a_grpc_client_with_a_certificate_from_the_ca_gets_its_health_answered() {
     let pki = Pki::new();
     let (config, ca) = tls_config(&pki, true);
     let x = start(config).await;
-    let (_, _, c, k) = pki.leaf("gnb-1.ran");
-    let first = setup_over_tls(&x.e2, &ca, Some((&c, &k))).await.unwrap();
-    assert!(
-        matches!(first.msg, Some(pb::ric_message::Msg::SetupResponse(_))),
-        "{first:?}"
+    let (_, _, c, k) = pki.leaf("probe.ric");
+    assert_eq!(
+        health_over_tls(&x.grpc, &ca, Some((&c, &k))).await,
+        Ok(SERVING)
     );
     x.stop().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_e2_peer_without_a_client_certificate_is_refused() {
+async fn a_grpc_client_without_a_client_certificate_is_refused() {
     let pki = Pki::new();
     let (config, ca) = tls_config(&pki, true);
     let x = start(config).await;
-    let r = setup_over_tls(&x.e2, &ca, None).await;
+    let r = health_over_tls(&x.grpc, &ca, None).await;
     assert!(r.is_err(), "{r:?}");
     x.stop().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_e2_peer_with_another_cas_certificate_is_refused() {
+async fn a_grpc_client_with_another_cas_certificate_is_refused() {
     let pki = Pki::new();
     let (config, ca) = tls_config(&pki, true);
     let x = start(config).await;
     let stranger = Pki::new();
-    let (_, _, c, k) = stranger.leaf("gnb-1.ran");
-    let r = setup_over_tls(&x.e2, &ca, Some((&c, &k))).await;
+    let (_, _, c, k) = stranger.leaf("probe.ric");
+    let r = health_over_tls(&x.grpc, &ca, Some((&c, &k))).await;
     assert!(r.is_err(), "{r:?}");
     x.stop().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn plaintext_e2_is_refused_when_tls_is_on() {
+async fn plaintext_grpc_is_refused_when_tls_is_on() {
     let pki = Pki::new();
-    let (config, _) = tls_config(&pki, false);
+    let (config, ca) = tls_config(&pki, false);
     let x = start(config).await;
-    let (ev_tx, _ev_rx) = tokio::sync::mpsc::unbounded_channel();
-    let plain =
-        uav_handover::emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1], false, ev_tx).await;
-    assert!(plain.is_err(), "{plain:?}");
+    // Positive control: over TLS (no client certificate needed without mTLS) it answers.
+    assert_eq!(health_over_tls(&x.grpc, &ca, None).await, Ok(SERVING));
+    let plain = async {
+        let channel = tonic::transport::Endpoint::from_shared(format!("http://{}", x.grpc))
+            .map_err(|e| e.to_string())?
+            .connect()
+            .await
+            .map_err(|e| e.to_string())?;
+        tonic_health::pb::health_client::HealthClient::new(channel)
+            .check(tonic_health::pb::HealthCheckRequest::default())
+            .await
+            .map_err(|e| e.to_string())
+    };
+    let r = tokio::time::timeout(std::time::Duration::from_secs(10), plain).await;
+    assert!(!matches!(r, Ok(Ok(_))), "plaintext health answered: {r:?}");
     x.stop().await;
 }
 

@@ -1,14 +1,11 @@
-//! The xApp and the E2 node emulator over loopback: the closed loop, its ground truth, and the
-//! unhappy paths (a node that drops, bad flight plans, unknown UEs, refused commands, a
-//! protocol violation). Over SD-RAN's E2T API (the xApp a client of the emulator's onos-e2t,
-//! APER payloads) unless a test is about the own E2 endpoint (`uav_handover.e2.v1`, to be
-//! retired: `closed_loop_handovers_equal_metrics_and_the_offline_episode`, the node drop, the
-//! protocol violation, gRPC health).
+//! The xApp and the E2 node emulator over loopback, through SD-RAN's E2T API (the xApp a client
+//! of the emulator's onos-e2t, APER payloads): the learned policies in the loop, their ground
+//! truth, and the unhappy paths (a node that drops, bad flight plans, unknown UEs, refused
+//! commands); the gRPC listener's health and reflection. The closed loop = offline evaluator
+//! and the E2T protocol's faults are in `tests/e2t.rs`.
 
 use std::sync::Arc;
 
-use tokio_stream::wrappers::ReceiverStream;
-use uav_handover::e2::{self, pb};
 use uav_handover::emulator::{self, EmulatorOptions, Speed, e2t::E2tEndpoint};
 use uav_handover::policy::ddqn::QModel;
 use uav_handover::policy::{Artefacts, PolicyKind};
@@ -18,20 +15,7 @@ mod common;
 use common::Running;
 
 async fn start(policy: &str) -> Running {
-    let scenario = Scenario::default_scenario();
-    let model = matches!(policy, "ddqn" | "dqn").then(|| {
-        let (bytes, label) = uav_handover::models::embedded_ddqn(scenario.radio.preset).unwrap();
-        QModel::from_bytes(bytes, &scenario, label).unwrap()
-    });
-    start_with(policy, model).await
-}
-
-async fn start_with(policy: &str, model: Option<QModel>) -> Running {
-    common::start(common::policy(policy), model).await
-}
-
-fn options(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
-    common::fleet(&x.e2, &x.http, paths, max_steps)
+    common::start(common::policy(policy), None).await
 }
 
 /// An xApp running `policy` (with `model`) over the emulator's E2T, and that E2T.
@@ -48,35 +32,10 @@ fn shipped() -> QModel {
 
 use common::{e2t_fleet, fly_over_e2t};
 
-use common::fly;
-
 /// The offline evaluator's handovers for UAV 0 of `o` under `kind` (the library's offline twin
 /// of the emulator's fleet: the same assignment, realisation and truncation).
 fn offline_handovers(o: &EmulatorOptions, kind: PolicyKind, artefacts: &Artefacts) -> u32 {
     emulator::offline_kpis(&Scenario::default_scenario(), o, kind, artefacts).unwrap()[0].handovers
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn closed_loop_handovers_equal_metrics_and_the_offline_episode() {
-    let x = start("greedy").await;
-    let o = options(&x, vec![4], 1500);
-    let expected = offline_handovers(&o, PolicyKind::Greedy, &Artefacts::none());
-    let r = fly(o).await;
-    assert!(
-        r.handovers_applied > 0,
-        "path 4 is a border run: greedy hands over"
-    );
-    assert!(r.ground_truth_match);
-    assert_eq!(r.xapp_acknowledged as u64, r.handovers_applied);
-    assert_eq!(
-        x.metric("uav_handover_handover_commands_acknowledged_total") as u64,
-        r.handovers_applied
-    );
-    assert_eq!(
-        r.uavs[0].kpis.handovers, expected,
-        "closed loop = offline evaluator"
-    );
-    x.stop().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -177,14 +136,16 @@ async fn a_second_emulation_against_the_same_xapp_compares_only_its_own_counters
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_node_that_drops_and_reconnects_keeps_the_uav_session() {
     // First flight: which node serves the UAV at step 400 (paced runs are deterministic).
-    let probe = start("greedy").await;
-    let first = fly(options(&probe, vec![4], 1500)).await;
+    let (probe, ep) = start_e2t("greedy", None).await;
+    let first = fly_over_e2t(e2t_fleet(&probe, vec![4], 1500), ep).await;
     probe.stop().await;
     let node = first.uavs[0].serving[400];
-    let x = start("greedy").await;
-    let mut o = options(&x, vec![4], 1500);
+    let (x, ep) = start_e2t("greedy", None).await;
+    let mut o = e2t_fleet(&x, vec![4], 1500);
+    // E2T ends the xApp's subscription to the serving node at step 400; the xApp subscribes
+    // again.
     o.faults.drop_node_at = Some((node, 400));
-    let r = fly(o).await;
+    let r = fly_over_e2t(o, ep).await;
     assert!(r.ground_truth_match);
     assert_eq!(
         r.uavs[0].kpis.handovers, first.uavs[0].kpis.handovers,
@@ -193,14 +154,14 @@ async fn a_node_that_drops_and_reconnects_keeps_the_uav_session() {
     assert_eq!(x.metric("uav_handover_protocol_errors_total"), 0.0);
     let v = x
         .shared
-        .session_view("uav-0000")
+        .session_view("1")
         .expect("session survives the drop");
     assert_eq!(
         v.stats.reports, r.ue_reports_sent,
-        "every report after the reconnect reached the same session"
+        "every report after the new subscription reached the same session"
     );
     assert_eq!(v.stats.handovers, r.handovers_applied);
-    // The xApp notices the emulator's streams closing shortly after the run.
+    // The xApp notices the emulator's subscriptions ending shortly after the run.
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
     while x.metric("uav_handover_connected_e2_nodes") > 0.0 && std::time::Instant::now() < deadline
     {
@@ -291,81 +252,17 @@ async fn malformed_plans_get_400_naming_the_field_and_oversized_ones_413() {
     x.stop().await;
 }
 
-fn node_msg(m: pb::e2_node_message::Msg) -> pb::E2NodeMessage {
-    pb::E2NodeMessage { msg: Some(m) }
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_protocol_violation_closes_that_stream_only() {
-    let x = start("greedy").await;
-    // A healthy node, set up through the emulator's own client.
-    let (ev_tx, mut ev_rx) = tokio::sync::mpsc::unbounded_channel();
-    let good = emulator::node::connect(&x.e2, 0, 0, vec![0], vec![1, 2, 3, 4], true, ev_tx)
-        .await
-        .unwrap();
-    // A rogue stream: an indication before E2 SETUP.
-    let mut client = pb::e2_client::E2Client::connect(format!("http://{}", x.e2))
-        .await
-        .unwrap();
-    let (tx, rx) = tokio::sync::mpsc::channel(4);
-    tx.send(node_msg(pb::e2_node_message::Msg::Indication(
-        pb::RicIndication::default(),
-    )))
-    .await
-    .unwrap();
-    let mut inbound = client
-        .session(ReceiverStream::new(rx))
-        .await
-        .unwrap()
-        .into_inner();
-    let first = inbound.message().await.unwrap().unwrap();
-    assert!(
-        matches!(first.msg, Some(pb::ric_message::Msg::ErrorIndication(_))),
-        "{first:?}"
-    );
-    let end = inbound.message().await;
-    assert_eq!(end.unwrap_err().code(), tonic::Code::FailedPrecondition);
-    assert_eq!(
-        x.metric("uav_handover_protocol_errors_total{reason=\"message-not-compatible-with-receiver-state\"}"),
-        1.0
-    );
-    // The healthy node still gets answers.
-    let ind = pb::RicIndication {
-        ric_request_id: Some(good.subscription),
-        ran_function_id: e2::KPM_FUNCTION_ID,
-        sequence_number: 1,
-        collection_time_ms: 0,
-        ue_reports: vec![],
-    };
-    assert!(good.send(pb::e2_node_message::Msg::Indication(ind)).await);
-    let (_, _, ev) = ev_rx.recv().await.unwrap();
-    assert!(
-        matches!(
-            ev,
-            emulator::node::NodeEvent::Message(pb::RicMessage {
-                msg: Some(pb::ric_message::Msg::IndicationProcessed(_))
-            })
-        ),
-        "{ev:?}"
-    );
-    assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 1.0);
-    drop(good);
-    x.stop().await;
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn grpc_health_and_reflection_are_served() {
-    let x = start("a3").await;
-    let channel = tonic::transport::Endpoint::from_shared(format!("http://{}", x.e2))
+    let (x, _ep) = start_e2t("a3", None).await;
+    let channel = tonic::transport::Endpoint::from_shared(format!("http://{}", x.grpc))
         .unwrap()
         .connect()
         .await
         .unwrap();
     let mut health = tonic_health::pb::health_client::HealthClient::new(channel.clone());
     let r = health
-        .check(tonic_health::pb::HealthCheckRequest {
-            service: "uav_handover.e2.v1.E2".into(),
-        })
+        .check(tonic_health::pb::HealthCheckRequest::default())
         .await
         .unwrap()
         .into_inner();
@@ -391,14 +288,17 @@ async fn grpc_health_and_reflection_are_served() {
     let Some(MessageResponse::ListServicesResponse(list)) = resp.message_response else {
         panic!("{resp:?}");
     };
-    let names: Vec<String> = list.service.into_iter().map(|s| s.name).collect();
-    assert!(
-        names.contains(&"uav_handover.e2.v1.E2".to_string()),
-        "{names:?}"
-    );
-    assert!(
-        names.contains(&"grpc.health.v1.Health".to_string()),
-        "{names:?}"
+    let mut names: Vec<String> = list.service.into_iter().map(|s| s.name).collect();
+    names.sort();
+    // Exactly what the listener serves: no E2 (the xApp is E2T's client), no service it
+    // only calls (onos.e2t, onos.topo).
+    assert_eq!(
+        names,
+        [
+            "grpc.health.v1.Health",
+            "grpc.reflection.v1.ServerReflection",
+            "grpc.reflection.v1alpha.ServerReflection"
+        ],
     );
     x.stop().await;
 }

@@ -370,8 +370,6 @@ pub const KNOWN_CAUSE_VALUES: &[&str] = &[
     "hardware-failure",
     "om-intervention",
     "unspecified",
-    // Ours: a second node claiming a registered global E2 node id.
-    "duplicate-e2-node-id",
 ];
 
 /// A peer's cause as a metric label: `group/value` with the value kept only when it is one of

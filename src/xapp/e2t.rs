@@ -125,7 +125,7 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             ));
         }
     };
-    // `max_e2_streams` bounds the subscriptions as it bounds the own endpoint's streams.
+    // `max_e2_streams` bounds the subscriptions (one stream each).
     let max = shared.config.max_e2_streams;
     if topology.nodes.len() > max {
         tracing::warn!(

@@ -56,8 +56,8 @@ pub struct Metrics {
     /// Handovers a policy decided but the xApp did not command, by reason
     /// (`pending`, `target-not-declared`, `target-is-serving`).
     pub handover_decisions_suppressed: Family<ReasonLabel, Counter>,
-    /// E2 protocol errors and stray answers, by reason. Violations of the procedure close the
-    /// offending stream only; stray answers (`ack-for-unknown-control`, ...) are just counted.
+    /// E2 protocol errors and stray answers, by reason. An undecodable or oversized indication
+    /// ends that subscription only; stray answers (`ack-for-unknown-control`, ...) are just counted.
     pub protocol_errors: Family<ReasonLabel, Counter>,
     /// Indication received to the last control request it caused sent, seconds (one
     /// observation per indication).
@@ -66,7 +66,7 @@ pub struct Metrics {
     pub inference_latency_seconds: Histogram,
     /// UAV sessions (UEs with a flight plan that have reported).
     pub active_uavs: Gauge,
-    /// E2 nodes with a completed setup and an open stream.
+    /// E2 nodes the xApp holds an open E2T subscription to.
     pub connected_e2_nodes: Gauge,
     /// Flight plans held.
     pub flight_plans: Gauge,
@@ -222,7 +222,7 @@ impl Metrics {
         r.register(names::ACTIVE_UAVS, "UAV sessions", m.active_uavs.clone());
         r.register(
             names::CONNECTED_E2_NODES,
-            "E2 nodes with a completed setup and an open stream",
+            "E2 nodes with an open E2T subscription",
             m.connected_e2_nodes.clone(),
         );
         r.register(
@@ -390,7 +390,7 @@ mod tests {
         Metrics::reason(&m.fallback_decisions, "outside-plan");
         Metrics::reason(&m.invalid_ue_reports, "bad-serving-nr-cgi");
         Metrics::reason(&m.handover_decisions_suppressed, "pending");
-        Metrics::reason(&m.protocol_errors, "setup-refused");
+        Metrics::reason(&m.protocol_errors, "undecodable-indication");
         Metrics::reason(&m.plans_refused, "memory");
         Metrics::reason(&m.connections_refused, "max-e2-streams");
         Metrics::reason(&m.indications_shed, "stale");

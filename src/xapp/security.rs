@@ -129,7 +129,9 @@ impl Security {
                 let ca_pem = read("grpc_client_ca_file", ca)?;
                 CertificateDer::pem_slice_iter(&ca_pem)
                     .next()
-                    .ok_or_else(|| invalid("grpc_client_ca_file", ca, "no certificate in the file"))?
+                    .ok_or_else(|| {
+                        invalid("grpc_client_ca_file", ca, "no certificate in the file")
+                    })?
                     .map_err(|e| invalid("grpc_client_ca_file", ca, format!("not PEM: {e}")))?;
                 grpc = grpc.client_ca_root(tonic::transport::Certificate::from_pem(ca_pem));
             }

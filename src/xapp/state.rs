@@ -894,10 +894,10 @@ impl Shared {
         v
     }
 
-    /// Registers a node after a successful setup. The rule for a second stream claiming a
-    /// registered global E2 node id: refused (the first registration holds until its stream
-    /// ends), so no peer can take over another node's UEs or answer its commands; the
-    /// registered node is returned.
+    /// Registers a node once its E2T subscription is open. A second subscription claiming a
+    /// registered E2 node id is refused (the first holds until its stream ends), so that
+    /// answers stay bound to the subscription they were decided on; the registered node is
+    /// returned.
     pub fn node_connected(&self, info: NodeInfo) -> Result<(), NodeInfo> {
         let mut nodes = lock(&self.nodes);
         if let Some(n) = nodes
@@ -911,7 +911,7 @@ impl Shared {
         Ok(())
     }
 
-    /// Forgets a node whose stream ended. Its UAVs' sessions stay: they continue when the node
+    /// Forgets a node whose subscription ended. Its UAVs' sessions stay: they continue when the node
     /// (or another) reports them again.
     pub fn node_disconnected(&self, connection: u64) {
         let mut nodes = lock(&self.nodes);
@@ -920,7 +920,7 @@ impl Shared {
     }
 
     /// The key of node identity `id` (assigned on first sight, kept for the xApp's life; at
-    /// most one per registration, which `max_e2_streams` and setup validation bound).
+    /// most one per node E2T or the topology lists, bounded by `max_e2_streams`).
     pub(crate) fn node_key(&self, id: &str) -> u32 {
         let mut keys = lock(&self.node_keys);
         let next = keys.len() as u32;

@@ -26,8 +26,8 @@ pub fn rss_bytes() -> Option<u64> {
 pub struct Running {
     /// Its state.
     pub shared: Arc<Shared>,
-    /// E2 address.
-    pub e2: String,
+    /// gRPC (health, reflection) address.
+    pub grpc: String,
     /// HTTP address.
     pub http: String,
     cancel: CancellationToken,
@@ -37,33 +37,33 @@ pub struct Running {
 /// Starts an xApp with `config` (and `model` for a learned policy) on ephemeral loopback ports.
 pub async fn start(config: XappConfig, model: Option<QModel>) -> Running {
     let shared = Shared::new(config, Scenario::default_scenario(), model).unwrap();
-    let e2 = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let grpc = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let (e2a, httpa) = (
-        e2.local_addr().unwrap().to_string(),
+    let (grpca, httpa) = (
+        grpc.local_addr().unwrap().to_string(),
         http.local_addr().unwrap().to_string(),
     );
     let cancel = CancellationToken::new();
     let task = tokio::spawn(xapp::run(
         shared.clone(),
-        Listeners { e2, http },
+        Listeners { grpc, http },
         cancel.clone(),
     ));
     Running {
         shared,
-        e2: e2a,
+        grpc: grpca,
         http: httpa,
         cancel,
         task,
     }
 }
 
-/// A paced, deterministic fleet against the xApp at `e2` / `http`: one UAV per path of
-/// `paths`, realisation 0, flights stopped after `max_steps`, no faults.
-pub fn fleet(e2: &str, http: &str, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
+/// A paced, deterministic fleet against the xApp whose HTTP endpoint is `http`: one UAV per
+/// path of `paths`, realisation 0, flights stopped after `max_steps`, no faults. UEs are named
+/// by AMF UE NGAP IDs (decimal), as E2T reports them.
+pub fn fleet(http: &str, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
     let s = Scenario::default_scenario();
     EmulatorOptions {
-        xapp_e2: e2.into(),
         xapp_http: http.into(),
         uavs: paths.len(),
         paths,
@@ -76,22 +76,9 @@ pub fn fleet(e2: &str, http: &str, paths: Vec<usize>, max_steps: usize) -> Emula
         seed: s.seeds.seed,
         plan_frame: PlanFrame::Wgs84,
         faults: Faults::default(),
-        ue_prefix: "uav-".into(),
         flight_seed: 0,
         ues_per_indication: 0,
     }
-}
-
-/// Flies `o` against its xApp with the default scenario (no progress output).
-pub async fn fly(o: EmulatorOptions) -> uav_handover::emulator::EmulatorReport {
-    uav_handover::emulator::run(
-        &Scenario::default_scenario(),
-        o,
-        CancellationToken::new(),
-        &|_, _| {},
-    )
-    .await
-    .unwrap()
 }
 
 /// An xApp that is a client of an emulator E2T bound here (SD-RAN's path: it lists the
@@ -109,11 +96,9 @@ pub async fn start_over_e2t(
     (start(config, model).await, ep)
 }
 
-/// [`fleet`] for an xApp over E2T: UEs are named by AMF UE NGAP IDs (decimal), no prefix.
+/// [`fleet`] against `x`.
 pub fn e2t_fleet(x: &Running, paths: Vec<usize>, max_steps: usize) -> EmulatorOptions {
-    let mut o = fleet(&x.e2, &x.http, paths, max_steps);
-    o.ue_prefix = String::new();
-    o
+    fleet(&x.http, paths, max_steps)
 }
 
 /// Flies `o` with the emulator serving E2T on `ep` (the default scenario, no progress
@@ -122,10 +107,10 @@ pub async fn fly_over_e2t(
     o: EmulatorOptions,
     ep: uav_handover::emulator::e2t::E2tEndpoint,
 ) -> uav_handover::emulator::EmulatorReport {
-    uav_handover::emulator::run_with(
+    uav_handover::emulator::run(
         &Scenario::default_scenario(),
         o,
-        Some(ep),
+        ep,
         CancellationToken::new(),
         &|_, _| {},
     )
