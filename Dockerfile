@@ -19,7 +19,8 @@ RUN useradd --system --uid 10001 xapp
 COPY --from=build /src/target/release/uav-handover /usr/local/bin/uav-handover
 COPY config /etc/uav-handover/
 USER 10001
-# E2 over gRPC, and HTTP (A1-EI, REST, health, metrics).
+# gRPC (health, reflection; the xApp is a client of E2T, it serves no E2), and HTTP (A1-EI,
+# REST, health, metrics).
 EXPOSE 50051 8080
 ENV RUST_LOG=info
 ENTRYPOINT ["/usr/local/bin/uav-handover"]

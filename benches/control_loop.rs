@@ -6,9 +6,9 @@
 //! channel model's prediction along each plan and its good runs.
 //!
 //! And the E2 payload codecs per indication of 500 UEs x 5 cells: the E2SM-KPM indication in
-//! ASN.1 aligned PER (rasn, what the E2T path carries) beside the same reports as the own
-//! protobuf (prost), encode and decode each, and one E2SM-RC handover; and the E2T adapter's
-//! copy of a decoded indication into the control loop's messages.
+//! ASN.1 aligned PER (rasn, what the E2T path carries), encode and decode, and one E2SM-RC
+//! handover; and the E2T adapter's copy of a decoded indication into the control loop's
+//! messages.
 //!
 //! And one write-ahead journal record (`--state-dir`: each handover command and answer is
 //! appended before it counts), to set beside an indication's cost.
@@ -122,7 +122,6 @@ fn control_loop(c: &mut Criterion) {
 }
 
 fn e2sm_codec(c: &mut Criterion) {
-    use prost::Message;
     use uav_handover::e2::sm;
     let ind = sm::Indication {
         collection_time_ms: T0_MS,
@@ -156,18 +155,6 @@ fn e2sm_codec(c: &mut Criterion) {
     let decoded = sm::decode_indication(&h, &m).unwrap();
     c.bench_function(&format!("e2t_adapter/indication_to_pb/{UES}_ues"), |b| {
         b.iter(|| black_box(e2::indication_to_pb(black_box(&decoded), 1)))
-    });
-    let own = e2::indication_to_pb(&ind, 1);
-    let bytes = own.encode_to_vec();
-    eprintln!(
-        "own protobuf indication, {UES} UEs x 5 cells: {} B",
-        bytes.len()
-    );
-    c.bench_function(&format!("own_protobuf_indication/encode/{UES}_ues"), |b| {
-        b.iter(|| black_box(black_box(&own).encode_to_vec()))
-    });
-    c.bench_function(&format!("own_protobuf_indication/decode/{UES}_ues"), |b| {
-        b.iter(|| black_box(pb::RicIndication::decode(black_box(bytes.as_slice())).unwrap()))
     });
     let ho = sm::Handover {
         ue: 17,

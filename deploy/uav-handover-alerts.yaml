@@ -42,5 +42,5 @@ groups:
         for: 10m
         labels: {severity: warning}
         annotations:
-          summary: "E2 peers break the protocol more than once a second"
-          description: "protocol_errors_total{reason}: a misbehaving or hostile E2 peer (message-too-large, answer-from-another-node, ...)."
+          summary: "E2T peers break the protocol more than once a second"
+          description: "protocol_errors_total{reason}: a misbehaving or hostile E2T or E2 node (undecodable-indication, undecodable-message, answer-from-another-node, ...)."

@@ -1,6 +1,9 @@
 # uav-handover on a Near-RT RIC's Kubernetes cluster (namespace ricxapp, as O-RAN SC deploys
 # xApps). Without the onboarder: kubectl apply -f deploy/uav-handover.yaml
 # With it: dms_cli onboard xapp-descriptor.json deploy/controls-schema.json (see deploy/README.md).
+# E2: the xApp's only E2 path is SD-RAN's E2T northbound API (`e2t_address`, `topo_address`);
+# it speaks no RMR, so on an O-RAN SC RIC alone no E2 node reports to it (A1, REST and metrics
+# work; a warning at start-up says so). On SD-RAN use deploy/sd-ran/uav-handover.yaml.
 apiVersion: v1
 kind: ConfigMap
 metadata:
@@ -77,7 +80,7 @@ spec:
             - {name: CONFIG_FILE, value: /opt/ric/config/config-file.json}
             - {name: RUST_LOG, value: info}
           ports:
-            - {name: e2-grpc, containerPort: 36421, protocol: TCP}
+            - {name: grpc, containerPort: 50051, protocol: TCP}
             - {name: http, containerPort: 8080, protocol: TCP}
           livenessProbe:
             httpGet: {path: /ric/v1/health/alive, port: 8080, scheme: HTTPS}
@@ -99,8 +102,8 @@ spec:
       volumes:
         - name: config
           configMap: {name: configmap-ricxapp-uav-handover-appconfig}
-        # TLS on E2 and HTTP, mTLS for E2 peers (ca.crt: the CA that signs the E2 nodes' or
-        # E2 termination's client certificates), e.g. from cert-manager:
+        # TLS on gRPC and HTTP, mTLS for the gRPC listener's clients (ca.crt: the CA that signs
+        # their client certificates), e.g. from cert-manager:
         #   kubectl -n ricxapp create secret generic uav-handover-tls \
         #     --from-file=tls.crt --from-file=tls.key --from-file=ca.crt
         - name: tls
@@ -123,7 +126,7 @@ metadata:
 spec:
   selector: {app: ricxapp-uav-handover}
   ports:
-    - {name: e2-grpc, port: 36421, targetPort: 36421, protocol: TCP, appProtocol: grpc}
+    - {name: grpc, port: 50051, targetPort: 50051, protocol: TCP, appProtocol: grpc}
 ---
 apiVersion: v1
 kind: Service
@@ -136,9 +139,9 @@ spec:
   ports:
     - {name: http, port: 8080, targetPort: 8080, protocol: TCP}
 ---
-# Only the RIC platform reaches the xApp: E2 from the platform namespace (where E2 termination
-# runs), HTTP (A1-EI, health, metrics) from the platform and from monitoring. Everything else,
-# other xApps included, is refused.
+# Only the RIC platform reaches the xApp: gRPC (health, reflection) and HTTP (A1-EI, health,
+# metrics) from the platform namespace, HTTP from monitoring. Everything else, other xApps
+# included, is refused.
 apiVersion: networking.k8s.io/v1
 kind: NetworkPolicy
 metadata:
@@ -154,7 +157,7 @@ spec:
         - namespaceSelector:
             matchLabels: {kubernetes.io/metadata.name: ricplt}
       ports:
-        - {port: 36421, protocol: TCP}
+        - {port: 50051, protocol: TCP}
         - {port: 8080, protocol: TCP}
     - from:
         - namespaceSelector:

@@ -26,7 +26,7 @@ What it does:
      NCI (1 + i) << 14 | 1), each node's cells listing the other node's cells as neighbours
      (`e2cell` entities with the `onos.topo.E2Cell` JSON aspect, `contains` relations);
   2. starts `uav-handover serve --e2t 127.0.0.1:PORT --policy greedy` (HTTP on a free port,
-     own E2 endpoint on port 0) and posts a flight plan for UE "1" (A1-EI
+     gRPC health on port 0) and posts a flight plan for UE "1" (A1-EI
      `utm.flightplan.v1`, local frame, 60 s from about now) so that greedy, not the A3
      fallback, decides for UE 1 (no UAV_HANDOVER_UNPLANNED_UES needed);
   3. checks each Subscribe: request headers (app_id `uav-handover`, e2_node_id one of the 2
@@ -363,7 +363,7 @@ async def run(args, lab, c, logf):
     await server.start("127.0.0.1", port)
     base = f"http://127.0.0.1:{http_port}"
     cmd = [args.bin, "serve", "--e2t", f"127.0.0.1:{port}", "--http-listen", f"127.0.0.1:{http_port}",
-           "--e2-listen", "127.0.0.1:0", "--policy", "greedy"]
+           "--grpc-listen", "127.0.0.1:0", "--policy", "greedy"]
     print(f"info E2T + topo server (grpclib, onos-api) on 127.0.0.1:{port}")
     print("$ " + " ".join(cmd), flush=True)
     env = dict(os.environ, RUST_LOG=os.environ.get("RUST_LOG", "info"))

@@ -99,7 +99,7 @@ mount -t proc proc "$ro/proc"
 echo "image binary: $(stat -c %s "$ro/usr/local/bin/uav-handover") bytes"
 chroot --userspec=10001:10001 "$ro" /usr/local/bin/uav-handover serve \
   --config /etc/uav-handover/xapp.toml --http-listen 127.0.0.1:18081 \
-  --e2-listen 127.0.0.1:18082 > "$work/serve.log" 2>&1 &
+  --grpc-listen 127.0.0.1:18082 --e2t 127.0.0.1:18083 > "$work/serve.log" 2>&1 &
 for _ in $(seq 100); do
   curl -sf -o /dev/null 127.0.0.1:18081/ric/v1/health/ready && break
   sleep 0.1
@@ -111,7 +111,7 @@ if chroot --userspec=10001:10001 "$ro" /bin/sh -c 'touch /x' 2>/dev/null; then
   echo "FAIL: the root filesystem is writable" >&2; exit 1
 fi
 echo "root filesystem: read-only"
-target/release/uav-handover emulate --xapp 127.0.0.1:18082 --http 127.0.0.1:18081 --e2 own \
+target/release/uav-handover emulate --e2t-listen 127.0.0.1:18083 --http 127.0.0.1:18081 \
   --uavs 2 --max-steps 200 --quiet | grep -E "ground truth"
 pid=$(pgrep -f 'http-listen 127.0.0.1:18081' | head -1)
 start=$(date +%s%N)

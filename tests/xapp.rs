@@ -296,8 +296,7 @@ async fn grpc_health_and_reflection_are_served() {
         names,
         [
             "grpc.health.v1.Health",
-            "grpc.reflection.v1.ServerReflection",
-            "grpc.reflection.v1alpha.ServerReflection"
+            "grpc.reflection.v1.ServerReflection"
         ],
     );
     x.stop().await;
