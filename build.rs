@@ -1,14 +1,9 @@
-//! Compiles `proto/` with protox (pure Rust: no system `protoc`) and tonic-prost-build, and
-//! writes the file descriptor set that gRPC server reflection serves.
+//! Compiles `proto/` with protox (pure Rust: no system `protoc`) and tonic-prost-build.
 //!
 //! - `uav_handover/control/v1/decoded.proto`: the control loop's decoded E2SM messages (no service).
 //! - `uav_handover/emulator/v1/pacing.proto`: the emulator-only pacing side channel.
 //! - `onos/e2t/e2/v1beta1/*.proto`, `onos/topo/*.proto`: SD-RAN's E2T northbound and topology
 //!   APIs, vendored from ONF `onos-api` (see `proto/VENDORED.md`).
-
-use std::path::PathBuf;
-
-use prost::Message;
 
 const PROTOS: [&str; 7] = [
     "proto/uav_handover/control/v1/decoded.proto",
@@ -23,8 +18,6 @@ const PROTOS: [&str; 7] = [
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("cargo:rerun-if-changed=proto");
     let fds = protox::compile(PROTOS, ["proto"])?;
-    let out = PathBuf::from(std::env::var("OUT_DIR")?);
-    std::fs::write(out.join("e2_descriptor.bin"), fds.encode_to_vec())?;
     tonic_prost_build::configure()
         .build_client(true)
         .build_server(true)

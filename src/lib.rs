@@ -20,11 +20,13 @@
 //! - [`eval`]: the evaluator: paths x episodes x policies in parallel, tables, JSON, plots.
 //! - [`plot`]: PNG rendering helpers shared by the evaluator and the CLI.
 //! - [`models`]: the shipped DDQN models, embedded.
-//! - [`e2`]: the E2 protocol (generated from `proto/`) and NR CGI handling.
+//! - [`e2`]: E2 as SD-RAN's E2T carries it: the generated E2T/topology APIs, the E2SM-KPM and
+//!   E2SM-RC codecs, the topology, the control loop's decoded messages, NR CGI handling.
 //! - [`wire`]: the A1-EI messages (flight plans, telemetry) with their validation, metric
 //!   names, and the Prometheus text reader: what the xApp and the emulator share.
-//! - [`xapp`]: the xApp service (E2 over gRPC, A1-EI and REST over HTTP, metrics).
-//! - [`emulator`]: E2 nodes and a UTM feeder flying UAVs through the channel, with ground truth.
+//! - [`xapp`]: the xApp service (an E2T client over gRPC, A1-EI and REST over HTTP, metrics).
+//! - [`emulator`]: onos-e2t/onos-topo with E2 nodes behind them and a UTM feeder, flying UAVs
+//!   through the channel, with ground truth.
 
 #![warn(missing_docs)]
 

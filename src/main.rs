@@ -40,9 +40,11 @@ enum Command {
     Train(Box<cli::train::TrainArgs>),
     /// Show a model's metadata; optionally its Q-values on random states (for cross-checks).
     Inspect(cli::inspect::InspectArgs),
-    /// Run the xApp: E2 (gRPC) for E2 nodes, HTTP for A1-EI flight plans, REST and /metrics.
+    /// Run the xApp: a client of SD-RAN's E2T (--e2t), HTTP for A1-EI flight plans, REST and
+    /// /metrics, gRPC health.
     Serve(Box<cli::serve::ServeArgs>),
-    /// Run E2 nodes and UTM against an xApp, flying UAVs through the channel simulator.
+    /// Play onos-e2t/onos-topo with E2 nodes behind them, and UTM, for an xApp, flying UAVs
+    /// through the channel simulator.
     Emulate(Box<cli::emulate::EmulateArgs>),
     /// The closed loop in one process on loopback: xApp + emulator, once per policy.
     Demo(Box<cli::demo::DemoArgs>),

@@ -320,3 +320,46 @@ async fn realtime_speed_without_pacing_still_matches_ground_truth() {
     );
     x.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_realtime_flight_takes_the_subscriptions_of_an_xapp_restarted_mid_flight() {
+    use uav_handover::xapp::XappConfig;
+    let dir = tempfile::tempdir().unwrap();
+    let ep = E2tEndpoint::bind("127.0.0.1:0").await.unwrap();
+    let e2t = ep.local_addr().unwrap().to_string();
+    let config = || XappConfig {
+        e2t_address: Some(e2t.clone()),
+        topo_address: Some(e2t.clone()),
+        state_dir: Some(dir.path().to_path_buf()),
+        ..common::policy("greedy")
+    };
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let http_addr = http.local_addr().unwrap().to_string();
+    let first = common::start_on(config(), None, http).await;
+    let mut o = common::fleet(&http_addr, vec![4], 50);
+    o.speed = Speed::Realtime;
+    let flight = tokio::spawn(fly_over_e2t(o, ep));
+    // About 15 of the 50 steps (100 ms each) with the first process, then a restart on the
+    // same state and HTTP address; its subscriptions are new ones to the emulator's E2T.
+    tokio::time::sleep(std::time::Duration::from_millis(1500)).await;
+    first.stop().await;
+    let http = tokio::net::TcpListener::bind(&http_addr).await.unwrap();
+    let second = common::start_on(config(), None, http).await;
+    let r = flight.await.expect("the flight ended without stalling");
+    assert_eq!(r.steps, 50);
+    assert_eq!(r.uavs[0].serving.len(), 50, "the UAV flew its whole plan");
+    // Every report reached an xApp: the counters continue across the restart (state_dir), and
+    // the restarted process subscribed to every node and decided on what it got (a report the
+    // first process read as it stopped may be sent again to the second).
+    let got = second.metric("uav_handover_ue_reports_received_total");
+    assert!(
+        got >= r.ue_reports_sent as f64,
+        "{got} of {} reports received",
+        r.ue_reports_sent
+    );
+    // More decisions than the first process's ~15 steps could make (stale reports of a slow
+    // restart may be shed, `max_report_age_ms`).
+    let decided = second.metric("uav_handover_ue_decisions_total");
+    assert!(decided >= 30.0, "{decided} decisions");
+    second.stop().await;
+}

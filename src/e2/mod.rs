@@ -57,14 +57,6 @@ pub const SUBSCRIPTION_HEADER: &str = "uav-handover-subscription";
 pub mod sm;
 pub mod topology;
 
-/// The encoded file descriptor set, for gRPC server reflection.
-pub const FILE_DESCRIPTOR_SET: &[u8] =
-    include_bytes!(concat!(env!("OUT_DIR"), "/e2_descriptor.bin"));
-
-/// E2SM-KPM RAN function OID (O-RAN.WG3.E2SM-KPM v2+).
-pub const KPM_OID: &str = "1.3.6.1.4.1.53148.1.2.2.2";
-/// E2SM-RC RAN function OID (O-RAN.WG3.E2SM-RC v1+).
-pub const RC_OID: &str = "1.3.6.1.4.1.53148.1.1.2.3";
 /// RAN function id the emulator gives KPM.
 pub const KPM_FUNCTION_ID: u32 = 2;
 /// RAN function id the emulator gives RC.
@@ -281,7 +273,8 @@ pub fn indication_to_pb(ind: &sm::Indication, sequence: u64) -> pb::RicIndicatio
     }
 }
 
-/// The KPM payload's values of an own-E2 indication (UE ids must be AMF UE NGAP IDs: a report
+/// The KPM payload's values of a decoded-form indication, as the emulator's E2T encodes it
+/// (UE ids must be AMF UE NGAP IDs: a report
 /// whose UE id is not a number is left out, logged); `None` when no report is left.
 pub fn indication_from_pb(ind: &pb::RicIndication) -> Option<sm::Indication> {
     let mut ues = Vec::with_capacity(ind.ue_reports.len());

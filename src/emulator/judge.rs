@@ -27,7 +27,7 @@ pub struct Request<'a> {
     pub ue: Option<UeState>,
     /// The node the command came to.
     pub node: usize,
-    /// Cells the node declared at setup (served and neighbours).
+    /// Cells the node declares in the topology (served and neighbours).
     pub declared: &'a [usize],
     /// The target cell, if it names a known cell.
     pub target: Option<usize>,

@@ -246,9 +246,11 @@ pub async fn run(
                 };
                 step_msgs.push((n, ind.clone()));
                 if !h.send(ToXapp::Indication(ind)).await {
-                    // The xApp went away and subscribes again when it is back: every chunk of
-                    // this step for the node goes again, this one included.
-                    resubscribe(&mut server, &mut nodes, &layout, n, t, &step_msgs).await?;
+                    // The E2T server's forwarder of this subscription holds the receiver until
+                    // the handle is dropped: it is gone only if the server stopped.
+                    return Err(EmulatorError::Stalled(format!(
+                        "node {n}: the emulator's E2T stopped"
+                    )));
                 }
                 sent_to.push(n);
             }
@@ -267,6 +269,15 @@ pub async fn run(
                 tokio::select! {
                     _ = tokio::time::sleep_until(due.into()) => break,
                     ev = ev_rx.recv() => match ev {
+                        // The xApp ended its subscription (it went away): take its next one,
+                        // and send it this step's indications again, as a paced run does.
+                        Some((n, g, NodeEvent::Closed(why)))
+                            if nodes.get(n).is_some_and(|h| h.generation == g) =>
+                        {
+                            tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
+                            resubscribe(&mut server, &mut nodes, &layout, n, t, &step_msgs)
+                                .await?;
+                        }
                         Some((n, g, ev)) => {
                             for (n, m) in handle_event(&mut lp, &nodes, n, g, ev, t) {
                                 // Realtime: send without waiting (a full channel drops the

@@ -1,7 +1,7 @@
 //! The A1-EI flight plan, EI type `utm.flightplan.v1` (one object, or an array of them, per job result):
 //!
 //! ```json
-//! {"ue_id": "uav-0001", "flight_id": "F-0001",
+//! {"ue_id": "1", "flight_id": "F-0001",
 //!  "waypoints": [{"lat": 53.7950, "lng": -1.5650, "alt_m": 60.0, "time": "2026-12-13T21:00:00Z"},
 //!                {"lat": 53.7960, "lng": -1.5600, "alt_m": 60.0, "time": "2026-12-13T21:00:40.5Z"}]}
 //! ```

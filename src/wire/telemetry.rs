@@ -3,7 +3,7 @@
 //! `POST /a1-ei/v1/ei-jobs/{ei_job_id}/telemetry` with one object:
 //!
 //! ```json
-//! {"ue_id": "uav-0001", "time": "2026-12-13T21:00:05Z", "lat": 53.7951, "lng": -1.5648, "alt_m": 60.0}
+//! {"ue_id": "1", "time": "2026-12-13T21:00:05Z", "lat": 53.7951, "lng": -1.5648, "alt_m": 60.0}
 //! ```
 //!
 //! A position is WGS84 (`lat`, `lng`, `alt_m`) or local (`x`, `y`, `z`), with the same checks a

@@ -39,7 +39,7 @@ use crate::xapp::state::{Shared, StoreError};
 pub struct AppState {
     /// The xApp.
     pub shared: Arc<Shared>,
-    /// Set once the E2 endpoint is serving.
+    /// Set once the listeners are serving.
     pub ready: Arc<AtomicBool>,
     /// The bearer token writes need (`api_token_file`), if any.
     pub api_token: Option<Arc<str>>,

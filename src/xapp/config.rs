@@ -58,8 +58,6 @@ pub struct XappConfig {
     pub unplanned_ues: UnplannedUes,
     /// Telemetry older than this is ignored in favour of the plan, ms. 1 s: ten report periods.
     pub telemetry_max_age_ms: u64,
-    /// RIC requestor id of this xApp in RIC request IDs.
-    pub requestor_id: u32,
     /// Longest accepted flight plan, seconds; longer answers 400. A plan is held sampled at
     /// every report period (24 B per sample, 74 B with a prediction along it for 5 cells), so
     /// its duration bounds its memory: 2 h is 72,000 samples, at most ~5.3 MB. 2 h: above a
@@ -172,7 +170,6 @@ impl Default for XappConfig {
             max_plan_bytes: 1 << 20,
             unplanned_ues: UnplannedUes::Ignore,
             telemetry_max_age_ms: 1000,
-            requestor_id: 1,
             max_plan_duration_s: 7200.0,
             max_plans_per_request: 1000,
             max_plan_memory_bytes: 768 << 20,
@@ -384,8 +381,33 @@ impl XappConfig {
     }
 }
 
+/// Keys the xApp no longer reads, and what replaced them (issue 12 retired the own E2
+/// endpoint): named in the error instead of a bare "unknown field".
+const RETIRED_KEYS: &[(&str, &str)] = &[
+    (
+        "e2_listen",
+        "renamed `grpc_listen` (health and reflection only: the xApp serves no E2; it reaches \
+         its E2 nodes through SD-RAN's E2T, `e2t_address`)",
+    ),
+    (
+        "e2_client_ca_file",
+        "renamed `grpc_client_ca_file` (mutual TLS for the gRPC listener's clients; toward E2T \
+         see `e2t_ca_file`, `e2t_cert_file`, `e2t_key_file`)",
+    ),
+    (
+        "requestor_id",
+        "removed: E2T assigns the RIC request id (the xApp never sends one)",
+    ),
+];
+
 fn src_err(e: config::ConfigError) -> ConfigError {
-    ConfigError::Source(e.to_string())
+    let text = e.to_string();
+    for (key, what) in RETIRED_KEYS {
+        if text.contains(&format!("unknown field `{key}`")) {
+            return ConfigError::Source(format!("{key}: {what}"));
+        }
+    }
+    ConfigError::Source(text)
 }
 
 #[cfg(test)]
@@ -429,6 +451,26 @@ mod tests {
         std::fs::write(&f, "polcy = \"a3\"\n").unwrap();
         let e = XappConfig::load(Some(&f), None).unwrap_err().to_string();
         assert!(e.contains("polcy"), "{e}");
+    }
+
+    #[test]
+    fn a_retired_key_stops_start_up_naming_what_replaced_it() {
+        for (text, key, hint) in [
+            (
+                "e2_listen = \"0.0.0.0:36421\"\n",
+                "e2_listen",
+                "grpc_listen",
+            ),
+            (
+                "e2_client_ca_file = \"/ca.crt\"\n",
+                "e2_client_ca_file",
+                "grpc_client_ca_file",
+            ),
+            ("requestor_id = 1\n", "requestor_id", "E2T assigns"),
+        ] {
+            let e = XappConfig::from_toml_str(text).unwrap_err().to_string();
+            assert!(e.contains(key) && e.contains(hint), "{e}");
+        }
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! The control loop: RIC indication -> per-UAV session -> the shared observation -> policy ->
-//! RIC control request, and the answers to those requests. Network-free: the E2 server feeds it
-//! decoded messages and sends what it returns, so it is tested without sockets.
+//! RIC control request, and the answers to those requests. Network-free: the E2T client
+//! (`e2t.rs`) feeds it decoded messages and sends what it returns, so it is tested without
+//! sockets.
 //!
 //! Per UE report: the serving cell must be one the reporting node serves; the session is the
 //! UE's (a UE without a flight plan is unknown and skipped, or handled by A3 per
@@ -37,8 +38,8 @@ pub struct NodeWorker {
     shared: Arc<Shared>,
     /// The node's connection id.
     connection: u64,
-    /// The node's identity (global E2 node id): commands sent through this worker may be
-    /// answered only by this node.
+    /// The node's key (of its E2 node id as E2T names it): commands sent through this worker
+    /// may be answered only for this node.
     node_id: u32,
     /// Cells the node serves (by scenario index).
     served: Vec<bool>,
@@ -61,7 +62,7 @@ pub struct NodeWorker {
 }
 
 impl NodeWorker {
-    /// A worker for the node `node_id` (its global E2 node id) on `connection`, serving
+    /// A worker for the node `node_id` (the key of its E2 node id) on `connection`, serving
     /// `served` with `neighbours`.
     pub fn new(
         shared: Arc<Shared>,
@@ -420,7 +421,9 @@ impl NodeWorker {
             });
             controls.push(pb::RicControlRequest {
                 ric_request_id: Some(pb::RicRequestId {
-                    requestor_id: sh.config.requestor_id,
+                    // E2T assigns the RIC request id on the wire; in-process the instance
+                    // id alone names the command.
+                    requestor_id: 0,
                     instance_id: instance,
                 }),
                 ran_function_id: e2::RC_FUNCTION_ID,
@@ -562,6 +565,58 @@ mod tests {
     }
 
     const T0_MS: i64 = 1_797_195_600_000; // 2026-12-13T21:00:00Z
+
+    #[test]
+    fn reports_with_a_bad_ue_id_are_refused_and_counted_and_the_others_used() {
+        // A peer-supplied id the wire allows (E2T decodes UE ids as numbers, but the control
+        // loop does not rely on it): 1 kB, or with surrounding whitespace.
+        let config = XappConfig {
+            policy: "a3".into(),
+            unplanned_ues: UnplannedUes::A3,
+            ..XappConfig::default()
+        };
+        let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
+        let sinr = [0.0; 5];
+        w.on_indication(&indication(
+            T0_MS,
+            vec![
+                report(&"k".repeat(1024), 0, &sinr),
+                report(" 7 ", 0, &sinr),
+                report("fine", 0, &sinr),
+            ],
+        ));
+        assert_eq!(
+            metric(
+                &sh,
+                "uav_handover_invalid_ue_reports_total{reason=\"bad-ue-id\"}"
+            ),
+            Some(2.0)
+        );
+        let views = sh.session_views();
+        assert_eq!(views.len(), 1, "only the well-formed UE got a session");
+        assert_eq!(views[0].ue_id, "fine");
+    }
+
+    #[test]
+    fn a_second_registration_of_a_node_id_is_refused_until_the_first_ends() {
+        let sh = shared("a3");
+        let info = |connection| crate::xapp::NodeInfo {
+            connection,
+            global_e2_node_id: "e2:1/1".into(),
+            served: vec![0],
+            neighbours: vec![1],
+            indications: 0,
+        };
+        sh.node_connected(info(1)).unwrap();
+        let held = sh.node_connected(info(2)).unwrap_err();
+        assert_eq!(held.connection, 1, "the first registration holds");
+        assert_eq!(sh.nodes().len(), 1);
+        assert_eq!(metric(&sh, "uav_handover_connected_e2_nodes"), Some(1.0));
+        sh.node_disconnected(1);
+        sh.node_connected(info(2)).unwrap();
+        assert_eq!(sh.nodes()[0].connection, 2);
+    }
 
     #[test]
     fn greedy_commands_a_handover_and_the_ack_moves_the_serving_cell() {

@@ -32,8 +32,8 @@ pub const APP_ID: &str = "uav-handover";
 /// Longest wait between two attempts to reach E2T or the topology service.
 const MAX_BACKOFF: Duration = Duration::from_secs(5);
 
-/// Connection ids of E2T subscriptions (one per subscription, so that a node's answers are
-/// bound to the subscription they were decided on).
+/// Registry keys of E2T subscriptions (`NodeInfo.connection`), unique per process: one per
+/// subscription opened. Answers are matched by the node's key, not by this.
 static NEXT_CONNECTION: AtomicU64 = AtomicU64::new(1);
 
 /// A channel to `addr` (`HOST:PORT`), with TLS when the configuration gives a CA (and mutual

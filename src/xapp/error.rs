@@ -42,7 +42,7 @@ pub enum XappError {
     /// The gRPC reflection service could not be built (a bug: the descriptor sets are ours).
     #[error("gRPC reflection: {0}")]
     Reflection(#[from] tonic_reflection::server::Error),
-    /// The E2 server's TLS configuration was refused.
+    /// The gRPC listener's TLS configuration was refused.
     #[error("tls_cert_file / tls_key_file: {0}")]
     Tls(#[source] tonic::transport::Error),
     /// The plans in the state file could not be restored within this configuration's limits.

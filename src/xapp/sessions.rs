@@ -24,9 +24,8 @@ pub struct Pending {
     pub instance: u32,
     /// When it was sent.
     pub sent: Instant,
-    /// The E2 node (global E2 node id) it was sent to: only that node may answer it, on this
-    /// stream or, after a reconnect, on its next one (a second stream cannot claim a
-    /// registered id).
+    /// The E2 node (the key of its E2 node id) it was sent to: only that node's answers count,
+    /// on this subscription or, after it ended, on its next one.
     pub node: u32,
     /// Collection time of the indication it answers, Unix ms.
     pub after_ms: i64,

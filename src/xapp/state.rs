@@ -21,7 +21,7 @@ use crate::xapp::metrics::Metrics;
 use crate::xapp::sessions::{Pending, SessionView, UavSession, plan_context};
 use crate::xapp::store::{Loaded, StoredPending};
 
-/// A budget for log lines about peers (stream ends, protocol errors, refused setups): at most
+/// A budget for log lines about peers (subscription ends, protocol errors): at most
 /// [`PeerLog::LINES`] per [`PeerLog::WINDOW`], the rest counted and summarised, so that many
 /// misbehaving streams cannot flood the log.
 #[derive(Debug)]
@@ -106,7 +106,7 @@ pub enum StoreError {
 pub struct NodeInfo {
     /// Connection id (unique per xApp run).
     pub connection: u64,
-    /// Global E2 node id, `PLMN-gNB`.
+    /// The E2 node id as E2T names it (`e2:<type>/<gNB id hex>`).
     pub global_e2_node_id: String,
     /// Cells served, scenario indices.
     pub served: Vec<CellId>,
@@ -895,9 +895,8 @@ impl Shared {
     }
 
     /// Registers a node once its E2T subscription is open. A second subscription claiming a
-    /// registered E2 node id is refused (the first holds until its stream ends), so that
-    /// answers stay bound to the subscription they were decided on; the registered node is
-    /// returned.
+    /// registered E2 node id is refused (the first holds until its stream ends): one worker
+    /// per node at a time; the registered node is returned.
     pub fn node_connected(&self, info: NodeInfo) -> Result<(), NodeInfo> {
         let mut nodes = lock(&self.nodes);
         if let Some(n) = nodes
@@ -934,8 +933,9 @@ impl Shared {
         }
     }
 
-    /// A fresh RIC request instance id for a control request: random, so that no peer can
-    /// guess another node's (answers are matched on the stream they came from, too).
+    /// A fresh instance id for a control request: a keyed hash of a counter. In-process only
+    /// (E2T's `Control` call carries none): it names the command in the session, the journal
+    /// and the answer that settles it.
     pub(crate) fn next_instance(&self) -> u32 {
         use std::hash::BuildHasher;
         let n = self.instances.fetch_add(1, Ordering::Relaxed);

@@ -36,9 +36,19 @@ pub struct Running {
 
 /// Starts an xApp with `config` (and `model` for a learned policy) on ephemeral loopback ports.
 pub async fn start(config: XappConfig, model: Option<QModel>) -> Running {
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    start_on(config, model, http).await
+}
+
+/// [`start`], its HTTP endpoint on `http` (to start an xApp again where the emulator's UTM
+/// and metrics reader expect it).
+pub async fn start_on(
+    config: XappConfig,
+    model: Option<QModel>,
+    http: tokio::net::TcpListener,
+) -> Running {
     let shared = Shared::new(config, Scenario::default_scenario(), model).unwrap();
     let grpc = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let (grpca, httpa) = (
         grpc.local_addr().unwrap().to_string(),
         http.local_addr().unwrap().to_string(),
