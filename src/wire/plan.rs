@@ -30,7 +30,7 @@ pub const MAX_DURATION_S: f64 = 86_400.0;
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct FlightPlanMessage {
-    /// The UE the plan is for (its E2 UE id).
+    /// The UE the plan is for: its E2 UE id, over E2T the AMF UE NGAP ID in decimal.
     pub ue_id: String,
     /// UTM's flight id.
     #[serde(default)]

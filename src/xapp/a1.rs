@@ -198,6 +198,23 @@ async fn post_results(
             Metrics::reason(&st.shared.metrics.plans_refused, "invalid");
         })?;
     tracing::debug!(job, n = plans.len(), "flight plans received");
+    // Over E2T a UE is reported by its AMF UE NGAP ID in decimal: a plan naming it otherwise
+    // is stored (the id is valid) but no report will ever match it. Said once per post, within
+    // the peer log budget.
+    let unmatchable = plans
+        .iter()
+        .filter(|p| p.ue_id.parse::<u64>().is_err())
+        .count();
+    if unmatchable > 0 && st.shared.config.e2t_address.is_some() && st.shared.peer_log() {
+        let first = plans.iter().find(|p| p.ue_id.parse::<u64>().is_err());
+        tracing::warn!(
+            job,
+            plans = unmatchable,
+            "flight plans whose ue_id is not a number (first: {:?}): E2T reports UEs by AMF UE \
+             NGAP ID in decimal, so these UAVs will not be matched",
+            first.map(|p| p.ue_id.as_str()).unwrap_or_default()
+        );
+    }
     // Sampling a plan and predicting the SINR along it (MOP, the planners, a model on the
     // predicted observation) is ~1 ms of CPU per plan: off the async workers, which carry the
     // E2T subscriptions.
