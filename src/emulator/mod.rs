@@ -209,17 +209,11 @@ pub async fn run(
             _ => None,
         };
         if let Some(n) = drop_now {
-            let generation = nodes[n].generation + 1;
-            let (served, neigh) = layout[n].clone();
-            // Dropping the sender ends the subscription's stream (UNAVAILABLE, as E2T ends it
-            // when a node goes); the xApp subscribes again.
-            let (closed, _) = mpsc::channel(1);
-            drop(std::mem::replace(&mut nodes[n].tx, closed));
-            nodes[n] = server
-                .node(n, generation, served, neigh, SUBSCRIBE_WAIT)
-                .await
-                .map_err(EmulatorError::Stalled)?;
-            tracing::info!(node = n, step = t, "E2 node dropped and back");
+            // Dropping the node's sender ends the subscription's stream (UNAVAILABLE, as E2T
+            // ends it when a node goes); the xApp subscribes again. Nothing of this step has
+            // been sent yet.
+            tracing::info!(node = n, step = t, "E2 node dropped");
+            resubscribe(&mut server, &mut nodes, &layout, n, t, &[]).await?;
         }
         lp.fleet.step(t, report_every, &mut by_node);
         let mut sent_to = Vec::new();
@@ -370,10 +364,11 @@ struct Relink<'a> {
     step_msgs: &'a [(usize, pb::RicIndication)],
 }
 
-/// The xApp's subscription to node `n` ended mid-run (the xApp went away): waits up to
-/// [`SUBSCRIBE_WAIT`] for it to subscribe again, replaces the node's handle (a new generation,
-/// so that answers on the old subscription are not counted) and sends it the node's
-/// indications of this step in `step_msgs` again (those sent before went to the old one).
+/// Node `n`'s subscription ended mid-run (the xApp went away, or the emulator dropped the
+/// node): ends the old one's stream (dropping its sender), waits up to [`SUBSCRIBE_WAIT`] for
+/// the xApp to subscribe again, replaces the node's handle (a new generation, so that answers
+/// on the old subscription are not counted) and sends it the node's indications of this step
+/// in `step_msgs` again (those sent before went to the old one).
 async fn resubscribe(
     server: &mut e2t::E2tServer,
     nodes: &mut [NodeHandle],
