@@ -336,30 +336,36 @@ async fn a_realtime_flight_takes_the_subscriptions_of_an_xapp_restarted_mid_flig
     let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let http_addr = http.local_addr().unwrap().to_string();
     let first = common::start_on(config(), None, http).await;
-    let mut o = common::fleet(&http_addr, vec![4], 50);
+    let mut o = common::fleet(&http_addr, vec![4], 60);
     o.speed = Speed::Realtime;
     let flight = tokio::spawn(fly_over_e2t(o, ep));
-    // About 15 of the 50 steps (100 ms each) with the first process, then a restart on the
-    // same state and HTTP address; its subscriptions are new ones to the emulator's E2T.
-    tokio::time::sleep(std::time::Duration::from_millis(1500)).await;
+    // Ten reports (1 s of the 6 s flight) with the first process, then a restart on the same
+    // state and HTTP address; its subscriptions are new ones to the emulator's E2T, which
+    // does not wait for them in real time.
+    let received = "uav_handover_ue_reports_received_total";
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
+    while first.metric(received) < 10.0 {
+        assert!(std::time::Instant::now() < deadline, "no reports");
+        tokio::time::sleep(std::time::Duration::from_millis(10)).await;
+    }
     first.stop().await;
-    let http = tokio::net::TcpListener::bind(&http_addr).await.unwrap();
-    let second = common::start_on(config(), None, http).await;
+    let second = common::start_on(
+        config(),
+        None,
+        tokio::net::TcpListener::bind(&http_addr).await.unwrap(),
+    )
+    .await;
+    let at_restart = second.metric(received);
     let r = flight.await.expect("the flight ended without stalling");
-    assert_eq!(r.steps, 50);
-    assert_eq!(r.uavs[0].serving.len(), 50, "the UAV flew its whole plan");
-    // Every report reached an xApp: the counters continue across the restart (state_dir), and
-    // the restarted process subscribed to every node and decided on what it got (a report the
-    // first process read as it stopped may be sent again to the second).
-    let got = second.metric("uav_handover_ue_reports_received_total");
+    assert_eq!(r.steps, 60);
+    assert_eq!(r.uavs[0].serving.len(), 60, "the UAV flew its whole plan");
+    // The counters continue across the restart (state_dir); the restarted process subscribed
+    // again to every node and got the reports of the rest of the flight, less the few steps
+    // of the restart itself (lost: the network did not wait).
+    let after = second.metric(received) - at_restart;
     assert!(
-        got >= r.ue_reports_sent as f64,
-        "{got} of {} reports received",
-        r.ue_reports_sent
+        after >= 30.0,
+        "{after} reports after the restart, {at_restart} before"
     );
-    // More decisions than the first process's ~15 steps could make (stale reports of a slow
-    // restart may be shed, `max_report_age_ms`).
-    let decided = second.metric("uav_handover_ue_decisions_total");
-    assert!(decided >= 30.0, "{decided} decisions");
     second.stop().await;
 }

@@ -234,6 +234,34 @@ impl E2tServer {
             }
             self.early.insert(s.node, s);
         };
+        Ok(self.attach(index, generation, served, neighbours, s))
+    }
+
+    /// [`Self::node`] without waiting: the handle of a subscription to node `index` that has
+    /// arrived (the newest), or `None` (a real-time run goes on without the node meanwhile).
+    pub fn try_node(
+        &mut self,
+        index: usize,
+        generation: u32,
+        served: Vec<usize>,
+        neighbours: Vec<usize>,
+    ) -> Option<NodeHandle> {
+        while let Ok(s) = self.subscribed.try_recv() {
+            self.early.insert(s.node, s);
+        }
+        let s = self.early.remove(&index)?;
+        Some(self.attach(index, generation, served, neighbours, s))
+    }
+
+    /// Node `index`'s handle on subscription `s`, as generation `generation`.
+    fn attach(
+        &mut self,
+        index: usize,
+        generation: u32,
+        served: Vec<usize>,
+        neighbours: Vec<usize>,
+        s: Subscribed,
+    ) -> NodeHandle {
         {
             let mut slots = lock(&self.hub.slots);
             slots[index].generation = generation;
@@ -242,7 +270,7 @@ impl E2tServer {
         }
         let (tx, rx) = mpsc::channel::<ToXapp>(1024);
         tokio::spawn(forward(self.hub.clone(), index, generation, rx, s.stream));
-        Ok(NodeHandle {
+        NodeHandle {
             index,
             tx,
             report_period_ms: s.period_ms,
@@ -250,7 +278,7 @@ impl E2tServer {
             served,
             neighbours,
             generation,
-        })
+        }
     }
 }
 

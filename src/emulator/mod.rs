@@ -194,6 +194,8 @@ pub async fn run(
     } else {
         o.ues_per_indication
     };
+    // Real time only: nodes whose subscription the xApp ended, until it subscribes again.
+    let mut waiting = vec![false; nodes.len()];
     for t in 0..total_steps {
         if cancel.is_cancelled() {
             break;
@@ -214,6 +216,16 @@ pub async fn run(
             // been sent yet.
             tracing::info!(node = n, step = t, "E2 node dropped");
             resubscribe(&mut server, &mut nodes, &layout, n, t, &[]).await?;
+        }
+        // Real time: a node whose subscription the xApp ended is taken back once the xApp has
+        // subscribed again.
+        for (n, w) in waiting.iter_mut().enumerate().filter(|(_, w)| **w) {
+            let (served, neigh) = layout[n].clone();
+            if let Some(h) = server.try_node(n, nodes[n].generation + 1, served, neigh) {
+                nodes[n] = h;
+                *w = false;
+                tracing::info!(node = n, step = t, "the xApp subscribed again");
+            }
         }
         lp.fleet.step(t, report_every, &mut by_node);
         let mut sent_to = Vec::new();
@@ -240,10 +252,10 @@ pub async fn run(
                 };
                 step_msgs.push((n, ind.clone()));
                 if !h.send(ToXapp::Indication(ind)).await {
-                    // The E2T server's forwarder of this subscription holds the receiver until
-                    // the handle is dropped: it is gone only if the server stopped.
+                    // The subscription's forwarder holds the receiver while the handle lives
+                    // (it drops what a closed subscription cannot take): gone, it failed.
                     return Err(EmulatorError::Stalled(format!(
-                        "node {n}: the emulator's E2T stopped"
+                        "node {n}: the emulator's E2T forwarder ended"
                     )));
                 }
                 sent_to.push(n);
@@ -261,16 +273,17 @@ pub async fn run(
             let due = start + Duration::from_millis(at_ms(t + 1) as u64);
             loop {
                 tokio::select! {
-                    _ = tokio::time::sleep_until(due.into()) => break,
+                    // The xApp's messages first: none is left for a later step.
+                    biased;
                     ev = ev_rx.recv() => match ev {
-                        // The xApp ended its subscription (it went away): take its next one,
-                        // and send it this step's indications again, as a paced run does.
+                        // The xApp ended its subscription (it went away): the network does not
+                        // wait for it in real time; the node's next subscription is taken at
+                        // a step's start, what it reports meanwhile is lost.
                         Some((n, g, NodeEvent::Closed(why)))
                             if nodes.get(n).is_some_and(|h| h.generation == g) =>
                         {
-                            tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
-                            resubscribe(&mut server, &mut nodes, &layout, n, t, &step_msgs)
-                                .await?;
+                            tracing::info!(node = n, step = t, "{why}: going on without it");
+                            waiting[n] = true;
                         }
                         Some((n, g, ev)) => {
                             for (n, m) in handle_event(&mut lp, &nodes, n, g, ev, t) {
@@ -281,6 +294,7 @@ pub async fn run(
                         }
                         None => break,
                     },
+                    _ = tokio::time::sleep_until(due.into()) => break,
                 }
             }
         }

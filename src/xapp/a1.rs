@@ -198,23 +198,18 @@ async fn post_results(
             Metrics::reason(&st.shared.metrics.plans_refused, "invalid");
         })?;
     tracing::debug!(job, n = plans.len(), "flight plans received");
-    // Over E2T a UE is reported by its AMF UE NGAP ID in decimal: a plan naming it otherwise
-    // is stored (the id is valid) but no report will ever match it. Said once per post, within
-    // the peer log budget.
-    let unmatchable = plans
+    // Over E2T a UE is reported by its AMF UE NGAP ID (40 bits) in canonical decimal: a plan
+    // naming it otherwise is stored (the id is valid) but no report will ever match it. Said
+    // once per stored post, within the peer log budget.
+    let e2t_id = |id: &str| {
+        id.parse::<u64>()
+            .is_ok_and(|v| v < 1 << 40 && v.to_string() == id)
+    };
+    let unmatchable: Vec<String> = plans
         .iter()
-        .filter(|p| p.ue_id.parse::<u64>().is_err())
-        .count();
-    if unmatchable > 0 && st.shared.config.e2t_address.is_some() && st.shared.peer_log() {
-        let first = plans.iter().find(|p| p.ue_id.parse::<u64>().is_err());
-        tracing::warn!(
-            job,
-            plans = unmatchable,
-            "flight plans whose ue_id is not a number (first: {:?}): E2T reports UEs by AMF UE \
-             NGAP ID in decimal, so these UAVs will not be matched",
-            first.map(|p| p.ue_id.as_str()).unwrap_or_default()
-        );
-    }
+        .filter(|p| !e2t_id(&p.ue_id))
+        .map(|p| p.ue_id.clone())
+        .collect();
     // Sampling a plan and predicting the SINR along it (MOP, the planners, a model on the
     // predicted observation) is ~1 ms of CPU per plan: off the async workers, which carry the
     // E2T subscriptions.
@@ -222,6 +217,15 @@ async fn post_results(
     tokio::task::spawn_blocking(move || shared.store_plans(plans))
         .await
         .map_err(|e| ApiError::Internal(format!("storing flight plans: {e}")))??;
+    if !unmatchable.is_empty() && st.shared.config.e2t_address.is_some() && st.shared.peer_log() {
+        tracing::warn!(
+            job,
+            plans = unmatchable.len(),
+            "flight plans whose ue_id is not an AMF UE NGAP ID in decimal (first: {:?}): E2T \
+             reports UEs by that id, so these UAVs will not be matched",
+            unmatchable[0]
+        );
+    }
     Ok(StatusCode::NO_CONTENT)
 }
 

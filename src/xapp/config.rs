@@ -469,7 +469,9 @@ mod tests {
             ("requestor_id = 1\n", "requestor_id", "E2T assigns"),
         ] {
             let e = XappConfig::from_toml_str(text).unwrap_err().to_string();
-            assert!(e.contains(key) && e.contains(hint), "{e}");
+            // Not serde's "unknown field ..., expected one of" (which lists the new names too).
+            assert!(!e.contains("unknown field"), "{e}");
+            assert!(e.contains(&format!("{key}: ")) && e.contains(hint), "{e}");
         }
     }
 
