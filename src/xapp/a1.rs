@@ -205,11 +205,17 @@ async fn post_results(
         id.parse::<u64>()
             .is_ok_and(|v| v < 1 << 40 && v.to_string() == id)
     };
-    let unmatchable: Vec<String> = plans
-        .iter()
-        .filter(|p| !e2t_id(&p.ue_id))
+    let over_e2t = st.shared.config.e2t_address.is_some();
+    let unmatchable = if over_e2t {
+        plans.iter().filter(|p| !e2t_id(&p.ue_id)).count()
+    } else {
+        0
+    };
+    let first = (unmatchable > 0)
+        .then(|| plans.iter().find(|p| !e2t_id(&p.ue_id)))
+        .flatten()
         .map(|p| p.ue_id.clone())
-        .collect();
+        .unwrap_or_default();
     // Sampling a plan and predicting the SINR along it (MOP, the planners, a model on the
     // predicted observation) is ~1 ms of CPU per plan: off the async workers, which carry the
     // E2T subscriptions.
@@ -217,13 +223,13 @@ async fn post_results(
     tokio::task::spawn_blocking(move || shared.store_plans(plans))
         .await
         .map_err(|e| ApiError::Internal(format!("storing flight plans: {e}")))??;
-    if !unmatchable.is_empty() && st.shared.config.e2t_address.is_some() && st.shared.peer_log() {
+    if unmatchable > 0 && st.shared.peer_log() {
         tracing::warn!(
             job,
-            plans = unmatchable.len(),
+            plans = unmatchable,
             "flight plans whose ue_id is not an AMF UE NGAP ID in decimal (first: {:?}): E2T \
              reports UEs by that id, so these UAVs will not be matched",
-            unmatchable[0]
+            first
         );
     }
     Ok(StatusCode::NO_CONTENT)
