@@ -14,7 +14,7 @@ Then, from the repository root:
 
 The check (default):
   (a) decodes every tests/fixtures/e2sm/rust/*.per (written by the Rust codec,
-      `UPDATE_FIXTURES=1 cargo test --release --test e2sm_fixtures`) as its E2SM type, reads
+      `UPDATE_FIXTURES=1 cargo test --release --test integration e2sm_fixtures::`) as its E2SM type, reads
       the domain values out of it by the conventions of src/e2/sm/mod.rs (implemented here
       again, independently) and compares them with rust/expected.json: period, measurement
       names, sender, collection time, UE ids, serving cells, every cell's RSRP and SINR
@@ -357,7 +357,7 @@ def check_rust(kpm, rc, errors):
     d = os.path.join(FIXTURES, "rust")
     path = os.path.join(d, "expected.json")
     if not os.path.exists(path):
-        errors.append(f"{path} is missing: UPDATE_FIXTURES=1 cargo test --release --test e2sm_fixtures")
+        errors.append(f"{path} is missing: UPDATE_FIXTURES=1 cargo test --release --test integration e2sm_fixtures::")
         return
     with open(path) as f:
         expected = json.load(f)

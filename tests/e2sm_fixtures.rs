@@ -7,7 +7,7 @@
 //! - `tests/fixtures/e2sm/py/*.per` are what asn1tools writes for values the Python script
 //!   builds itself (`values.json`); this test decodes them with the codec.
 //!
-//! Regenerate the first set with `UPDATE_FIXTURES=1 cargo test --release --test e2sm_fixtures`
+//! Regenerate the first set with `UPDATE_FIXTURES=1 cargo test --release --test integration e2sm_fixtures::`
 //! (then run `python3 scripts/check_e2sm.py`), the second with
 //! `python3 scripts/check_e2sm.py --write-reference`.
 //!
@@ -216,7 +216,7 @@ fn values_of(v: &Value) -> (KpmSubscription, Indication, Handover) {
 fn read(path: &Path) -> Vec<u8> {
     std::fs::read(path).unwrap_or_else(|e| {
         panic!(
-            "{}: {e} (UPDATE_FIXTURES=1 cargo test --release --test e2sm_fixtures writes the rust/ \
+            "{}: {e} (UPDATE_FIXTURES=1 cargo test --release --test integration e2sm_fixtures:: writes the rust/ \
              fixtures; python3 scripts/check_e2sm.py --write-reference the py/ ones)",
             path.display()
         )
@@ -299,7 +299,7 @@ fn payloads_written_by_the_codec_match_the_committed_fixtures() {
     assert!(
         differences.is_empty(),
         "the codec's aligned PER differs from the committed fixtures (if the change is \
-         intended: UPDATE_FIXTURES=1 cargo test --release --test e2sm_fixtures, then \
+         intended: UPDATE_FIXTURES=1 cargo test --release --test integration e2sm_fixtures::, then \
          python3 scripts/check_e2sm.py):\n{}",
         differences.join("\n")
     );

@@ -2,9 +2,9 @@
 //! (`emulator::e2t`), the xApp subscribes to E2SM-KPM in APER and sends E2SM-RC controls, and
 //! the closed loop is still the offline evaluator's episode, through node drops too.
 
-mod common;
+use crate::common;
 
-use common::fake_e2t::FakeE2t;
+use crate::common::fake_e2t::FakeE2t;
 
 use tokio_util::sync::CancellationToken;
 use uav_handover::e2::onos::{e2t, topo};
@@ -47,7 +47,7 @@ fn divergence(
     out
 }
 
-use common::fly_over_e2t as fly_e2t;
+use crate::common::fly_over_e2t as fly_e2t;
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_closed_loop_over_e2t_with_aper_payloads_is_the_offline_episode() {

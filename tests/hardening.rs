@@ -5,8 +5,8 @@ use uav_handover::emulator;
 use uav_handover::scenario::Scenario;
 use uav_handover::xapp::XappConfig;
 
-mod common;
-use common::{Running, request};
+use crate::common;
+use crate::common::{Running, request};
 
 async fn start(config: XappConfig) -> Running {
     common::start(config, None).await

@@ -2,7 +2,7 @@
 //! bit) and the same decisions as the offline evaluator's map of the same reports, and kept
 //! across a restart through `state_dir`.
 
-mod common;
+use crate::common;
 
 use std::sync::Arc;
 
@@ -20,7 +20,7 @@ fn round(http: &str, round: u64) -> EmulatorOptions {
     o
 }
 
-use common::fly_over_e2t as fly;
+use crate::common::fly_over_e2t as fly;
 
 /// The offline twin of `o` on the map the flights of `before` build.
 fn offline(o: &EmulatorOptions, before: &[EmulatorOptions]) -> Vec<uav_handover::sim::Kpis> {

@@ -12,7 +12,7 @@ use uav_handover::emulator;
 use uav_handover::scenario::Scenario;
 use uav_handover::wire::prometheus::sample;
 
-mod common;
+use crate::common;
 
 fn free() -> String {
     std::net::TcpListener::bind("127.0.0.1:0")

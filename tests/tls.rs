@@ -54,7 +54,7 @@ impl Pki {
     }
 }
 
-mod common;
+use crate::common;
 
 /// An xApp with `config`, once its servers are up.
 async fn start(config: XappConfig) -> common::Running {

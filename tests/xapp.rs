@@ -11,8 +11,8 @@ use uav_handover::policy::ddqn::QModel;
 use uav_handover::policy::{Artefacts, PolicyKind};
 use uav_handover::scenario::Scenario;
 
-mod common;
-use common::Running;
+use crate::common;
+use crate::common::Running;
 
 async fn start(policy: &str) -> Running {
     common::start(common::policy(policy), None).await
@@ -30,7 +30,7 @@ fn shipped() -> QModel {
     QModel::from_bytes(bytes, &scenario, label).unwrap()
 }
 
-use common::{e2t_fleet, fly_over_e2t};
+use crate::common::{e2t_fleet, fly_over_e2t};
 
 /// The offline evaluator's handovers for UAV 0 of `o` under `kind` (the library's offline twin
 /// of the emulator's fleet: the same assignment, realisation and truncation).
