@@ -9,8 +9,10 @@ COPY src src
 COPY benches benches
 COPY config config
 COPY models models
-# Without debug info and symbols (the development profile keeps them for profiling): the
-# red-team review measured 168 MB with them, 41 MB stripped; not re-measured here.
+# Without debug info and symbols (the release profile has no debug info since CI ran out of
+# disk; `--profile profiling` keeps line tables): the red-team review measured 168 MB with
+# them, 41 MB stripped; not re-measured here. The settings stay so that the image does not
+# depend on the profile's.
 ENV CARGO_PROFILE_RELEASE_DEBUG=false CARGO_PROFILE_RELEASE_STRIP=symbols
 RUN cargo build --release --locked --bin uav-handover
 

@@ -366,6 +366,14 @@ async fn forward(
                     let _ = call.send(Err(failure_status(f.cause.as_ref())));
                 }
             }
+            ToXapp::Unreached(instance) => {
+                if let Some(call) = lock(&hub.pending).remove(&instance) {
+                    let _ = call.send(Err(Status::unavailable(
+                        "the subscription this control came on ended before an E2 node took it \
+                         (E2 node reconnected)",
+                    )));
+                }
+            }
         }
     }
     let _ = stream
@@ -710,4 +718,38 @@ impl topo::topo_server::Topo for Svc {
 
 fn read_only() -> Status {
     Status::permission_denied("the emulator's topology is read-only")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[tokio::test]
+    async fn an_unreached_control_fails_its_pending_call_unavailable_and_leaves_no_entry() {
+        let endpoint = E2tEndpoint::bind("127.0.0.1:0").await.unwrap();
+        let (events, _events_rx) = mpsc::unbounded_channel();
+        let layout = vec![(vec![0, 1], vec![2])];
+        let server = E2tServer::start(endpoint, &layout, false, events).unwrap();
+        let hub = server.hub.clone();
+        let (call_tx, call_rx) = oneshot::channel();
+        lock(&hub.pending).insert(7, call_tx);
+        let (to_node, from_loop) = mpsc::channel(4);
+        let (stream, _stream_rx) = mpsc::channel(4);
+        let fwd = tokio::spawn(forward(hub.clone(), 0, 1, from_loop, stream));
+
+        // An answer for another instance leaves call 7 waiting ...
+        to_node.send(ToXapp::Unreached(8)).await.unwrap();
+        // ... its own fails it at once.
+        to_node.send(ToXapp::Unreached(7)).await.unwrap();
+        let answer = tokio::time::timeout(Duration::from_secs(5), call_rx)
+            .await
+            .expect("the pending call was answered")
+            .expect("answered, not dropped");
+        let status = answer.expect_err("a control no node took is not acknowledged");
+        assert_eq!(status.code(), tonic::Code::Unavailable, "{status:?}");
+        assert!(status.message().contains("ended"), "{status:?}");
+        assert!(lock(&hub.pending).is_empty());
+        drop(to_node);
+        fwd.await.unwrap();
+    }
 }

@@ -462,6 +462,14 @@ fn handle_event(
 ) -> Vec<(usize, ToXapp)> {
     let mut out = Vec::new();
     let Some(h) = nodes.get(n).filter(|h| h.generation == generation) else {
+        // Of a subscription replaced since: no node takes a control of it, but its call is
+        // answered (else it would hang, and its pending entry stay, until the xApp gives up).
+        if let (Some(_), NodeEvent::Control(c)) = (nodes.get(n), ev) {
+            out.push((
+                n,
+                ToXapp::Unreached(c.ric_request_id.unwrap_or_default().instance_id),
+            ));
+        }
         return out;
     };
     match ev {
@@ -507,4 +515,87 @@ fn handle_event(
         NodeEvent::Closed(_) => {}
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wire::plan::PlanFrame;
+
+    fn control(instance: u32, ue: &str, cell: usize) -> NodeEvent {
+        NodeEvent::Control(pb::RicControlRequest {
+            ric_request_id: Some(pb::RicRequestId {
+                requestor_id: 0,
+                instance_id: instance,
+            }),
+            ran_function_id: e2::RC_FUNCTION_ID,
+            ue_id: ue.into(),
+            control_style: e2::RC_STYLE_MOBILITY,
+            control_action_id: e2::RC_ACTION_HANDOVER,
+            target_cell: Some(e2::cell_cgi(cell).to_pb()),
+            ack_requested: true,
+        })
+    }
+
+    #[test]
+    fn a_control_of_a_replaced_subscription_is_answered_unreached_and_moves_no_uav() {
+        let s = Scenario::default_scenario();
+        let o = EmulatorOptions {
+            xapp_http: String::new(),
+            uavs: 1,
+            paths: vec![0],
+            speed: Speed::Max,
+            layout: NodeLayout::Single,
+            ho_delay_steps: 0,
+            max_steps: Some(10),
+            episode: 0,
+            world_seed: 1,
+            seed: 0,
+            plan_frame: PlanFrame::Wgs84,
+            faults: Faults::default(),
+            flight_seed: 0,
+            ues_per_indication: 0,
+        };
+        let plans = crate::flight::generate(&s, 0);
+        let ch = Channel::new(&s, o.world_seed);
+        let prepared = fleet::prepare(&ch, &plans, &o, s.uav.step_s);
+        let n_cells = s.cells.len();
+        let layout = node_cells(o.layout, n_cells);
+        let mut fleet = Fleet::new(&s, &o, &ch, &prepared, node_of_cell(&layout, n_cells));
+        let mut judge = Judge::new(None);
+        let mut lp = Loop {
+            fleet: &mut fleet,
+            judge: &mut judge,
+            o: &o,
+            refused: HashMap::new(),
+            processed: Vec::new(),
+        };
+        let (tx, _rx) = mpsc::channel(4);
+        let (served, neighbours) = layout[0].clone();
+        let nodes = vec![NodeHandle {
+            index: 0,
+            tx,
+            report_period_ms: 100,
+            sequence: 0,
+            served,
+            neighbours,
+            generation: 2,
+        }];
+        let serving = lp.fleet.uavs[0].serving;
+        let target = (serving + 1) % n_cells;
+
+        // Sent on generation 1, read after generation 2 took the node: answered, not taken.
+        let out = handle_event(&mut lp, &nodes, 0, 1, control(7, "1", target), 0);
+        assert!(
+            matches!(out.as_slice(), [(0, ToXapp::Unreached(7))]),
+            "{out:?}"
+        );
+        assert!(lp.fleet.uavs[0].pending.is_none());
+        assert!(lp.refused.is_empty());
+
+        // The same control on the current generation is taken (a handover pending).
+        let out = handle_event(&mut lp, &nodes, 0, 2, control(8, "1", target), 0);
+        assert!(out.is_empty(), "{out:?}");
+        assert!(lp.fleet.uavs[0].pending.is_some());
+    }
 }

@@ -16,6 +16,10 @@ pub enum ToXapp {
     Ack(pb::RicControlAcknowledge),
     /// The node refused a handover: the pending `Control` call fails with the cause.
     Failure(pb::RicControlFailure),
+    /// A control request (RIC request instance) that reached the flight loop after the
+    /// subscription it came on had been replaced: no node takes it, and its pending `Control`
+    /// call fails `UNAVAILABLE` at once instead of hanging until the xApp's timeout.
+    Unreached(u32),
 }
 
 /// What reaches the flight loop from the xApp through a node.

@@ -234,7 +234,7 @@ impl XappConfig {
                 ));
             }
         }
-        b = b.add_source(config::Environment::with_prefix("UAV_HANDOVER").try_parsing(true));
+        b = b.add_source(config::Environment::with_prefix(ENV_PREFIX).try_parsing(true));
         let c: XappConfig = b
             .build()
             .map_err(src_err)?
@@ -400,11 +400,26 @@ const RETIRED_KEYS: &[(&str, &str)] = &[
     ),
 ];
 
+/// The prefix of the environment variables that set keys (`UAV_HANDOVER_GRPC_LISTEN` sets
+/// `grpc_listen`).
+const ENV_PREFIX: &str = "UAV_HANDOVER";
+
 fn src_err(e: config::ConfigError) -> ConfigError {
-    let text = e.to_string();
+    retired_or(e.to_string(), |name| std::env::var_os(name).is_some())
+}
+
+/// `text` (a configuration error), or, where it is serde's refusal of a retired key, what
+/// replaced the key, named as the operator wrote it: the environment variable if `env_has`
+/// says it is set, else the file key.
+fn retired_or(text: String, env_has: impl Fn(&str) -> bool) -> ConfigError {
     for (key, what) in RETIRED_KEYS {
         if text.contains(&format!("unknown field `{key}`")) {
-            return ConfigError::Source(format!("{key}: {what}"));
+            let var = format!("{ENV_PREFIX}_{}", key.to_uppercase());
+            return ConfigError::Source(if env_has(&var) {
+                format!("{var} (environment, key `{key}`): {what}")
+            } else {
+                format!("{key}: {what}")
+            });
         }
     }
     ConfigError::Source(text)
@@ -473,6 +488,26 @@ mod tests {
             assert!(!e.contains("unknown field"), "{e}");
             assert!(e.contains(&format!("{key}: ")) && e.contains(hint), "{e}");
         }
+    }
+
+    #[test]
+    fn a_retired_key_set_in_the_environment_is_named_as_the_variable() {
+        let serde =
+            "unknown field `e2_listen`, expected one of `policy`, `grpc_listen`".to_string();
+        let e = retired_or(serde.clone(), |v| v == "UAV_HANDOVER_E2_LISTEN").to_string();
+        assert!(
+            e.contains(
+                "UAV_HANDOVER_E2_LISTEN (environment, key `e2_listen`): renamed `grpc_listen`"
+            ),
+            "{e}"
+        );
+        let e = retired_or(serde, |_| false).to_string();
+        assert!(
+            e.contains("e2_listen: renamed") && !e.contains("UAV_HANDOVER"),
+            "{e}"
+        );
+        let other = retired_or("grpc_listen: invalid".into(), |_| true).to_string();
+        assert!(other.contains("grpc_listen: invalid"), "{other}");
     }
 
     #[test]
