@@ -7,8 +7,9 @@
 //! [`NodeHandle`] of the flight loop in [`super::run`]: what the loop sends the node as indications
 //! and control answers is encoded here (E2SM-KPM indication in APER on the subscription's
 //! stream; the pending `Control` call answered with an acknowledgement, or `ABORTED` with an
-//! `onos.e2t.e2.v1beta1.Error` cause as onos-e2t answers a RIC CONTROL FAILURE), and what the
-//! xApp sends (decoded E2SM-RC handover controls, pacing notes) reaches the loop as events.
+//! `onos.e2t.e2.v1beta1.Error` cause as onos-e2t answers a RIC CONTROL FAILURE, or
+//! `UNAVAILABLE` when the subscription it came on was replaced before a node took it), and what
+//! the xApp sends (decoded E2SM-RC handover controls, pacing notes) reaches the loop as events.
 
 use std::collections::HashMap;
 use std::net::SocketAddr;

@@ -249,9 +249,9 @@ impl XappConfig {
         let c: XappConfig = config::Config::builder()
             .add_source(config::File::from_str(text, config::FileFormat::Toml))
             .build()
-            .map_err(src_err)?
+            .map_err(text_err)?
             .try_deserialize()
-            .map_err(src_err)?;
+            .map_err(text_err)?;
         let problems = c.validate();
         if problems.is_empty() {
             Ok(c)
@@ -404,8 +404,17 @@ const RETIRED_KEYS: &[(&str, &str)] = &[
 /// `grpc_listen`).
 const ENV_PREFIX: &str = "UAV_HANDOVER";
 
+/// An error of [`XappConfig::load`] (file and environment).
 fn src_err(e: config::ConfigError) -> ConfigError {
-    retired_or(e.to_string(), |name| std::env::var_os(name).is_some())
+    // The config crate matches the prefix without regard to case: so does this.
+    retired_or(e.to_string(), |name| {
+        std::env::vars_os().any(|(k, _)| k.to_str().is_some_and(|k| k.eq_ignore_ascii_case(name)))
+    })
+}
+
+/// An error of [`XappConfig::from_toml_str`] (the text only: the environment is not read).
+fn text_err(e: config::ConfigError) -> ConfigError {
+    retired_or(e.to_string(), |_| false)
 }
 
 /// `text` (a configuration error), or, where it is serde's refusal of a retired key, what
@@ -416,7 +425,10 @@ fn retired_or(text: String, env_has: impl Fn(&str) -> bool) -> ConfigError {
         if text.contains(&format!("unknown field `{key}`")) {
             let var = format!("{ENV_PREFIX}_{}", key.to_uppercase());
             return ConfigError::Source(if env_has(&var) {
-                format!("{var} (environment, key `{key}`): {what}")
+                format!(
+                    "{var} (environment, key `{key}`; a file setting `{key}` is refused too): \
+                     {what}"
+                )
             } else {
                 format!("{key}: {what}")
             });
@@ -496,9 +508,8 @@ mod tests {
             "unknown field `e2_listen`, expected one of `policy`, `grpc_listen`".to_string();
         let e = retired_or(serde.clone(), |v| v == "UAV_HANDOVER_E2_LISTEN").to_string();
         assert!(
-            e.contains(
-                "UAV_HANDOVER_E2_LISTEN (environment, key `e2_listen`): renamed `grpc_listen`"
-            ),
+            e.contains("UAV_HANDOVER_E2_LISTEN (environment, key `e2_listen`;")
+                && e.contains("renamed `grpc_listen`"),
             "{e}"
         );
         let e = retired_or(serde, |_| false).to_string();
