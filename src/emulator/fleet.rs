@@ -348,12 +348,13 @@ impl Fleet {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::emulator::{Faults, NodeLayout, Speed};
     use crate::wire::plan::PlanFrame;
 
-    fn options(uavs: usize, paths: Vec<usize>) -> EmulatorOptions {
+    /// Options of a short paced flight of `uavs` UAVs on `paths` (the emulator's unit tests).
+    pub(crate) fn options(uavs: usize, paths: Vec<usize>) -> EmulatorOptions {
         EmulatorOptions {
             xapp_http: String::new(),
             uavs,

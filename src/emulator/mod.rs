@@ -78,6 +78,18 @@ struct Loop<'a> {
     processed: Vec<usize>,
 }
 
+impl<'a> Loop<'a> {
+    fn new(fleet: &'a mut Fleet, judge: &'a mut Judge, o: &'a EmulatorOptions) -> Self {
+        Loop {
+            fleet,
+            judge,
+            o,
+            refused: HashMap::new(),
+            processed: Vec::new(),
+        }
+    }
+}
+
 /// How long the emulator's E2T waits for the xApp to subscribe to a node.
 const SUBSCRIBE_WAIT: Duration = Duration::from_secs(30);
 
@@ -165,13 +177,7 @@ pub async fn run(
     }
     let before = Counters::read(&http.metrics().await?);
     let mut judge = Judge::new(o.faults.reject_every);
-    let mut lp = Loop {
-        fleet: &mut fleet,
-        judge: &mut judge,
-        o: &o,
-        refused: HashMap::new(),
-        processed: Vec::new(),
-    };
+    let mut lp = Loop::new(&mut fleet, &mut judge, &o);
     if let Some(ue) = &o.faults.unknown_ue {
         send_unknown_ue(&mut nodes[0], ue, n_cells, epoch_ms).await;
         if pace {
@@ -520,7 +526,6 @@ fn handle_event(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wire::plan::PlanFrame;
 
     fn control(instance: u32, ue: &str, cell: usize) -> NodeEvent {
         NodeEvent::Control(pb::RicControlRequest {
@@ -541,20 +546,8 @@ mod tests {
     fn a_control_of_a_replaced_subscription_is_answered_unreached_and_moves_no_uav() {
         let s = Scenario::default_scenario();
         let o = EmulatorOptions {
-            xapp_http: String::new(),
-            uavs: 1,
-            paths: vec![0],
-            speed: Speed::Max,
             layout: NodeLayout::Single,
-            ho_delay_steps: 0,
-            max_steps: Some(10),
-            episode: 0,
-            world_seed: 1,
-            seed: 0,
-            plan_frame: PlanFrame::Wgs84,
-            faults: Faults::default(),
-            flight_seed: 0,
-            ues_per_indication: 0,
+            ..fleet::tests::options(1, vec![0])
         };
         let plans = crate::flight::generate(&s, 0);
         let ch = Channel::new(&s, o.world_seed);
@@ -563,13 +556,7 @@ mod tests {
         let layout = node_cells(o.layout, n_cells);
         let mut fleet = Fleet::new(&s, &o, &ch, &prepared, node_of_cell(&layout, n_cells));
         let mut judge = Judge::new(None);
-        let mut lp = Loop {
-            fleet: &mut fleet,
-            judge: &mut judge,
-            o: &o,
-            refused: HashMap::new(),
-            processed: Vec::new(),
-        };
+        let mut lp = Loop::new(&mut fleet, &mut judge, &o);
         let (tx, _rx) = mpsc::channel(4);
         let (served, neighbours) = layout[0].clone();
         let nodes = vec![NodeHandle {
