@@ -100,6 +100,11 @@ struct Hub {
     pending: Mutex<HashMap<u32, oneshot::Sender<Result<e2t::ControlResponse, Status>>>>,
 }
 
+/// The `UNAVAILABLE` answer to a control whose subscription ended before a node took it (at
+/// its arrival, or in the flight loop: [`ToXapp::Unreached`]).
+const SUBSCRIPTION_ENDED: &str =
+    "the subscription this control was decided on has ended (E2 node reconnected)";
+
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|p| p.into_inner())
 }
@@ -369,10 +374,7 @@ async fn forward(
             }
             ToXapp::Unreached(instance) => {
                 if let Some(call) = lock(&hub.pending).remove(&instance) {
-                    let _ = call.send(Err(Status::unavailable(
-                        "the subscription this control came on ended before an E2 node took it \
-                         (E2 node reconnected)",
-                    )));
+                    let _ = call.send(Err(Status::unavailable(SUBSCRIPTION_ENDED)));
                 }
             }
         }
@@ -574,9 +576,7 @@ impl e2t::control_service_server::ControlService for Svc {
             if serial.is_some_and(|s| s != slots[node].serial) {
                 // A control of a subscription the node has dropped since: as a dropped E2
                 // stream's messages, it reaches no node.
-                return Err(Status::unavailable(
-                    "the subscription this control was decided on has ended (E2 node reconnected)",
-                ));
+                return Err(Status::unavailable(SUBSCRIPTION_ENDED));
             }
             lock(&self.0.pending).insert(instance, tx);
             if self
@@ -738,9 +738,8 @@ mod tests {
         let (stream, _stream_rx) = mpsc::channel(4);
         let fwd = tokio::spawn(forward(hub.clone(), 0, 1, from_loop, stream));
 
-        // An answer for another instance leaves call 7 waiting ...
+        // An instance with no pending call is ignored; call 7's own answer fails it at once.
         to_node.send(ToXapp::Unreached(8)).await.unwrap();
-        // ... its own fails it at once.
         to_node.send(ToXapp::Unreached(7)).await.unwrap();
         let answer = tokio::time::timeout(Duration::from_secs(5), call_rx)
             .await
@@ -748,7 +747,7 @@ mod tests {
             .expect("answered, not dropped");
         let status = answer.expect_err("a control no node took is not acknowledged");
         assert_eq!(status.code(), tonic::Code::Unavailable, "{status:?}");
-        assert!(status.message().contains("ended"), "{status:?}");
+        assert_eq!(status.message(), SUBSCRIPTION_ENDED);
         assert!(lock(&hub.pending).is_empty());
         drop(to_node);
         fwd.await.unwrap();
