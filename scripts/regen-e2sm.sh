@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates the rasn bindings src/e2/sm/kpm_gen.rs and src/e2/sm/rc_gen.rs from
 # asn1/e2sm/split/*.asn with tools/e2sm-gen (rasn-compiler 0.16.0), then formats them with
-# `rustfmt --edition 2024`.
+# `rustfmt --edition 2024`. Each file starts with an `// @generated` line; E2SM-COMMON-IEs is
+# in kpm_gen.rs only, and rc_gen.rs re-exports it (`pub use super::kpm::e2_sm_common_ies;`).
+# scripts/check-generated.sh (CI) runs --check, with the asn1/ sha256s and the generator's tests.
 #
 #   scripts/regen-e2sm.sh           regenerate the committed files in place
 #   scripts/regen-e2sm.sh --check   regenerate into a temporary directory and compare with the
@@ -21,7 +23,7 @@ CHECK=0
 case "${1:-}" in
   "") ;;
   --check) CHECK=1 ;;
-  -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
   *) echo "regen-e2sm: unknown argument $1 (use --check or nothing)" >&2; exit 2 ;;
 esac
 FILES=(kpm_gen.rs rc_gen.rs)
