@@ -46,7 +46,7 @@ case_run jitter-1m-heldout --paths 8,9 --scenario "$(jitter 1.0)"
 case_run jitter-1m-train --paths 0-7 --scenario "$(jitter 1.0)"
 case_run jitter-3m-heldout --paths 8,9 --scenario "$(jitter 3.0)"
 case_run fading-heldout --paths 8,9 --scenario "$fading"
-# The world without its metre-scale roughness (README, "Realism of the world"): a LoS field
+# The world without its metre-scale roughness (docs/simulator.md, "Realism of the world"): a LoS field
 # without components under 10 m, shadowing without components under 4 m (Lee's local mean).
 smooth="/tmp/uav-familiarity/smooth.toml"
 printf '[radio]\nlos_min_wavelength_m = 10.0\nshadow_min_wavelength_m = 4.0\n' > "$smooth"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The familiarity tables (README, MODEL_CARD) from scripts/familiarity.sh's reports.
+"""The familiarity tables (docs/results.md, MODEL_CARD) from scripts/familiarity.sh's reports.
 
     python3 scripts/familiarity_table.py [docs/results/familiarity]
 
