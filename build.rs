@@ -1,12 +1,10 @@
 //! Compiles `proto/` with protox (pure Rust: no system `protoc`) and tonic-prost-build.
 //!
-//! - `uav_handover/control/v1/decoded.proto`: the control loop's decoded E2SM messages (no service).
 //! - `uav_handover/emulator/v1/pacing.proto`: the emulator-only pacing side channel.
 //! - `onos/e2t/e2/v1beta1/*.proto`, `onos/topo/*.proto`: SD-RAN's E2T northbound and topology
 //!   APIs, vendored from ONF `onos-api` (see `proto/VENDORED.md`).
 
-const PROTOS: [&str; 7] = [
-    "proto/uav_handover/control/v1/decoded.proto",
+const PROTOS: [&str; 6] = [
     "proto/uav_handover/emulator/v1/pacing.proto",
     "proto/onos/e2t/e2/v1beta1/e2.proto",
     "proto/onos/e2t/e2/v1beta1/subscription.proto",

@@ -7,8 +7,8 @@
 //!
 //! And the E2 payload codecs per indication of 500 UEs x 5 cells: the E2SM-KPM indication in
 //! ASN.1 aligned PER (rasn, what the E2T path carries), encode and decode, and one E2SM-RC
-//! handover; and the E2T adapter's copy of a decoded indication into the control loop's
-//! messages.
+//! handover; and the E2T adapter's resolution of a decoded indication into the control loop's
+//! domain indication (NR CGIs to scenario cells, one SINR row per report).
 //!
 //! And one write-ahead journal record (`--state-dir`: each handover command and answer is
 //! appended before it counts), to set beside an indication's cost.
@@ -18,7 +18,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use uav_handover::e2::{self, pb};
+use uav_handover::e2::{self, CellTable};
 use uav_handover::policy::ddqn::QModel;
 use uav_handover::scenario::{Preset, Scenario};
 use uav_handover::wire::plan::parse_plans;
@@ -49,9 +49,10 @@ fn plans_body() -> String {
     let plans: Vec<String> = (0..UES)
         .map(|u| {
             format!(
-                r#"{{"ue_id": "uav-{u:04}", "waypoints": [
+                r#"{{"ue_id": "{ue}", "waypoints": [
                 {{"x": 100, "y": {y}, "z": 40, "time": "2026-12-13T21:00:00Z"}},
                 {{"x": 1900, "y": {y}, "z": 40, "time": "2026-12-13T21:03:00Z"}}]}}"#,
+                ue = 1 + u,
                 y = 100 + u * 3
             )
         })
@@ -68,31 +69,22 @@ fn worker(policy: &str, preset: Preset) -> NodeWorker {
     NodeWorker::new(shared, 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap()
 }
 
-fn indication(step: i64) -> pb::RicIndication {
-    pb::RicIndication {
-        ric_request_id: None,
-        ran_function_id: e2::KPM_FUNCTION_ID,
-        sequence_number: step as u64,
-        collection_time_ms: T0_MS + 100 * step,
-        ue_reports: (0..UES)
-            .map(|u| pb::UeReport {
-                ue_id: format!("uav-{u:04}"),
-                serving: Some(e2::cell_cgi(0).to_pb()),
-                cells: (0..5)
-                    .map(|k| pb::CellMeasurement {
-                        cgi: Some(e2::cell_cgi(k).to_pb()),
-                        ss_rsrp_dbm: -90.0,
-                        // Serving strongest: no handovers, so every iteration does the same work.
-                        ss_sinr_db: if k == 0 {
-                            5.0
-                        } else {
-                            -2.0 - k as f64 - (u % 7) as f64
-                        },
-                    })
-                    .collect(),
+fn indication(step: i64) -> e2::Indication {
+    let mut ind = e2::Indication::new(T0_MS + 100 * step, 5);
+    for u in 0..UES {
+        // Serving strongest: no handovers, so every iteration does the same work.
+        let row: Vec<f64> = (0..5)
+            .map(|k| {
+                if k == 0 {
+                    5.0
+                } else {
+                    -2.0 - k as f64 - (u % 7) as f64
+                }
             })
-            .collect(),
+            .collect();
+        ind.push(1 + u as u64, 0, &row).unwrap();
     }
+    ind
 }
 
 fn control_loop(c: &mut Criterion) {
@@ -151,10 +143,17 @@ fn e2sm_codec(c: &mut Criterion) {
     c.bench_function(&format!("e2sm_kpm_indication_aper/decode/{UES}_ues"), |b| {
         b.iter(|| black_box(sm::decode_indication(black_box(&h), black_box(&m)).unwrap()))
     });
-    // The E2T adapter's copy of a decoded indication into the control loop's messages.
+    // The E2T adapter's resolution of a decoded indication into the control loop's domain
+    // indication (every CGI to a scenario cell, one SINR row per report).
     let decoded = sm::decode_indication(&h, &m).unwrap();
-    c.bench_function(&format!("e2t_adapter/indication_to_pb/{UES}_ues"), |b| {
-        b.iter(|| black_box(e2::indication_to_pb(black_box(&decoded), 1)))
+    let table = CellTable::numbered(5);
+    let served = [true; 5];
+    let mut invalid = Vec::new();
+    c.bench_function(&format!("e2t_adapter/resolve/{UES}_ues"), |b| {
+        b.iter(|| {
+            invalid.clear();
+            black_box(table.resolve(black_box(&decoded), &served, &mut invalid))
+        })
     });
     let ho = sm::Handover {
         ue: 17,
@@ -181,7 +180,7 @@ fn journal(c: &mut Criterion) {
     let mut n = 0u64;
     c.bench_function("journal/append_one_command", |b| {
         b.iter(|| {
-            n = j.append(black_box("uav-0042"), sent, || {});
+            n = j.append(black_box("42"), sent, || {});
             // A snapshot's rotation, as every `state_snapshot_ms`, keeps the file small.
             if n % 100_000 == 0 {
                 let (_, g, ()) = j.rotate(|| {}).unwrap();

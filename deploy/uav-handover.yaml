@@ -17,7 +17,7 @@ data:
       "name": "uav-handover",
       "version": "0.1.0",
       "controls": {
-        "policy": "ddqn",
+        "policy": "auto",
         "grpc_listen": "0.0.0.0:50051",
         "http_listen": "0.0.0.0:8080",
         "report_period_ms": 100,

@@ -10,8 +10,8 @@ use crate::scenario::Preset;
 
 /// The directory of the shipped artefacts, relative to the repository root.
 pub const MODELS_DIR: &str = "models";
-/// The radio map `train` writes from the training paths' mapping flights (for `serve
-/// --radio-map` and `evaluate --radio-map`), in a preset's directory.
+/// The radio map `train` writes from the training paths' mapping flights (for `evaluate
+/// --radio-map`), in a preset's directory.
 pub const RADIO_MAP_FILE: &str = "radio_map.json";
 
 /// The weight-averaged model of `algo` (`ddqn`, `dqn`).

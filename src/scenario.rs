@@ -127,6 +127,12 @@ pub struct Cell {
     pub height_m: Option<f64>,
     /// Transmit power in dBm (paper: 45).
     pub tx_power_dbm: f64,
+    /// The cell's NR CGI as E2 names it (`MCC-MNC-NCI`, NCI in hex, e.g.
+    /// `310-410-0x5153a0001`); absent means the test network's numbering
+    /// ([`crate::e2::cell_cgi`]). Not part of the network hash: it names the cell, it does not
+    /// change the radio.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nr_cgi: Option<crate::e2::Cgi>,
 }
 
 /// Channel and measurement settings.
@@ -398,6 +404,10 @@ impl Scenario {
                 p.range(&key("height_m"), h, 1.5, 150.0);
             }
             p.range(&key("tx_power_dbm"), c.tx_power_dbm, -30.0, 80.0);
+            let cgi = self.cell_nr_cgi(i);
+            if (0..i).any(|o| self.cell_nr_cgi(o) == cgi) {
+                p.push(&key("nr_cgi"), &format!("duplicate NR CGI {cgi}"));
+            }
         }
         let r = &self.radio;
         p.range("radio.carrier_ghz", r.carrier_ghz, 0.5, 100.0);
@@ -465,6 +475,13 @@ impl Scenario {
             p.push("reward.tau_db", "must be a positive number");
         }
         p.0
+    }
+
+    /// The NR CGI of cell `i`: its `nr_cgi`, or the default numbering.
+    pub fn cell_nr_cgi(&self, i: usize) -> crate::e2::Cgi {
+        self.cells[i]
+            .nr_cgi
+            .unwrap_or_else(|| crate::e2::cell_cgi(i))
     }
 
     /// The antenna height of cell `i`, in metres (its own, or the preset's standard one).
@@ -624,6 +641,38 @@ mod tests {
         assert_eq!(s.handover.margin_db, 3.0);
         assert_eq!(s.handover.ttt_s, 2.0);
         assert_eq!(s.radio.preset, Preset::ThreeGppUmi);
+    }
+
+    #[test]
+    fn cells_take_their_nr_cgi_from_the_file_or_the_default_numbering() {
+        let text = DEFAULT_TOML.replacen(
+            "[[cells]]\n",
+            "[[cells]]\nnr_cgi = \"310-410-0x5153a0001\"\n",
+            1,
+        );
+        let s = Scenario::from_toml_str(&text, "cgi.toml").unwrap();
+        assert_eq!(s.cell_nr_cgi(0).to_string(), "310-410-0x5153a0001");
+        assert_eq!(s.cell_nr_cgi(1), crate::e2::cell_cgi(1));
+        assert_eq!(
+            s.network_hash(),
+            Scenario::default_scenario().network_hash(),
+            "a cell's name is not its radio"
+        );
+        let table = crate::e2::CellTable::new(&s);
+        assert_eq!(table.cell(s.cell_nr_cgi(0)), Some(0));
+        assert_eq!(table.cell(crate::e2::cell_cgi(0)), None);
+        // Two cells with one CGI are refused, naming the key.
+        let mut dup = s.clone();
+        dup.cells[3].nr_cgi = Some(s.cell_nr_cgi(0));
+        assert!(
+            dup.validate()
+                .iter()
+                .any(|p| p.starts_with("cells[3].nr_cgi: duplicate NR CGI")),
+            "{:?}",
+            dup.validate()
+        );
+        let bad = DEFAULT_TOML.replacen("[[cells]]\n", "[[cells]]\nnr_cgi = \"001-01\"\n", 1);
+        assert!(Scenario::from_toml_str(&bad, "bad.toml").is_err());
     }
 
     #[test]

@@ -105,6 +105,7 @@ fn the_controls_schema_offers_exactly_the_policies_the_xapp_runs() {
         .collect();
     let runs: Vec<String> = uav_handover::policy::PolicyKind::online_names()
         .into_iter()
+        .chain([uav_handover::xapp::config::AUTO_POLICY])
         .map(String::from)
         .collect();
     let (mut a, mut b) = (offered.clone(), runs.clone());
@@ -112,7 +113,7 @@ fn the_controls_schema_offers_exactly_the_policies_the_xapp_runs() {
     b.sort();
     assert_eq!(
         a, b,
-        "deploy/controls-schema.json policy enum vs PolicyKind::online()"
+        "deploy/controls-schema.json policy enum vs PolicyKind::online() and `auto`"
     );
 }
 

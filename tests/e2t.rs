@@ -7,6 +7,7 @@ use crate::common;
 use crate::common::fake_e2t::FakeE2t;
 
 use tokio_util::sync::CancellationToken;
+use uav_handover::e2::CellTable;
 use uav_handover::e2::onos::{e2t, topo};
 use uav_handover::e2::topology::Topology;
 use uav_handover::emulator::{self, EmulatorOptions, e2t::E2tEndpoint};
@@ -99,7 +100,8 @@ async fn the_emulators_e2t_lists_the_topology_and_refuses_bad_requests() {
         .map(|c| (vec![c], (0..5).filter(|&k| k != c).collect()))
         .collect();
     let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
-    let _server = emulator::e2t::E2tServer::start(ep, &layout, false, tx).unwrap();
+    let _server =
+        emulator::e2t::E2tServer::start(ep, &layout, CellTable::numbered(5), false, tx).unwrap();
     let mut topo_client = loop {
         match topo::topo_client::TopoClient::connect(addr.clone()).await {
             Ok(c) => break c,
@@ -112,7 +114,7 @@ async fn the_emulators_e2t_lists_the_topology_and_refuses_bad_requests() {
         .unwrap()
         .into_inner();
     let t = Topology::from_objects(&listed.objects).unwrap();
-    assert_eq!(t, emulator::e2t::topology(&layout));
+    assert_eq!(t, emulator::e2t::topology(&layout, &CellTable::numbered(5)));
     let mut control = e2t::control_service_client::ControlServiceClient::connect(addr)
         .await
         .unwrap();
@@ -272,7 +274,8 @@ async fn the_closed_loop_runs_over_mutual_tls_toward_e2t_and_a_stranger_is_refus
     let url = format!("https://{}", ep.local_addr().unwrap());
     let layout = vec![(vec![0], vec![1]), (vec![1], vec![0])];
     let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
-    let _server = emulator::e2t::E2tServer::start(ep, &layout, false, tx).unwrap();
+    let _server =
+        emulator::e2t::E2tServer::start(ep, &layout, CellTable::numbered(5), false, tx).unwrap();
     let (other_ca, _) = pki();
     let (stranger_cert, stranger_key) = leaf(&other_ca, &["stranger"]);
     let channel = tonic::transport::Endpoint::from_shared(url)
@@ -321,6 +324,7 @@ async fn nodes_beyond_the_subscription_limit_are_not_subscribed_and_are_counted(
     let mut server = emulator::e2t::E2tServer::start(
         ep,
         &layout,
+        CellTable::numbered(5),
         false,
         tokio::sync::mpsc::unbounded_channel().0,
     )
@@ -446,10 +450,11 @@ async fn a_flapping_e2t_cannot_flood_the_log() {
     let a = emulator::e2t::node_id(0);
     for k in 1..=60 {
         let tx = fake.subscription(&a, k).await;
-        // A subscription that delivers and is then ended by E2T (as a node drop ends it): the
-        // xApp subscribes again after the shortest backoff (20 ms), logging the end.
+        // A subscription that delivers and is then ended by E2T with a status worth a line
+        // at info (UNAVAILABLE, a node drop, is logged at debug): the xApp subscribes again
+        // after the shortest backoff (20 ms), logging the end within its budget.
         tx.send(Ok(good_indication(0, 0))).await.unwrap();
-        tx.send(Err(tonic::Status::unavailable("E2 node gone")))
+        tx.send(Err(tonic::Status::aborted("E2T aborted the subscription")))
             .await
             .unwrap();
     }
@@ -517,7 +522,8 @@ async fn the_xapp_refuses_an_e2t_whose_certificate_is_not_from_its_ca() {
     )
     .await;
     let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
-    let mut server = emulator::e2t::E2tServer::start(ep, &layout, false, tx).unwrap();
+    let mut server =
+        emulator::e2t::E2tServer::start(ep, &layout, CellTable::numbered(5), false, tx).unwrap();
     let subscribed = server
         .node(
             0,
@@ -529,5 +535,39 @@ async fn the_xapp_refuses_an_e2t_whose_certificate_is_not_from_its_ca() {
         .await;
     assert!(subscribed.is_err(), "the xApp subscribed to an impostor");
     assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 0.0);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_network_with_operator_cgis_resolves_through_the_cell_table() {
+    // Another PLMN and 32-bit gNB ids: nothing like the test network's numbering.
+    let mut s = Scenario::default_scenario();
+    for (i, c) in s.cells.iter_mut().enumerate() {
+        let nci = (0x5153a_u64 + i as u64) << 4 | 1;
+        c.nr_cgi = Some(uav_handover::e2::Cgi::parse(&format!("310-410-{nci:#x}")).unwrap());
+    }
+    assert!(s.validate().is_empty(), "{:?}", s.validate());
+    let ep = E2tEndpoint::bind("127.0.0.1:0").await.unwrap();
+    let addr = ep.local_addr().unwrap().to_string();
+    let config = XappConfig {
+        e2t_address: Some(addr.clone()),
+        topo_address: Some(addr),
+        ..common::policy("greedy")
+    };
+    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let x = common::start_in(s.clone(), config, None, http).await;
+    let o = common::e2t_fleet(&x, vec![0, 3], 300);
+    let r = emulator::run(&s, o, ep, CancellationToken::new(), &|_, _| {})
+        .await
+        .unwrap();
+    assert!(r.handovers_applied > 0, "no handover to check");
+    assert!(r.ground_truth_match, "{} applied", r.handovers_applied);
+    assert_eq!(
+        x.metric("uav_handover_invalid_ue_reports_total"),
+        0.0,
+        "every report resolved"
+    );
+    let (_, cells) = common::request(&x.http, hyper::Method::GET, "/v1/cells", Vec::new()).await;
+    assert!(cells.to_string().contains("310-410-0x0005153a1"), "{cells}");
     x.stop().await;
 }

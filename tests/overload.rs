@@ -95,7 +95,11 @@ async fn overload(max_age_ms: u64, rate_per_ms: u64, secs: u64) -> Run {
     let dir = tempfile::tempdir().unwrap();
     let topo = dir.path().join("topology.json");
     let layout = vec![((0..5).collect::<Vec<usize>>(), Vec::new())];
-    let json = serde_json::to_string(&emulator::e2t::topology(&layout)).unwrap();
+    let json = serde_json::to_string(&emulator::e2t::topology(
+        &layout,
+        &uav_handover::e2::CellTable::numbered(5),
+    ))
+    .unwrap();
     std::fs::write(&topo, json).unwrap();
     let x = common::start(
         XappConfig {

@@ -7,7 +7,7 @@
 use std::sync::Arc;
 
 use proptest::prelude::*;
-use uav_handover::e2::{self, pb};
+use uav_handover::e2::{self, Answer, Outcome, sm};
 use uav_handover::scenario::Scenario;
 use uav_handover::wire::plan::parse_plans;
 use uav_handover::wire::telemetry::parse_telemetry;
@@ -20,7 +20,7 @@ fn shared() -> Arc<Shared> {
         ..XappConfig::default()
     };
     let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
-    let plan = br#"{"ue_id": "u1", "waypoints": [
+    let plan = br#"{"ue_id": "1", "waypoints": [
         {"x": 100, "y": 100, "z": 40, "time": "2026-12-13T21:00:00Z"},
         {"x": 900, "y": 100, "z": 40, "time": "2026-12-13T21:01:20Z"}]}"#;
     sh.store_plans(parse_plans(plan, &sh.scenario, "j").unwrap())
@@ -39,34 +39,30 @@ fn sinr() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn cgi() -> impl Strategy<Value = Option<pb::NrCgi>> {
+fn cgi() -> impl Strategy<Value = e2::Cgi> {
     prop_oneof![
-        (0usize..7).prop_map(|k| Some(e2::cell_cgi(k).to_pb())),
-        (proptest::collection::vec(any::<u8>(), 0..5), any::<u64>()).prop_map(
-            |(plmn_id, nr_cell_id)| Some(pb::NrCgi {
-                plmn_id,
-                nr_cell_id
-            })
-        ),
-        Just(None),
+        (0usize..7).prop_map(e2::cell_cgi),
+        (any::<[u8; 3]>(), any::<u64>()).prop_filter_map("a valid NR CGI", |(plmn, nci)| {
+            e2::Cgi::new(plmn, nci & ((1 << 36) - 1)).ok()
+        }),
     ]
 }
 
-fn report() -> impl Strategy<Value = pb::UeReport> {
+fn report() -> impl Strategy<Value = sm::UeReport> {
     (
-        prop_oneof![Just("u1".to_string()), "[a-z0-9 \n]{0,80}"],
+        prop_oneof![Just(1u64), 0u64..(1 << 40)],
         cgi(),
         proptest::collection::vec((cgi(), sinr()), 0..8),
     )
-        .prop_map(|(ue_id, serving, cells)| pb::UeReport {
-            ue_id,
+        .prop_map(|(ue, serving, cells)| sm::UeReport {
+            ue,
             serving,
             cells: cells
                 .into_iter()
-                .map(|(cgi, s)| pb::CellMeasurement {
+                .map(|(cgi, s)| sm::CellMeasurement {
                     cgi,
-                    ss_rsrp_dbm: -90.0,
-                    ss_sinr_db: s,
+                    rsrp_dbm: -90.0,
+                    sinr_db: s,
                 })
                 .collect(),
         })
@@ -88,7 +84,8 @@ proptest! {
         let mut w = NodeWorker::new(sh, 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
         for (header, message) in frames {
             if let Ok(ind) = e2::sm::decode_indication(&header, &message) {
-                w.on_indication(&e2::indication_to_pb(&ind, 1));
+                let r = w.resolve(&ind);
+                w.on_indication(&r);
             }
         }
     }
@@ -100,22 +97,19 @@ proptest! {
     ) {
         let sh = shared();
         let mut w = NodeWorker::new(sh, 1, "gnb-1", &[0], &[1, 2]).unwrap();
-        let ind = pb::RicIndication {
+        let ind = sm::Indication {
             collection_time_ms: t_ms,
-            ue_reports: reports,
-            ..Default::default()
+            ues: reports,
         };
-        for c in w.on_indication(&ind) {
-            let target = e2::Cgi::from_pb(c.target_cell.as_ref(), "target").unwrap();
-            let k = e2::cell_index(target, 5).unwrap();
-            prop_assert!(k == 1 || k == 2, "commanded to undeclared cell {k}");
+        let resolved = w.resolve(&ind);
+        for r in resolved.reports() {
+            prop_assert_eq!(r.serving, 0, "only the node's own cell serves");
+        }
+        for c in w.on_indication(&resolved) {
+            prop_assert!(c.target == 1 || c.target == 2, "commanded to undeclared cell {}", c.target);
         }
         // Answers naming anything are counted, not trusted.
-        w.on_control_ack(&pb::RicControlAcknowledge {
-            ric_request_id: Some(pb::RicRequestId { requestor_id: 1, instance_id: 7 }),
-            ran_function_id: e2::RC_FUNCTION_ID,
-            ue_id: "u1".into(),
-        });
+        w.on_answer(&Answer { ue: 1, instance: 7, outcome: Outcome::Acked });
     }
 
     #[test]
@@ -166,7 +160,6 @@ proptest! {
 
 /// A valid E2SM-KPM indication of `ues` UEs over 5 cells (what the emulator's E2T sends).
 fn kpm_indication(ues: usize) -> (Vec<u8>, Vec<u8>) {
-    use uav_handover::e2::sm;
     let ind = sm::Indication {
         collection_time_ms: 1_797_195_600_000,
         ues: (0..ues as u64)
@@ -200,7 +193,6 @@ proptest! {
         cut in any::<u16>(),
         ues in 1usize..6,
     ) {
-        use uav_handover::e2::sm;
         let _ = sm::decode_indication(&header, &message);
         let _ = sm::decode_handover(&header, &message);
         let _ = sm::decode_kpm_subscription(&header, &message);
@@ -221,7 +213,8 @@ proptest! {
             // takes it without panicking.
             prop_assert!(ind.ues.len() <= m.len());
             let mut w = NodeWorker::new(shared(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
-            w.on_indication(&e2::indication_to_pb(&ind, 1));
+            let r = w.resolve(&ind);
+            w.on_indication(&r);
         }
     }
 }

@@ -206,7 +206,7 @@ async fn an_indication_for_an_unknown_ue_is_counted_and_ignored() {
     let (x, ep) = start_e2t("greedy", None).await;
     let mut o = e2t_fleet(&x, vec![0], 50);
     // An AMF UE NGAP ID nobody filed a plan for.
-    o.faults.unknown_ue = Some("4242".into());
+    o.faults.unknown_ue = Some(4242);
     let r = fly_over_e2t(o, ep).await;
     assert!(r.ground_truth_match);
     assert_eq!(x.metric("uav_handover_unknown_ue_reports_total"), 1.0);

@@ -15,7 +15,7 @@ data:
       "name": "uav-handover",
       "version": "0.1.0",
       "controls": {
-        "policy": "ddqn",
+        "policy": "auto",
         "grpc_listen": "127.0.0.1:50051",
         "http_listen": "0.0.0.0:8080",
         "e2t_address": "onos-e2t:5150",

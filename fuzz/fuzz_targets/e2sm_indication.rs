@@ -7,7 +7,7 @@
 use std::sync::{Arc, OnceLock};
 
 use libfuzzer_sys::fuzz_target;
-use uav_handover::e2::{self, sm};
+use uav_handover::e2::sm;
 use uav_handover::xapp::Shared;
 use uav_handover::xapp::control::NodeWorker;
 
@@ -29,5 +29,6 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let mut w = NodeWorker::new(shared(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
-    w.on_indication(&e2::indication_to_pb(&ind, 1));
+    let resolved = w.resolve(&ind);
+    w.on_indication(&resolved);
 });

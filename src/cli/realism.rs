@@ -1,6 +1,6 @@
 //! `uav-handover realism`: how rough the scenario's world is along the paths (LoS flips per cell
 //! per 100 m, how they cluster, the per-step SINR change), to set beside TR 38.901 and
-//! measurement campaigns (README, "Realism of the world").
+//! measurement campaigns (docs/simulator.md, "Realism of the world").
 
 use std::path::PathBuf;
 

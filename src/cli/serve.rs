@@ -28,11 +28,13 @@ pub struct ServeArgs {
     /// Channel preset override: paper, 3gpp-umi, 3gpp-uma.
     #[arg(long)]
     pub preset: Option<Preset>,
-    /// ONNX model for ddqn/dqn; default for ddqn: the global DDQN shipped for the preset
-    /// (embedded); dqn needs one.
+    /// ONNX model for the learned policies; default: the model shipped for the preset
+    /// (embedded: `ddqn` for every preset with a model, `map-ddqn` for 3gpp-umi); dqn needs one.
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
-    /// Policy: ddqn, dqn, a3, greedy, mop, planner (the oracle needs the future).
+    /// Policy: auto (default: the preset's best measured policy: planner for paper,
+    /// map-ddqn for 3gpp-umi, map-planner for 3gpp-uma), or greedy, greedy-tuned, a3, mop,
+    /// planner, map-planner, ddqn, map-ddqn, dqn (the oracle needs the future).
     #[arg(long)]
     pub policy: Option<String>,
     /// gRPC listen address: health and reflection (default 0.0.0.0:50051; port 0 = any free
@@ -92,6 +94,7 @@ impl ServeArgs {
         if let Some(p) = c.preset {
             s.radio.preset = p;
         }
+        c.resolve_policy(s.radio.preset);
         Ok((c, s))
     }
 }

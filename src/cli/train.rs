@@ -86,8 +86,8 @@ pub struct TrainArgs {
     /// Look-ahead horizon of `--observation predicted`, steps.
     #[arg(long, default_value_t = uav_handover::policy::observation::DEFAULT_HORIZON_STEPS)]
     horizon_steps: usize,
-    /// Training flights per path whose reports build `radio_map.json` (the map a `serve
-    /// --radio-map` starts from; the evaluator builds its own maps, see `--prior-flights`).
+    /// Training flights per path whose reports build `radio_map.json` (the map
+    /// `evaluate --radio-map` reads; the evaluator builds its own maps, see `--prior-flights`).
     #[arg(long, default_value_t = 1)]
     map_flights: usize,
     /// Output directory; models go to `OUT/<preset>/`.

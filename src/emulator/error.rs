@@ -14,6 +14,9 @@ pub enum EmulatorError {
     /// Bad options.
     #[error("{0}")]
     Options(String),
+    /// The E2T endpoint's TLS configuration was refused.
+    #[error("E2T TLS: {0}")]
+    Tls(#[source] tonic::transport::Error),
     /// The xApp stopped answering.
     #[error("{0}")]
     Stalled(String),

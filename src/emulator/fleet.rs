@@ -9,7 +9,7 @@
 
 use std::collections::HashMap;
 
-use crate::e2::{self, pb};
+use crate::e2::{Answer, CellTable, Outcome, UeId, sm};
 use crate::flight::FlightPlan;
 use crate::policy::{self, Artefacts, PolicyKind};
 use crate::radio::map::RadioMap;
@@ -28,7 +28,9 @@ use super::report::UavOutcome;
 /// What one UAV flies.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Assignment {
-    /// Its E2 UE id: the AMF UE NGAP ID in decimal (`1`, `2`, ...).
+    /// Its E2 UE id: the AMF UE NGAP ID (`1`, `2`, ...).
+    pub ue: UeId,
+    /// The same in decimal: the UE id of its flight plan.
     pub ue_id: String,
     /// The path flown.
     pub path: usize,
@@ -43,6 +45,7 @@ pub fn assignments(o: &EmulatorOptions) -> Vec<Assignment> {
     (0..o.uavs)
         .map(|u| Assignment {
             // A UE is named by its AMF UE NGAP ID (1, 2, ...), as E2T reports it.
+            ue: 1 + u as UeId,
             ue_id: (1 + u).to_string(),
             path: o.paths[u % n],
             episode: o.episode + (u / n) as u64,
@@ -162,8 +165,8 @@ pub struct Accepted {
     pub target: usize,
     /// The node it came through (where the acknowledgement goes).
     pub via: usize,
-    /// Its RIC request id.
-    pub id: pb::RicRequestId,
+    /// The instance id of its pending `Control` call.
+    pub instance: u32,
 }
 
 /// One UAV in flight.
@@ -191,9 +194,11 @@ pub struct Fleet {
     /// The UAVs, in UE id order.
     pub uavs: Vec<Uav>,
     /// UE id to index.
-    ue_index: HashMap<String, usize>,
+    ue_index: HashMap<UeId, usize>,
     /// The node serving each cell.
     pub node_of_cell: Vec<usize>,
+    /// The scenario's cells by NR CGI (what the reports name).
+    pub cells: CellTable,
 }
 
 impl Fleet {
@@ -225,12 +230,13 @@ impl Fleet {
         let ue_index = uavs
             .iter()
             .enumerate()
-            .map(|(i, u)| (u.assignment.ue_id.clone(), i))
+            .map(|(i, u)| (u.assignment.ue, i))
             .collect();
         Fleet {
             uavs,
             ue_index,
             node_of_cell,
+            cells: CellTable::new(scenario),
         }
     }
 
@@ -239,9 +245,9 @@ impl Fleet {
         self.uavs.iter().map(|u| u.len).max().unwrap_or(0)
     }
 
-    /// The UAV called `ue_id`.
-    pub fn index(&self, ue_id: &str) -> Option<usize> {
-        self.ue_index.get(ue_id).copied()
+    /// The UAV of UE `ue`.
+    pub fn index(&self, ue: UeId) -> Option<usize> {
+        self.ue_index.get(&ue).copied()
     }
 
     /// What a node knows of UAV `u` at step `t` (for the [`super::judge`]).
@@ -258,7 +264,8 @@ impl Fleet {
     /// Step `t`: counts every flying UAV's ground truth, and files the report each sends at
     /// `t` (every `report_every` steps; none at its last step, where nothing is decided) with
     /// the node serving it.
-    pub fn step(&mut self, t: usize, report_every: usize, by_node: &mut [Vec<pb::UeReport>]) {
+    pub fn step(&mut self, t: usize, report_every: usize, by_node: &mut [Vec<sm::UeReport>]) {
+        let cells = &self.cells;
         for u in self.uavs.iter_mut() {
             if t >= u.len {
                 continue;
@@ -270,14 +277,14 @@ impl Fleet {
             }
             let rep = u.real.reported_sinr_db.row(t);
             let rx = u.real.rx_dbm.row(t);
-            by_node[self.node_of_cell[u.serving]].push(pb::UeReport {
-                ue_id: u.assignment.ue_id.clone(),
-                serving: Some(e2::cell_cgi(u.serving).to_pb()),
+            by_node[self.node_of_cell[u.serving]].push(sm::UeReport {
+                ue: u.assignment.ue,
+                serving: cells.cgi(u.serving),
                 cells: (0..rep.len())
-                    .map(|k| pb::CellMeasurement {
-                        cgi: Some(e2::cell_cgi(k).to_pb()),
-                        ss_rsrp_dbm: rx[k],
-                        ss_sinr_db: rep[k],
+                    .map(|k| sm::CellMeasurement {
+                        cgi: cells.cgi(k),
+                        rsrp_dbm: rx[k],
+                        sinr_db: rep[k],
                     })
                     .collect(),
             });
@@ -301,23 +308,22 @@ impl Fleet {
                 u.kpi.handover(t + 1, u.serving, c.target);
                 u.serving = c.target;
                 u.pending = None;
-                let ack = pb::RicControlAcknowledge {
-                    ric_request_id: Some(c.id),
-                    ran_function_id: e2::RC_FUNCTION_ID,
-                    ue_id: u.assignment.ue_id.clone(),
+                let ack = Answer {
+                    ue: u.assignment.ue,
+                    instance: c.instance,
+                    outcome: Outcome::Acked,
                 };
-                out.push((c.via, ToXapp::Ack(ack)));
+                out.push((c.via, ToXapp::Answer(ack)));
             } else if t + 1 >= u.len {
                 // The flight ended first: the UE is gone.
                 let r = Refusal::UnknownUe;
-                let f = pb::RicControlFailure {
-                    ric_request_id: Some(c.id),
-                    ran_function_id: e2::RC_FUNCTION_ID,
-                    ue_id: u.assignment.ue_id.clone(),
-                    cause: Some(e2::cause(r.group(), r.value(), "flight ended")),
+                let f = Answer {
+                    ue: u.assignment.ue,
+                    instance: c.instance,
+                    outcome: Outcome::Failed { cause: r.cause() },
                 };
                 *refused.entry(r.label()).or_default() += 1;
-                out.push((c.via, ToXapp::Failure(f)));
+                out.push((c.via, ToXapp::Answer(f)));
                 u.pending = None;
             }
         }
@@ -393,6 +399,6 @@ pub(crate) mod tests {
         let offline = offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
         assert_eq!(offline.len(), 3);
         assert!(offline.iter().all(|k| k.steps == 40));
-        assert_eq!(fleet.index("3"), Some(2));
+        assert_eq!(fleet.index(3), Some(2));
     }
 }

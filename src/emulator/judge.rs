@@ -3,7 +3,7 @@
 //! declared, not to the serving cell, not while a handover is in progress; an injected fault
 //! refuses every n-th valid one.
 
-use crate::e2::pb;
+use crate::e2::{Cause, CauseGroup, CauseValue, UeId};
 
 /// What the node knows of the UE a command names.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,8 +21,8 @@ pub struct UeState {
 /// A command, as the node that received it sees it.
 #[derive(Debug, Clone, Copy)]
 pub struct Request<'a> {
-    /// The UE id the command names (for the cause's detail).
-    pub ue_id: &'a str,
+    /// The UE the command names (for the cause's detail).
+    pub ue_id: UeId,
     /// The UE, if the node knows it.
     pub ue: Option<UeState>,
     /// The node the command came to.
@@ -49,28 +49,21 @@ pub enum Refusal {
 }
 
 impl Refusal {
-    /// The cause group.
-    pub fn group(self) -> pb::cause::Group {
-        match self {
-            Refusal::HandoverInProgress | Refusal::Overload => pb::cause::Group::E2Node,
-            _ => pb::cause::Group::RicRequest,
-        }
+    /// The E2AP cause the node answers.
+    pub fn cause(self) -> Cause {
+        let (group, value) = match self {
+            Refusal::UnknownUe => (CauseGroup::RicRequest, CauseValue::UnknownUe),
+            Refusal::CellNotDeclared => (CauseGroup::RicRequest, CauseValue::CellNotDeclared),
+            Refusal::TargetIsServing => (CauseGroup::RicRequest, CauseValue::TargetIsServing),
+            Refusal::HandoverInProgress => (CauseGroup::E2Node, CauseValue::HandoverInProgress),
+            Refusal::Overload => (CauseGroup::E2Node, CauseValue::ControlProcessingOverload),
+        };
+        Cause::new(group, value)
     }
 
-    /// The cause value.
-    pub fn value(self) -> &'static str {
-        match self {
-            Refusal::UnknownUe => "unknown-ue",
-            Refusal::CellNotDeclared => "cell-not-declared",
-            Refusal::TargetIsServing => "target-is-serving",
-            Refusal::HandoverInProgress => "handover-in-progress",
-            Refusal::Overload => "control-processing-overload",
-        }
-    }
-
-    /// `group/value`, as the xApp counts it ([`crate::e2::cause_label`]; the report's key).
+    /// `group/value` (the report's key).
     pub fn label(self) -> String {
-        crate::e2::cause_label(Some(&crate::e2::cause(self.group(), self.value(), "")))
+        self.cause().to_string()
     }
 }
 
@@ -155,7 +148,7 @@ mod tests {
 
     fn req(ue: Option<UeState>, target: Option<usize>) -> Request<'static> {
         Request {
-            ue_id: "uav-0000",
+            ue_id: 1000,
             ue,
             node: 0,
             declared: &DECLARED,

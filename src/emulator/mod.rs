@@ -34,7 +34,7 @@ use std::time::{Duration, Instant};
 use tokio::sync::mpsc;
 use tokio_util::sync::CancellationToken;
 
-use crate::e2::{self, Cgi, pb};
+use crate::e2::{Answer, CellTable, Outcome, sm};
 use crate::radio::Channel;
 use crate::scenario::Scenario;
 use crate::wire::metric_names as names;
@@ -138,8 +138,8 @@ pub async fn run(
     let pace = o.speed == Speed::Max;
     let (ev_tx, mut ev_rx) = mpsc::unbounded_channel();
     let mut nodes: Vec<NodeHandle> = Vec::with_capacity(layout.len());
-    let mut server = e2t::E2tServer::start(e2t, &layout, pace, ev_tx)
-        .map_err(|e| EmulatorError::Options(format!("E2T TLS: {e}")))?;
+    let mut server = e2t::E2tServer::start(e2t, &layout, CellTable::new(scenario), pace, ev_tx)
+        .map_err(EmulatorError::Tls)?;
     for (i, (served, neigh)) in layout.iter().enumerate() {
         let h = server
             .node(i, 0, served.clone(), neigh.clone(), SUBSCRIBE_WAIT)
@@ -179,7 +179,7 @@ pub async fn run(
     let mut judge = Judge::new(o.faults.reject_every);
     let mut lp = Loop::new(&mut fleet, &mut judge, &o);
     if let Some(ue) = &o.faults.unknown_ue {
-        send_unknown_ue(&mut nodes[0], ue, n_cells, epoch_ms).await;
+        send_unknown_ue(&mut nodes[0], *ue, &lp.fleet.cells, epoch_ms).await;
         if pace {
             let mut relink = Relink {
                 server: &mut server,
@@ -194,7 +194,7 @@ pub async fn run(
     // handovers due from t + 1.
     let mut reports_sent = 0u64;
     let start = Instant::now();
-    let mut by_node: Vec<Vec<pb::UeReport>> = vec![Vec::new(); nodes.len()];
+    let mut by_node: Vec<Vec<sm::UeReport>> = vec![Vec::new(); nodes.len()];
     let chunk = if o.ues_per_indication == 0 {
         usize::MAX
     } else {
@@ -237,7 +237,7 @@ pub async fn run(
         let mut sent_to = Vec::new();
         // This step's indications, kept to send again to a node the xApp subscribes to anew
         // (over E2T, after the xApp restarted mid-step).
-        let mut step_msgs: Vec<(usize, pb::RicIndication)> = Vec::new();
+        let mut step_msgs: Vec<(usize, sm::Indication)> = Vec::new();
         for (n, reports) in by_node.iter_mut().enumerate() {
             reports_sent += reports.len() as u64;
             let mut rest = std::mem::take(reports);
@@ -249,12 +249,9 @@ pub async fn run(
                 };
                 let h = &mut nodes[n];
                 h.sequence += 1;
-                let ind = pb::RicIndication {
-                    ric_request_id: None,
-                    ran_function_id: e2::KPM_FUNCTION_ID,
-                    sequence_number: h.sequence,
+                let ind = sm::Indication {
                     collection_time_ms: epoch_ms + at_ms(t),
-                    ue_reports: std::mem::replace(&mut rest, tail),
+                    ues: std::mem::replace(&mut rest, tail),
                 };
                 step_msgs.push((n, ind.clone()));
                 if !h.send(ToXapp::Indication(ind)).await {
@@ -329,6 +326,12 @@ pub async fn run(
         tokio::time::sleep(Duration::from_millis(20)).await;
     };
     let q = |p| histogram_quantile(&text, names::DECISION_LATENCY_SECONDS, p).map(|s| s * 1e3);
+    // The run is over: each subscription's stream ends normally, as a RIC ends it when it
+    // stops (a dropped node would be ended UNAVAILABLE).
+    for n in &nodes {
+        // Not waiting: a node whose queue is full behind a stalled xApp is just dropped.
+        let _ = n.tx.try_send(ToXapp::End);
+    }
     drop(nodes);
     drop(server);
     Ok(EmulatorReport {
@@ -351,26 +354,28 @@ pub async fn run(
 }
 
 /// The `unknown_ue` fault: one indication, before take-off, reporting a UE nobody filed.
-async fn send_unknown_ue(n: &mut NodeHandle, ue: &str, n_cells: usize, epoch_ms: i64) {
+async fn send_unknown_ue(
+    n: &mut NodeHandle,
+    ue: crate::e2::UeId,
+    cells: &CellTable,
+    epoch_ms: i64,
+) {
     n.sequence += 1;
     let serving = n.served[0];
-    let rep = pb::UeReport {
-        ue_id: ue.to_string(),
-        serving: Some(e2::cell_cgi(serving).to_pb()),
-        cells: (0..n_cells)
-            .map(|k| pb::CellMeasurement {
-                cgi: Some(e2::cell_cgi(k).to_pb()),
-                ss_rsrp_dbm: -90.0,
-                ss_sinr_db: if k == serving { -3.0 } else { 6.0 },
+    let rep = sm::UeReport {
+        ue,
+        serving: cells.cgi(serving),
+        cells: (0..cells.len())
+            .map(|k| sm::CellMeasurement {
+                cgi: cells.cgi(k),
+                rsrp_dbm: -90.0,
+                sinr_db: if k == serving { -3.0 } else { 6.0 },
             })
             .collect(),
     };
-    let ind = pb::RicIndication {
-        ric_request_id: None,
-        ran_function_id: e2::KPM_FUNCTION_ID,
-        sequence_number: n.sequence,
+    let ind = sm::Indication {
         collection_time_ms: epoch_ms,
-        ue_reports: vec![rep],
+        ues: vec![rep],
     };
     n.send(ToXapp::Indication(ind)).await;
 }
@@ -381,7 +386,7 @@ struct Relink<'a> {
     server: &'a mut e2t::E2tServer,
     layout: &'a [(Vec<usize>, Vec<usize>)],
     /// The step's indications, by node.
-    step_msgs: &'a [(usize, pb::RicIndication)],
+    step_msgs: &'a [(usize, sm::Indication)],
 }
 
 /// Node `n`'s subscription ended mid-run (the xApp went away, or the emulator dropped the
@@ -395,7 +400,7 @@ async fn resubscribe(
     layout: &[(Vec<usize>, Vec<usize>)],
     n: usize,
     t: usize,
-    step_msgs: &[(usize, pb::RicIndication)],
+    step_msgs: &[(usize, sm::Indication)],
 ) -> Result<(), EmulatorError> {
     let generation = nodes[n].generation + 1;
     let (served, neigh) = layout[n].clone();
@@ -471,28 +476,21 @@ fn handle_event(
         // Of a subscription replaced since: no node takes a control of it, but its call is
         // answered (else it would hang, and its pending entry stay, until the xApp gives up).
         if let (Some(_), NodeEvent::Control(c)) = (nodes.get(n), ev) {
-            out.push((
-                n,
-                ToXapp::Unreached(c.ric_request_id.unwrap_or_default().instance_id),
-            ));
+            out.push((n, ToXapp::Unreached(c.instance)));
         }
         return out;
     };
     match ev {
         NodeEvent::Processed => lp.processed.push(n),
         NodeEvent::Control(c) => {
-            let id = c.ric_request_id.unwrap_or_default();
-            let u = lp.fleet.index(&c.ue_id);
-            let target = Cgi::from_pb(c.target_cell.as_ref(), "target_cell")
-                .ok()
-                .and_then(|g| e2::cell_index(g, lp.fleet.node_of_cell.len()));
+            let u = lp.fleet.index(c.ue);
             let declared: Vec<usize> = h.served.iter().chain(&h.neighbours).copied().collect();
             let request = Request {
-                ue_id: &c.ue_id,
+                ue_id: c.ue,
                 ue: u.map(|u| lp.fleet.ue_state(u, t)),
                 node: n,
                 declared: &declared,
-                target,
+                target: c.target,
             };
             match lp.judge.judge(&request) {
                 Ok(k) => {
@@ -502,19 +500,21 @@ fn handle_event(
                             at: t + 1 + lp.o.ho_delay_steps,
                             target: k,
                             via: n,
-                            id,
+                            instance: c.instance,
                         });
                     }
                 }
                 Err((refusal, detail)) => {
+                    tracing::debug!(node = n, step = t, "handover refused: {detail}");
                     *lp.refused.entry(refusal.label()).or_default() += 1;
-                    let f = pb::RicControlFailure {
-                        ric_request_id: Some(id),
-                        ran_function_id: e2::RC_FUNCTION_ID,
-                        ue_id: c.ue_id.clone(),
-                        cause: Some(e2::cause(refusal.group(), refusal.value(), detail)),
+                    let f = Answer {
+                        ue: c.ue,
+                        instance: c.instance,
+                        outcome: Outcome::Failed {
+                            cause: refusal.cause(),
+                        },
                     };
-                    out.push((n, ToXapp::Failure(f)));
+                    out.push((n, ToXapp::Answer(f)));
                 }
             }
         }
@@ -525,20 +525,14 @@ fn handle_event(
 
 #[cfg(test)]
 mod tests {
+    use super::node::ControlRequest;
     use super::*;
 
-    fn control(instance: u32, ue: &str, cell: usize) -> NodeEvent {
-        NodeEvent::Control(pb::RicControlRequest {
-            ric_request_id: Some(pb::RicRequestId {
-                requestor_id: 0,
-                instance_id: instance,
-            }),
-            ran_function_id: e2::RC_FUNCTION_ID,
-            ue_id: ue.into(),
-            control_style: e2::RC_STYLE_MOBILITY,
-            control_action_id: e2::RC_ACTION_HANDOVER,
-            target_cell: Some(e2::cell_cgi(cell).to_pb()),
-            ack_requested: true,
+    fn control(instance: u32, ue: crate::e2::UeId, cell: usize) -> NodeEvent {
+        NodeEvent::Control(ControlRequest {
+            instance,
+            ue,
+            target: Some(cell),
         })
     }
 
@@ -572,7 +566,7 @@ mod tests {
         let target = (serving + 1) % n_cells;
 
         // Sent on generation 1, read after generation 2 took the node: answered, not taken.
-        let out = handle_event(&mut lp, &nodes, 0, 1, control(7, "1", target), 0);
+        let out = handle_event(&mut lp, &nodes, 0, 1, control(7, 1, target), 0);
         assert!(
             matches!(out.as_slice(), [(0, ToXapp::Unreached(7))]),
             "{out:?}"
@@ -581,7 +575,7 @@ mod tests {
         assert!(lp.refused.is_empty());
 
         // The same control on the current generation is taken (a handover pending).
-        let out = handle_event(&mut lp, &nodes, 0, 2, control(8, "1", target), 0);
+        let out = handle_event(&mut lp, &nodes, 0, 2, control(8, 1, target), 0);
         assert!(out.is_empty(), "{out:?}");
         assert!(lp.fleet.uavs[0].pending.is_some());
     }

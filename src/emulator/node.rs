@@ -5,28 +5,43 @@
 
 use tokio::sync::mpsc;
 
-use crate::e2::pb;
+use crate::e2::{Answer, UeId, sm};
+use crate::policy::CellId;
 
 /// What the flight loop sends the xApp through a node.
 #[derive(Debug, Clone)]
 pub enum ToXapp {
     /// An E2SM-KPM indication (encoded to APER on the subscription's stream).
-    Indication(pb::RicIndication),
-    /// The node executed a handover: the pending `Control` call is acknowledged.
-    Ack(pb::RicControlAcknowledge),
-    /// The node refused a handover: the pending `Control` call fails with the cause.
-    Failure(pb::RicControlFailure),
+    Indication(sm::Indication),
+    /// The node's answer to a handover: the pending `Control` call is acknowledged, or fails
+    /// with the cause.
+    Answer(Answer),
     /// A control request (RIC request instance) that reached the flight loop after the
     /// subscription it came on had been replaced: no node takes it, and its pending `Control`
     /// call fails `UNAVAILABLE` at once instead of hanging until the xApp's timeout.
     Unreached(u32),
+    /// The run is over: the subscription's stream ends normally (not `UNAVAILABLE`, which
+    /// says a node went away).
+    End,
+}
+
+/// A handover control request as the node received it (decoded from E2SM-RC): the E2T's
+/// instance id for the call, the UE, and the target if it names a scenario cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ControlRequest {
+    /// The pending call's instance id (its answer names it).
+    pub instance: u32,
+    /// The UE.
+    pub ue: UeId,
+    /// The target cell, `None` when its NR CGI is no cell of the scenario.
+    pub target: Option<CellId>,
 }
 
 /// What reaches the flight loop from the xApp through a node.
 #[derive(Debug)]
 pub enum NodeEvent {
-    /// A handover control request (decoded from E2SM-RC).
-    Control(pb::RicControlRequest),
+    /// A handover control request.
+    Control(ControlRequest),
     /// Pacing: the xApp has handled an indication and sent every control it caused.
     Processed,
     /// The xApp ended its subscription to the node.

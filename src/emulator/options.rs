@@ -33,8 +33,9 @@ pub struct Faults {
     pub drop_node_at: Option<(usize, usize)>,
     /// Chaos: every this many steps, drop the next node (in turn) and bring it back.
     pub drop_every: Option<usize>,
-    /// Before take-off, send one indication with a report of this unknown UE id.
-    pub unknown_ue: Option<String>,
+    /// Before take-off, send one indication with a report of this unknown UE (AMF UE NGAP
+    /// ID).
+    pub unknown_ue: Option<u64>,
 }
 
 /// What to emulate.

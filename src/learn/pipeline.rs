@@ -181,7 +181,7 @@ pub struct TrainOutput {
     pub checkpoints: Vec<Checkpoint>,
 }
 
-/// The radio map (for `map-planner`, `serve --radio-map`) from the reports of `flights` mapping
+/// The radio map (for `map-planner`, `evaluate --radio-map`) from the reports of `flights` mapping
 /// flights per training path: their first training flights, so map and agents learn from the
 /// same data ([`crate::sim::mapping`]).
 pub fn build_radio_map(o: &TrainOptions, flights: usize) -> crate::radio::map::RadioMap {

@@ -5,7 +5,7 @@
 //! Optionally gated by event A2 (TS 38.331 §5.5.4.3, "serving becomes worse than threshold"):
 //! with a gate `G` it hands over only while `gamma_k(t) < G`, as networks that configure A2 to
 //! start the neighbour evaluation do. Under `3gpp-umi` on the training paths 0-7 a gate of -5 dB
-//! with a 5 dB margin costs 307.4 against 314.2 for the best ungated margin (README,
+//! with a 5 dB margin costs 307.4 against 314.2 for the best ungated margin (docs/results.md,
 //! "Familiarity").
 
 use super::{

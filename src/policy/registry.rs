@@ -115,6 +115,22 @@ impl PolicyKind {
         self.deployable() && !matches!(self, PolicyKind::DdqnFt | PolicyKind::DqnFt)
     }
 
+    /// The policy the xApp serves under `preset` when the configuration says `auto` (the
+    /// default): the one the evidence favours on data no model or margin was selected on
+    /// (docs/results.md, "The default policy"). `paper`: `planner` (equal to the oracle on the
+    /// held-out paths 8 and 9, 7.0 vs 34.5 for the shipped DDQN); `3gpp-umi`: `map-ddqn`
+    /// (best or tied at K = 0 on the held-out paths and worlds, 1.03-1.05x the oracle from the
+    /// second flight; 1.40x cheaper than the paper-state `ddqn`); `3gpp-uma`: `map-planner`
+    /// (no model is shipped for it; nothing measured, the model-free map policy).
+    pub const fn default_for(preset: crate::scenario::Preset) -> PolicyKind {
+        use crate::scenario::Preset;
+        match preset {
+            Preset::Paper => PolicyKind::Planner,
+            Preset::ThreeGppUmi => PolicyKind::MapDdqn,
+            Preset::ThreeGppUma => PolicyKind::MapPlanner,
+        }
+    }
+
     /// Whether it reads the radio map.
     pub const fn uses_map(self) -> bool {
         matches!(self, PolicyKind::MapPlanner | PolicyKind::MapDdqn)

@@ -1,7 +1,7 @@
 //! How rough the world is along a path, measured: how often each cell's LoS state flips, how
 //! the flips cluster (the gaps between two flips of one cell), and how much each cell's SINR
 //! moves from one step to the next. `uav-handover realism` prints them for the paths of a
-//! world, beside what TR 38.901 §7.6.3 intends (README, "Realism of the world").
+//! world, beside what TR 38.901 §7.6.3 intends (docs/simulator.md, "Realism of the world").
 //!
 //! The LoS decorrelation distance (TR 38.901 Table 7.6.3.1-2: 50 m in UMi) is the distance over
 //! which the LoS state's underlying Gaussian decorrelates, not the spacing of flips: a

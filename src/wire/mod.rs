@@ -4,9 +4,11 @@
 //!
 //! - [`plan`]: EI type `utm.flightplan.v1` (flight plans), built by UTM and read by the xApp.
 //! - [`telemetry`]: a UAV's position fix, overriding its plan while fresh.
+//! - `label`: closed sets of metric label values (enums).
 //! - [`metric_names`]: every metric's registered and exported name.
 //! - [`prometheus`]: one sample's value, a histogram's quantile, from `/metrics` text.
 
+pub(crate) mod label;
 pub mod metric_names;
 pub mod plan;
 pub mod prometheus;

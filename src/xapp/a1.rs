@@ -31,7 +31,7 @@ use serde_json::json;
 
 use crate::wire::plan::{PlanFieldError, PlanLimits, parse_plans_limited};
 use crate::wire::telemetry::parse_telemetry;
-use crate::xapp::metrics::Metrics;
+use crate::xapp::metrics::{Metrics, PlanRefused};
 use crate::xapp::state::{Shared, StoreError};
 
 /// The HTTP side's state.
@@ -45,6 +45,10 @@ pub struct AppState {
     pub api_token: Option<Arc<str>>,
 }
 
+/// The body of every 500: the detail is in the xApp's log.
+pub const INTERNAL_ERROR: &str =
+    "internal error: the request was not completed (the xApp's log has the detail); retry later";
+
 /// Errors, each with its status code and a stable JSON body `{"error", "field"}`.
 #[derive(Debug, thiserror::Error)]
 pub enum ApiError {
@@ -54,9 +58,15 @@ pub enum ApiError {
     /// The named UE has no session.
     #[error("no UAV `{0}`: post its flight plan first")]
     UnknownUe(String),
-    /// The xApp failed while handling a valid request.
-    #[error("internal error: {0}")]
-    Internal(String),
+    /// The xApp failed while handling a valid request (the detail is logged, not answered).
+    #[error("{what}: {source}")]
+    Internal {
+        /// What it was doing.
+        what: &'static str,
+        /// Why it failed.
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
     /// The body is larger than `max_plan_bytes`.
     #[error("the body is larger than {0} bytes (max_plan_bytes): post fewer plans at a time")]
     TooLarge(usize),
@@ -79,7 +89,7 @@ impl IntoResponse for ApiError {
         let (code, field) = match &self {
             ApiError::BadField(e) => (StatusCode::BAD_REQUEST, Some(e.field.clone())),
             ApiError::UnknownUe(_) => (StatusCode::NOT_FOUND, None),
-            ApiError::Internal(_) => (StatusCode::INTERNAL_SERVER_ERROR, None),
+            ApiError::Internal { .. } => (StatusCode::INTERNAL_SERVER_ERROR, None),
             ApiError::TooLarge(_) => (StatusCode::PAYLOAD_TOO_LARGE, Some("$".to_string())),
             ApiError::Capacity(StoreError::Durable(_)) => (StatusCode::INTERNAL_SERVER_ERROR, None),
             ApiError::Capacity(_) => (StatusCode::INSUFFICIENT_STORAGE, None),
@@ -90,12 +100,16 @@ impl IntoResponse for ApiError {
                 Some("Content-Type".to_string()),
             ),
         };
-        tracing::debug!("{code}: {self}");
-        (
-            code,
-            axum::Json(json!({"error": self.to_string(), "field": field})),
-        )
-            .into_response()
+        // A 500's detail (a task's panic, the state file's error) is for the operator's log,
+        // not for the client: it answers a stable message.
+        let error = if code == StatusCode::INTERNAL_SERVER_ERROR {
+            tracing::error!("{code}: {self}");
+            INTERNAL_ERROR.to_string()
+        } else {
+            tracing::debug!("{code}: {self}");
+            self.to_string()
+        };
+        (code, axum::Json(json!({"error": error, "field": field}))).into_response()
     }
 }
 
@@ -195,7 +209,7 @@ async fn post_results(
     };
     let plans =
         parse_plans_limited(&body, &st.shared.scenario, &job, &limits).inspect_err(|_| {
-            Metrics::reason(&st.shared.metrics.plans_refused, "invalid");
+            Metrics::reason(&st.shared.metrics.plans_refused, PlanRefused::Invalid);
         })?;
     tracing::debug!(job, n = plans.len(), "flight plans received");
     // Over E2T a UE is reported by its AMF UE NGAP ID (40 bits) in canonical decimal: a plan
@@ -222,7 +236,10 @@ async fn post_results(
     let shared = st.shared.clone();
     tokio::task::spawn_blocking(move || shared.store_plans(plans))
         .await
-        .map_err(|e| ApiError::Internal(format!("storing flight plans: {e}")))??;
+        .map_err(|e| ApiError::Internal {
+            what: "storing flight plans",
+            source: Box::new(e),
+        })??;
     if unmatchable > 0 && st.shared.peer_log() {
         tracing::warn!(
             job,
@@ -352,7 +369,7 @@ async fn get_cells(State(st): State<AppState>) -> impl IntoResponse {
             json!({
                 "index": i,
                 "name": c.name,
-                "nr_cgi": crate::e2::cell_cgi(i).to_string(),
+                "nr_cgi": st.shared.cells.cgi(i).to_string(),
                 "x_m": c.x_m,
                 "y_m": c.y_m,
                 "tx_power_dbm": c.tx_power_dbm,
@@ -416,6 +433,28 @@ async fn metrics(State(st): State<AppState>, headers: axum::http::HeaderMap) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[tokio::test]
+    async fn a_500_answers_a_stable_message_and_keeps_the_detail_for_the_log() {
+        let detail = "redb: page 17 is corrupt at /var/lib/uav-handover";
+        let e = ApiError::Internal {
+            what: "storing flight plans",
+            source: detail.into(),
+        };
+        let r = e.into_response();
+        assert_eq!(r.status(), StatusCode::INTERNAL_SERVER_ERROR);
+        let body = axum::body::to_bytes(r.into_body(), 1 << 16).await.unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&body).unwrap();
+        assert_eq!(v["error"], INTERNAL_ERROR);
+        assert!(!String::from_utf8_lossy(&body).contains("redb"));
+        let durable = ApiError::Capacity(StoreError::Durable(
+            crate::xapp::store::StateFileError::Io(detail.into()),
+        ));
+        let body = axum::body::to_bytes(durable.into_response().into_body(), 1 << 16)
+            .await
+            .unwrap();
+        assert!(!String::from_utf8_lossy(&body).contains("corrupt"));
+    }
     use axum::body::Body;
     use axum::http::Request;
     use http_body_util::BodyExt;

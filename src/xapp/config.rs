@@ -24,6 +24,9 @@ pub enum UnplannedUes {
     A3,
 }
 
+/// The `policy` value that serves the preset's default.
+pub const AUTO_POLICY: &str = "auto";
+
 /// The xApp's settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -33,7 +36,9 @@ pub struct XappConfig {
     pub scenario: Option<PathBuf>,
     /// Channel preset override; unset: the scenario's.
     pub preset: Option<Preset>,
-    /// Handover policy. `ddqn` (default): the paper's agent, the reason this xApp exists.
+    /// Handover policy: `auto` (default) serves the preset's best measured policy
+    /// ([`PolicyKind::default_for`]: `planner` for `paper`, `map-ddqn` for `3gpp-umi`,
+    /// `map-planner` for `3gpp-uma`), or one of the online policies by name.
     pub policy: String,
     /// ONNX model for `ddqn`/`dqn`. Unset: for `ddqn`, the global DDQN shipped for the preset,
     /// embedded in the binary, so the container needs no volume; `dqn` needs a file (only the
@@ -161,7 +166,7 @@ impl Default for XappConfig {
         XappConfig {
             scenario: None,
             preset: None,
-            policy: PolicyKind::Ddqn.as_str().into(),
+            policy: AUTO_POLICY.into(),
             model: None,
             grpc_listen: "0.0.0.0:50051".into(),
             http_listen: "0.0.0.0:8080".into(),
@@ -272,7 +277,8 @@ impl XappConfig {
             .or_else(|| descriptor_dir.map(|d| PathBuf::from(d).join("config-file.json")))
     }
 
-    /// The configured policy, if it is one the xApp runs.
+    /// The configured policy, if it is one the xApp runs (`auto` is not resolved yet: see
+    /// [`XappConfig::resolve_policy`]).
     pub fn policy_kind(&self) -> Option<PolicyKind> {
         self.policy
             .parse::<PolicyKind>()
@@ -280,12 +286,20 @@ impl XappConfig {
             .filter(|k| k.online())
     }
 
+    /// Replaces `policy = "auto"` by the preset's default ([`PolicyKind::default_for`]).
+    pub fn resolve_policy(&mut self, preset: crate::scenario::Preset) {
+        if self.policy == AUTO_POLICY {
+            self.policy = PolicyKind::default_for(preset).as_str().into();
+        }
+    }
+
     /// Every problem with the values, each naming its key; empty when usable.
     pub fn validate(&self) -> Vec<String> {
         let mut p = Vec::new();
-        if self.policy_kind().is_none() {
+        if self.policy != AUTO_POLICY && self.policy_kind().is_none() {
             p.push(format!(
-                "policy: `{}` is not one of {} (the oracle needs the future and cannot run online)",
+                "policy: `{}` is not `{AUTO_POLICY}` nor one of {} (the oracle needs the future \
+                 and cannot run online)",
                 self.policy,
                 PolicyKind::online_names().join(", ")
             ));

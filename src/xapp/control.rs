@@ -1,47 +1,50 @@
-//! The control loop: RIC indication -> per-UAV session -> the shared observation -> policy ->
-//! RIC control request, and the answers to those requests. Network-free: the E2T client
-//! (`e2t.rs`) feeds it decoded messages and sends what it returns, so it is tested without
-//! sockets.
+//! The control loop: a resolved indication ([`crate::e2::Indication`]) -> per-UAV session ->
+//! the shared observation -> policy -> handover [`Command`]s, and the [`Answer`]s to them.
+//! Network-free and wire-free: a RIC adapter (`ric/e2t.rs`) decodes and resolves what its RIC
+//! sends, hands the worker domain types, and encodes what the worker returns, so the loop is
+//! tested without sockets or codecs.
 //!
-//! Per UE report: the serving cell must be one the reporting node serves; the session is the
-//! UE's (a UE without a flight plan is unknown and skipped, or handled by A3 per
-//! `unplanned_ues`); the step index and position come from the plan at the report's collection
-//! time (fresh telemetry overrides the position); the policy decides through the
-//! [`crate::policy::Policy`] trait, and every learned decision of one indication goes through
-//! one batched tract call ([`QBatch`]). A handover is commanded only to a cell the serving node
-//! declared (served or neighbour), only when no command is in flight for the UE, and never to
-//! the serving cell; the session's serving cell changes on acknowledgement (or when a report
-//! from the target shows it done first).
+//! Per UE report: the session is the UE's (a UE without a flight plan is unknown and skipped,
+//! or handled by A3 per `unplanned_ues`); the step index and position come from the plan at
+//! the report's collection time (fresh telemetry overrides the position); the policy decides
+//! through the [`crate::policy::Policy`] trait, and every learned decision of one indication
+//! goes through one batched tract call ([`QBatch`]). A handover is commanded only to a cell the
+//! serving node declared (served or neighbour), only when no command is in flight for the UE,
+//! and never to the serving cell. Every change to a session's command state goes through
+//! [`Shared::commit`] (journal, count, apply).
 //!
-//! Length: ~370 lines of code; the rest are its network-free unit tests, kept at the bottom.
+//! Length: ~350 lines of code; the rest are its network-free unit tests, kept at the bottom.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::e2::{self, Cgi, pb};
+use crate::e2::{
+    Answer, Cause, CauseValue, Command, Indication, InvalidReport, NOT_MEASURED_DB, Outcome,
+    Report, sm,
+};
 use crate::policy::ddqn::QBatch;
 use crate::policy::{CellId, Decision, Measurement, Policy, Proposal, StepContext};
+use crate::xapp::commands::{AnswerMatch, AwaitingWhy, Origin};
 use crate::xapp::config::UnplannedUes;
 use crate::xapp::error::XappError;
 use crate::xapp::journal::Event;
-use crate::xapp::metrics::{Metrics, StepLabel};
-use crate::xapp::sessions::Pending;
+use crate::xapp::metrics::{
+    FallbackReason, MapStep, Metrics, ProtocolError, StepLabel, Suppressed,
+};
+use crate::xapp::session_store::UeKey;
 use crate::xapp::state::Shared;
 
-/// SINR given to a cell a report does not measure, dB: below anything real, so no policy picks
-/// it and the observation clamps it to its floor.
-pub const NOT_MEASURED_DB: f64 = -200.0;
-
-/// The per-stream side of the loop: one per connected node, owning its tract state and buffers.
+/// The per-stream side of the loop: one per subscribed node, owning its tract state and
+/// buffers.
 pub struct NodeWorker {
     /// The xApp.
     shared: Arc<Shared>,
-    /// The node's connection id.
+    /// The subscription's registry id.
     connection: u64,
-    /// The node's key (of its E2 node id as E2T names it): commands sent through this worker
-    /// may be answered only for this node.
+    /// The node's key (of its E2 node id): commands sent through this worker may be answered
+    /// only for this node.
     node_id: u32,
-    /// Cells the node serves (by scenario index).
+    /// Cells the node serves (by scenario index): a report's serving cell must be one.
     served: Vec<bool>,
     /// Cells a command may target: served and declared neighbours.
     targets: Vec<bool>,
@@ -51,8 +54,8 @@ pub struct NodeWorker {
     batched: Vec<Decision>,
     /// Report index and serving cell of each batched decision.
     queued: Vec<(usize, CellId)>,
-    /// One report's SINR per cell, dB.
-    row: Vec<f64>,
+    /// Reasons of the reports the last resolution left out.
+    invalid: Vec<InvalidReport>,
     /// Positions of this indication's reports for the radio map.
     map_positions: Vec<crate::geometry::Position>,
     /// Their de-filtered measurements, `n_cells` each.
@@ -62,8 +65,8 @@ pub struct NodeWorker {
 }
 
 impl NodeWorker {
-    /// A worker for the node `node_id` (the key of its E2 node id) on `connection`, serving
-    /// `served` with `neighbours`.
+    /// A worker for the node `node_id` (its E2 node id) on `connection`, serving `served` with
+    /// `neighbours`.
     pub fn new(
         shared: Arc<Shared>,
         connection: u64,
@@ -74,18 +77,18 @@ impl NodeWorker {
         let n = shared.scenario.cells.len();
         let mut s = vec![false; n];
         let mut t = vec![false; n];
-        for &c in served {
+        for &c in served.iter().filter(|&&c| c < n) {
             s[c] = true;
             t[c] = true;
         }
-        for &c in neighbours {
+        for &c in neighbours.iter().filter(|&&c| c < n) {
             t[c] = true;
         }
         let batch = match shared.model() {
             Some(m) => Some(QBatch::new(m)?),
             None => None,
         };
-        let node_id = shared.node_key(node_id);
+        let node_id = shared.nodes.key(node_id);
         Ok(NodeWorker {
             shared,
             connection,
@@ -95,159 +98,113 @@ impl NodeWorker {
             batch,
             batched: Vec::new(),
             queued: Vec::new(),
-            row: vec![NOT_MEASURED_DB; n],
+            invalid: Vec::new(),
             map_positions: Vec::new(),
             map_values: Vec::new(),
             map_row: vec![f64::NAN; n],
         })
     }
 
-    /// Reads report `r` into `self.row`; its serving cell, or `None` (counted) when the report
-    /// cannot be used.
-    fn read_report(&mut self, r: &pb::UeReport) -> Option<CellId> {
-        let sh = &self.shared;
-        let m = &sh.metrics;
-        if crate::wire::plan::check_id("ue_id", &r.ue_id, crate::wire::plan::MAX_UE_ID_BYTES)
-            .is_err()
-        {
-            Metrics::reason(&m.invalid_ue_reports, "bad-ue-id");
-            return None;
+    /// Resolves a decoded KPM indication of this node (the one validation boundary): CGIs to
+    /// scenario cells, the serving cell one this node serves; what is left out is counted by
+    /// reason.
+    pub fn resolve(&mut self, ind: &sm::Indication) -> Indication {
+        self.invalid.clear();
+        let r = self
+            .shared
+            .cells
+            .resolve(ind, &self.served, &mut self.invalid);
+        for &why in &self.invalid {
+            Metrics::reason(&self.shared.metrics.invalid_ue_reports, why);
         }
-        let serving = match Cgi::from_pb(r.serving.as_ref(), "serving")
-            .ok()
-            .and_then(|c| sh.cell_of(c))
-        {
-            Some(c) if self.served[c] => c,
-            Some(_) => {
-                Metrics::reason(&m.invalid_ue_reports, "serving-cell-not-served-by-node");
-                return None;
-            }
-            None => {
-                Metrics::reason(&m.invalid_ue_reports, "bad-serving-nr-cgi");
-                return None;
-            }
-        };
-        self.row.fill(NOT_MEASURED_DB);
-        let mut bad = false;
-        for c in &r.cells {
-            match Cgi::from_pb(c.cgi.as_ref(), "cells.cgi")
-                .ok()
-                .and_then(|g| sh.cell_of(g))
-            {
-                Some(k) if c.ss_sinr_db.is_finite() => self.row[k] = c.ss_sinr_db,
-                _ => bad = true,
-            }
-        }
-        if bad {
-            Metrics::reason(&m.invalid_ue_reports, "bad-cell-measurement");
-        }
-        if self.row[serving] == NOT_MEASURED_DB {
-            Metrics::reason(&m.invalid_ue_reports, "serving-cell-not-measured");
-            return None;
-        }
-        Some(serving)
+        r
     }
 
-    /// Handles one indication; returns the control requests to send to this node.
-    pub fn on_indication(&mut self, ind: &pb::RicIndication) -> Vec<pb::RicControlRequest> {
-        let received = Instant::now();
+    /// Handles one resolved indication; returns the handover commands to send to this node.
+    pub fn on_indication(&mut self, ind: &Indication) -> Vec<Command> {
+        self.on_indication_at(ind, Instant::now())
+    }
+
+    /// [`NodeWorker::on_indication`] received at `received` (the clock of the command
+    /// timeouts; tests pass their own).
+    pub(crate) fn on_indication_at(&mut self, ind: &Indication, received: Instant) -> Vec<Command> {
         let sh = self.shared.clone();
         let m = &sh.metrics;
         m.indications_received.inc();
-        sh.node_indication(self.connection);
+        sh.nodes.indication(self.connection);
         let report_ns = ind.collection_time_ms as i128 * 1_000_000;
         let max_age_ns = sh.config.telemetry_max_age_ms as i128 * 1_000_000;
         let timeout = Duration::from_millis(sh.config.control_timeout_ms);
-        let mut decided: Vec<(usize, CellId, Decision)> = Vec::with_capacity(ind.ue_reports.len());
+        let live = Origin::Live {
+            node: self.node_id,
+            now: received,
+        };
+        let mut decided: Vec<(usize, CellId, Decision)> = Vec::with_capacity(ind.len());
         self.queued.clear();
         // Counted locally and added once: thousands of UEs share one indication.
         let (mut n_decisions, mut n_outage, mut n_unknown) = (0u64, 0u64, 0u64);
         let (mut n_mapped, mut n_unmapped) = (0u64, 0u64);
         self.map_positions.clear();
         self.map_values.clear();
-        m.ue_reports_received.inc_by(ind.ue_reports.len() as u64);
-        for (i, r) in ind.ue_reports.iter().enumerate() {
-            let Some(serving) = self.read_report(r) else {
-                continue;
-            };
-            let mut shard = sh.sessions().shard(&r.ue_id);
-            let s = if sh.config.unplanned_ues == UnplannedUes::Ignore {
-                match shard.get_mut(&r.ue_id) {
-                    Some(s) => s,
+        m.ue_reports_received.inc_by(ind.received() as u64);
+        for (i, r) in ind.reports().enumerate() {
+            let Report {
+                ue,
+                serving,
+                sinr_db,
+            } = r;
+            let key = UeKey::new(ue);
+            let key = key.as_str();
+            let mut shard = sh.sessions.shard(key);
+            if !shard.contains_key(key) {
+                if sh.config.unplanned_ues == UnplannedUes::Ignore {
+                    n_unknown += 1;
+                    continue;
+                }
+                match sh.unplanned_session(key) {
+                    Some(mut new) => {
+                        // A new session: what an earlier one of this UE journalled does not
+                        // apply to it (nor to a plan filed for it later).
+                        sh.commit(&mut new, Event::Started, live, None);
+                        shard.insert(key.to_string(), new);
+                    }
                     None => {
-                        n_unknown += 1;
+                        Metrics::reason(&m.invalid_ue_reports, InvalidReport::SessionLimit);
                         continue;
                     }
                 }
-            } else {
-                if !shard.contains_key(&r.ue_id) {
-                    match sh.unplanned_session(&r.ue_id) {
-                        Some(mut new) => {
-                            // A new session: what an earlier one of this UE journalled does
-                            // not apply to it (nor to a plan filed for it later).
-                            new.journal_seq = sh.journal(&r.ue_id, Event::Started, || {});
-                            shard.insert(r.ue_id.clone(), new);
-                        }
-                        None => {
-                            Metrics::reason(&m.invalid_ue_reports, "session-limit");
-                            continue;
-                        }
-                    }
-                }
-                match shard.get_mut(&r.ue_id) {
-                    Some(s) => s,
-                    None => continue,
-                }
+            }
+            let Some(s) = shard.get_mut(key) else {
+                continue;
             };
-            s.stats.reports += 1;
             s.last_seen = received;
-            if self.row[serving] < sh.params.sinr_threshold_db {
-                n_outage += 1;
-                s.stats.outage_reports += 1;
+            let outage = sinr_db[serving] < sh.params.sinr_threshold_db;
+            n_outage += outage as u64;
+            s.cmd.count_report(outage);
+            let was_active = s.cmd.serving().is_some();
+            // A command restored after a restart is settled by the first report collected after
+            // it (or the third since the restart): executed when the UE is on its target.
+            if let Some(ev) = s.cmd.settle_restored(serving, ind.collection_time_ms) {
+                let cause = matches!(ev, Event::Failed { .. }).then_some(Cause::RESTART);
+                sh.commit(s, ev, live, cause);
             }
-            // A command restored after a restart is settled by the first report collected
-            // after it: it was executed when the UE is on its target.
-            // (or the third report since the restart, whatever its time: a peer's clock
-            // cannot keep it pending).
-            if let Some(p) = s.pending.as_mut().filter(|p| p.restored) {
-                p.restored_reports += 1;
+            // A new serving cell (journalled: a command to it is done).
+            if let Some(ev) = s.cmd.serving_event(serving) {
+                sh.commit(s, ev, live, None);
             }
-            if let Some(p) = s.pending.filter(|p| {
-                p.restored && (ind.collection_time_ms > p.after_ms || p.restored_reports >= 3)
-            }) {
-                s.pending = None;
-                let instance = p.instance;
-                if serving == p.target {
-                    let acked = Event::Acked {
-                        target: p.target,
-                        instance,
-                        confirmed: true,
-                    };
-                    s.journal_seq = sh.journal(&r.ue_id, acked, || {
-                        m.handover_commands_acknowledged.inc();
-                        m.handovers_confirmed_after_restart.inc();
-                    });
-                    s.stats.handovers += 1;
-                } else {
-                    s.journal_seq = sh.journal(&r.ue_id, Event::Failed { instance }, || {
-                        m.failed("xapp/restart".into());
-                    });
-                    s.stats.commands_failed += 1;
-                }
-            }
-            if s.note_serving(serving) {
+            if !was_active {
                 m.active_uavs.inc();
             }
-            if let Some(instance) = s.expire_pending(timeout) {
-                s.journal_seq = sh.journal(&r.ue_id, Event::Failed { instance }, || {
-                    m.failed("xapp/timeout".into());
-                });
+            for ev in s.cmd.expiries(timeout, received) {
+                let cause = matches!(ev, Event::TimedOut { .. }).then_some(Cause::TIMEOUT);
+                sh.commit(s, ev, live, cause);
             }
+            s.cmd.prune(timeout, received);
             let located = s.locate(report_ns, sh.params.step_s, max_age_ns);
             if let Some(l) = located {
                 // The map learns from every located report (telemetry's position when fresh),
                 // unmeasured cells as NaN, de-filtered along the UE's own report sequence.
-                for (v, &r) in self.map_row.iter_mut().zip(&self.row) {
+                for (v, &r) in self.map_row.iter_mut().zip(sinr_db) {
                     *v = if r == NOT_MEASURED_DB { f64::NAN } else { r };
                 }
                 if let Some(m) = s.feed.push(l.step, &self.map_row) {
@@ -266,7 +223,7 @@ impl NodeWorker {
             let meas = Measurement {
                 step,
                 serving,
-                sinr_db: &self.row,
+                sinr_db,
             };
             let sc = StepContext {
                 step,
@@ -277,22 +234,21 @@ impl NodeWorker {
             // step when inside the plan would do too, but outside it (or without one) there is
             // none, and a peer's clock must not be able to stall or rewind the timer.
             let fallback_meas = Measurement {
-                step: s.stats.reports as usize,
+                step: s.cmd.stats().reports as usize,
                 ..meas
             };
             let a3 = s.fallback.decide(&fallback_meas, &sc);
             n_decisions += 1;
-            let reason = if s.plan.is_none() {
-                Some("no-flight-plan")
-            } else if located.is_none() {
-                Some("outside-plan")
-            } else if s.policy.is_none() {
-                Some("plan-refused")
-            } else {
-                None
+            // The configured policy decides inside a plan it accepted; A3 otherwise, counted
+            // by why.
+            let policy = match (s.plan.is_some(), located.is_some(), s.policy.as_mut()) {
+                (false, _, _) => Err(FallbackReason::NoFlightPlan),
+                (true, false, _) => Err(FallbackReason::OutsidePlan),
+                (true, true, None) => Err(FallbackReason::PlanRefused),
+                (true, true, Some(p)) => Ok(p),
             };
-            let proposal = match (reason, s.policy.as_mut()) {
-                (None, Some(p)) => {
+            let proposal = match policy {
+                Ok(p) => {
                     let proposal = p.propose(&meas, &sc);
                     match p.used_map() {
                         Some(true) => n_mapped += 1,
@@ -301,9 +257,9 @@ impl NodeWorker {
                     }
                     proposal
                 }
-                (r, _) => {
-                    s.stats.fallbacks += 1;
-                    Metrics::reason(&m.fallback_decisions, r.unwrap_or("plan-refused"));
+                Err(why) => {
+                    s.cmd.count_fallback();
+                    Metrics::reason(&m.fallback_decisions, why);
                     Proposal::Decided(a3)
                 }
             };
@@ -320,18 +276,16 @@ impl NodeWorker {
         m.ue_decisions.inc_by(n_decisions);
         m.outage_reports.inc_by(n_outage);
         m.unknown_ue_reports.inc_by(n_unknown);
-        for (label, n) in [("mapped", n_mapped), ("unmapped", n_unmapped)] {
+        for (step, n) in [(MapStep::Mapped, n_mapped), (MapStep::Unmapped, n_unmapped)] {
             if n > 0 {
-                m.map_decisions
-                    .get_or_create(&StepLabel { step: label.into() })
-                    .inc_by(n);
+                m.map_decisions.get_or_create(&StepLabel { step }).inc_by(n);
             }
         }
         if !self.map_positions.is_empty() {
             sh.map_reports(&self.map_positions, &self.map_values);
         }
         self.infer(ind, &mut decided);
-        let controls = self.commands(ind, decided);
+        let controls = self.commands(ind, decided, received);
         m.decision_latency_seconds
             .observe(received.elapsed().as_secs_f64());
         controls
@@ -339,7 +293,7 @@ impl NodeWorker {
 
     /// One tract call for every batched decision of `ind`, appended to `decided`; A3 decides
     /// for all of them if it fails (counted per UE).
-    fn infer(&mut self, ind: &pb::RicIndication, decided: &mut Vec<(usize, CellId, Decision)>) {
+    fn infer(&mut self, ind: &Indication, decided: &mut Vec<(usize, CellId, Decision)>) {
         let Some(batch) = self.batch.as_mut().filter(|b| !b.is_empty()) else {
             return;
         };
@@ -355,44 +309,56 @@ impl NodeWorker {
         }
         for (&(i, serving), &d) in self.queued.iter().zip(&self.batched) {
             if result.is_err() {
-                Metrics::reason(&sh.metrics.fallback_decisions, "inference-error");
-                let id = &ind.ue_reports[i].ue_id;
-                if let Some(s) = sh.sessions().shard(id).get_mut(id) {
-                    s.stats.fallbacks += 1;
+                Metrics::reason(
+                    &sh.metrics.fallback_decisions,
+                    FallbackReason::InferenceError,
+                );
+                if let Some(r) = ind.report(i) {
+                    let key = UeKey::new(r.ue);
+                    sh.sessions
+                        .with_session(key.as_str(), |s| s.cmd.count_fallback());
                 }
             }
             decided.push((i, serving, d));
         }
     }
 
-    /// The control requests for the handovers in `decided`, each checked (target declared and
-    /// not serving, serving cell unchanged, none in flight) and recorded as pending.
+    /// The commands for the handovers in `decided`, each checked (target declared and not
+    /// serving, serving cell unchanged, none in flight) and committed as sent.
     fn commands(
         &self,
-        ind: &pb::RicIndication,
+        ind: &Indication,
         decided: Vec<(usize, CellId, Decision)>,
-    ) -> Vec<pb::RicControlRequest> {
+        now: Instant,
+    ) -> Vec<Command> {
         let sh = &self.shared;
         let m = &sh.metrics;
-        let mut controls = Vec::new();
+        let live = Origin::Live {
+            node: self.node_id,
+            now,
+        };
+        let mut commands = Vec::new();
         for (i, serving, d) in decided {
             let Decision::HandoverTo(target) = d else {
                 continue;
             };
-            let ue = &ind.ue_reports[i].ue_id;
-            let mut shard = sh.sessions().shard(ue);
-            let Some(s) = shard.get_mut(ue) else {
+            let Some(r) = ind.report(i) else {
+                continue;
+            };
+            let key = UeKey::new(r.ue);
+            let mut shard = sh.sessions.shard(key.as_str());
+            let Some(s) = shard.get_mut(key.as_str()) else {
                 continue;
             };
             let reason = if target == serving {
-                Some("target-is-serving")
-            } else if s.serving != Some(serving) {
+                Some(Suppressed::TargetIsServing)
+            } else if s.cmd.serving() != Some(serving) {
                 // An acknowledgement on another stream moved the UE while this one was in tract.
-                Some("serving-changed")
-            } else if target >= self.targets.len() || !self.targets[target] {
-                Some("target-not-declared")
-            } else if s.pending.is_some() {
-                Some("pending")
+                Some(Suppressed::ServingChanged)
+            } else if !self.targets.get(target).copied().unwrap_or(false) {
+                Some(Suppressed::TargetNotDeclared)
+            } else if s.cmd.pending().is_some() {
+                Some(Suppressed::Pending)
             } else {
                 None
             };
@@ -406,117 +372,99 @@ impl NodeWorker {
                 instance,
                 after_ms: ind.collection_time_ms,
             };
-            s.journal_seq = sh.journal(ue, sent, || {
-                m.handover_commands_sent.inc();
-            });
-            s.pending = Some(Pending {
+            sh.commit(s, sent, live, None);
+            commands.push(Command {
+                ue: r.ue,
                 target,
                 instance,
-                sent: Instant::now(),
-                node: self.node_id,
-                after_ms: ind.collection_time_ms,
-                restored: false,
-                restored_reports: 0,
-                seen: false,
-            });
-            controls.push(pb::RicControlRequest {
-                ric_request_id: Some(pb::RicRequestId {
-                    // E2T assigns the RIC request id on the wire; in-process the instance
-                    // id alone names the command.
-                    requestor_id: 0,
-                    instance_id: instance,
-                }),
-                ran_function_id: e2::RC_FUNCTION_ID,
-                ue_id: ue.clone(),
-                control_style: e2::RC_STYLE_MOBILITY,
-                control_action_id: e2::RC_ACTION_HANDOVER,
-                target_cell: Some(e2::cell_cgi(target).to_pb()),
-                ack_requested: true,
             });
         }
-        controls
+        commands
     }
 
-    /// Handles a control acknowledgement: the handover happened.
-    pub fn on_control_ack(&mut self, ack: &pb::RicControlAcknowledge) {
+    /// Handles the RIC's answer to a command: an acknowledgement (the handover happened) or a
+    /// failure (counted by cause; the policy may decide again).
+    pub fn on_answer(&mut self, a: &Answer) {
         let sh = &self.shared;
-        let instance = ack.ric_request_id.map(|r| r.instance_id);
-        let mut shard = sh.sessions().shard(&ack.ue_id);
-        let Some(s) = shard.get_mut(&ack.ue_id) else {
-            Metrics::reason(&sh.metrics.protocol_errors, "ack-for-unknown-ue");
+        let m = &sh.metrics;
+        let acked = a.outcome == Outcome::Acked;
+        let key = UeKey::new(a.ue);
+        let mut shard = sh.sessions.shard(key.as_str());
+        let Some(s) = shard.get_mut(key.as_str()) else {
+            let why = if acked {
+                ProtocolError::AckForUnknownUe
+            } else {
+                ProtocolError::FailureForUnknownUe
+            };
+            Metrics::reason(&m.protocol_errors, why);
             return;
         };
-        let ours = |p: &Pending| Some(p.instance) == instance && p.node == self.node_id;
-        let (target, instance) = if let Some(p) = s.pending.filter(ours) {
-            s.serving = Some(p.target);
-            s.pending = None;
-            (p.target, p.instance)
-        } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
-            let p = s.awaiting_ack.swap_remove(pos);
-            (p.target, p.instance)
-        } else {
-            let reason = stray_reason(s, instance, "ack-for-unknown-control");
-            Metrics::reason(&sh.metrics.protocol_errors, reason);
-            return;
+        let live = Origin::Live {
+            node: self.node_id,
+            now: Instant::now(),
         };
-        let acked = Event::Acked {
-            target,
-            instance,
-            confirmed: false,
-        };
-        s.journal_seq = sh.journal(&ack.ue_id, acked, || {
-            sh.metrics.handover_commands_acknowledged.inc();
-        });
-        s.stats.handovers += 1;
-    }
-
-    /// Handles a control failure: counted by cause; the policy may decide again.
-    pub fn on_control_failure(&mut self, f: &pb::RicControlFailure) {
-        let sh = &self.shared;
-        let instance = f.ric_request_id.map(|r| r.instance_id);
-        let mut shard = sh.sessions().shard(&f.ue_id);
-        let Some(s) = shard.get_mut(&f.ue_id) else {
-            Metrics::reason(&sh.metrics.protocol_errors, "failure-for-unknown-ue");
-            return;
-        };
-        let ours = |p: &Pending| Some(p.instance) == instance && p.node == self.node_id;
-        let failed = if let Some(p) = s.pending.filter(ours) {
-            s.pending = None;
-            p.instance
-        } else if let Some(pos) = s.awaiting_ack.iter().position(ours) {
-            // Already counted as timed out; the node's answer settles it.
-            s.awaiting_ack.swap_remove(pos);
-            return;
-        } else {
-            let reason = stray_reason(s, instance, "failure-for-unknown-control");
-            Metrics::reason(&sh.metrics.protocol_errors, reason);
-            return;
-        };
-        let cause = e2::cause_metric_label(f.cause.as_ref());
-        let event = Event::Failed { instance: failed };
-        s.journal_seq = sh.journal(&f.ue_id, event, || sh.metrics.failed(cause));
-        s.stats.commands_failed += 1;
+        let instance = a.instance;
+        match (s.cmd.match_answer(instance, self.node_id), a.outcome) {
+            (
+                AnswerMatch::Pending { target } | AnswerMatch::Awaiting { target, .. },
+                Outcome::Acked,
+            ) => {
+                let ev = Event::Acked {
+                    target,
+                    instance,
+                    confirmed: false,
+                };
+                sh.commit(s, ev, live, None);
+            }
+            (AnswerMatch::Pending { .. }, Outcome::Failed { cause })
+            | (
+                AnswerMatch::Awaiting {
+                    why: AwaitingWhy::Seen,
+                    ..
+                },
+                Outcome::Failed { cause },
+            ) => {
+                sh.commit(s, Event::Failed { instance }, live, Some(cause));
+            }
+            // Counted failed when it timed out: the node's answer only settles it.
+            (
+                AnswerMatch::Awaiting {
+                    why: AwaitingWhy::TimedOut,
+                    ..
+                },
+                Outcome::Failed { .. },
+            ) => s.cmd.forget_timed_out(instance),
+            (AnswerMatch::OtherNode, _) => {
+                Metrics::reason(&m.protocol_errors, ProtocolError::AnswerFromAnotherNode);
+            }
+            (AnswerMatch::Unknown, _) => {
+                let why = if acked {
+                    ProtocolError::AckForUnknownControl
+                } else {
+                    ProtocolError::FailureForUnknownControl
+                };
+                Metrics::reason(&m.protocol_errors, why);
+            }
+        }
     }
 }
 
-/// Why an answer matched no command of this node: `answer-from-another-node` when it names a
-/// command sent to another node (a peer answering for a node it is not), else `unknown`.
-fn stray_reason(
-    s: &crate::xapp::sessions::UavSession,
-    instance: Option<u32>,
-    unknown: &'static str,
-) -> &'static str {
-    let named = |p: &Pending| Some(p.instance) == instance;
-    if s.pending.as_ref().is_some_and(named) || s.awaiting_ack.iter().any(named) {
-        "answer-from-another-node"
-    } else {
-        unknown
+/// The failure answer a RIC adapter gives a command it could not deliver (`value` in the RIC
+/// request group).
+pub fn undelivered(c: &Command, value: CauseValue) -> Answer {
+    Answer {
+        ue: c.ue,
+        instance: c.instance,
+        outcome: Outcome::Failed {
+            cause: Cause::new(crate::e2::CauseGroup::RicRequest, value),
+        },
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::e2::CauseGroup;
     use crate::scenario::Scenario;
     use crate::wire::plan::PlanRecord;
     use crate::xapp::config::XappConfig;
@@ -534,17 +482,17 @@ mod tests {
         Shared::new(config, Scenario::default_scenario(), None).unwrap()
     }
 
-    fn report(ue: &str, serving: usize, sinr: &[f64]) -> pb::UeReport {
-        pb::UeReport {
-            ue_id: ue.into(),
-            serving: Some(e2::cell_cgi(serving).to_pb()),
+    fn report(ue: u64, serving: usize, sinr: &[f64]) -> sm::UeReport {
+        sm::UeReport {
+            ue,
+            serving: crate::e2::cell_cgi(serving),
             cells: sinr
                 .iter()
                 .enumerate()
-                .map(|(k, &v)| pb::CellMeasurement {
-                    cgi: Some(e2::cell_cgi(k).to_pb()),
-                    ss_rsrp_dbm: -90.0,
-                    ss_sinr_db: v,
+                .map(|(k, &v)| sm::CellMeasurement {
+                    cgi: crate::e2::cell_cgi(k),
+                    rsrp_dbm: -90.0,
+                    sinr_db: v,
                 })
                 .collect(),
         }
@@ -554,93 +502,59 @@ mod tests {
         crate::wire::plan::test_plan(ue)
     }
 
-    fn indication(t_ms: i64, reports: Vec<pb::UeReport>) -> pb::RicIndication {
-        pb::RicIndication {
-            ric_request_id: None,
-            ran_function_id: e2::KPM_FUNCTION_ID,
-            sequence_number: 0,
+    fn indication(t_ms: i64, ues: Vec<sm::UeReport>) -> sm::Indication {
+        sm::Indication {
             collection_time_ms: t_ms,
-            ue_reports: reports,
+            ues,
+        }
+    }
+
+    /// Resolves `ind` as `w`'s node does, and handles it.
+    fn feed(w: &mut NodeWorker, ind: sm::Indication) -> Vec<Command> {
+        let r = w.resolve(&ind);
+        w.on_indication(&r)
+    }
+
+    fn acked(c: &Command) -> Answer {
+        Answer {
+            ue: c.ue,
+            instance: c.instance,
+            outcome: Outcome::Acked,
+        }
+    }
+
+    fn failed(c: &Command, cause: Cause) -> Answer {
+        Answer {
+            ue: c.ue,
+            instance: c.instance,
+            outcome: Outcome::Failed { cause },
         }
     }
 
     const T0_MS: i64 = 1_797_195_600_000; // 2026-12-13T21:00:00Z
 
     #[test]
-    fn reports_with_a_bad_ue_id_are_refused_and_counted_and_the_others_used() {
-        // A peer-supplied id the wire allows (E2T decodes UE ids as numbers, but the control
-        // loop does not rely on it): 1 kB, or with surrounding whitespace.
-        let config = XappConfig {
-            policy: "a3".into(),
-            unplanned_ues: UnplannedUes::A3,
-            ..XappConfig::default()
-        };
-        let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
-        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
-        let sinr = [0.0; 5];
-        w.on_indication(&indication(
-            T0_MS,
-            vec![
-                report(&"k".repeat(1024), 0, &sinr),
-                report(" 7 ", 0, &sinr),
-                report("fine", 0, &sinr),
-            ],
-        ));
-        assert_eq!(
-            metric(
-                &sh,
-                "uav_handover_invalid_ue_reports_total{reason=\"bad-ue-id\"}"
-            ),
-            Some(2.0)
-        );
-        let views = sh.session_views();
-        assert_eq!(views.len(), 1, "only the well-formed UE got a session");
-        assert_eq!(views[0].ue_id, "fine");
-    }
-
-    #[test]
-    fn a_second_registration_of_a_node_id_is_refused_until_the_first_ends() {
-        let sh = shared("a3");
-        let info = |connection| crate::xapp::NodeInfo {
-            connection,
-            global_e2_node_id: "e2:1/1".into(),
-            served: vec![0],
-            neighbours: vec![1],
-            indications: 0,
-        };
-        sh.node_connected(info(1)).unwrap();
-        let held = sh.node_connected(info(2)).unwrap_err();
-        assert_eq!(held.connection, 1, "the first registration holds");
-        assert_eq!(sh.nodes().len(), 1);
-        assert_eq!(metric(&sh, "uav_handover_connected_e2_nodes"), Some(1.0));
-        sh.node_disconnected(1);
-        sh.node_connected(info(2)).unwrap();
-        assert_eq!(sh.nodes()[0].connection, 2);
-    }
-
-    #[test]
     fn greedy_commands_a_handover_and_the_ack_moves_the_serving_cell() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        sh.store_plans(vec![plan("1")]).unwrap();
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
-        let c = w.on_indication(&indication(
-            T0_MS,
-            vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-        ));
+        let c = feed(
+            &mut w,
+            indication(T0_MS, vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])]),
+        );
         assert_eq!(c.len(), 1);
-        assert_eq!(c[0].target_cell, Some(e2::cell_cgi(1).to_pb()));
+        assert_eq!(c[0].target, 1);
         // While the command is pending, no second one.
-        let c2 = w.on_indication(&indication(
-            T0_MS + 100,
-            vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-        ));
+        let c2 = feed(
+            &mut w,
+            indication(
+                T0_MS + 100,
+                vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+            ),
+        );
         assert!(c2.is_empty());
-        w.on_control_ack(&pb::RicControlAcknowledge {
-            ric_request_id: c[0].ric_request_id,
-            ran_function_id: e2::RC_FUNCTION_ID,
-            ue_id: "u1".into(),
-        });
-        assert_eq!(sh.session_view("u1").unwrap().serving_cell, Some(1));
+        w.on_answer(&acked(&c[0]));
+        assert_eq!(sh.session_view("1").unwrap().serving_cell, Some(1));
         assert_eq!(
             metric(&sh, "uav_handover_handover_commands_sent_total"),
             Some(1.0)
@@ -666,18 +580,15 @@ mod tests {
 
     /// A durable xApp in `dir` whose worker for a node serving `served` has just commanded
     /// `u1`'s handover from cell 0 to cell 1.
-    fn commanded(
-        dir: &std::path::Path,
-        served: &[usize],
-    ) -> (Arc<Shared>, NodeWorker, pb::RicControlRequest) {
+    fn commanded(dir: &std::path::Path, served: &[usize]) -> (Arc<Shared>, NodeWorker, Command) {
         let sh = durable("greedy", dir);
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        sh.store_plans(vec![plan("1")]).unwrap();
         let others: Vec<usize> = (0..5).filter(|c| !served.contains(c)).collect();
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", served, &others).unwrap();
-        let mut c = w.on_indication(&indication(
-            T0_MS,
-            vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-        ));
+        let mut c = feed(
+            &mut w,
+            indication(T0_MS, vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])]),
+        );
         assert_eq!(c.len(), 1);
         (sh, w, c.remove(0))
     }
@@ -704,7 +615,7 @@ mod tests {
             metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
             Some(1.0)
         );
-        let v = sh.session_view("u1").unwrap();
+        let v = sh.session_view("1").unwrap();
         assert_eq!((v.serving_cell, v.stats.handovers), (Some(1), 1));
         assert_eq!(v.pending_target, None);
         // A snapshot takes the journal's records in and starts a new generation, so a
@@ -716,15 +627,11 @@ mod tests {
             metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
             Some(1.0)
         );
-        assert_eq!(sh.session_view("u1").unwrap().stats.handovers, 1);
+        assert_eq!(sh.session_view("1").unwrap().stats.handovers, 1);
     }
 
-    fn ack(w: &mut NodeWorker, c: &pb::RicControlRequest) {
-        w.on_control_ack(&pb::RicControlAcknowledge {
-            ric_request_id: c.ric_request_id,
-            ran_function_id: e2::RC_FUNCTION_ID,
-            ue_id: c.ue_id.clone(),
-        });
+    fn ack(w: &mut NodeWorker, c: &Command) {
+        w.on_answer(&acked(c));
     }
 
     #[test]
@@ -733,16 +640,19 @@ mod tests {
         {
             let (sh, mut w, a) = commanded(dir.path(), &[0, 1]);
             // A report shows the UE on A's target before A's ack; greedy then commands B.
-            let b = w.on_indication(&indication(
-                T0_MS + 100,
-                vec![report("u1", 1, &[0.0, 10.0, 20.0, -5.0, -5.0])],
-            ));
+            let b = feed(
+                &mut w,
+                indication(
+                    T0_MS + 100,
+                    vec![report(1, 1, &[0.0, 10.0, 20.0, -5.0, -5.0])],
+                ),
+            );
             assert_eq!(b.len(), 1);
             ack(&mut w, &a);
-            assert_eq!(sh.session_view("u1").unwrap().pending_target, Some(2));
+            assert_eq!(sh.session_view("1").unwrap().pending_target, Some(2));
         }
         let sh = durable("greedy", dir.path());
-        let v = sh.session_view("u1").unwrap();
+        let v = sh.session_view("1").unwrap();
         assert_eq!((v.pending_target, v.stats.handovers), (Some(2), 1));
     }
 
@@ -751,10 +661,13 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         {
             let (sh, mut w, _) = commanded(dir.path(), &[0, 1]);
-            w.on_indication(&indication(
-                T0_MS + 100,
-                vec![report("u1", 1, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-            ));
+            feed(
+                &mut w,
+                indication(
+                    T0_MS + 100,
+                    vec![report(1, 1, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+                ),
+            );
             sh.snapshot().unwrap();
             // Killed before the acknowledgement.
         }
@@ -767,12 +680,12 @@ mod tests {
             metric(&sh, "uav_handover_handovers_confirmed_after_restart_total"),
             Some(1.0)
         );
-        assert_eq!(sh.session_view("u1").unwrap().stats.handovers, 1);
+        assert_eq!(sh.session_view("1").unwrap().stats.handovers, 1);
         assert_eq!(metric(&sh, "uav_handover_active_uavs"), Some(1.0));
         // Counted once: the settlement is journalled.
         drop(sh);
         let sh = durable("greedy", dir.path());
-        assert_eq!(sh.session_view("u1").unwrap().stats.handovers, 1);
+        assert_eq!(sh.session_view("1").unwrap().stats.handovers, 1);
         assert_eq!(
             metric(&sh, "uav_handover_handovers_confirmed_after_restart_total"),
             Some(1.0)
@@ -787,17 +700,16 @@ mod tests {
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
         // Three reports all dated at (or before) the command: the third settles it.
         for k in 0..3 {
-            assert_eq!(
-                sh.session_view("u1").unwrap().pending_target,
-                Some(1),
-                "{k}"
+            assert_eq!(sh.session_view("1").unwrap().pending_target, Some(1), "{k}");
+            feed(
+                &mut w,
+                indication(
+                    T0_MS - 100 * k,
+                    vec![report(1, 0, &[0.0, -5.0, -5.0, -5.0, -5.0])],
+                ),
             );
-            w.on_indication(&indication(
-                T0_MS - 100 * k,
-                vec![report("u1", 0, &[0.0, -5.0, -5.0, -5.0, -5.0])],
-            ));
         }
-        let v = sh.session_view("u1").unwrap();
+        let v = sh.session_view("1").unwrap();
         assert_eq!((v.pending_target, v.stats.commands_failed), (None, 1));
     }
 
@@ -806,11 +718,11 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         killed_after_a_command(dir.path(), true);
         let sh = durable("greedy", dir.path());
-        assert!(sh.remove_uav("u1"));
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        assert!(sh.remove_uav("1"));
+        sh.store_plans(vec![plan("1")]).unwrap();
         drop(sh);
         let sh = durable("greedy", dir.path());
-        let v = sh.session_view("u1").unwrap();
+        let v = sh.session_view("1").unwrap();
         assert_eq!((v.serving_cell, v.stats.handovers), (None, 0));
         // The counters keep what happened.
         assert_eq!(
@@ -825,23 +737,26 @@ mod tests {
             let dir = tempfile::tempdir().unwrap();
             killed_after_a_command(dir.path(), false);
             let sh = durable("greedy", dir.path());
-            assert_eq!(sh.session_view("u1").unwrap().pending_target, Some(1));
+            assert_eq!(sh.session_view("1").unwrap().pending_target, Some(1));
             let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1], &[2, 3, 4]).unwrap();
             // The node sends the same indication again: it says nothing about the command,
             // which stays pending (no second command).
-            let c = w.on_indication(&indication(
-                T0_MS,
-                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-            ));
+            let c = feed(
+                &mut w,
+                indication(T0_MS, vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])]),
+            );
             assert!(c.is_empty());
-            assert_eq!(sh.session_view("u1").unwrap().pending_target, Some(1));
+            assert_eq!(sh.session_view("1").unwrap().pending_target, Some(1));
             // The next report shows whether the node executed it.
             let serving = if executed { 1 } else { 0 };
-            w.on_indication(&indication(
-                T0_MS + 100,
-                vec![report("u1", serving, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-            ));
-            let v = sh.session_view("u1").unwrap();
+            feed(
+                &mut w,
+                indication(
+                    T0_MS + 100,
+                    vec![report(1, serving, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+                ),
+            );
+            let v = sh.session_view("1").unwrap();
             let acked = metric(&sh, "uav_handover_handover_commands_acknowledged_total");
             let confirmed = metric(&sh, "uav_handover_handovers_confirmed_after_restart_total");
             let text = crate::xapp::metrics::render(&sh.registry);
@@ -859,22 +774,18 @@ mod tests {
     #[test]
     fn an_ack_from_another_node_is_not_counted() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        sh.store_plans(vec![plan("1")]).unwrap();
         let mut victim = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
         let mut rogue = NodeWorker::new(sh.clone(), 2, "gnb-2", &[1], &[0, 2, 3, 4]).unwrap();
-        let c = victim.on_indication(&indication(
-            T0_MS,
-            vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-        ));
+        let c = feed(
+            &mut victim,
+            indication(T0_MS, vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])]),
+        );
         assert_eq!(c.len(), 1);
-        let ack = pb::RicControlAcknowledge {
-            ric_request_id: c[0].ric_request_id,
-            ran_function_id: e2::RC_FUNCTION_ID,
-            ue_id: "u1".into(),
-        };
-        rogue.on_control_ack(&ack);
+        let ack = acked(&c[0]);
+        rogue.on_answer(&ack);
         assert_eq!(
-            sh.session_view("u1").unwrap().serving_cell,
+            sh.session_view("1").unwrap().serving_cell,
             Some(0),
             "not moved"
         );
@@ -889,8 +800,8 @@ mod tests {
             ),
             Some(1.0)
         );
-        victim.on_control_ack(&ack);
-        assert_eq!(sh.session_view("u1").unwrap().serving_cell, Some(1));
+        victim.on_answer(&ack);
+        assert_eq!(sh.session_view("1").unwrap().serving_cell, Some(1));
         assert_eq!(
             metric(&sh, "uav_handover_handover_commands_acknowledged_total"),
             Some(1.0)
@@ -909,23 +820,18 @@ mod tests {
     #[test]
     fn failure_causes_from_peers_are_a_closed_label_set() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        sh.store_plans(vec![plan("1")]).unwrap();
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
         for i in 0..300 {
-            let c = w.on_indication(&indication(
-                T0_MS + 100 * i,
-                vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-            ));
-            w.on_control_failure(&pb::RicControlFailure {
-                ric_request_id: c[0].ric_request_id,
-                ran_function_id: e2::RC_FUNCTION_ID,
-                ue_id: "u1".into(),
-                cause: Some(e2::cause(
-                    pb::cause::Group::E2Node,
-                    &format!("random-{i}\nforged log line"),
-                    "",
-                )),
-            });
+            let c = feed(
+                &mut w,
+                indication(
+                    T0_MS + 100 * i,
+                    vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
+                ),
+            );
+            let value = CauseValue::from_name(&format!("random-{i}\nforged log line"));
+            w.on_answer(&failed(&c[0], Cause::new(CauseGroup::E2Node, value)));
         }
         let text = crate::xapp::metrics::render(&sh.registry);
         let series = text
@@ -946,10 +852,10 @@ mod tests {
     fn unknown_ues_are_counted_and_skipped() {
         let sh = shared("greedy");
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1]).unwrap();
-        let c = w.on_indication(&indication(
-            T0_MS,
-            vec![report("stranger", 0, &[0.0, 10.0, 0.0, 0.0, 0.0])],
-        ));
+        let c = feed(
+            &mut w,
+            indication(T0_MS, vec![report(999, 0, &[0.0, 10.0, 0.0, 0.0, 0.0])]),
+        );
         assert!(c.is_empty());
         assert_eq!(
             metric(&sh, "uav_handover_unknown_ue_reports_total"),
@@ -961,13 +867,13 @@ mod tests {
     #[test]
     fn a_handover_is_never_commanded_to_an_undeclared_cell() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        sh.store_plans(vec![plan("1")]).unwrap();
         // The node declares no neighbours: cell 1 is not a target.
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[]).unwrap();
-        let c = w.on_indication(&indication(
-            T0_MS,
-            vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])],
-        ));
+        let c = feed(
+            &mut w,
+            indication(T0_MS, vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])]),
+        );
         assert!(c.is_empty());
         assert_eq!(
             metric(
@@ -981,12 +887,15 @@ mod tests {
     #[test]
     fn reports_outside_the_plan_fall_back_to_a3() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        sh.store_plans(vec![plan("1")]).unwrap();
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1]).unwrap();
-        w.on_indication(&indication(
-            T0_MS + 3_600_000,
-            vec![report("u1", 0, &[0.0, 1.0, -5.0, -5.0, -5.0])],
-        ));
+        feed(
+            &mut w,
+            indication(
+                T0_MS + 3_600_000,
+                vec![report(1, 0, &[0.0, 1.0, -5.0, -5.0, -5.0])],
+            ),
+        );
         assert_eq!(
             metric(
                 &sh,
@@ -999,21 +908,13 @@ mod tests {
     #[test]
     fn a_failed_command_is_counted_by_cause_and_may_be_retried() {
         let sh = shared("greedy");
-        sh.store_plans(vec![plan("u1")]).unwrap();
+        sh.store_plans(vec![plan("1")]).unwrap();
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1]).unwrap();
-        let r = || vec![report("u1", 0, &[0.0, 10.0, -5.0, -5.0, -5.0])];
-        let c = w.on_indication(&indication(T0_MS, r()));
-        w.on_control_failure(&pb::RicControlFailure {
-            ric_request_id: c[0].ric_request_id,
-            ran_function_id: e2::RC_FUNCTION_ID,
-            ue_id: "u1".into(),
-            cause: Some(e2::cause(
-                pb::cause::Group::E2Node,
-                "control-processing-overload",
-                "",
-            )),
-        });
-        let c2 = w.on_indication(&indication(T0_MS + 100, r()));
+        let r = || vec![report(1, 0, &[0.0, 10.0, -5.0, -5.0, -5.0])];
+        let c = feed(&mut w, indication(T0_MS, r()));
+        let overload = Cause::new(CauseGroup::E2Node, CauseValue::ControlProcessingOverload);
+        w.on_answer(&failed(&c[0], overload));
+        let c2 = feed(&mut w, indication(T0_MS + 100, r()));
         assert_eq!(c2.len(), 1, "retried after the failure");
         assert_eq!(
             metric(

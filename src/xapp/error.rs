@@ -29,8 +29,8 @@ pub enum XappError {
     #[error(transparent)]
     State(#[from] crate::xapp::store::StateFileError),
     /// The E2T client cannot be set up (its keys named).
-    #[error("{0}")]
-    E2t(String),
+    #[error(transparent)]
+    E2t(#[from] crate::xapp::ric::e2t::E2tSetupError),
     /// A listener's address could not be read.
     #[error("{which} listener: {source}")]
     Listener {
@@ -49,12 +49,13 @@ pub enum XappError {
     #[error("state_dir: restoring plans: {0}")]
     RestorePlans(#[source] crate::xapp::state::StoreError),
     /// A server failed while serving.
-    #[error("{which}: {detail}")]
+    #[error("{which}: {source}")]
     Serve {
         /// Which server.
         which: &'static str,
         /// Its error.
-        detail: String,
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
     },
     /// A server's task panicked or was cancelled.
     #[error("{which}: task failed: {source}")]

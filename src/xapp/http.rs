@@ -23,7 +23,7 @@ use tokio::net::TcpListener;
 use tokio::sync::Semaphore;
 use tokio_util::sync::CancellationToken;
 
-use crate::xapp::metrics::{Metrics, ReasonLabel};
+use crate::xapp::metrics::{ConnectionRefused, Metrics, Reason};
 use crate::xapp::state::Shared;
 
 /// Serves `app` on `listener` until `shutdown` fires, then waits for the open connections to
@@ -54,7 +54,10 @@ pub async fn serve(
             },
         };
         let Ok(permit) = permits.clone().try_acquire_owned() else {
-            Metrics::reason(&shared.metrics.connections_refused, "max-http-connections");
+            Metrics::reason(
+                &shared.metrics.connections_refused,
+                ConnectionRefused::MaxHttpConnections,
+            );
             drop(stream);
             continue;
         };
@@ -117,11 +120,11 @@ struct WriteStall<S> {
     inner: S,
     limit: Duration,
     stalled: Option<Pin<Box<tokio::time::Sleep>>>,
-    refused: Option<Family<ReasonLabel, Counter>>,
+    refused: Option<Family<Reason<ConnectionRefused>, Counter>>,
 }
 
 impl<S> WriteStall<S> {
-    fn new(inner: S, limit: Duration, refused: Family<ReasonLabel, Counter>) -> Self {
+    fn new(inner: S, limit: Duration, refused: Family<Reason<ConnectionRefused>, Counter>) -> Self {
         WriteStall {
             inner,
             limit,
@@ -149,7 +152,7 @@ impl<S> WriteStall<S> {
             Poll::Pending => Poll::Pending,
             Poll::Ready(()) => {
                 if let Some(f) = self.refused.take() {
-                    Metrics::reason(&f, "http-write-timeout");
+                    Metrics::reason(&f, ConnectionRefused::HttpWriteTimeout);
                 }
                 Poll::Ready(Err(io::Error::new(
                     io::ErrorKind::TimedOut,

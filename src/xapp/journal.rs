@@ -51,10 +51,23 @@ pub enum Event {
         #[serde(default)]
         confirmed: bool,
     },
-    /// A command failed, timed out, or was lost with a restart.
+    /// A command failed (the node's answer), or was lost with a restart. (Journals written
+    /// before `timed-out` existed record timeouts as this too.)
     Failed {
         /// The command's instance id.
         instance: u32,
+    },
+    /// No answer came within `control_timeout_ms`: counted failed; a late acknowledgement
+    /// still counts the handover.
+    TimedOut {
+        /// The command's instance id.
+        instance: u32,
+    },
+    /// A report named a new serving cell (the UE's first, or after a handover): a command
+    /// to that cell is done, waiting for its acknowledgement.
+    Serving {
+        /// The cell now serving.
+        cell: CellId,
     },
     /// A new session began (a plan for a UE the xApp held no session of): what an earlier
     /// session of the same UE journalled does not apply to it.
@@ -100,8 +113,11 @@ fn generation_of(name: &str) -> Option<u64> {
         .ok()
 }
 
-fn io(path: &Path, e: impl std::fmt::Display) -> StateFileError {
-    StateFileError::Io(format!("{}: {e}", path.display()))
+fn io(path: &Path, source: std::io::Error) -> StateFileError {
+    StateFileError::File {
+        path: path.to_path_buf(),
+        source,
+    }
 }
 
 /// The journal files in `dir`, by generation.
@@ -204,14 +220,23 @@ impl Journal {
     /// the UE's session lock and records the returned sequence number in the session. A write
     /// that fails is logged and the event still applied: the journal then cannot replay it.
     pub fn append(&self, ue: &str, event: Event, apply: impl FnOnce()) -> u64 {
-        let mut g = crate::xapp::state::lock(&self.inner);
+        let mut g = crate::xapp::session_store::lock(&self.inner);
         g.seq += 1;
         let rec = Record {
             seq: g.seq,
             ue: ue.to_string(),
             event,
         };
-        let mut line = serde_json::to_vec(&rec).unwrap_or_default();
+        let mut line = match serde_json::to_vec(&rec) {
+            Ok(l) => l,
+            // A plain struct of numbers and a validated id: cannot fail; if it did, writing
+            // nothing keeps the journal readable.
+            Err(e) => {
+                tracing::warn!("journal record not encoded, not written: {e}");
+                apply();
+                return g.seq;
+            }
+        };
         line.push(b'\n');
         // One write(2): the page cache keeps it through a kill of this process.
         match g.file.write_all(&line) {
@@ -235,7 +260,7 @@ impl Journal {
     /// Returns the last sequence number `read` saw the effect of, the new generation (older
     /// ones may go once the snapshot is committed: [`Self::remove_before`]) and `read`'s value.
     pub fn rotate<T>(&self, read: impl FnOnce() -> T) -> Result<(u64, u64, T), StateFileError> {
-        let mut g = crate::xapp::state::lock(&self.inner);
+        let mut g = crate::xapp::session_store::lock(&self.inner);
         let next = g.generation + 1;
         g.file = create(&self.dir, next)?;
         g.len = 0;

@@ -9,20 +9,121 @@ use prometheus_client::metrics::gauge::Gauge;
 use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
 use prometheus_client::registry::Registry;
 
-use crate::wire::metric_names as names;
+use prometheus_client::encoding::{EncodeLabelValue, LabelSetEncoder};
 
-/// A `cause` label (`group/value`, see [`crate::e2::cause_label`]).
+use crate::e2::{Cause, InvalidReport};
+use crate::wire::label::label_values;
+use crate::wire::metric_names as names;
+use crate::xapp::journal::Event;
+
+/// A `cause` label (`group/value`, [`Cause`]'s `Display`).
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
 pub struct CauseLabel {
     /// The cause.
-    pub cause: String,
+    pub cause: Cause,
 }
 
-/// A `reason` label.
-#[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
-pub struct ReasonLabel {
+/// A `reason` label whose values are the closed set `R`.
+#[derive(Clone, Copy, Debug, Hash, PartialEq, Eq)]
+pub struct Reason<R> {
     /// The reason.
-    pub reason: String,
+    pub reason: R,
+}
+
+impl<R: EncodeLabelValue + Copy> EncodeLabelSet for Reason<R> {
+    fn encode(&self, encoder: &mut LabelSetEncoder) -> Result<(), std::fmt::Error> {
+        [("reason", self.reason)].encode(encoder)
+    }
+}
+
+label_values! {
+    /// Why the A3 fallback decided instead of the configured policy.
+    pub enum FallbackReason {
+        /// The UE has no flight plan (`unplanned_ues = "a3"`).
+        NoFlightPlan => "no-flight-plan",
+        /// The report's time is outside the plan.
+        OutsidePlan => "outside-plan",
+        /// The policy refused the plan at reset.
+        PlanRefused => "plan-refused",
+        /// The batched inference call failed.
+        InferenceError => "inference-error",
+    }
+}
+
+label_values! {
+    /// Why a decided handover was not commanded.
+    pub enum Suppressed {
+        /// The target is the serving cell.
+        TargetIsServing => "target-is-serving",
+        /// An answer on another stream moved the UE while this one decided.
+        ServingChanged => "serving-changed",
+        /// The node declared no such target (served or neighbour).
+        TargetNotDeclared => "target-not-declared",
+        /// A command for the UE is in flight.
+        Pending => "pending",
+    }
+}
+
+label_values! {
+    /// E2 protocol errors and stray answers.
+    pub enum ProtocolError {
+        /// A message over `max_e2_message_bytes`, or a stream error of the codec.
+        UndecodableMessage => "undecodable-message",
+        /// An indication whose E2SM-KPM payload does not decode.
+        UndecodableIndication => "undecodable-indication",
+        /// An acknowledgement for a UE without a session.
+        AckForUnknownUe => "ack-for-unknown-ue",
+        /// A failure for a UE without a session.
+        FailureForUnknownUe => "failure-for-unknown-ue",
+        /// An acknowledgement naming no command of the UE.
+        AckForUnknownControl => "ack-for-unknown-control",
+        /// A failure naming no command of the UE.
+        FailureForUnknownControl => "failure-for-unknown-control",
+        /// An answer naming a command sent to another node.
+        AnswerFromAnotherNode => "answer-from-another-node",
+    }
+}
+
+label_values! {
+    /// Why a flight-plan post was refused.
+    pub enum PlanRefused {
+        /// 400: a field is invalid (including the duration and count limits).
+        Invalid => "invalid",
+        /// 507: `max_plan_memory_bytes`.
+        Memory => "memory",
+        /// 507: `max_sessions`.
+        Sessions => "sessions",
+    }
+}
+
+label_values! {
+    /// Why a connection or stream was refused or closed at a limit.
+    pub enum ConnectionRefused {
+        /// `max_http_connections`.
+        MaxHttpConnections => "max-http-connections",
+        /// `max_e2_streams`.
+        MaxE2Streams => "max-e2-streams",
+        /// Closed: the client stopped reading.
+        HttpWriteTimeout => "http-write-timeout",
+    }
+}
+
+label_values! {
+    /// Why an indication was shed unread.
+    pub enum Shed {
+        /// Collected longer ago than `max_report_age_ms`.
+        Stale => "stale",
+    }
+}
+
+label_values! {
+    /// Whether the radio map knew a map policy's next step.
+    pub enum MapStep {
+        /// It did.
+        Mapped => "mapped",
+        /// It did not.
+        Unmapped => "unmapped",
+    }
 }
 
 /// Every metric the xApp exports.
@@ -49,16 +150,16 @@ pub struct Metrics {
     /// Reports of UEs the xApp does not manage (no flight plan), skipped.
     pub unknown_ue_reports: Counter,
     /// UE reports that could not be used (bad NR CGI, cell not declared by the node), by reason.
-    pub invalid_ue_reports: Family<ReasonLabel, Counter>,
+    pub invalid_ue_reports: Family<Reason<InvalidReport>, Counter>,
     /// Decisions taken by the A3 fallback instead of the configured policy, by reason
     /// (`inference-error`, `no-flight-plan`, `outside-plan`).
-    pub fallback_decisions: Family<ReasonLabel, Counter>,
+    pub fallback_decisions: Family<Reason<FallbackReason>, Counter>,
     /// Handovers a policy decided but the xApp did not command, by reason
     /// (`pending`, `target-not-declared`, `target-is-serving`).
-    pub handover_decisions_suppressed: Family<ReasonLabel, Counter>,
+    pub handover_decisions_suppressed: Family<Reason<Suppressed>, Counter>,
     /// E2 protocol errors and stray answers, by reason. An undecodable or oversized indication
     /// ends that subscription only; stray answers (`ack-for-unknown-control`, ...) are just counted.
-    pub protocol_errors: Family<ReasonLabel, Counter>,
+    pub protocol_errors: Family<Reason<ProtocolError>, Counter>,
     /// Indication received to the last control request it caused sent, seconds (one
     /// observation per indication).
     pub decision_latency_seconds: Histogram,
@@ -74,16 +175,16 @@ pub struct Metrics {
     pub plan_memory_bytes: Gauge,
     /// Flight-plan posts refused, by reason (`invalid`: 400, naming the field, including
     /// the duration and count limits; `memory`: 507, `max_plan_memory_bytes`).
-    pub plans_refused: Family<ReasonLabel, Counter>,
+    pub plans_refused: Family<Reason<PlanRefused>, Counter>,
     /// Connections and streams refused at a limit, by reason (`max-http-connections`,
     /// `max-e2-streams`; `http-write-timeout`: closed, the client stopped reading).
-    pub connections_refused: Family<ReasonLabel, Counter>,
+    pub connections_refused: Family<Reason<ConnectionRefused>, Counter>,
     /// UAV sessions removed after `session_idle_expiry_s` idle with their plan over.
     pub sessions_expired: Counter,
     /// Log lines about peers not written (over the budget of 20 per 10 s).
     pub log_lines_suppressed: Counter,
     /// Indications shed unread, by reason (`stale`: older than `max_report_age_ms`).
-    pub indications_shed: Family<ReasonLabel, Counter>,
+    pub indications_shed: Family<Reason<Shed>, Counter>,
     /// Collection time of an indication decided on to its decisions, seconds (unpaced runs).
     pub report_age_seconds: Histogram,
     /// Squares the radio map holds.
@@ -100,8 +201,8 @@ pub struct Metrics {
 /// The `step` label of [`Metrics::map_decisions`].
 #[derive(Debug, Clone, PartialEq, Eq, Hash, EncodeLabelSet)]
 pub struct StepLabel {
-    /// `mapped` or `unmapped`.
-    pub step: String,
+    /// Whether the map knew the step.
+    pub step: MapStep,
 }
 
 impl Metrics {
@@ -325,19 +426,41 @@ impl Metrics {
     }
 
     /// Counts one failed command.
-    pub fn failed(&self, cause: String) {
+    pub fn failed(&self, cause: Cause) {
         self.handover_commands_failed
             .get_or_create(&CauseLabel { cause })
             .inc();
     }
 
     /// Counts one event of a labelled family.
-    pub fn reason(family: &Family<ReasonLabel, Counter>, reason: &str) {
-        family
-            .get_or_create(&ReasonLabel {
-                reason: reason.into(),
-            })
-            .inc();
+    pub fn reason<R: Copy + std::hash::Hash + Eq + EncodeLabelValue>(
+        family: &Family<Reason<R>, Counter>,
+        reason: R,
+    ) {
+        family.get_or_create(&Reason { reason }).inc();
+    }
+
+    /// Counts journalled `event` in the command counters: live (with the failure's `cause`)
+    /// and, at restore, for the records a snapshot does not hold (`cause` `None`: failures by
+    /// cause are not durable).
+    pub fn record(&self, event: &Event, cause: Option<Cause>) {
+        match *event {
+            Event::Sent { .. } => {
+                self.handover_commands_sent.inc();
+            }
+            Event::Acked { confirmed, .. } => {
+                self.handover_commands_acknowledged.inc();
+                if confirmed {
+                    self.handovers_confirmed_after_restart.inc();
+                }
+            }
+            Event::Failed { .. } | Event::TimedOut { .. } => {
+                if let Some(c) = cause {
+                    self.failed(c);
+                }
+            }
+            Event::Serving { .. } | Event::Started => {}
+        }
     }
 }
 
@@ -385,18 +508,18 @@ mod tests {
     #[test]
     fn every_exported_name_is_the_registered_name_with_prefix_and_suffix() {
         let (m, r) = Metrics::new();
-        m.failed("xapp/timeout".into());
+        m.failed(Cause::TIMEOUT);
         // Labelled families appear once they have a series: give each one.
-        Metrics::reason(&m.fallback_decisions, "outside-plan");
-        Metrics::reason(&m.invalid_ue_reports, "bad-serving-nr-cgi");
-        Metrics::reason(&m.handover_decisions_suppressed, "pending");
-        Metrics::reason(&m.protocol_errors, "undecodable-indication");
-        Metrics::reason(&m.plans_refused, "memory");
-        Metrics::reason(&m.connections_refused, "max-e2-streams");
-        Metrics::reason(&m.indications_shed, "stale");
+        Metrics::reason(&m.fallback_decisions, FallbackReason::OutsidePlan);
+        Metrics::reason(&m.invalid_ue_reports, InvalidReport::BadServingNrCgi);
+        Metrics::reason(&m.handover_decisions_suppressed, Suppressed::Pending);
+        Metrics::reason(&m.protocol_errors, ProtocolError::UndecodableIndication);
+        Metrics::reason(&m.plans_refused, PlanRefused::Memory);
+        Metrics::reason(&m.connections_refused, ConnectionRefused::MaxE2Streams);
+        Metrics::reason(&m.indications_shed, Shed::Stale);
         m.map_decisions
             .get_or_create(&StepLabel {
-                step: "mapped".into(),
+                step: MapStep::Mapped,
             })
             .inc();
         m.decision_latency_seconds.observe(0.001);
@@ -425,7 +548,10 @@ mod tests {
     fn exposition_uses_the_prefix_and_prometheus_suffixes() {
         let (m, r) = Metrics::new();
         m.handover_commands_sent.inc();
-        m.failed("ric-request/unknown-ue".into());
+        m.failed(Cause::new(
+            crate::e2::CauseGroup::RicRequest,
+            crate::e2::CauseValue::UnknownUe,
+        ));
         m.decision_latency_seconds.observe(0.002);
         let t = render(&r);
         assert_eq!(

@@ -1,15 +1,21 @@
 //! The xApp service: a client of SD-RAN's E2T (subscriptions to E2SM-KPM reports, E2SM-RC
-//! handover controls, [`e2t`]), an HTTP endpoint (axum) for A1-EI flight plans, REST views,
-//! health and metrics, and a gRPC listener for the standard health and reflection services.
+//! handover controls, [`ric::e2t`]), an HTTP endpoint (axum) for A1-EI flight plans, REST
+//! views, health and metrics, and a gRPC listener for the standard health and reflection
+//! services.
 //!
-//! - [`config`]: the configuration and its layers.
-//! - [`state`]: the shared state: the policy and its artefacts, the session store, the nodes.
-//! - [`sessions`]: per-UAV state and its operations (locate on the plan, expire a command).
-//! - [`control`]: the decision loop, one worker per E2 node (network-free).
-//! - [`error`]: why the xApp cannot start.
-//! - [`e2t`]: the E2T and topology client, one subscription per E2 node.
-//! - [`a1`]: the HTTP routes.
-//! - [`metrics`]: the Prometheus metrics.
+//! - [`config`]: the configuration and its layers; [`error`]: why the xApp cannot start.
+//! - [`state`]: the shared state, built once: the policy and its artefacts, the cell table,
+//!   the flight-plan lifecycle.
+//! - [`session_store`]: the sessions by UE id (sharded) and what they hold.
+//! - [`sessions`]: one UAV's session (its plan, policy, position on the plan, view).
+//! - [`commands`]: one UAV's command state machine, applied live and on replay.
+//! - [`control`]: the decision loop, one worker per E2 node (network-free, wire-free).
+//! - [`ric`]: the RIC adapters (SD-RAN's E2T: subscriptions, controls).
+//! - [`nodes`]: the node registry and the peer-log budget.
+//! - [`durable`]: the state file and the journal together: commit, snapshot, restore;
+//!   [`store`] (redb) and [`journal`] (write-ahead) underneath.
+//! - [`a1`]: the HTTP routes; [`http`]: the HTTP server and its limits; [`security`]: TLS
+//!   and the API token; [`metrics`]: the Prometheus metrics.
 //!
 //! [`run`] takes bound listeners and a cancellation token from its caller: the binary binds the
 //! configured addresses and cancels on Ctrl-C; tests bind port 0 and cancel when done.
@@ -23,23 +29,30 @@ use tokio_stream::wrappers::TcpListenerStream;
 use tokio_util::sync::CancellationToken;
 
 pub mod a1;
+pub mod commands;
 pub mod config;
 pub mod control;
-pub mod e2t;
+pub mod durable;
 pub mod error;
 pub mod http;
 pub mod journal;
 pub mod metrics;
+pub mod nodes;
+pub mod ric;
 pub mod security;
+pub mod session_store;
 pub mod sessions;
 pub mod state;
 pub mod store;
 
 pub use config::XappConfig;
 pub use error::XappError;
-pub use state::{NodeInfo, Shared};
+pub use nodes::NodeInfo;
+pub use ric::e2t;
+pub use state::Shared;
 
-/// How long shutdown waits for the servers to drain.
+/// How long shutdown waits, in all, for the servers to drain, the E2T client to unsubscribe and
+/// the last snapshots.
 pub const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
 /// The two bound listeners.
@@ -103,8 +116,8 @@ async fn expire_sessions(shared: Arc<Shared>, shutdown: CancellationToken) {
     }
 }
 
-/// Serves the xApp on `listeners` until `shutdown` is cancelled, then drains for at most
-/// [`SHUTDOWN_GRACE`].
+/// Serves the xApp on `listeners` until `shutdown` is cancelled, then drains, unsubscribes and
+/// writes the last snapshots within [`SHUTDOWN_GRACE`] in all.
 pub async fn run(
     shared: Arc<Shared>,
     listeners: Listeners,
@@ -201,46 +214,107 @@ pub async fn run(
         "radio map snapshot",
         Shared::snapshot_map,
     ));
+    type BoxError = Box<dyn std::error::Error + Send + Sync>;
+    let boxed = |r: Result<Result<(), tonic::transport::Error>, tokio::task::JoinError>| {
+        r.map(|x| x.map_err(BoxError::from))
+    };
     let mut grpc = tokio::spawn(grpc);
     let mut http = tokio::spawn(http);
-    type Done = Result<Result<(), String>, tokio::task::JoinError>;
+    type Done = Result<Result<(), BoxError>, tokio::task::JoinError>;
     let (mut grpc_done, mut http_done): (Option<Done>, Option<Done>) = (None, None);
     // Either server ending first ends the xApp (readiness must not lie); so does the token.
     tokio::select! {
         biased;
         _ = shutdown.cancelled() => {}
-        r = &mut grpc => grpc_done = Some(r.map(|x| x.map_err(|e| e.to_string()))),
-        r = &mut http => http_done = Some(r.map(|x| x.map_err(|e| e.to_string()))),
+        r = &mut grpc => grpc_done = Some(boxed(r)),
+        r = &mut http => http_done = Some(r.map(|x| x.map_err(BoxError::from))),
     }
     let by_caller = shutdown.is_cancelled();
     ready.store(false, Ordering::Release);
     shutdown.cancel();
+    // One grace period for everything that follows: the servers' drain, the E2T client's
+    // unsubscribing, the last snapshots. What is not done by then is abandoned (a stalled
+    // snapshot's blocking thread dies with the process; the journal holds what it would have).
+    let deadline = tokio::time::Instant::now() + SHUTDOWN_GRACE;
     let drain = async {
         if grpc_done.is_none() {
-            grpc_done = Some(grpc.await.map(|x| x.map_err(|e| e.to_string())));
+            grpc_done = Some(boxed(grpc.await));
         }
         if http_done.is_none() {
-            http_done = Some(http.await.map(|x| x.map_err(|e| e.to_string())));
+            http_done = Some(http.await.map(|x| x.map_err(BoxError::from)));
         }
     };
-    if tokio::time::timeout(SHUTDOWN_GRACE, drain).await.is_err() {
-        tracing::warn!("shutdown grace period over; stopping anyway");
+    if tokio::time::timeout_at(deadline, drain).await.is_err() {
+        tracing::warn!("shutdown grace period over while the servers drained; stopping anyway");
     }
-    match tokio::time::timeout(SHUTDOWN_GRACE, e2t_client).await {
+    match tokio::time::timeout_at(deadline, e2t_client).await {
         Ok(Ok(Err(e))) => tracing::warn!("E2T client: {e}"),
         Ok(Err(e)) => tracing::warn!("E2T client task failed: {e}"),
         _ => {}
     }
     // The last snapshot, after the streams have drained.
-    let _ = snapshots.await;
-    let _ = map_snapshots.await;
+    let last = async {
+        let _ = snapshots.await;
+        let _ = map_snapshots.await;
+    };
+    if tokio::time::timeout_at(deadline, last).await.is_err() {
+        tracing::warn!(
+            "shutdown grace period over before the last snapshot was written; the journal \
+             holds the commands since the previous one"
+        );
+    }
     for (which, done) in [("gRPC server", grpc_done), ("HTTP server", http_done)] {
         match done {
-            Some(Ok(Err(detail))) => return Err(XappError::Serve { which, detail }),
+            Some(Ok(Err(source))) => return Err(XappError::Serve { which, source }),
             Some(Err(source)) => return Err(XappError::Task { which, source }),
             Some(Ok(Ok(()))) if !by_caller => return Err(XappError::Stopped { which }),
             _ => {}
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::Scenario;
+
+    #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+    async fn shutdown_keeps_its_grace_period_when_the_last_snapshot_stalls() {
+        let dir = tempfile::tempdir().unwrap();
+        let config = XappConfig {
+            policy: "a3".into(),
+            state_dir: Some(dir.path().to_path_buf()),
+            ..XappConfig::default()
+        };
+        let shared = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+        let listeners = Listeners {
+            grpc: TcpListener::bind("127.0.0.1:0").await.unwrap(),
+            http: TcpListener::bind("127.0.0.1:0").await.unwrap(),
+        };
+        let token = CancellationToken::new();
+        let running = tokio::spawn(run(shared.clone(), listeners, token.clone()));
+        tokio::time::sleep(Duration::from_millis(200)).await;
+        // A snapshot that cannot finish (a disk that stopped answering): every snapshot takes
+        // this lock.
+        let stall = lock_snapshots(&shared);
+        let t = std::time::Instant::now();
+        token.cancel();
+        let ended = tokio::time::timeout(SHUTDOWN_GRACE * 2, running).await;
+        let took = t.elapsed();
+        drop(stall);
+        assert!(
+            ended.is_ok(),
+            "run did not return within twice its grace period"
+        );
+        assert!(
+            took < SHUTDOWN_GRACE + Duration::from_secs(1),
+            "shutdown took {took:?}, the grace is {SHUTDOWN_GRACE:?}"
+        );
+    }
+
+    fn lock_snapshots(shared: &Shared) -> std::sync::MutexGuard<'_, ()> {
+        let d = shared.durable.as_ref().expect("a state_dir");
+        crate::xapp::session_store::lock(&d.snapshotting)
+    }
 }

@@ -2,45 +2,20 @@
 //! pending command, counters). The flight plan's wire format is [`crate::wire::plan`].
 
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use serde::Serialize;
 
+use crate::e2::CellTable;
 use crate::flight::Waypoint;
 use crate::geometry::Position;
-use crate::policy::{CellId, EpisodeContext, Policy, a3::A3};
+use crate::policy::{EpisodeContext, Policy, a3::A3};
 use crate::radio::map::ReportFeed;
 use crate::scenario::HandoverParams;
 use crate::series::Series;
 use crate::wire::plan::{PlanRecord, rfc3339};
 use crate::wire::telemetry::Telemetry;
-
-/// A handover command sent and not yet answered.
-#[derive(Debug, Clone, Copy)]
-pub struct Pending {
-    /// Target cell.
-    pub target: CellId,
-    /// RIC request instance id of the control.
-    pub instance: u32,
-    /// When it was sent.
-    pub sent: Instant,
-    /// The E2 node (the key of its E2 node id) it was sent to: only that node's answers count,
-    /// on this subscription or, after it ended, on its next one.
-    pub node: u32,
-    /// Collection time of the indication it answers, Unix ms.
-    pub after_ms: i64,
-    /// Restored from the state directory: its answer died with the process that sent it, so
-    /// the first report collected after `after_ms` settles it (acknowledged when the UE is on
-    /// the target, else failed with `xapp/restart`), and it does not time out.
-    pub restored: bool,
-    /// Reports of the UE since it was restored: a restored command is settled at the third
-    /// at the latest, whatever the reports' collection times (a peer's clock cannot keep it
-    /// pending).
-    pub restored_reports: u32,
-    /// Moved to `awaiting_ack` because a report showed the UE on the target (not because it
-    /// timed out): the handover happened.
-    pub seen: bool,
-}
+use crate::xapp::commands::CommandState;
 
 /// Counters of one UAV.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, serde::Deserialize)]
@@ -71,17 +46,9 @@ pub struct UavSession {
     pub policy: Option<Box<dyn Policy>>,
     /// A3, stepped on every report, deciding when the configured policy cannot.
     pub fallback: A3,
-    /// The serving cell as last reported.
-    pub serving: Option<CellId>,
-    /// The command in flight.
-    pub pending: Option<Pending>,
-    /// Commands whose effect a report showed before their acknowledgement arrived.
-    pub awaiting_ack: Vec<Pending>,
-    /// Counters.
-    pub stats: SessionStats,
-    /// Sequence number of the last journal record applied to it
-    /// ([`crate::xapp::journal`]).
-    pub journal_seq: u64,
+    /// Its serving cell, command in flight, answers awaited and counters: written only by
+    /// its state machine ([`CommandState`]).
+    pub cmd: CommandState,
     /// Last telemetry, overriding the plan's position while fresh.
     pub telemetry: Option<Telemetry>,
     /// Memory the held plan takes, bytes (counted against `max_plan_memory_bytes`).
@@ -118,11 +85,7 @@ impl UavSession {
             ctx,
             policy,
             fallback,
-            serving: None,
-            pending: None,
-            awaiting_ack: Vec::new(),
-            stats: SessionStats::default(),
-            journal_seq: 0,
+            cmd: CommandState::default(),
             telemetry: None,
             plan_bytes: 0,
             last_seen: Instant::now(),
@@ -132,40 +95,6 @@ impl UavSession {
 }
 
 impl UavSession {
-    /// The node reports `serving` as the UE's cell: a command whose target now serves is done
-    /// (it waits for its acknowledgement). True when the UE became active (first report).
-    pub fn note_serving(&mut self, serving: CellId) -> bool {
-        if self.serving == Some(serving) {
-            return false;
-        }
-        let first = self.serving.is_none();
-        // A restored command is settled by the control loop, not here.
-        if let Some(p) = self.pending.filter(|p| p.target == serving && !p.restored) {
-            self.awaiting_ack.push(Pending { seen: true, ..p });
-            self.pending = None;
-        }
-        self.serving = Some(serving);
-        first
-    }
-
-    /// Expires the command in flight after `timeout` (its instance id when it did: counted
-    /// failed; a late acknowledgement still means the handover happened, so it stays
-    /// matchable), and forgets answers that will not come (e.g. the node dropped).
-    pub fn expire_pending(&mut self, timeout: Duration) -> Option<u32> {
-        let mut expired = None;
-        if let Some(p) = self.pending.filter(|p| !p.restored) {
-            if p.sent.elapsed() > timeout {
-                self.stats.commands_failed += 1;
-                self.pending = None;
-                self.awaiting_ack.push(p);
-                expired = Some(p.instance);
-            }
-        }
-        self.awaiting_ack
-            .retain(|p| p.sent.elapsed() < timeout * 10);
-        expired
-    }
-
     /// The plan step and positions at collection time `report_ns` (ns since the Unix epoch),
     /// `None` outside the plan (or without one). On the step grid the sampled plan is read;
     /// off it, the plan is interpolated. Telemetry no older than `telemetry_max_age_ns`
@@ -255,15 +184,16 @@ pub struct SessionView {
 }
 
 impl UavSession {
-    /// The JSON view; with the plan's waypoints when `with_plan`.
-    pub fn view(&self, with_plan: bool) -> SessionView {
+    /// The JSON view (cells named by `cells`); with the plan's waypoints when `with_plan`.
+    pub fn view(&self, with_plan: bool, cells: &CellTable) -> SessionView {
+        let serving = self.cmd.serving();
         SessionView {
             ue_id: self.ue_id.clone(),
             flight_id: self.plan.as_ref().map(|p| p.flight_id.clone()),
-            serving_cell: self.serving,
-            serving_nr_cgi: self.serving.map(|c| crate::e2::cell_cgi(c).to_string()),
-            pending_target: self.pending.map(|p| p.target),
-            stats: self.stats,
+            serving_cell: serving,
+            serving_nr_cgi: serving.map(|c| cells.cgi(c).to_string()),
+            pending_target: self.cmd.pending().map(|p| p.target()),
+            stats: self.cmd.stats(),
             plan_start: self.plan.as_ref().map(|p| rfc3339(p.t0_unix_ns)),
             plan_duration_s: self.plan.as_ref().map(|p| p.plan.duration_s()),
             plan: if with_plan {

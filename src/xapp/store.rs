@@ -53,13 +53,22 @@ pub enum StateFileError {
         /// What is wrong.
         detail: String,
     },
-    /// A read or write failed.
+    /// A read or write of the state file failed.
     #[error("state_dir: {0}")]
-    Io(String),
+    Io(#[source] Box<dyn std::error::Error + Send + Sync>),
+    /// A file of the state directory could not be read or written.
+    #[error("state_dir: {}: {source}", path.display())]
+    File {
+        /// The file (or the directory).
+        path: PathBuf,
+        /// What the operating system said.
+        #[source]
+        source: std::io::Error,
+    },
 }
 
-fn io(e: impl std::fmt::Display) -> StateFileError {
-    StateFileError::Io(e.to_string())
+fn io(e: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> StateFileError {
+    StateFileError::Io(e.into())
 }
 
 /// A command in flight when the snapshot was taken.

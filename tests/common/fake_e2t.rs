@@ -111,7 +111,11 @@ impl FakeE2t {
 /// emulator's node ids.
 pub fn topology_file(dir: &Path, layout: &[(Vec<usize>, Vec<usize>)]) -> PathBuf {
     let file = dir.join("topology.json");
-    let json = serde_json::to_string(&uav_handover::emulator::e2t::topology(layout)).unwrap();
+    let json = serde_json::to_string(&uav_handover::emulator::e2t::topology(
+        layout,
+        &uav_handover::e2::CellTable::numbered(5),
+    ))
+    .unwrap();
     std::fs::write(&file, json).unwrap();
     file
 }

@@ -47,7 +47,17 @@ pub async fn start_on(
     model: Option<QModel>,
     http: tokio::net::TcpListener,
 ) -> Running {
-    let shared = Shared::new(config, Scenario::default_scenario(), model).unwrap();
+    start_in(Scenario::default_scenario(), config, model, http).await
+}
+
+/// [`start_on`] for the network of `scenario`.
+pub async fn start_in(
+    scenario: Scenario,
+    config: XappConfig,
+    model: Option<QModel>,
+    http: tokio::net::TcpListener,
+) -> Running {
+    let shared = Shared::new(config, scenario, model).unwrap();
     let grpc = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let (grpca, httpa) = (
         grpc.local_addr().unwrap().to_string(),

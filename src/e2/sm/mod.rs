@@ -34,19 +34,14 @@ pub mod kpm {
     include!("kpm_gen.rs");
 }
 
-/// rasn bindings generated from E2SM-RC v01.03 (with its E2SM-COMMON-IEs).
+/// rasn bindings generated from E2SM-RC v01.03; its E2SM-COMMON-IEs (`rc::e2_sm_common_ies`)
+/// is `kpm::e2_sm_common_ies`, re-exported (generated once).
 #[allow(missing_docs, clippy::all, clippy::pedantic)]
 pub mod rc {
     include!("rc_gen.rs");
 }
 
 use rasn::prelude::*;
-
-use super::{Cgi, TEST_PLMN};
-use kpm::e2_sm_common_ies as kc;
-use kpm::e2_sm_kpm_ies as k;
-use rc::e2_sm_common_ies as rcc;
-use rc::e2_sm_rc_ies as r;
 
 /// E2SM-KPM report style 4: common condition-based, UE-level measurement (KPM §7.4.5).
 pub const KPM_STYLE_UE_LEVEL: i64 = 4;
@@ -94,78 +89,28 @@ pub enum SmError {
     },
 }
 
-fn unsupported(what: &'static str, detail: impl Into<String>) -> SmError {
+pub(crate) fn unsupported(what: &'static str, detail: impl Into<String>) -> SmError {
     SmError::Unsupported {
         what,
         detail: detail.into(),
     }
 }
 
-fn encode<T: Encode>(what: &'static str, v: &T) -> Result<Vec<u8>, SmError> {
+pub(crate) fn encode<T: Encode>(what: &'static str, v: &T) -> Result<Vec<u8>, SmError> {
     rasn::aper::encode(v).map_err(|e| SmError::Encode {
         what,
         detail: e.to_string(),
     })
 }
 
-fn decode<T: Decode>(what: &'static str, b: &[u8]) -> Result<T, SmError> {
+pub(crate) fn decode<T: Decode>(what: &'static str, b: &[u8]) -> Result<T, SmError> {
     rasn::aper::decode(b).map_err(|e| SmError::Decode {
         what,
         detail: e.to_string(),
     })
 }
 
-/// One cell's measurement in a UE report (TS 38.215 §5.1.1 SS-RSRP, §5.1.5 SS-SINR), L3
-/// filtered by the UE (TS 38.331 §5.5.3.2).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CellMeasurement {
-    /// The measured cell.
-    pub cgi: Cgi,
-    /// SS-RSRP, dBm.
-    pub rsrp_dbm: f64,
-    /// SS-SINR, dB.
-    pub sinr_db: f64,
-}
-
-/// One UE's report.
-#[derive(Debug, Clone, PartialEq)]
-pub struct UeReport {
-    /// The UE's AMF UE NGAP ID (0..2^40-1).
-    pub ue: u64,
-    /// Its serving cell.
-    pub serving: Cgi,
-    /// Every cell it measured, the serving one included.
-    pub cells: Vec<CellMeasurement>,
-}
-
-/// A KPM indication: the collection time and the UE reports.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Indication {
-    /// Collection start time, milliseconds since the Unix epoch.
-    pub collection_time_ms: i64,
-    /// The reports.
-    pub ues: Vec<UeReport>,
-}
-
-/// What a KPM subscription asks for.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct KpmSubscription {
-    /// Report period, ms (event trigger).
-    pub period_ms: u32,
-    /// Measurement names (action definition).
-    pub measurements: Vec<String>,
-}
-
-/// A handover command: E2SM-RC style 3 action 1 for `ue` to `target`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Handover {
-    /// The UE's AMF UE NGAP ID.
-    pub ue: u64,
-    /// The target primary cell.
-    pub target: Cgi,
-}
-
-fn bits<const N: usize>(v: u64) -> FixedBitString<N> {
+pub(crate) fn bits<const N: usize>(v: u64) -> FixedBitString<N> {
     let mut b = FixedBitString::<N>::default();
     for i in 0..N {
         b.set(i, (v >> (N - 1 - i)) & 1 == 1);
@@ -173,29 +118,13 @@ fn bits<const N: usize>(v: u64) -> FixedBitString<N> {
     b
 }
 
-fn cgi_hex(c: Cgi) -> String {
-    format!(
-        "{:02x}{:02x}{:02x}{:09x}",
-        c.plmn[0], c.plmn[1], c.plmn[2], c.nci
-    )
-}
-
-fn parse_cgi_hex(s: &str) -> Option<Cgi> {
-    if s.len() != 15 || !s.bytes().all(|b| b.is_ascii_hexdigit()) {
-        return None;
-    }
-    let p = u32::from_str_radix(&s[..6], 16).ok()?;
-    let nci = u64::from_str_radix(&s[6..], 16).ok()?;
-    Cgi::new([(p >> 16) as u8, (p >> 8) as u8, p as u8], nci).ok()
-}
-
 macro_rules! ueid {
     ($m:ident, $ue:expr) => {{
         let guami = $m::GUAMI::new(
-            $m::PLMNIdentity(FixedOctetString::new(TEST_PLMN)),
-            $m::AMFRegionID(bits::<8>(0x80)),
-            $m::AMFSetID(bits::<10>(0x3)),
-            $m::AMFPointer(bits::<6>(0x1)),
+            $m::PLMNIdentity(rasn::types::FixedOctetString::new($crate::e2::TEST_PLMN)),
+            $m::AMFRegionID($crate::e2::sm::bits::<8>(0x80)),
+            $m::AMFSetID($crate::e2::sm::bits::<10>(0x3)),
+            $m::AMFPointer($crate::e2::sm::bits::<6>(0x1)),
         );
         $m::UEID::gNB_UEID($m::UEIDGNB::new(
             $m::AMFUENGAPID($ue),
@@ -215,7 +144,7 @@ macro_rules! amf_of {
     ($m:ident, $id:expr, $what:expr) => {
         match $id {
             $m::UEID::gNB_UEID(g) => Ok(g.amf_ue_ngap_id.0),
-            other => Err(unsupported(
+            other => Err($crate::e2::sm::unsupported(
                 $what,
                 format!(
                     "UE id {:?}: only gNB-UEID is handled",
@@ -229,7 +158,7 @@ macro_rules! amf_of {
 /// The largest AMF UE NGAP ID (TS 38.413 §9.3.3.1: 0..2^40-1).
 pub const MAX_AMF_UE_NGAP_ID: u64 = (1 << 40) - 1;
 
-fn check_ue(what: &'static str, ue: u64) -> Result<u64, SmError> {
+pub(crate) fn check_ue(what: &'static str, ue: u64) -> Result<u64, SmError> {
     if ue > MAX_AMF_UE_NGAP_ID {
         return Err(SmError::Encode {
             what,
@@ -239,549 +168,12 @@ fn check_ue(what: &'static str, ue: u64) -> Result<u64, SmError> {
     Ok(ue)
 }
 
-// ---- E2SM-KPM ----
+mod kpm_report;
+mod rc_control;
 
-/// The subscription's event trigger (format 1) and action definition (style 4, format 4,
-/// with the condition "RSRP present": every UE that reports).
-pub fn encode_kpm_subscription(s: &KpmSubscription) -> Result<(Vec<u8>, Vec<u8>), SmError> {
-    let trigger = k::E2SMKPMEventTriggerDefinition::new(
-        k::E2SMKPMEventTriggerDefinitionFormat1::new(s.period_ms.max(1)).into(),
-    );
-    let info = measurement_info(s.measurements.iter().map(String::as_str))?;
-    let f1 = k::E2SMKPMActionDefinitionFormat1::new(
-        info,
-        k::GranularityPeriod(s.period_ms.max(1)),
-        None,
-        None,
-    );
-    let cond = k::MatchingUeCondPerSubList(vec![k::MatchingUeCondPerSubItem::new(
-        k::TestCondInfo::new(
-            k::TestCondType::rSRP(k::TestCondTypeRSRP::R_true),
-            Some(k::TestCondExpression::present),
-            None,
-        ),
-        None,
-    )]);
-    let action = k::E2SMKPMActionDefinition::new(
-        kc::RICStyleType(KPM_STYLE_UE_LEVEL.into()),
-        k::E2SMKPMActionDefinitionFormat4::new(cond, f1).into(),
-    );
-    Ok((
-        encode("E2SM-KPM-EventTriggerDefinition", &trigger)?,
-        encode("E2SM-KPM-ActionDefinition", &action)?,
-    ))
-}
-
-/// Reads a subscription's event trigger and action definition (what the emulator accepts:
-/// format 1 trigger, style 4 format 4 action).
-pub fn decode_kpm_subscription(trigger: &[u8], action: &[u8]) -> Result<KpmSubscription, SmError> {
-    let t: k::E2SMKPMEventTriggerDefinition = decode("E2SM-KPM-EventTriggerDefinition", trigger)?;
-    let period_ms = match t.event_definition_formats {
-        k::E2SMKPMEventTriggerDefinitionEventDefinitionFormats::eventDefinition_Format1(f) => {
-            f.reporting_period
-        }
-    };
-    let a: k::E2SMKPMActionDefinition = decode("E2SM-KPM-ActionDefinition", action)?;
-    const WHAT: &str = "E2SM-KPM-ActionDefinition";
-    if a.ric_style_type.0 != KPM_STYLE_UE_LEVEL.into() {
-        return Err(unsupported(
-            WHAT,
-            format!(
-                "report style {}: only style 4 (UE-level)",
-                a.ric_style_type.0
-            ),
-        ));
-    }
-    let k::E2SMKPMActionDefinitionActionDefinitionFormats::actionDefinition_Format4(f4) =
-        a.action_definition_formats
-    else {
-        return Err(unsupported(WHAT, "only action definition format 4"));
-    };
-    let measurements = f4
-        .subscription_info
-        .meas_info_list
-        .0
-        .iter()
-        .map(|m| match &m.meas_type {
-            k::MeasurementType::measName(n) => {
-                Ok(String::from_utf8_lossy(n.0.as_bytes()).into_owned())
-            }
-            _ => Err(unsupported(WHAT, "measurements by id: only by name")),
-        })
-        .collect::<Result<_, _>>()?;
-    Ok(KpmSubscription {
-        period_ms,
-        measurements,
-    })
-}
-
-fn no_label() -> k::MeasurementLabel {
-    k::MeasurementLabel::new(
-        Some(k::MeasurementLabelNoLabel::R_true),
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-    )
-}
-
-fn measurement_info<'a>(
-    names: impl Iterator<Item = &'a str>,
-) -> Result<k::MeasurementInfoList, SmError> {
-    names
-        .map(|n| {
-            let name = PrintableString::try_from(n).map_err(|e| SmError::Encode {
-                what: "MeasurementTypeName",
-                detail: format!("{n:?}: {e}"),
-            })?;
-            Ok(k::MeasurementInfoItem::new(
-                k::MeasurementType::measName(k::MeasurementTypeName(name)),
-                k::LabelInfoList(vec![k::LabelInfoItem::new(no_label())]),
-            ))
-        })
-        .collect::<Result<_, _>>()
-        .map(k::MeasurementInfoList)
-}
-
-/// The four measurements per cell, as [`crate::e2::KPM_MEASUREMENTS`] names them: serving
-/// RSRP, serving SINR, neighbour RSRP, neighbour SINR.
-fn names_for(serving: bool) -> (&'static str, &'static str) {
-    let m = &crate::e2::KPM_MEASUREMENTS;
-    if serving { (m[0], m[1]) } else { (m[2], m[3]) }
-}
-
-/// Encodes an indication: header format 1 (collection time, sender) and message format 3.
-/// Format 3 needs at least one UE report (`UEMeasurementReportList` is `SIZE(1..65535)`).
-pub fn encode_indication(ind: &Indication, sender: &str) -> Result<(Vec<u8>, Vec<u8>), SmError> {
-    if ind.ues.is_empty() || ind.ues.len() > 65535 {
-        return Err(SmError::Encode {
-            what: "E2SM-KPM-IndicationMessage-Format3",
-            detail: format!("{} UE reports: 1 to 65535 fit", ind.ues.len()),
-        });
-    }
-    let ms = ind.collection_time_ms;
-    let secs = ms.div_euclid(1000) + NTP_UNIX_OFFSET_S;
-    let frac = ((ms.rem_euclid(1000) as u64) << 32).div_ceil(1000);
-    let mut ts = [0u8; 8];
-    ts[..4].copy_from_slice(&(secs as u32).to_be_bytes());
-    ts[4..].copy_from_slice(&(frac as u32).to_be_bytes());
-    let text = |s: &str| PrintableString::try_from(s).ok();
-    let header = k::E2SMKPMIndicationHeader::new(
-        k::E2SMKPMIndicationHeaderFormat1::new(
-            k::TimeStamp(FixedOctetString::new(ts)),
-            None,
-            text(sender),
-            text("DU"),
-            text("uav-handover"),
-        )
-        .into(),
-    );
-    let items = ind
-        .ues
-        .iter()
-        .map(|u| {
-            let mut names = Vec::with_capacity(2 * u.cells.len());
-            let mut records = Vec::with_capacity(2 * u.cells.len());
-            for c in &u.cells {
-                let (rsrp, sinr) = names_for(c.cgi == u.serving);
-                let hex = cgi_hex(c.cgi);
-                names.push(format!("{rsrp}:{hex}"));
-                names.push(format!("{sinr}:{hex}"));
-                records.push(k::MeasurementRecordItem::real(c.rsrp_dbm.into()));
-                records.push(k::MeasurementRecordItem::real(c.sinr_db.into()));
-            }
-            let f1 = k::E2SMKPMIndicationMessageFormat1::new(
-                k::MeasurementData(vec![k::MeasurementDataItem::new(
-                    k::MeasurementRecord(records),
-                    None,
-                )]),
-                Some(measurement_info(names.iter().map(String::as_str))?),
-                None,
-            );
-            Ok(k::UEMeasurementReportItem::new(
-                ueid!(kc, check_ue("UEID", u.ue)?),
-                f1,
-            ))
-        })
-        .collect::<Result<Vec<_>, SmError>>()?;
-    let message = k::E2SMKPMIndicationMessage::new(
-        k::E2SMKPMIndicationMessageFormat3::new(k::UEMeasurementReportList(items)).into(),
-    );
-    Ok((
-        encode("E2SM-KPM-IndicationHeader", &header)?,
-        encode("E2SM-KPM-IndicationMessage", &message)?,
-    ))
-}
-
-/// Decodes only an indication header's collection start time, Unix ms (the cheap part: what
-/// the xApp reads to shed a stale indication without decoding its message).
-pub fn decode_indication_time(header: &[u8]) -> Result<i64, SmError> {
-    let h: k::E2SMKPMIndicationHeader = decode("E2SM-KPM-IndicationHeader", header)?;
-    let k::E2SMKPMIndicationHeaderIndicationHeaderFormats::indicationHeader_Format1(h1) =
-        h.indication_header_formats;
-    let ts = h1.collet_start_time.0;
-    let secs = i64::from(u32::from_be_bytes([ts[0], ts[1], ts[2], ts[3]])) - NTP_UNIX_OFFSET_S;
-    let frac = u64::from(u32::from_be_bytes([ts[4], ts[5], ts[6], ts[7]]));
-    Ok(secs * 1000 + ((frac * 1000) >> 32) as i64)
-}
-
-/// Decodes an indication. A UE report whose measurements do not follow the naming above is an
-/// error naming the UE; the serving cell is the cell of the `serving` measurements.
-pub fn decode_indication(header: &[u8], message: &[u8]) -> Result<Indication, SmError> {
-    decode_indication_message(decode_indication_time(header)?, message)
-}
-
-/// Decodes an indication's message (format 3) into the reports collected at
-/// `collection_time_ms` (from [`decode_indication_time`]: a caller that read the header
-/// already does not decode it twice).
-pub fn decode_indication_message(
-    collection_time_ms: i64,
-    message: &[u8],
-) -> Result<Indication, SmError> {
-    let m: k::E2SMKPMIndicationMessage = decode("E2SM-KPM-IndicationMessage", message)?;
-    const WHAT: &str = "E2SM-KPM-IndicationMessage";
-    let k::E2SMKPMIndicationMessageIndicationMessageFormats::indicationMessage_Format3(f3) =
-        m.indication_message_formats
-    else {
-        return Err(unsupported(
-            WHAT,
-            "only indication message format 3 (UE-level)",
-        ));
-    };
-    let mut ues = Vec::with_capacity(f3.ue_meas_report_list.0.len());
-    for item in &f3.ue_meas_report_list.0 {
-        let ue = amf_of!(kc, &item.ue_id, WHAT)?;
-        let bad = |d: String| unsupported(WHAT, format!("UE {ue}: {d}"));
-        let f1 = &item.meas_report;
-        let info = f1
-            .meas_info_list
-            .as_ref()
-            .ok_or_else(|| bad("no measInfoList".into()))?;
-        let data = f1
-            .meas_data
-            .0
-            .last()
-            .ok_or_else(|| bad("no measData".into()))?;
-        let records = &data.meas_record.0;
-        if records.len() != info.0.len() {
-            return Err(bad(format!(
-                "{} records for {} measurements",
-                records.len(),
-                info.0.len()
-            )));
-        }
-        let mut cells: Vec<CellMeasurement> = Vec::new();
-        let mut serving = None;
-        for (mi, rec) in info.0.iter().zip(records) {
-            let k::MeasurementType::measName(n) = &mi.meas_type else {
-                return Err(bad("a measurement by id".into()));
-            };
-            let name = String::from_utf8_lossy(n.0.as_bytes()).into_owned();
-            let (base, hex) = name
-                .rsplit_once(':')
-                .ok_or_else(|| bad(format!("measurement {name:?} names no cell")))?;
-            let cgi = parse_cgi_hex(hex)
-                .ok_or_else(|| bad(format!("measurement {name:?}: {hex:?} is not a CGI")))?;
-            let value = match rec {
-                k::MeasurementRecordItem::real(v) => v.0,
-                k::MeasurementRecordItem::integer(v) => f64::from(*v),
-                _ => f64::NAN,
-            };
-            let m = &crate::e2::KPM_MEASUREMENTS;
-            let (is_serving, is_rsrp) = match base {
-                b if b == m[0] => (true, true),
-                b if b == m[1] => (true, false),
-                b if b == m[2] => (false, true),
-                b if b == m[3] => (false, false),
-                _ => continue,
-            };
-            if is_serving {
-                match serving {
-                    Some(s) if s != cgi => {
-                        return Err(bad("two serving cells".into()));
-                    }
-                    _ => serving = Some(cgi),
-                }
-            }
-            let at = match cells.iter().position(|c| c.cgi == cgi) {
-                Some(i) => i,
-                None => {
-                    cells.push(CellMeasurement {
-                        cgi,
-                        rsrp_dbm: f64::NAN,
-                        sinr_db: f64::NAN,
-                    });
-                    cells.len() - 1
-                }
-            };
-            if is_rsrp {
-                cells[at].rsrp_dbm = value;
-            } else {
-                cells[at].sinr_db = value;
-            }
-        }
-        let serving = serving.ok_or_else(|| bad("no serving-cell measurement".into()))?;
-        ues.push(UeReport { ue, serving, cells });
-    }
-    Ok(Indication {
-        collection_time_ms,
-        ues,
-    })
-}
-
-// ---- E2SM-RC ----
-
-fn structure(id: u32, inner: r::RANParameterValueType) -> r::RANParameterValueType {
-    r::RANParameterValueType::ranP_Choice_Structure(r::RANParameterValueTypeChoiceStructure::new(
-        r::RANParameterSTRUCTURE::new(Some(vec![r::RANParameterSTRUCTUREItem::new(
-            r::RANParameterID(id.into()),
-            inner,
-        )])),
-    ))
-}
-
-/// The NR CGI RAN parameter's octets: 3 PLMN octets, the NCI left-aligned in 5.
-fn nr_cgi_octets(c: Cgi) -> Vec<u8> {
-    let mut o = c.plmn.to_vec();
-    o.extend_from_slice(&(c.nci << 4).to_be_bytes()[3..8]);
-    o
-}
-
-/// Encodes a handover command: control header format 1 (the UE, style 3, action 1) and
-/// control message format 1 (the target's NR CGI).
-pub fn encode_handover(h: &Handover) -> Result<(Vec<u8>, Vec<u8>), SmError> {
-    let header = r::E2SMRCControlHeader::new(
-        r::E2SMRCControlHeaderFormat1::new(
-            ueid!(rcc, check_ue("UEID", h.ue)?),
-            rcc::RICStyleType(i64::from(crate::e2::RC_STYLE_MOBILITY).into()),
-            r::RICControlActionID(i64::from(crate::e2::RC_ACTION_HANDOVER).into()),
-            None,
-        )
-        .into(),
-    );
-    let cgi = r::RANParameterValueType::ranP_Choice_ElementFalse(
-        r::RANParameterValueTypeChoiceElementFalse::new(Some(r::RANParameterValue::valueOctS(
-            nr_cgi_octets(h.target).into(),
-        ))),
-    );
-    let value = structure(
-        RC_PARAM_TARGET_CELL,
-        structure(RC_PARAM_NR_CELL, structure(RC_PARAM_NR_CGI, cgi)),
-    );
-    let message = r::E2SMRCControlMessage::new(
-        r::E2SMRCControlMessageFormat1::new(vec![r::E2SMRCControlMessageFormat1Item::new(
-            r::RANParameterID(RC_PARAM_TARGET_PRIMARY_CELL.into()),
-            value,
-        )])
-        .into(),
-    );
-    Ok((
-        encode("E2SM-RC-ControlHeader", &header)?,
-        encode("E2SM-RC-ControlMessage", &message)?,
-    ))
-}
-
-/// The one child of RAN parameter structure `v` with id `id`.
-fn child(v: &r::RANParameterValueType, id: u32) -> Result<&r::RANParameterValueType, SmError> {
-    const WHAT: &str = "E2SM-RC-ControlMessage";
-    let r::RANParameterValueType::ranP_Choice_Structure(s) = v else {
-        return Err(unsupported(
-            WHAT,
-            format!("RAN parameter {id}'s parent is not a structure"),
-        ));
-    };
-    s.ran_parameter_structure
-        .sequence_of_ran_parameters
-        .iter()
-        .flatten()
-        .find(|i| i.ran_parameter_id.0 == id.into())
-        .map(|i| &i.ran_parameter_value_type)
-        .ok_or_else(|| unsupported(WHAT, format!("RAN parameter {id} missing")))
-}
-
-/// Decodes a handover command (style 3, action 1, an NR target cell).
-pub fn decode_handover(header: &[u8], message: &[u8]) -> Result<Handover, SmError> {
-    let h: r::E2SMRCControlHeader = decode("E2SM-RC-ControlHeader", header)?;
-    const HDR: &str = "E2SM-RC-ControlHeader";
-    let r::E2SMRCControlHeaderRicControlHeaderFormats::controlHeader_Format1(h1) =
-        h.ric_control_header_formats
-    else {
-        return Err(unsupported(HDR, "only control header format 1"));
-    };
-    let style_action = (
-        h1.ric_style_type.0.clone(),
-        h1.ric_control_action_id.0.clone(),
-    );
-    let want = (
-        Integer::from(i64::from(crate::e2::RC_STYLE_MOBILITY)),
-        Integer::from(i64::from(crate::e2::RC_ACTION_HANDOVER)),
-    );
-    if style_action != want {
-        return Err(unsupported(
-            HDR,
-            format!(
-                "style {} action {}: only style 3 action 1 (handover control)",
-                style_action.0, style_action.1
-            ),
-        ));
-    }
-    let ue = amf_of!(rcc, &h1.ue_id, HDR)?;
-    let m: r::E2SMRCControlMessage = decode("E2SM-RC-ControlMessage", message)?;
-    const MSG: &str = "E2SM-RC-ControlMessage";
-    let r::E2SMRCControlMessageRicControlMessageFormats::controlMessage_Format1(m1) =
-        m.ric_control_message_formats
-    else {
-        return Err(unsupported(MSG, "only control message format 1"));
-    };
-    let top = m1
-        .ran_p_list
-        .iter()
-        .find(|i| i.ran_parameter_id.0 == RC_PARAM_TARGET_PRIMARY_CELL.into())
-        .ok_or_else(|| unsupported(MSG, "RAN parameter 1 (Target Primary Cell ID) missing"))?;
-    let cell = child(
-        child(
-            child(&top.ran_parameter_value_type, RC_PARAM_TARGET_CELL)?,
-            RC_PARAM_NR_CELL,
-        )?,
-        RC_PARAM_NR_CGI,
-    )?;
-    let octets = match cell {
-        r::RANParameterValueType::ranP_Choice_ElementFalse(e) => match &e.ran_parameter_value {
-            Some(r::RANParameterValue::valueOctS(o)) => o.to_vec(),
-            _ => return Err(unsupported(MSG, "NR CGI is not an OCTET STRING")),
-        },
-        r::RANParameterValueType::ranP_Choice_ElementTrue(e) => match &e.ran_parameter_value {
-            r::RANParameterValue::valueOctS(o) => o.to_vec(),
-            _ => return Err(unsupported(MSG, "NR CGI is not an OCTET STRING")),
-        },
-        _ => return Err(unsupported(MSG, "NR CGI is not an element")),
-    };
-    if octets.len() != 8 {
-        return Err(unsupported(
-            MSG,
-            format!("NR CGI of {} octets, expected 8", octets.len()),
-        ));
-    }
-    let mut n = [0u8; 8];
-    n[3..].copy_from_slice(&octets[3..]);
-    let target = Cgi::new(
-        [octets[0], octets[1], octets[2]],
-        u64::from_be_bytes(n) >> 4,
-    )
-    .map_err(|e| unsupported(MSG, e.to_string()))?;
-    Ok(Handover { ue, target })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::e2::cell_cgi;
-
-    pub(crate) fn sample(n_ues: usize) -> Indication {
-        Indication {
-            collection_time_ms: 1_765_843_200_123,
-            ues: (0..n_ues)
-                .map(|u| UeReport {
-                    ue: 1 + u as u64,
-                    serving: cell_cgi(u % 5),
-                    cells: (0..5)
-                        .map(|k| CellMeasurement {
-                            cgi: cell_cgi(k),
-                            rsrp_dbm: -80.0 - k as f64 * 1.125 - u as f64 / 7.0,
-                            sinr_db: 3.0 - k as f64 * 0.3 + u as f64 / 9.0,
-                        })
-                        .collect(),
-                })
-                .collect(),
-        }
-    }
-
-    #[test]
-    fn an_indication_round_trips_exactly_through_aligned_per() {
-        for n in [1, 37] {
-            let ind = sample(n);
-            let (h, m) = encode_indication(&ind, "gnb-1").unwrap();
-            assert_eq!(decode_indication(&h, &m).unwrap(), ind);
-        }
-    }
-
-    #[test]
-    fn collection_times_keep_their_milliseconds() {
-        for ms in [0, 1, 999, 1000, 1_765_843_200_001, 1_765_843_200_999] {
-            let ind = Indication {
-                collection_time_ms: ms,
-                ..sample(1)
-            };
-            let (h, m) = encode_indication(&ind, "x").unwrap();
-            assert_eq!(decode_indication(&h, &m).unwrap().collection_time_ms, ms);
-            assert_eq!(decode_indication_time(&h).unwrap(), ms, "header alone");
-        }
-    }
-
-    #[test]
-    fn a_subscription_round_trips() {
-        let s = KpmSubscription {
-            period_ms: 100,
-            measurements: crate::e2::KPM_MEASUREMENTS.map(String::from).to_vec(),
-        };
-        let (t, a) = encode_kpm_subscription(&s).unwrap();
-        assert_eq!(decode_kpm_subscription(&t, &a).unwrap(), s);
-    }
-
-    #[test]
-    fn a_handover_round_trips_with_the_nci_left_aligned_after_the_plmn() {
-        let h = Handover {
-            ue: (1 << 40) - 1,
-            target: cell_cgi(3),
-        };
-        let (hd, m) = encode_handover(&h).unwrap();
-        assert_eq!(decode_handover(&hd, &m).unwrap(), h);
-        // NCI 0x000010001 (gNB 4, cell 1) in the top 36 of 40 bits: 0x00_0010_0010.
-        assert_eq!(
-            nr_cgi_octets(cell_cgi(3)),
-            [0x00, 0xF1, 0x10, 0x00, 0x00, 0x10, 0x00, 0x10]
-        );
-        let too_big = Handover {
-            ue: 1 << 40,
-            target: cell_cgi(0),
-        };
-        assert!(matches!(
-            encode_handover(&too_big),
-            Err(SmError::Encode { .. })
-        ));
-    }
-
-    #[test]
-    fn garbage_is_an_error_naming_the_type_never_a_panic() {
-        let (h, m) = encode_indication(&sample(3), "g").unwrap();
-        for cut in [0, 1, m.len() / 2, m.len() - 1] {
-            let e = decode_indication(&h, &m[..cut]).unwrap_err().to_string();
-            assert!(e.contains("E2SM-KPM-IndicationMessage"), "{e}");
-        }
-        let e = decode_handover(&[0xff; 4], &[0xff; 9])
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("E2SM-RC-ControlHeader"), "{e}");
-        // A KPM message where an RC one belongs.
-        assert!(decode_handover(&h, &m).is_err());
-    }
-}
+pub use kpm_report::{
+    CellMeasurement, Indication, KpmSubscription, UeReport, decode_indication,
+    decode_indication_message, decode_indication_time, decode_kpm_subscription, encode_indication,
+    encode_kpm_subscription,
+};
+pub use rc_control::{Handover, decode_handover, encode_handover};

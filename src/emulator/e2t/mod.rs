@@ -13,20 +13,24 @@
 
 use std::collections::HashMap;
 use std::net::SocketAddr;
-use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicU64};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use prost::Message;
 use tokio::sync::{Notify, mpsc, oneshot};
-use tokio_stream::wrappers::ReceiverStream;
 use tokio_util::sync::CancellationToken;
-use tonic::{Request, Response, Status};
+use tonic::Status;
 
 use super::node::{NodeEvent, NodeHandle, ToXapp};
-use crate::e2::onos::{e2t, topo};
+use crate::e2::onos::e2t;
 use crate::e2::topology::{CgiText, NodeTopology, Topology};
-use crate::e2::{self, pacing, pb, sm};
+use crate::e2::{self, Cause, CauseValue, CellTable, Outcome, sm};
+
+mod control;
+mod pacing;
+mod subscription;
+mod topo;
 
 /// Events the flight loop receives: (node index, generation, event).
 pub type Events = mpsc::UnboundedSender<(usize, u32, NodeEvent)>;
@@ -88,6 +92,8 @@ struct Slot {
 /// What the services share.
 struct Hub {
     topology: Topology,
+    /// The scenario's cells by NR CGI.
+    cells: CellTable,
     ids: HashMap<String, usize>,
     pace: bool,
     events: Events,
@@ -125,9 +131,9 @@ impl Drop for E2tServer {
 }
 
 /// The topology of the emulated nodes: node `i` serves `layout[i].0` with neighbours
-/// `layout[i].1` (scenario cell indices).
-pub fn topology(layout: &[(Vec<usize>, Vec<usize>)]) -> Topology {
-    let cells = |v: &[usize]| v.iter().map(|&c| CgiText(e2::cell_cgi(c))).collect();
+/// `layout[i].1` (scenario cell indices, named by `table`).
+pub fn topology(layout: &[(Vec<usize>, Vec<usize>)], table: &CellTable) -> Topology {
+    let cells = |v: &[usize]| v.iter().map(|&c| CgiText(table.cgi(c))).collect();
     Topology {
         nodes: layout
             .iter()
@@ -142,11 +148,13 @@ pub fn topology(layout: &[(Vec<usize>, Vec<usize>)]) -> Topology {
 }
 
 impl E2tServer {
-    /// Serves `endpoint` for the nodes of `layout` (over TLS if the endpoint has it); `pace`
-    /// offers the pacing side channel. Fails only on a bad TLS configuration.
+    /// Serves `endpoint` for the nodes of `layout` serving the cells of `cells` (over TLS if
+    /// the endpoint has it); `pace` offers the pacing side channel. Fails only on a bad TLS
+    /// configuration.
     pub fn start(
         endpoint: E2tEndpoint,
         layout: &[(Vec<usize>, Vec<usize>)],
+        cells: CellTable,
         pace: bool,
         events: Events,
     ) -> Result<Self, tonic::transport::Error> {
@@ -154,21 +162,23 @@ impl E2tServer {
         if let Some(t) = endpoint.tls.clone() {
             builder = builder.tls_config(t)?;
         }
-        Ok(Self::serve(builder, endpoint, layout, pace, events))
+        Ok(Self::serve(builder, endpoint, layout, cells, pace, events))
     }
 
     fn serve(
         builder: tonic::transport::Server,
         endpoint: E2tEndpoint,
         layout: &[(Vec<usize>, Vec<usize>)],
+        cells: CellTable,
         pace: bool,
         events: Events,
     ) -> Self {
-        let topology = topology(layout);
+        let topology = topology(layout, &cells);
         let (tx, rx) = mpsc::unbounded_channel();
         let hub = Arc::new(Hub {
             ids: (0..layout.len()).map(|i| (node_id(i), i)).collect(),
             topology,
+            cells,
             pace,
             events,
             subscribed: tx,
@@ -188,8 +198,10 @@ impl E2tServer {
             .add_service(e2t::control_service_server::ControlServiceServer::new(
                 svc.clone(),
             ))
-            .add_service(topo::topo_server::TopoServer::new(svc.clone()))
-            .add_service(pacing::pacing_server::PacingServer::new(svc))
+            .add_service(crate::e2::onos::topo::topo_server::TopoServer::new(
+                svc.clone(),
+            ))
+            .add_service(crate::e2::pacing::pacing_server::PacingServer::new(svc))
             .serve_with_incoming_shutdown(
                 // Nagle off on accepted connections too (the builder's `tcp_nodelay` does not
                 // reach an incoming stream): small unary calls would wait ~40 ms for an ACK.
@@ -335,12 +347,16 @@ async fn forward(
         };
         let Some(m) = m else { break };
         match m {
+            ToXapp::End => {
+                // Ends the stream without a status: the run is over, the node is not lost.
+                return;
+            }
             ToXapp::Indication(_) if !open => {}
             ToXapp::Indication(ind) => {
-                let Some(i) = e2::indication_from_pb(&ind) else {
+                if ind.ues.is_empty() {
                     continue;
-                };
-                let (header, payload) = match sm::encode_indication(&i, &sender) {
+                }
+                let (header, payload) = match sm::encode_indication(&ind, &sender) {
                     Ok(x) => x,
                     Err(e) => {
                         tracing::warn!(node = index, "indication not encoded: {e}");
@@ -353,24 +369,21 @@ async fn forward(
                     closed(&hub);
                 }
             }
-            ToXapp::Ack(a) => {
-                let instance = a.ric_request_id.map_or(0, |r| r.instance_id);
-                if let Some(call) = lock(&hub.pending).remove(&instance) {
-                    let _ = call.send(Ok(e2t::ControlResponse {
+            ToXapp::Answer(a) => {
+                let Some(call) = lock(&hub.pending).remove(&a.instance) else {
+                    continue;
+                };
+                let _ = call.send(match a.outcome {
+                    Outcome::Acked => Ok(e2t::ControlResponse {
                         headers: Some(e2t::ResponseHeaders {
                             encoding: e2t::Encoding::Asn1Per as i32,
                         }),
                         outcome: Some(e2t::ControlOutcome {
                             payload: Vec::new(),
                         }),
-                    }));
-                }
-            }
-            ToXapp::Failure(f) => {
-                let instance = f.ric_request_id.map_or(0, |r| r.instance_id);
-                if let Some(call) = lock(&hub.pending).remove(&instance) {
-                    let _ = call.send(Err(failure_status(f.cause.as_ref())));
-                }
+                    }),
+                    Outcome::Failed { cause } => Err(failure_status(cause)),
+                });
             }
             ToXapp::Unreached(instance) => {
                 if let Some(call) = lock(&hub.pending).remove(&instance) {
@@ -388,16 +401,15 @@ async fn forward(
 
 /// A RIC CONTROL FAILURE as onos-e2t answers it: `ABORTED` with an
 /// `onos.e2t.e2.v1beta1.Error` in the status details, and the cause label in the message.
-pub fn failure_status(cause: Option<&pb::Cause>) -> Status {
+pub fn failure_status(cause: Cause) -> Status {
     use e2t::error::Cause as C;
     use e2t::error::cause::Cause as K;
     use e2t::error::cause::{Misc, Ric};
-    let value = cause.map(|c| c.value.as_str()).unwrap_or("");
-    let kind = match value {
-        "control-processing-overload" => K::Misc(Misc {
+    let kind = match cause.value {
+        CauseValue::ControlProcessingOverload => K::Misc(Misc {
             r#type: e2t::error::cause::misc::Type::ControlProcessingOverload as i32,
         }),
-        "unknown-ue" | "cell-not-declared" => K::Ric(Ric {
+        CauseValue::UnknownUe | CauseValue::CellNotDeclared => K::Ric(Ric {
             r#type: e2t::error::cause::ric::Type::ControlMessageInvalid as i32,
         }),
         _ => K::Ric(Ric {
@@ -417,10 +429,7 @@ pub fn failure_status(cause: Option<&pb::Cause>) -> Status {
     };
     Status::with_details(
         tonic::Code::Aborted,
-        format!(
-            "an E2AP failure occurred: {}",
-            e2::cause_label(cause).escape_debug()
-        ),
+        format!("an E2AP failure occurred: {cause}"),
         details.encode_to_vec().into(),
     )
 }
@@ -460,267 +469,6 @@ impl Svc {
     }
 }
 
-type SubscribeStream = ReceiverStream<Result<e2t::SubscribeResponse, Status>>;
-
-#[tonic::async_trait]
-impl e2t::subscription_service_server::SubscriptionService for Svc {
-    type SubscribeStream = SubscribeStream;
-
-    async fn subscribe(
-        &self,
-        request: Request<e2t::SubscribeRequest>,
-    ) -> Result<Response<Self::SubscribeStream>, Status> {
-        let req = request.into_inner();
-        let node = self.node_of(req.headers.as_ref(), sm::KPM_SM)?;
-        let spec = req
-            .subscription
-            .as_ref()
-            .ok_or_else(|| Status::invalid_argument("subscription missing"))?;
-        let trigger = spec
-            .event_trigger
-            .as_ref()
-            .map(|t| t.payload.as_slice())
-            .unwrap_or_default();
-        let action = spec
-            .actions
-            .first()
-            .ok_or_else(|| Status::invalid_argument("subscription.actions: none"))?;
-        let kpm = sm::decode_kpm_subscription(trigger, &action.payload)
-            .map_err(|e| Status::invalid_argument(e.to_string()))?;
-        let (tx, rx) = mpsc::channel(1024);
-        let serial = self.0.next_serial.fetch_add(1, Ordering::Relaxed);
-        let ack = e2t::SubscribeResponse {
-            headers: Some(e2t::ResponseHeaders::default()),
-            message: Some(e2t::subscribe_response::Message::Ack(
-                e2t::Acknowledgement {
-                    channel_id: format!(
-                        "{}:{}:{}:{}",
-                        req.headers.as_ref().map_or("", |h| h.app_id.as_str()),
-                        req.headers
-                            .as_ref()
-                            .map_or("", |h| h.app_instance_id.as_str()),
-                        node_id(node),
-                        req.transaction_id
-                    ),
-                },
-            )),
-        };
-        let _ = tx.send(Ok(ack)).await;
-        self.0
-            .subscribed
-            .send(Subscribed {
-                node,
-                serial,
-                period_ms: kpm.period_ms,
-                stream: tx,
-            })
-            .map_err(|_| Status::unavailable("the emulator has stopped"))?;
-        let mut response = Response::new(ReceiverStream::new(rx));
-        if self.0.pace {
-            response.metadata_mut().insert(
-                e2::PACING_HEADER,
-                tonic::metadata::MetadataValue::from(serial),
-            );
-        }
-        Ok(response)
-    }
-
-    async fn unsubscribe(
-        &self,
-        _request: Request<e2t::UnsubscribeRequest>,
-    ) -> Result<Response<e2t::UnsubscribeResponse>, Status> {
-        Ok(Response::new(e2t::UnsubscribeResponse {
-            headers: Some(e2t::ResponseHeaders::default()),
-        }))
-    }
-}
-
-#[tonic::async_trait]
-impl e2t::control_service_server::ControlService for Svc {
-    async fn control(
-        &self,
-        request: Request<e2t::ControlRequest>,
-    ) -> Result<Response<e2t::ControlResponse>, Status> {
-        let serial = request
-            .metadata()
-            .get(e2::SUBSCRIPTION_HEADER)
-            .and_then(|v| v.to_str().ok())
-            .and_then(|v| v.parse::<u64>().ok());
-        let req = request.into_inner();
-        let node = self.node_of(req.headers.as_ref(), sm::RC_SM)?;
-        let msg = req
-            .message
-            .as_ref()
-            .ok_or_else(|| Status::invalid_argument("message missing"))?;
-        let ho = sm::decode_handover(&msg.header, &msg.payload)
-            .map_err(|e| Status::invalid_argument(e.to_string()))?;
-        let instance = self.0.next_instance.fetch_add(1, Ordering::Relaxed);
-        let (tx, rx) = oneshot::channel();
-        let c = pb::RicControlRequest {
-            ric_request_id: Some(pb::RicRequestId {
-                requestor_id: 0,
-                instance_id: instance,
-            }),
-            ran_function_id: e2::RC_FUNCTION_ID,
-            ue_id: ho.ue.to_string(),
-            control_style: e2::RC_STYLE_MOBILITY,
-            control_action_id: e2::RC_ACTION_HANDOVER,
-            target_cell: Some(ho.target.to_pb()),
-            ack_requested: true,
-        };
-        let ev = NodeEvent::Control(c);
-        {
-            // Under the lock: the event is queued before the count a pacing note waits for
-            // moves (else the note could overtake the control into the flight loop).
-            let mut slots = lock(&self.0.slots);
-            if serial.is_some_and(|s| s != slots[node].serial) {
-                // A control of a subscription the node has dropped since: as a dropped E2
-                // stream's messages, it reaches no node.
-                return Err(Status::unavailable(SUBSCRIPTION_ENDED));
-            }
-            lock(&self.0.pending).insert(instance, tx);
-            if self
-                .0
-                .events
-                .send((node, slots[node].generation, ev))
-                .is_err()
-            {
-                lock(&self.0.pending).remove(&instance);
-                return Err(Status::unavailable("the emulator has stopped"));
-            }
-            slots[node].controls += 1;
-        }
-        self.0.control_arrived.notify_waiters();
-        match rx.await {
-            Ok(r) => r.map(Response::new),
-            Err(_) => Err(Status::unavailable("E2 node went away before answering")),
-        }
-    }
-}
-
-#[tonic::async_trait]
-impl pacing::pacing_server::Pacing for Svc {
-    async fn processed(
-        &self,
-        request: Request<pacing::ProcessedRequest>,
-    ) -> Result<Response<pacing::ProcessedResponse>, Status> {
-        let req = request.into_inner();
-        let node =
-            *self.0.ids.get(&req.e2_node_id).ok_or_else(|| {
-                Status::not_found(format!("E2 node {:?} unknown", req.e2_node_id))
-            })?;
-        // Every control the xApp sent before this note reaches the loop first.
-        let deadline = tokio::time::Instant::now() + Duration::from_secs(30);
-        let generation = loop {
-            let arrived = self.0.control_arrived.notified();
-            {
-                let slots = lock(&self.0.slots);
-                if slots[node].serial != req.subscription {
-                    // A note of a dropped subscription: nothing to pace.
-                    return Ok(Response::new(pacing::ProcessedResponse {}));
-                }
-                if slots[node].controls >= req.controls {
-                    break slots[node].generation;
-                }
-            }
-            if tokio::time::timeout_at(deadline, arrived).await.is_err() {
-                return Err(Status::deadline_exceeded(format!(
-                    "{} control requests announced, fewer arrived",
-                    req.controls
-                )));
-            }
-        };
-        let _ = self.0.events.send((node, generation, NodeEvent::Processed));
-        Ok(Response::new(pacing::ProcessedResponse {}))
-    }
-}
-
-#[tonic::async_trait]
-impl topo::topo_server::Topo for Svc {
-    type QueryStream = ReceiverStream<Result<topo::QueryResponse, Status>>;
-    type WatchStream = ReceiverStream<Result<topo::WatchResponse, Status>>;
-
-    async fn list(
-        &self,
-        request: Request<topo::ListRequest>,
-    ) -> Result<Response<topo::ListResponse>, Status> {
-        let kind = request
-            .into_inner()
-            .filters
-            .and_then(|f| f.kind_filter)
-            .and_then(|k| match k.filter {
-                Some(topo::filter::Filter::Equal(e)) => Some(e.value),
-                _ => None,
-            });
-        let objects = self
-            .0
-            .topology
-            .to_objects()
-            .into_iter()
-            .filter(|o| {
-                kind.as_ref().is_none_or(|k| match &o.obj {
-                    Some(topo::object::Obj::Entity(e)) => &e.kind_id == k,
-                    Some(topo::object::Obj::Relation(r)) => &r.kind_id == k,
-                    _ => false,
-                })
-            })
-            .collect();
-        Ok(Response::new(topo::ListResponse { objects }))
-    }
-
-    async fn create(
-        &self,
-        _: Request<topo::CreateRequest>,
-    ) -> Result<Response<topo::CreateResponse>, Status> {
-        Err(read_only())
-    }
-
-    async fn get(
-        &self,
-        _: Request<topo::GetRequest>,
-    ) -> Result<Response<topo::GetResponse>, Status> {
-        Err(Status::unimplemented(
-            "the emulator's topology answers List only",
-        ))
-    }
-
-    async fn update(
-        &self,
-        _: Request<topo::UpdateRequest>,
-    ) -> Result<Response<topo::UpdateResponse>, Status> {
-        Err(read_only())
-    }
-
-    async fn delete(
-        &self,
-        _: Request<topo::DeleteRequest>,
-    ) -> Result<Response<topo::DeleteResponse>, Status> {
-        Err(read_only())
-    }
-
-    async fn query(
-        &self,
-        _: Request<topo::QueryRequest>,
-    ) -> Result<Response<Self::QueryStream>, Status> {
-        Err(Status::unimplemented(
-            "the emulator's topology answers List only",
-        ))
-    }
-
-    async fn watch(
-        &self,
-        _: Request<topo::WatchRequest>,
-    ) -> Result<Response<Self::WatchStream>, Status> {
-        Err(Status::unimplemented(
-            "the emulator's topology answers List only",
-        ))
-    }
-}
-
-fn read_only() -> Status {
-    Status::permission_denied("the emulator's topology is read-only")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -730,7 +478,8 @@ mod tests {
         let endpoint = E2tEndpoint::bind("127.0.0.1:0").await.unwrap();
         let (events, _events_rx) = mpsc::unbounded_channel();
         let layout = vec![(vec![0, 1], vec![2])];
-        let server = E2tServer::start(endpoint, &layout, false, events).unwrap();
+        let server =
+            E2tServer::start(endpoint, &layout, CellTable::numbered(3), false, events).unwrap();
         let hub = server.hub.clone();
         let (call_tx, call_rx) = oneshot::channel();
         lock(&hub.pending).insert(7, call_tx);
