@@ -26,6 +26,7 @@ fn scenario_with_cells(n: usize) -> Scenario {
                 y_m: 100.0 + 1800.0 * (i / side) as f64 / (side - 1).max(1) as f64,
                 height_m: None,
                 tx_power_dbm: 45.0,
+                nr_cgi: None,
             })
             .collect();
     }

@@ -296,13 +296,23 @@ mod tests {
         let running = tokio::spawn(run(shared.clone(), listeners, token.clone()));
         tokio::time::sleep(Duration::from_millis(200)).await;
         // A snapshot that cannot finish (a disk that stopped answering): every snapshot takes
-        // this lock.
-        let stall = lock_snapshots(&shared);
+        // this lock, held by a thread until the test ends.
+        let (release, released) = std::sync::mpsc::channel::<()>();
+        let (held_tx, held) = std::sync::mpsc::channel::<()>();
+        let sh = shared.clone();
+        let staller = std::thread::spawn(move || {
+            let d = sh.durable.as_ref().expect("a state_dir");
+            let _stall = crate::xapp::session_store::lock(&d.snapshotting);
+            let _ = held_tx.send(());
+            let _ = released.recv();
+        });
+        held.recv().unwrap();
         let t = std::time::Instant::now();
         token.cancel();
         let ended = tokio::time::timeout(SHUTDOWN_GRACE * 2, running).await;
         let took = t.elapsed();
-        drop(stall);
+        release.send(()).unwrap();
+        staller.join().unwrap();
         assert!(
             ended.is_ok(),
             "run did not return within twice its grace period"
@@ -311,10 +321,5 @@ mod tests {
             took < SHUTDOWN_GRACE + Duration::from_secs(1),
             "shutdown took {took:?}, the grace is {SHUTDOWN_GRACE:?}"
         );
-    }
-
-    fn lock_snapshots(shared: &Shared) -> std::sync::MutexGuard<'_, ()> {
-        let d = shared.durable.as_ref().expect("a state_dir");
-        crate::xapp::session_store::lock(&d.snapshotting)
     }
 }

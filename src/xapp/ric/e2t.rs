@@ -21,8 +21,8 @@ use tokio_util::sync::CancellationToken;
 use tonic::transport::{Channel, Endpoint};
 
 use super::Backoff;
-pub use super::error::{E2tSetupError, SubscriptionError};
 use super::e2t_control;
+pub use super::error::{E2tSetupError, SubscriptionError};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, Answer, pacing, sm};

@@ -96,4 +96,3 @@ impl SubscriptionError {
         matches!(self, SubscriptionError::Stream(s) if s.code() == tonic::Code::Unavailable)
     }
 }
-
