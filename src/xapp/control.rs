@@ -13,7 +13,7 @@
 //! and never to the serving cell. Every change to a session's command state goes through
 //! [`Shared::commit`] (journal, count, apply).
 //!
-//! Length: ~350 lines of code; the rest are its network-free unit tests, kept at the bottom.
+//! Length: ~430 lines of code; the rest are its network-free unit tests, kept at the bottom.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
