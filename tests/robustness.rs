@@ -40,11 +40,20 @@ fn sinr() -> impl Strategy<Value = f64> {
 }
 
 fn cgi() -> impl Strategy<Value = e2::Cgi> {
+    // Any valid NR CGI (TBCD digits, the MNC's third digit possibly the filler F, a 36-bit
+    // NCI): the wire cannot carry another, the table must refuse the ones it does not know.
+    let digit = || 0u8..10;
     prop_oneof![
         (0usize..7).prop_map(e2::cell_cgi),
-        (any::<[u8; 3]>(), any::<u64>()).prop_filter_map("a valid NR CGI", |(plmn, nci)| {
-            e2::Cgi::new(plmn, nci & ((1 << 36) - 1)).ok()
-        }),
+        (
+            [digit(), digit(), digit(), digit(), digit()],
+            prop_oneof![digit(), Just(0xF)],
+            0u64..(1 << 36),
+        )
+            .prop_map(|(d, mnc3, nci)| {
+                let plmn = [d[1] << 4 | d[0], mnc3 << 4 | d[2], d[4] << 4 | d[3]];
+                e2::Cgi::new(plmn, nci).expect("valid by construction")
+            }),
     ]
 }
 

@@ -333,7 +333,7 @@ pub async fn run(
         let _ = n.tx.try_send(ToXapp::End);
     }
     drop(nodes);
-    drop(server);
+    server.shutdown(Duration::from_secs(2)).await;
     Ok(EmulatorReport {
         options: o,
         uavs: fleet.outcomes(),

@@ -122,6 +122,8 @@ pub struct E2tServer {
     /// Subscriptions to nodes not asked for yet (the newest per node).
     early: HashMap<usize, Subscribed>,
     stop: CancellationToken,
+    /// The serving task (it ends once `stop` fires and the streams have ended).
+    task: Option<tokio::task::JoinHandle<()>>,
 }
 
 impl Drop for E2tServer {
@@ -209,16 +211,31 @@ impl E2tServer {
                     .with_nodelay(Some(true)),
                 stop.clone().cancelled_owned(),
             );
-        tokio::spawn(async move {
+        let task = tokio::spawn(async move {
             if let Err(e) = server.await {
                 tracing::warn!("emulator E2T server: {e}");
             }
         });
         E2tServer {
+            task: Some(task),
             hub,
             subscribed: rx,
             early: HashMap::new(),
             stop,
+        }
+    }
+
+    /// Stops serving, as onos-e2t stops: the open streams end (after the nodes' `End`), and
+    /// the connections close with HTTP/2's goodbye instead of a reset, waited for up to
+    /// `within` (then the process may exit without the xApp reading a transport error).
+    pub async fn shutdown(mut self, within: Duration) {
+        // Subscriptions not taken yet end here (their streams' senders are dropped).
+        self.early.clear();
+        self.subscribed.close();
+        while self.subscribed.try_recv().is_ok() {}
+        self.stop.cancel();
+        if let Some(task) = self.task.take() {
+            let _ = tokio::time::timeout(within, task).await;
         }
     }
 
