@@ -185,3 +185,43 @@ fn the_sd_ran_manifest_configures_an_e2t_client_the_xapp_accepts() {
     assert_eq!(c.topo_address.as_deref(), Some("onos-topo:5150"));
     assert!(c.e2t_ca_file.is_some() && c.e2t_cert_file.is_some());
 }
+
+#[test]
+fn the_manifests_secrets_are_readable_by_the_user_the_pod_runs_as() {
+    // Kubelet mounts a Secret's files owned by root, in the fsGroup when one is set, with the
+    // volume's defaultMode: uid 10001 reads them only through a group-read bit and fsGroup.
+    for file in [
+        "deploy/uav-handover.yaml",
+        "deploy/sd-ran/uav-handover.yaml",
+    ] {
+        let text = std::fs::read_to_string(file).unwrap();
+        let value = |key: &str| -> Vec<String> {
+            text.lines()
+                .filter_map(|l| l.trim().strip_prefix(key))
+                .map(|v| v.trim().to_string())
+                .collect()
+        };
+        let group = value("runAsGroup:");
+        assert_eq!(group.len(), 1, "{file}: one pod securityContext");
+        assert_eq!(value("fsGroup:"), group, "{file}: fsGroup = runAsGroup");
+        let modes: Vec<u32> = text
+            .split("defaultMode: ")
+            .skip(1)
+            .map(|rest| {
+                let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
+                u32::from_str_radix(&digits, 8).unwrap()
+            })
+            .collect();
+        assert!(!modes.is_empty(), "{file}: its Secrets name their mode");
+        for m in modes {
+            assert!(
+                m & 0o040 != 0,
+                "{file}: defaultMode {m:o} has no group read"
+            );
+            assert!(
+                m & 0o007 == 0,
+                "{file}: defaultMode {m:o} lets others read a secret"
+            );
+        }
+    }
+}

@@ -59,6 +59,10 @@ spec:
         runAsNonRoot: true
         runAsUser: 10001
         runAsGroup: 10001
+        # Kubelet mounts Secrets root-owned: with fsGroup their group is 10001, so the 0440
+        # modes below let the xApp read its TLS key and token (without it: Permission denied,
+        # a crash loop on a standard cluster).
+        fsGroup: 10001
         seccompProfile: {type: RuntimeDefault}
       enableServiceLinks: false
       containers:

@@ -175,9 +175,24 @@ impl Topology {
     }
 
     /// The topology in `objects` (entities `e2node`, `e2cell` with their aspect, relations
-    /// `contains`; anything else is ignored). A cell's neighbours are those of its aspect.
+    /// `contains`; anything else is ignored). A cell's neighbours are those of its aspect. A
+    /// cell that cannot be read refuses the whole listing (see
+    /// [`Topology::from_objects_skipping`]).
     pub fn from_objects(objects: &[topo::Object]) -> Result<Self, TopologyError> {
+        let (t, skipped) = Self::from_objects_skipping(objects)?;
+        match skipped.into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(t),
+        }
+    }
+
+    /// [`Topology::from_objects`], leaving out each cell that cannot be read (an LTE cell, a
+    /// damaged aspect) with why: one such object does not cost the xApp every other node.
+    pub fn from_objects_skipping(
+        objects: &[topo::Object],
+    ) -> Result<(Self, Vec<TopologyError>), TopologyError> {
         use topo::object::Obj;
+        let mut skipped = Vec::new();
         let mut nodes: BTreeMap<String, NodeTopology> = BTreeMap::new();
         let mut cells: BTreeMap<String, (Cgi, Vec<Cgi>)> = BTreeMap::new();
         let mut contains = Vec::new();
@@ -193,9 +208,12 @@ impl Topology {
                         },
                     );
                 }
-                Some(Obj::Entity(e)) if e.kind_id == KIND_E2CELL => {
-                    cells.insert(o.id.clone(), cell_of(o)?);
-                }
+                Some(Obj::Entity(e)) if e.kind_id == KIND_E2CELL => match cell_of(o) {
+                    Ok(c) => {
+                        cells.insert(o.id.clone(), c);
+                    }
+                    Err(e) => skipped.push(e),
+                },
                 Some(Obj::Relation(r)) if r.kind_id == KIND_CONTAINS => {
                     contains.push((r.src_entity_id.clone(), r.tgt_entity_id.clone()));
                 }
@@ -223,8 +241,11 @@ impl Topology {
             let own = n.cells.clone();
             n.neighbours.retain(|c| !own.contains(c));
         }
-        t.check()?;
-        Ok(t)
+        if let Err(e) = t.check() {
+            // Nothing usable left: the first object left out says why better than "no node".
+            return Err(skipped.into_iter().next().unwrap_or(e));
+        }
+        Ok((t, skipped))
     }
 
     /// The topology as `onos-topo` objects: what the emulator's topology service lists.
@@ -383,5 +404,28 @@ mod tests {
         }
         let e = Topology::from_objects(&objects).unwrap_err().to_string();
         assert!(e.contains("e2:1/1/") && e.contains("aspect"), "{e}");
+    }
+
+    #[test]
+    fn an_unreadable_cell_is_left_out_and_the_other_nodes_kept() {
+        let mut objects = two_nodes().to_objects();
+        // The second node's only cell loses its aspect (as an LTE cell's would not parse).
+        let cell = objects
+            .iter()
+            .position(|o| o.id.starts_with("e2:1/2/") && !o.aspects.is_empty())
+            .unwrap();
+        objects[cell].aspects.clear();
+        let (t, skipped) = Topology::from_objects_skipping(&objects).unwrap();
+        assert_eq!(skipped.len(), 1, "{skipped:?}");
+        assert_eq!(
+            t.nodes.len(),
+            1,
+            "the node left without a cell goes, the other stays"
+        );
+        assert_eq!(t.nodes[0].id, "e2:1/1");
+        assert!(
+            Topology::from_objects(&objects).is_err(),
+            "the strict form refuses it"
+        );
     }
 }

@@ -80,6 +80,9 @@ pub struct XappConfig {
     /// (counted as a protocol error). An indication of 10,000 UEs with 5 cells each is ~1.7 MB; 4 MiB
     /// bounds the decoding memory per stream (it was 64 MiB: 1.4 GB peak per message).
     pub max_e2_message_bytes: usize,
+    /// Largest onos-topo `List` answer read, bytes (tonic's own default is 4 MiB; a city's
+    /// topology with its neighbour lists can be larger): 16 MiB.
+    pub max_topology_bytes: usize,
     /// Most E2 nodes the xApp subscribes to (one E2T subscription stream each); nodes beyond it
     /// are not subscribed and are counted. 256: a Near-RT RIC's E2 nodes behind one xApp (tens
     /// to a few hundred gNB-DU/CU).
@@ -179,6 +182,7 @@ impl Default for XappConfig {
             max_plans_per_request: 1000,
             max_plan_memory_bytes: 768 << 20,
             max_e2_message_bytes: 4 << 20,
+            max_topology_bytes: 16 << 20,
             max_e2_streams: 256,
             e2_keepalive_s: 30,
             max_sessions: 100_000,
@@ -344,6 +348,9 @@ impl XappConfig {
         }
         if self.max_e2_message_bytes < 64 << 10 {
             p.push("max_e2_message_bytes: must be at least 64 KiB".into());
+        }
+        if self.max_topology_bytes < 64 << 10 {
+            p.push("max_topology_bytes: must be at least 64 KiB".into());
         }
         for (key, v) in [
             ("max_e2_streams", self.max_e2_streams),

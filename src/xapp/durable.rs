@@ -36,9 +36,38 @@ impl Durable {
     /// Opens the state in `dir` for a network of `network_hash`: the state file, what it holds,
     /// and the journal records after it (the journal continues in a new generation).
     pub fn open(dir: &Path, network_hash: &str) -> Result<(Self, Loaded, Replay), StateFileError> {
-        let store = Store::open(dir, network_hash)?;
-        let loaded = store.load()?;
+        let path = dir.join(STATE_FILE);
+        let damaged = |detail: String| StateFileError::Open {
+            path: path.clone(),
+            detail: format!(
+                "{detail}: the state file is damaged; move it away (and the journal-*.jsonl \
+                 files beside it) to start empty, or put back a copy"
+            ),
+        };
+        let empty = std::fs::metadata(&path).is_ok_and(|m| m.len() == 0);
         let replay = journal::read(dir)?;
+        if empty && replay.generation > 0 {
+            // A journal means a state file was written: 0 bytes is one truncated, not new.
+            return Err(damaged("0 bytes, with journal files beside it".into()));
+        }
+        // redb panics on some damaged files (truncated, zeroed): caught here, so that start-up
+        // stops naming the file instead of exiting 101.
+        let opened = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let store = Store::open(dir, network_hash)?;
+            let loaded = store.load()?;
+            Ok::<_, StateFileError>((store, loaded))
+        }));
+        let (store, loaded) = match opened {
+            Ok(r) => r?,
+            Err(panic) => {
+                let why = panic
+                    .downcast_ref::<String>()
+                    .map(String::as_str)
+                    .or_else(|| panic.downcast_ref::<&str>().copied())
+                    .unwrap_or("no message");
+                return Err(damaged(format!("reading it failed ({why})")));
+            }
+        };
         if store.created() && !replay.records.is_empty() {
             return Err(StateFileError::Open {
                 path: dir.to_path_buf(),
@@ -245,6 +274,38 @@ mod tests {
     const T0_MS: i64 = 1_797_195_600_000;
     /// Nodes: 0 serves cells 0 and 1, 1 serves 2 to 4; each declares the others.
     const SERVES: [&[usize]; 2] = [&[0, 1], &[2, 3, 4]];
+
+    #[test]
+    fn a_damaged_state_file_stops_start_up_naming_it_without_a_panic() {
+        let dir = tempfile::tempdir().unwrap();
+        {
+            let sh = open(dir.path());
+            let plans = (0..50)
+                .map(|u| crate::wire::plan::test_plan(&u.to_string()))
+                .collect();
+            sh.store_plans(plans).unwrap();
+            sh.snapshot().unwrap();
+        }
+        let file = dir.path().join(STATE_FILE);
+        let full = std::fs::read(&file).unwrap();
+        for keep in [4096, full.len() / 2, full.len() * 9 / 10, full.len() - 1, 0] {
+            std::fs::write(&file, &full[..keep.min(full.len())]).unwrap();
+            let config = XappConfig {
+                policy: "greedy".into(),
+                state_dir: Some(dir.path().to_path_buf()),
+                ..XappConfig::default()
+            };
+            match Shared::new(config, Scenario::default_scenario(), None) {
+                Err(e) => {
+                    let e = e.to_string();
+                    assert!(e.contains(STATE_FILE), "{keep} bytes: {e}");
+                }
+                // redb may recover a file cut at its end from its last commit: then everything
+                // snapshotted is there.
+                Ok(sh) => assert_eq!(sh.session_count(), 50, "{keep} bytes: started with less"),
+            }
+        }
+    }
 
     #[derive(Debug, Clone)]
     enum Op {

@@ -36,6 +36,8 @@ use crate::xapp::state::Shared;
 pub const APP_ID: &str = "uav-handover";
 /// Longest wait between two attempts to reach E2T or the topology service.
 const MAX_BACKOFF: Duration = Duration::from_secs(5);
+/// How long a topology List may take before it is tried again.
+const LIST_DEADLINE: Duration = Duration::from_secs(10);
 /// How long E2T may be unreachable before the xApp says so at info.
 const UNREACHABLE_NOTICE: Duration = Duration::from_secs(5);
 
@@ -127,7 +129,8 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
         (Some(f), _) => Topology::from_file(f).map_err(E2tSetupError::from)?,
         (None, Some(t)) => {
             let ch = endpoint(&shared, t, "topo_address")?.connect_lazy();
-            let Some(t) = list_topology(ch, &cancel).await else {
+            let max = shared.config.max_topology_bytes;
+            let Some(t) = list_topology(ch, max, &cancel).await else {
                 return Ok(());
             };
             t
@@ -170,16 +173,34 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
 }
 
 /// Lists E2 nodes, cells and `contains` relations until it works or `cancel` fires.
-async fn list_topology(ch: Channel, cancel: &CancellationToken) -> Option<Topology> {
+async fn list_topology(
+    ch: Channel,
+    max_bytes: usize,
+    cancel: &CancellationToken,
+) -> Option<Topology> {
     let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
     let mut said = false;
     loop {
-        let mut client = topo::topo_client::TopoClient::new(ch.clone());
-        let r = client.list(topo::ListRequest::default()).await;
+        let mut client =
+            topo::topo_client::TopoClient::new(ch.clone()).max_decoding_message_size(max_bytes);
+        let mut req = tonic::Request::new(topo::ListRequest::default());
+        // A List that is never answered is retried, not waited on for ever.
+        req.set_timeout(LIST_DEADLINE);
+        let r = client.list(req).await;
         match r.map_err(|s| s.to_string()).and_then(|r| {
-            Topology::from_objects(&r.into_inner().objects).map_err(|e| e.to_string())
+            Topology::from_objects_skipping(&r.into_inner().objects).map_err(|e| e.to_string())
         }) {
-            Ok(t) => return Some(t),
+            Ok((t, skipped)) => {
+                if let Some(first) = skipped.first() {
+                    tracing::warn!(
+                        skipped = skipped.len(),
+                        "onos-topo objects left out of the topology (the rest is used); the \
+                         first: {}",
+                        first.to_string().escape_debug()
+                    );
+                }
+                return Some(t);
+            }
             // Said once at info (an xApp started before its RIC waits for it), then at debug.
             Err(e) if !said => {
                 said = true;
