@@ -315,8 +315,9 @@ mod tests {
             serving: usize,
             best: usize,
         },
-        /// The node answers outstanding command `k` (modulo their number).
-        Answer { k: usize, ack: bool },
+        /// Outstanding command `k` (modulo their number) is answered: by its node, or
+        /// (`stray`) by the other one, which must change nothing.
+        Answer { k: usize, ack: bool, stray: bool },
         /// Time passes: beyond ten control timeouts.
         Wait,
         /// A snapshot.
@@ -329,7 +330,8 @@ mod tests {
         prop_oneof![
             6 => (1u64..3, 0usize..5, 0usize..5)
                 .prop_map(|(ue, serving, best)| Op::Report { ue, serving, best }),
-            3 => (any::<usize>(), any::<bool>()).prop_map(|(k, ack)| Op::Answer { k, ack }),
+            3 => (any::<usize>(), any::<bool>(), prop::bool::weighted(0.2))
+                .prop_map(|(k, ack, stray)| Op::Answer { k, ack, stray }),
             1 => Just(Op::Wait),
             1 => Just(Op::Snapshot),
             1 => Just(Op::Restart),
@@ -442,8 +444,14 @@ mod tests {
                             outstanding.push((n, c));
                         }
                     }
-                    Op::Answer { k, ack } if !outstanding.is_empty() => {
-                        let (n, c) = outstanding.remove(k % outstanding.len());
+                    Op::Answer { k, ack, stray } if !outstanding.is_empty() => {
+                        let (n, c) = if stray {
+                            // A stray answer: the command stays outstanding.
+                            let (n, c) = outstanding[k % outstanding.len()];
+                            (1 - n, c)
+                        } else {
+                            outstanding.remove(k % outstanding.len())
+                        };
                         let outcome = if ack {
                             Outcome::Acked
                         } else {
@@ -461,8 +469,9 @@ mod tests {
                         drop(sh);
                         sh = open(dir.path());
                         ws = workers(&sh);
-                        // Their answers died with the process.
-                        outstanding.clear();
+                        // The answers of the commands in flight died with the process; a late
+                        // one reaching the new process (kept in `outstanding`) names a
+                        // restored command, which no node may answer: it changes nothing.
                     }
                 }
             }
