@@ -2,6 +2,13 @@
 groups:
   - name: uav-handover
     rules:
+      - alert: UavHandoverAbsent
+        expr: absent(uav_handover_active_uavs)
+        for: 5m
+        labels: {severity: critical}
+        annotations:
+          summary: "uav-handover is not scraped"
+          description: "No uav-handover metrics for 5 minutes: the pod is down, not ready, or Prometheus cannot reach /ric/v1/metrics. Every other uav-handover alert is silent while this fires."
       - alert: UavHandoverNoE2Nodes
         expr: max(uav_handover_connected_e2_nodes) == 0
         for: 2m
@@ -31,12 +38,19 @@ groups:
           summary: "more than 20 % of uav-handover's handover commands fail"
           description: "See handover_commands_failed_total{cause}: E2 node overload, unknown UEs, timeouts."
       - alert: UavHandoverPlanMemoryNearLimit
-        expr: max(uav_handover_plan_memory_bytes) > 0.9 * 805306368
+        expr: max(uav_handover_session_memory_bytes) > 0.9 * 335544320
         for: 5m
         labels: {severity: warning}
         annotations:
-          summary: "uav-handover holds over 90 % of max_plan_memory_bytes in flight plans"
-          description: "New plans will be refused with 507; delete finished jobs or raise max_plan_memory_bytes (and the pod's memory limit)."
+          summary: "uav-handover holds over 90 % of max_session_memory_bytes in sessions and their flight plans"
+          description: "New plans will be refused with 507; delete finished jobs or raise max_session_memory_bytes (and the pod's memory limit)."
+      - alert: UavHandoverStateNotDurable
+        expr: min(uav_handover_state_durable) == 0
+        for: 5m
+        labels: {severity: critical}
+        annotations:
+          summary: "uav-handover cannot write its state"
+          description: "The last write to state_dir failed (state_write_errors_total): a full or failing volume. Plans are refused with 500 and commands since then would not survive a restart; writes resume by themselves once the volume does."
       - alert: UavHandoverProtocolErrors
         expr: sum(rate(uav_handover_protocol_errors_total[5m])) > 1
         for: 10m

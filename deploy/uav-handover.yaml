@@ -25,8 +25,9 @@ data:
         "unplanned_ues": "ignore",
         "max_plan_duration_s": 7200.0,
         "max_plans_per_request": 1000,
-        "max_plan_memory_bytes": 805306368,
-        "max_e2_message_bytes": 4194304,
+        "max_session_memory_bytes": 335544320,
+        "max_e2_message_bytes": 1048576,
+        "memory_limit_bytes": 1073741824,
         "tls_cert_file": "/opt/ric/tls/tls.crt",
         "tls_key_file": "/opt/ric/tls/tls.key",
         "grpc_client_ca_file": "/opt/ric/tls/ca.crt",
@@ -95,7 +96,8 @@ spec:
             initialDelaySeconds: 5
             periodSeconds: 15
           resources:
-            # 1 GiB: max_plan_memory_bytes (768 MiB of held plans) plus the process.
+            # 1 GiB = memory_limit_bytes: the budgets (sessions 320 MiB, E2 receive and decode,
+            # topology, bodies, redb cache, the radio map, the process) add up within 90 % of it.
             requests: {cpu: 500m, memory: 256Mi}
             limits: {cpu: "2", memory: 1Gi}
           volumeMounts:
@@ -117,9 +119,11 @@ spec:
         - name: api-token
           secret: {secretName: uav-handover-api-token, defaultMode: 0440}
         # Durable state (plans, sessions, counters): survives container restarts (kill, OOM)
-        # in this pod; replace with a PersistentVolumeClaim to survive rescheduling.
+        # in this pod; replace with a PersistentVolumeClaim to survive rescheduling. 2Gi: the
+        # sessions and plans it holds are bounded by max_session_memory_bytes (waypoints counted
+        # at their size on disk), twice over for redb's copy-on-write pages.
         - name: state
-          emptyDir: {sizeLimit: 1Gi}
+          emptyDir: {sizeLimit: 2Gi}
 ---
 apiVersion: v1
 kind: Service

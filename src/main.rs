@@ -62,7 +62,8 @@ fn main() -> ExitCode {
         Command::Bench(a) => a.flight.quiet,
         Command::Paths(_) | Command::Inspect(_) | Command::Serve(_) | Command::Realism(_) => false,
     };
-    init_logging(quiet, cli.log_format);
+    let format = cli.log_format;
+    init_logging(quiet, format);
     let result = match cli.command {
         Command::Evaluate(a) => cli::evaluate::run(*a),
         Command::Paths(a) => cli::paths::run(a),
@@ -77,10 +78,30 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            match format {
+                LogFormat::Text => eprintln!("error: {e:#}"),
+                // One JSON line as the log's, so that a collector reads the reason a pod
+                // stopped with the rest of its log.
+                LogFormat::Json => eprintln!(
+                    "{}",
+                    serde_json::json!({
+                        "timestamp": humantime_now(),
+                        "level": "ERROR",
+                        "message": format!("{e:#}"),
+                    })
+                ),
+            }
             ExitCode::FAILURE
         }
     }
+}
+
+/// Now as RFC 3339 UTC (what the JSON log lines carry).
+fn humantime_now() -> String {
+    let ns = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos() as i128);
+    uav_handover::wire::plan::rfc3339(ns)
 }
 
 fn init_logging(quiet: bool, format: LogFormat) {
@@ -96,6 +117,8 @@ fn init_logging(quiet: bool, format: LogFormat) {
             .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
             .init(),
         // JSON escapes every field, so peer text cannot forge a line.
-        LogFormat::Json => fmt.json().with_ansi(false).init(),
+        // The message at the top level (`message`), where log collectors look, with the
+        // event's fields beside it rather than under `fields`.
+        LogFormat::Json => fmt.json().flatten_event(true).with_ansi(false).init(),
     }
 }

@@ -571,3 +571,45 @@ async fn a_network_with_operator_cgis_resolves_through_the_cell_table() {
     assert!(cells.to_string().contains("310-410-0x0005153a1"), "{cells}");
     x.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_node_that_joins_later_is_subscribed_and_one_that_leaves_let_go() {
+    let (fake, topo, addr) = common::fake_e2t::FakeE2t::serve_with_topo(8).await;
+    let layout = |n: usize| -> Topology {
+        let l: Vec<_> = (0..n).map(|k| (vec![k], vec![])).collect();
+        emulator::e2t::topology(&l, &uav_handover::e2::CellTable::numbered(5))
+    };
+    topo.set(&layout(1));
+    let x = common::start(
+        XappConfig {
+            e2t_address: Some(addr.clone()),
+            topo_address: Some(addr),
+            topology_refresh_ms: 200,
+            ..common::policy("a3")
+        },
+        None,
+    )
+    .await;
+    fake.subscription(&emulator::e2t::node_id(0), 1).await;
+    assert_eq!(x.shared.nodes().len(), 1);
+    // A second node joins the RIC: subscribed at the next listing.
+    topo.set(&layout(2));
+    fake.subscription(&emulator::e2t::node_id(1), 1).await;
+    let wait_nodes = |n: usize| {
+        let sh = x.shared.clone();
+        async move {
+            let deadline = std::time::Instant::now() + std::time::Duration::from_secs(5);
+            while sh.nodes().len() != n && std::time::Instant::now() < deadline {
+                tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+            }
+            sh.nodes().len()
+        }
+    };
+    assert_eq!(wait_nodes(2).await, 2);
+    // It leaves again: let go (and not subscribed again).
+    topo.set(&layout(1));
+    assert_eq!(wait_nodes(1).await, 1);
+    tokio::time::sleep(std::time::Duration::from_millis(600)).await;
+    assert_eq!(fake.subscriptions(&emulator::e2t::node_id(1)), 1);
+    x.stop().await;
+}

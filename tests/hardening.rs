@@ -53,7 +53,7 @@ async fn a_24h_plan_is_refused_naming_the_limit() {
         x.metric("uav_handover_plans_refused_total{reason=\"invalid\"}"),
         1.0
     );
-    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), 0.0);
+    assert_eq!(x.metric("uav_handover_session_memory_bytes"), 0.0);
     x.stop().await;
 }
 
@@ -63,7 +63,7 @@ async fn held_plans_stay_under_the_memory_limit_and_deleting_a_job_frees_them() 
     // minutes (12,002 samples, 288 kB) fits three times.
     let cap = 1 << 20;
     let x = start(XappConfig {
-        max_plan_memory_bytes: cap,
+        max_session_memory_bytes: cap,
         ..a3()
     })
     .await;
@@ -81,7 +81,7 @@ async fn held_plans_stay_under_the_memory_limit_and_deleting_a_job_frees_them() 
         body["error"]
             .as_str()
             .unwrap()
-            .contains("max_plan_memory_bytes"),
+            .contains("max_session_memory_bytes"),
         "{body}"
     );
     for i in 0..3 {
@@ -92,16 +92,16 @@ async fn held_plans_stay_under_the_memory_limit_and_deleting_a_job_frees_them() 
         507,
         "the fourth does not fit"
     );
-    let held = x.metric("uav_handover_plan_memory_bytes");
+    let held = x.metric("uav_handover_session_memory_bytes");
     assert!(held > 0.0 && held <= cap as f64, "{held}");
-    assert_eq!(x.shared.held_plan_bytes() as f64, held);
+    assert_eq!(x.shared.held_session_bytes() as f64, held);
     assert_eq!(
         x.metric("uav_handover_plans_refused_total{reason=\"memory\"}"),
         2.0
     );
     // A replaced plan is not counted twice.
     assert_eq!(post("a", "u0", 1200).await.0, 204);
-    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), held);
+    assert_eq!(x.metric("uav_handover_session_memory_bytes"), held);
     let (code, _) = request(
         &x.http,
         hyper::Method::DELETE,
@@ -110,7 +110,7 @@ async fn held_plans_stay_under_the_memory_limit_and_deleting_a_job_frees_them() 
     )
     .await;
     assert_eq!(code, 204);
-    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), 0.0);
+    assert_eq!(x.metric("uav_handover_session_memory_bytes"), 0.0);
     assert_eq!(x.metric("uav_handover_flight_plans"), 0.0);
     let (code, body) = request(
         &x.http,
@@ -123,7 +123,7 @@ async fn held_plans_stay_under_the_memory_limit_and_deleting_a_job_frees_them() 
     assert_eq!(post("b", "u9", 1200).await.0, 204, "room again");
     let (code, _) = request(&x.http, hyper::Method::DELETE, "/v1/uavs/u9", vec![]).await;
     assert_eq!(code, 204);
-    assert_eq!(x.metric("uav_handover_plan_memory_bytes"), 0.0);
+    assert_eq!(x.metric("uav_handover_session_memory_bytes"), 0.0);
     x.stop().await;
 }
 
@@ -397,7 +397,7 @@ fn log_format_json_writes_one_json_object_per_line() {
     for l in lines {
         let v: serde_json::Value = serde_json::from_str(l).unwrap_or_else(|e| panic!("{e}: {l}"));
         assert!(
-            v["level"].is_string() && v["fields"]["message"].is_string(),
+            v["level"].is_string() && v["message"].is_string() && v.get("fields").is_none(),
             "{l}"
         );
     }
@@ -450,4 +450,121 @@ async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
         r.handovers_applied, r.decision_latency_p99_ms
     );
     x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_body_that_drips_is_answered_408_and_its_connection_closed() {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let x = start(XappConfig {
+        http_body_read_timeout_ms: 400,
+        ..a3()
+    })
+    .await;
+    let mut slow = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+    // Headers at once, then the body a byte at a time, too slowly.
+    slow.write_all(
+        b"POST /a1-ei/v1/ei-jobs/j/results HTTP/1.1\r\nHost: x\r\n\
+          Content-Type: application/json\r\nContent-Length: 1000\r\n\r\n{",
+    )
+    .await
+    .unwrap();
+    let started = std::time::Instant::now();
+    let drip = async {
+        for _ in 0..20 {
+            tokio::time::sleep(std::time::Duration::from_millis(150)).await;
+            if slow.write_all(b" ").await.is_err() {
+                break;
+            }
+        }
+    };
+    drip.await;
+    let mut buf = Vec::new();
+    let read = tokio::time::timeout(
+        std::time::Duration::from_secs(5),
+        slow.read_to_end(&mut buf),
+    )
+    .await;
+    assert!(read.is_ok(), "the connection is still open");
+    let text = String::from_utf8_lossy(&buf);
+    assert!(text.starts_with("HTTP/1.1 408"), "{text}");
+    assert!(text.contains("http_body_read_timeout_ms"), "{text}");
+    assert!(started.elapsed() < std::time::Duration::from_secs(4));
+    assert_eq!(
+        x.metric("uav_handover_connections_refused_total{reason=\"http-body-timeout\"}"),
+        1.0
+    );
+    assert_eq!(x.shared.session_count(), 0);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn one_peer_cannot_hold_every_connection_slot() {
+    let x = start(XappConfig {
+        max_http_connections_per_peer: 3,
+        ..a3()
+    })
+    .await;
+    let mut held = Vec::new();
+    for _ in 0..3 {
+        held.push(tokio::net::TcpStream::connect(&x.http).await.unwrap());
+    }
+    // The fourth from the same address is closed on accept ...
+    let mut fourth = tokio::net::TcpStream::connect(&x.http).await.unwrap();
+    let mut buf = [0u8; 1];
+    use tokio::io::AsyncReadExt;
+    let closed =
+        tokio::time::timeout(std::time::Duration::from_secs(3), fourth.read(&mut buf)).await;
+    assert!(
+        matches!(closed, Ok(Ok(0)) | Ok(Err(_))),
+        "not closed: {closed:?}"
+    );
+    assert_eq!(
+        x.metric(
+            "uav_handover_connections_refused_total{reason=\"max-http-connections-per-peer\"}"
+        ),
+        1.0
+    );
+    // ... and one slot frees as soon as one of the three goes.
+    drop(held.pop());
+    tokio::time::sleep(std::time::Duration::from_millis(200)).await;
+    let (code, _) = request(&x.http, hyper::Method::GET, "/ric/v1/health/alive", vec![]).await;
+    assert_eq!(code, 200);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn grpc_connections_beyond_the_cap_are_closed_and_counted() {
+    use tokio::io::AsyncReadExt;
+    let x = start(a3()).await;
+    let cap = uav_handover::xapp::GRPC_CONNECTIONS;
+    let mut held = Vec::new();
+    for _ in 0..cap {
+        held.push(tokio::net::TcpStream::connect(&x.grpc).await.unwrap());
+    }
+    tokio::time::sleep(std::time::Duration::from_millis(300)).await;
+    let mut over = tokio::net::TcpStream::connect(&x.grpc).await.unwrap();
+    let mut buf = [0u8; 64];
+    let r = tokio::time::timeout(std::time::Duration::from_secs(3), over.read(&mut buf)).await;
+    assert!(matches!(r, Ok(Ok(0)) | Ok(Err(_))), "not closed: {r:?}");
+    assert_eq!(
+        x.metric("uav_handover_connections_refused_total{reason=\"max-grpc-connections\"}"),
+        1.0
+    );
+    x.stop().await;
+}
+
+#[test]
+fn a_start_up_error_is_one_json_line_with_its_message_at_the_top_when_json_is_asked() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_uav-handover"))
+        .args(["--log-format", "json", "serve", "--policy", "nonsense"])
+        .env("UAV_HANDOVER_HTTP_LISTEN", "127.0.0.1:0")
+        .env("UAV_HANDOVER_GRPC_LISTEN", "127.0.0.1:0")
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    let last = err.lines().last().unwrap_or_default();
+    let v: serde_json::Value = serde_json::from_str(last).unwrap_or_else(|e| panic!("{e}: {err}"));
+    assert_eq!(v["level"], "ERROR");
+    assert!(v["message"].as_str().unwrap().contains("policy"), "{v}");
 }

@@ -25,7 +25,7 @@ data:
         "e2t_key_file": "/etc/uav-handover/e2t/tls.key",
         "report_period_ms": 100,
         "control_timeout_ms": 2000,
-        "max_e2_message_bytes": 4194304,
+        "max_e2_message_bytes": 1048576,
         "max_e2_streams": 256,
         "tls_cert_file": "/etc/uav-handover/http/tls.crt",
         "tls_key_file": "/etc/uav-handover/http/tls.key",

@@ -36,6 +36,9 @@ label_values! {
         ServingCellNotMeasured => "serving-cell-not-measured",
         /// No session could be opened for the UE (`max_sessions`).
         SessionLimit => "session-limit",
+        /// The UE is served by another node, which still reports it: no handover we commanded
+        /// (and no silence of its node) explains this node's claim.
+        OtherNodesUe => "other-nodes-ue",
     }
 }
 

@@ -89,6 +89,9 @@ pub enum TopologyError {
     Empty(String),
 }
 
+/// Longest topology object id used, bytes (onos-topo's ids are URIs of tens of bytes).
+pub const MAX_ID_BYTES: usize = 256;
+
 /// A cell's aspect (the fields of `onos.topo.E2Cell` an xApp reads), in `onos-topo`'s JSON.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -195,8 +198,27 @@ impl Topology {
         let mut skipped = Vec::new();
         let mut nodes: BTreeMap<String, NodeTopology> = BTreeMap::new();
         let mut cells: BTreeMap<String, (Cgi, Vec<Cgi>)> = BTreeMap::new();
+        // A relation listed many times counts once (40,000 copies of one took 14 s of CPU).
         let mut contains = Vec::new();
+        let mut listed = std::collections::HashSet::new();
         for o in objects {
+            // An id that could forge a log line (a newline, any control character) or that
+            // no operator could type is not used.
+            if o.id.chars().any(char::is_control) || o.id.len() > MAX_ID_BYTES {
+                skipped.push(TopologyError::Object {
+                    id: o
+                        .id
+                        .chars()
+                        .take(64)
+                        .collect::<String>()
+                        .escape_debug()
+                        .to_string(),
+                    detail: format!(
+                        "an id with control characters or over {MAX_ID_BYTES} bytes is not used"
+                    ),
+                });
+                continue;
+            }
             match &o.obj {
                 Some(Obj::Entity(e)) if e.kind_id == KIND_E2NODE => {
                     nodes.insert(
@@ -215,18 +237,26 @@ impl Topology {
                     Err(e) => skipped.push(e),
                 },
                 Some(Obj::Relation(r)) if r.kind_id == KIND_CONTAINS => {
-                    contains.push((r.src_entity_id.clone(), r.tgt_entity_id.clone()));
+                    let rel = (r.src_entity_id.clone(), r.tgt_entity_id.clone());
+                    if listed.insert(rel.clone()) {
+                        contains.push(rel);
+                    }
                 }
                 _ => {}
             }
         }
-        for (src, tgt) in contains {
-            let (Some(n), Some((cgi, neigh))) = (nodes.get_mut(&src), cells.get(&tgt)) else {
+        // Each node's neighbours once each, in the order first listed.
+        let mut seen: BTreeMap<&str, std::collections::HashSet<CgiText>> = BTreeMap::new();
+        for (src, tgt) in &contains {
+            let (Some(n), Some((cgi, neigh))) = (nodes.get_mut(src), cells.get(tgt)) else {
                 continue;
             };
-            n.cells.push(CgiText(*cgi));
+            if !n.cells.contains(&CgiText(*cgi)) {
+                n.cells.push(CgiText(*cgi));
+            }
+            let known = seen.entry(src.as_str()).or_default();
             for c in neigh {
-                if !n.neighbours.contains(&CgiText(*c)) {
+                if known.insert(CgiText(*c)) {
                     n.neighbours.push(CgiText(*c));
                 }
             }
@@ -427,5 +457,41 @@ mod tests {
             Topology::from_objects(&objects).is_err(),
             "the strict form refuses it"
         );
+    }
+
+    #[test]
+    fn an_id_that_could_forge_a_log_line_is_left_out() {
+        let mut t = two_nodes();
+        t.nodes[1].id = "e2:1/2\nERROR forged".into();
+        let (back, skipped) = Topology::from_objects_skipping(&t.to_objects()).unwrap();
+        assert_eq!(back.nodes.len(), 1);
+        assert_eq!(back.nodes[0].id, "e2:1/1");
+        let said = skipped[0].to_string();
+        assert!(
+            said.contains("control characters") && !said.contains('\n'),
+            "{said}"
+        );
+    }
+
+    #[test]
+    fn a_relation_listed_many_times_counts_once() {
+        let mut t = two_nodes();
+        // A cell with 1,000 neighbours, its `contains` relation listed 40,000 times.
+        t.nodes[0].neighbours = (10..1010).map(|k| CgiText(cell_cgi(k))).collect();
+        let mut objects = t.to_objects();
+        let rel = objects
+            .iter()
+            .find(|o| matches!(&o.obj, Some(topo::object::Obj::Relation(_))))
+            .cloned()
+            .unwrap();
+        objects.extend(std::iter::repeat_n(rel, 40_000));
+        let (back, skipped) = Topology::from_objects_skipping(&objects).unwrap();
+        assert!(skipped.is_empty());
+        assert_eq!(back, Topology::from_objects(&t.to_objects()).unwrap());
+        let n = &back.nodes[0];
+        let mut unique = n.neighbours.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), n.neighbours.len(), "a neighbour listed twice");
     }
 }

@@ -81,10 +81,10 @@ pub const CONNECTED_E2_NODES_SAMPLE: &str = "uav_handover_connected_e2_nodes";
 pub const FLIGHT_PLANS: &str = "flight_plans";
 /// `uav_handover_flight_plans`, as exported.
 pub const FLIGHT_PLANS_SAMPLE: &str = "uav_handover_flight_plans";
-/// Registered name of `uav_handover_plan_memory_bytes`.
-pub const PLAN_MEMORY_BYTES: &str = "plan_memory_bytes";
-/// `uav_handover_plan_memory_bytes`, as exported.
-pub const PLAN_MEMORY_BYTES_SAMPLE: &str = "uav_handover_plan_memory_bytes";
+/// Registered name of `uav_handover_session_memory_bytes`.
+pub const SESSION_MEMORY_BYTES: &str = "session_memory_bytes";
+/// `uav_handover_session_memory_bytes`, as exported.
+pub const SESSION_MEMORY_BYTES_SAMPLE: &str = "uav_handover_session_memory_bytes";
 /// Registered name of `uav_handover_plans_refused_total`.
 pub const PLANS_REFUSED: &str = "plans_refused";
 /// `uav_handover_plans_refused_total`, as exported.
@@ -126,8 +126,19 @@ pub const MAP_DECISIONS: &str = "map_decisions";
 /// `uav_handover_map_decisions_total`, as exported.
 pub const MAP_DECISIONS_TOTAL: &str = "uav_handover_map_decisions_total";
 
+/// Registered name of `uav_handover_state_write_errors_total`.
+pub const STATE_WRITE_ERRORS: &str = "state_write_errors";
+/// `uav_handover_state_write_errors_total`, as exported.
+pub const STATE_WRITE_ERRORS_TOTAL: &str = "uav_handover_state_write_errors_total";
+/// Registered name of `uav_handover_state_durable`.
+pub const STATE_DURABLE: &str = "state_durable";
+/// `uav_handover_state_durable`, as exported.
+pub const STATE_DURABLE_SAMPLE: &str = "uav_handover_state_durable";
+
 /// Every metric: (registered name, exported name, suffix the exposition adds).
 pub const EXPORTED: &[(&str, &str, &str)] = &[
+    (STATE_WRITE_ERRORS, STATE_WRITE_ERRORS_TOTAL, "_total"),
+    (STATE_DURABLE, STATE_DURABLE_SAMPLE, ""),
     (MAP_SQUARES, MAP_SQUARES_SAMPLE, ""),
     (MAP_MEMORY_BYTES, MAP_MEMORY_BYTES_SAMPLE, ""),
     (MAP_REPORTS, MAP_REPORTS_TOTAL, "_total"),
@@ -165,7 +176,7 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (ACTIVE_UAVS, ACTIVE_UAVS_SAMPLE, ""),
     (CONNECTED_E2_NODES, CONNECTED_E2_NODES_SAMPLE, ""),
     (FLIGHT_PLANS, FLIGHT_PLANS_SAMPLE, ""),
-    (PLAN_MEMORY_BYTES, PLAN_MEMORY_BYTES_SAMPLE, ""),
+    (SESSION_MEMORY_BYTES, SESSION_MEMORY_BYTES_SAMPLE, ""),
     (PLANS_REFUSED, PLANS_REFUSED_TOTAL, "_total"),
     (CONNECTIONS_REFUSED, CONNECTIONS_REFUSED_TOTAL, "_total"),
     (SESSIONS_EXPIRED, SESSIONS_EXPIRED_TOTAL, "_total"),

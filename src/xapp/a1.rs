@@ -4,7 +4,7 @@
 //!
 //! | route | |
 //! |---|---|
-//! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/results` | `utm.flightplan.v1` plan(s): 204, 400 naming the field, 413 above `max_plan_bytes`, 507 above `max_plan_memory_bytes` |
+//! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/results` | `utm.flightplan.v1` plan(s): 204, 400 naming the field, 413 above `max_plan_bytes`, 507 above `max_session_memory_bytes` |
 //! | `DELETE /a1-ei/v1/ei-jobs/{ei_job_id}` | forget the job's plans and their UAVs' sessions: 204, 404 |
 //! | `POST /a1-ei/v1/ei-jobs/{ei_job_id}/telemetry` | `{ue_id, time, lat/lng/alt_m or x/y/z}`: 204, 400, 404 unknown UE |
 //! | `GET /v1/uavs?offset=&limit=` | the sessions, a page at a time (default 1000, at most 10,000; `X-Total-Count`) |
@@ -31,7 +31,7 @@ use serde_json::json;
 
 use crate::wire::plan::{PlanFieldError, PlanLimits, parse_plans_limited};
 use crate::wire::telemetry::parse_telemetry;
-use crate::xapp::metrics::{Metrics, PlanRefused};
+use crate::xapp::metrics::{ConnectionRefused, Metrics, PlanRefused};
 use crate::xapp::state::{Shared, StoreError};
 
 /// The HTTP side's state.
@@ -82,6 +82,9 @@ pub enum ApiError {
     /// No EI job by that id holds plans.
     #[error("no plans were posted under EI job `{0}`")]
     UnknownJob(String),
+    /// The body did not arrive within `http_body_read_timeout_ms`.
+    #[error("the body did not arrive within {0} ms (http_body_read_timeout_ms): send it at once")]
+    BodyTimeout(u64),
 }
 
 impl IntoResponse for ApiError {
@@ -94,6 +97,7 @@ impl IntoResponse for ApiError {
             ApiError::Capacity(StoreError::Durable(_)) => (StatusCode::INTERNAL_SERVER_ERROR, None),
             ApiError::Capacity(_) => (StatusCode::INSUFFICIENT_STORAGE, None),
             ApiError::UnknownJob(_) => (StatusCode::NOT_FOUND, Some("ei_job_id".to_string())),
+            ApiError::BodyTimeout(_) => (StatusCode::REQUEST_TIMEOUT, Some("$".to_string())),
             ApiError::Unauthorized => (StatusCode::UNAUTHORIZED, Some("Authorization".to_string())),
             ApiError::NotJson(_) => (
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
@@ -137,9 +141,110 @@ pub fn app(state: AppState) -> Router {
         .layer(DefaultBodyLimit::max(limit))
         .layer(axum::middleware::from_fn_with_state(
             state.clone(),
+            read_body,
+        ))
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
             authorise,
         ))
         .with_state(state)
+}
+
+/// Request bodies being read or parsed at once, each up to `max_plan_bytes`: the memory
+/// budget counts this many bodies (and their parse) whatever the number of connections.
+pub const PLAN_POSTS_AT_ONCE: usize = 8;
+
+/// Reads a request's body before its handler runs, within `http_body_read_timeout_ms` (else
+/// 408, and the connection closes: a client dripping its body cannot hold a connection slot
+/// for long) and within the xApp's body budget (`PLAN_POSTS_AT_ONCE` x `max_plan_bytes` bytes
+/// of bodies held at once, reserved as the bytes arrive and held until the handler answered).
+async fn read_body(
+    State(st): State<AppState>,
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    use http_body_util::BodyExt;
+    let c = &st.shared.config;
+    let (limit, ms) = (c.max_plan_bytes, c.http_body_read_timeout_ms);
+    let (parts, mut body) = req.into_parts();
+    let deadline = tokio::time::Instant::now() + std::time::Duration::from_millis(ms);
+    let budget = st.shared.body_budget.clone();
+    let mut held: Option<tokio::sync::OwnedSemaphorePermit> = None;
+    let mut buf: Vec<u8> = Vec::new();
+    // A body that timed out closes its connection (the client may still be dripping it).
+    let closing = |e: ApiError| {
+        let timed_out = matches!(e, ApiError::BodyTimeout(_));
+        let mut r = e.into_response();
+        if timed_out {
+            Metrics::reason(
+                &st.shared.metrics.connections_refused,
+                ConnectionRefused::HttpBodyTimeout,
+            );
+            r.headers_mut().insert(
+                header::CONNECTION,
+                header::HeaderValue::from_static("close"),
+            );
+        }
+        r
+    };
+    // A declared length is reserved at once (no body holds part of the budget while it
+    // waits for the rest); a chunked body reserves as its bytes arrive.
+    let declared = parts
+        .headers
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<usize>().ok());
+    // (A declared length over the limit reserves the limit: the body is read up to it and
+    // refused there, as the client expects an answer after sending it.)
+    let declared = declared.map(|n| n.min(limit));
+    if let Some(n) = declared {
+        if n > 0 {
+            match tokio::time::timeout_at(deadline, budget.clone().acquire_many_owned(n as u32))
+                .await
+            {
+                Err(_) => return closing(ApiError::BodyTimeout(ms)),
+                Ok(Err(_)) => return closing(ApiError::TooLarge(limit)),
+                Ok(Ok(p)) => held = Some(p),
+            }
+        }
+    }
+    let mut reserved = declared.unwrap_or(0);
+    loop {
+        let frame = match tokio::time::timeout_at(deadline, body.frame()).await {
+            Err(_) => return closing(ApiError::BodyTimeout(ms)),
+            Ok(None) => break,
+            Ok(Some(Err(_))) => return closing(ApiError::TooLarge(limit)),
+            Ok(Some(Ok(f))) => f,
+        };
+        let Ok(data) = frame.into_data() else {
+            continue;
+        };
+        if buf.len() + data.len() > limit {
+            return closing(ApiError::TooLarge(limit));
+        }
+        // Beyond what is reserved (all of it for a declared length); `limit` <= the budget,
+        // so one body always fits once the others are done.
+        let more = (buf.len() + data.len()).saturating_sub(reserved);
+        if more > 0 {
+            let n = more.min(u32::MAX as usize) as u32;
+            let permit =
+                tokio::time::timeout_at(deadline, budget.clone().acquire_many_owned(n)).await;
+            match permit {
+                Err(_) => return closing(ApiError::BodyTimeout(ms)),
+                Ok(Err(_)) => return closing(ApiError::TooLarge(limit)),
+                Ok(Ok(p)) => match held.as_mut() {
+                    Some(h) => h.merge(p),
+                    None => held = Some(p),
+                },
+            }
+            reserved += more;
+        }
+        buf.extend_from_slice(&data);
+    }
+    let req = axum::extract::Request::from_parts(parts, axum::body::Body::from(buf));
+    let response = next.run(req).await;
+    drop(held);
+    response
 }
 
 /// Writes (POST, DELETE) need the bearer token when one is configured; reads, health and
@@ -325,9 +430,16 @@ async fn get_uavs(
             message: format!("must be in 1..={MAX_PAGE}"),
         }));
     }
-    let all = st.shared.session_views();
-    let total = all.len();
-    let items: Vec<_> = all.into_iter().skip(page.offset).take(page.limit).collect();
+    // The page's ids first, then only its views (100,000 views built and sorted for a page
+    // of one took 250-300 ms on the async worker); off the async workers all the same.
+    let shared = st.shared.clone();
+    let (total, items) =
+        tokio::task::spawn_blocking(move || shared.session_page(page.offset, page.limit))
+            .await
+            .map_err(|e| ApiError::Internal {
+                what: "listing UAVs",
+                source: Box::new(e),
+            })?;
     Ok(([("x-total-count", total.to_string())], axum::Json(items)).into_response())
 }
 
@@ -381,11 +493,41 @@ async fn get_cells(State(st): State<AppState>) -> impl IntoResponse {
     axum::Json(json!({"cells": cells, "e2_nodes": nodes}))
 }
 
+/// Ready once the listeners serve. Not gated on E2 (the topology read, a node subscribed):
+/// A1 must take a UAV's plan while E2 comes up or is down (plans are filed before take-off,
+/// and a RIC restarts independently of its xApps), and readiness gates exactly that traffic.
+/// The body says where E2 stands, `connected_e2_nodes` shows it and `UavHandoverNoE2Nodes`
+/// alerts on no node for 2 minutes.
 async fn ready(State(st): State<AppState>) -> impl IntoResponse {
-    if st.ready.load(Ordering::Acquire) {
-        (StatusCode::OK, "ready\n")
-    } else {
-        (StatusCode::SERVICE_UNAVAILABLE, "starting\n")
+    let sh = &st.shared;
+    if !st.ready.load(Ordering::Acquire) {
+        return (StatusCode::SERVICE_UNAVAILABLE, "starting\n".to_string());
+    }
+    if sh.config.e2t_address.is_none() {
+        return (
+            StatusCode::OK,
+            "ready; no E2 (e2t_address unset)\n".to_string(),
+        );
+    }
+    match sh.nodes.listed() {
+        None => (
+            StatusCode::OK,
+            "ready (A1 open); E2: the topology has not been read yet (topo_address or \
+             topology_file), no node subscribed\n"
+                .to_string(),
+        ),
+        Some(listed) => (
+            StatusCode::OK,
+            format!(
+                "ready; E2: {} of {listed} nodes subscribed{}\n",
+                sh.nodes.subscribed(),
+                if sh.metrics.state_durable.get() == 0 {
+                    "; state_dir: the last write failed (state_write_errors_total)"
+                } else {
+                    ""
+                }
+            ),
+        ),
     }
 }
 

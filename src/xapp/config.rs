@@ -71,18 +71,51 @@ pub struct XappConfig {
     /// Most plans in one A1-EI job result; more answers 400. 1000: a fleet's plans in a few
     /// posts; the emulator posts 100 at a time.
     pub max_plans_per_request: usize,
-    /// Memory all held flight plans may take, bytes (samples x bytes per sample, counted
-    /// exactly); a post that would exceed it answers 507 and stores nothing. 768 MiB: the
-    /// deployment's 1 GiB limit less the process (~60 MB) and per-session state; 33 M samples
-    /// without a prediction (10,000 UAVs of 5-minute plans), 11 M with one.
-    pub max_plan_memory_bytes: u64,
+    /// Memory all UAV sessions may take, bytes: each session's own state (policy, filters,
+    /// command state: [`session_overhead_bytes`], measured by `tests/memory.rs`) plus its held
+    /// plan (samples and waypoints), counted as sessions come and go; a post that would
+    /// exceed it answers 507 and stores nothing, an unplanned UE beyond it is skipped. 320 MiB:
+    /// the share of `memory_limit_bytes` the budget ([`XappConfig::memory_budget`]) leaves
+    /// sessions with a full radio map and `state_dir`; 13 M plan samples without a prediction
+    /// (10,000 UAVs of 2-minute plans).
+    pub max_session_memory_bytes: u64,
     /// Largest E2T message the xApp decodes, bytes; larger ends that subscription's stream
-    /// (counted as a protocol error). An indication of 10,000 UEs with 5 cells each is ~1.7 MB; 4 MiB
-    /// bounds the decoding memory per stream (it was 64 MiB: 1.4 GB peak per message).
+    /// (counted as a protocol error). An indication of 500 UEs with 5 cells each is 267 kB
+    /// (the emulator's default batch); 1 MiB holds ~1,900 such UEs and bounds one decode's
+    /// memory at ~130 MiB even for a hostile message (it was 4 MiB: 488 MB peak for one).
     pub max_e2_message_bytes: usize,
+    /// Most bytes of E2T messages not yet complete, over every subscription together; a
+    /// stream whose next bytes would pass it is ended (counted, `receive-budget`) and
+    /// subscribed again after a backoff. 32 MiB: 32 messages at `max_e2_message_bytes` in
+    /// flight at once (a node sends one indication per report period), where 256 streams x
+    /// 4 MiB each held 1 GiB.
+    pub e2_receive_buffer_bytes: usize,
+    /// Longest an E2T message may take to arrive once its first byte has, ms; a stream whose
+    /// message is still partial then is ended (counted, `message-deadline`). 10 s: a 1 MiB
+    /// message at under 1 Mbit/s.
+    pub e2_message_deadline_ms: u64,
+    /// Memory the APER decoding of indications may take at once, bytes, over every node:
+    /// each decode reserves its message's size times [`DECODE_AMPLIFICATION`] (the worst
+    /// measured, a hostile message of label-less measurements, with a margin) before it
+    /// starts, off the async workers. 160 MiB: one decode of a `max_e2_message_bytes`
+    /// message, or three of the emulator's 267 kB.
+    pub e2_decode_memory_bytes: usize,
     /// Largest onos-topo `List` answer read, bytes (tonic's own default is 4 MiB; a city's
-    /// topology with its neighbour lists can be larger): 16 MiB.
+    /// topology with its neighbour lists can be larger): 8 MiB, counted three times in the
+    /// budget (the message, its decoded objects, the topology built from them).
     pub max_topology_bytes: usize,
+    /// How often onos-topo is listed again, ms: a node that joins is subscribed, one that
+    /// leaves let go, one whose cells changed subscribed again with them. 30 s: a node's
+    /// start-up is tens of seconds; a listing costs the topology service one `List`.
+    pub topology_refresh_ms: u64,
+    /// The memory the xApp may use, bytes: its pod's (or cgroup's) limit. The configured
+    /// budgets must add up to at most 90 % of it ([`XappConfig::memory_budget`]); start-up
+    /// names the keys when they do not. 1 GiB: `deploy/`'s limit.
+    pub memory_limit_bytes: u64,
+    /// Longest a request body may take to arrive, ms; a client still sending then is
+    /// answered 408 and its connection closed, so slow senders cannot hold the connection
+    /// slots (with `http_header_read_timeout_ms` for the headers). 10 s: 1 MiB at 1 Mbit/s.
+    pub http_body_read_timeout_ms: u64,
     /// Most E2 nodes the xApp subscribes to (one E2T subscription stream each); nodes beyond it
     /// are not subscribed and are counted. 256: a Near-RT RIC's E2 nodes behind one xApp (tens
     /// to a few hundred gNB-DU/CU).
@@ -95,6 +128,11 @@ pub struct XappConfig {
     /// Most UAV sessions held; a plan for a new UE beyond it answers 507, an unplanned UE's
     /// reports are skipped (`session-limit`). 100,000: ten times the load benchmark's fleet.
     pub max_sessions: usize,
+    /// Most sessions without a plan (`unplanned_ues = "a3"`), within `max_sessions`: their
+    /// room is reserved, so that UEs reporting without a plan (or a node inventing them)
+    /// never keep a planned UAV's plan out; beyond it such UEs are skipped
+    /// (`session-limit`). 10,000: a tenth of `max_sessions`.
+    pub max_unplanned_sessions: usize,
     /// A session with no report and no plan update for this long, whose plan (if any) has ended,
     /// is removed, seconds. 3600: an hour after a flight, its UAV is gone.
     pub session_idle_expiry_s: u64,
@@ -115,6 +153,10 @@ pub struct XappConfig {
     pub max_report_age_ms: u64,
     /// Most HTTP connections open at once; more are closed on accept (counted). 1024.
     pub max_http_connections: usize,
+    /// Most HTTP connections one peer address may hold; more from it are closed on accept
+    /// (counted, `max-http-connections-per-peer`), so one slow client cannot take every slot
+    /// from the probes. 256: a quarter of `max_http_connections`.
+    pub max_http_connections_per_peer: usize,
     /// The xApp's TLS certificate chain (PEM) for its gRPC and HTTP listeners; with
     /// `tls_key_file`. Unset:
     /// plaintext, for a loopback demo; `deploy/` mounts one from a Secret.
@@ -180,17 +222,25 @@ impl Default for XappConfig {
             telemetry_max_age_ms: 1000,
             max_plan_duration_s: 7200.0,
             max_plans_per_request: 1000,
-            max_plan_memory_bytes: 768 << 20,
-            max_e2_message_bytes: 4 << 20,
-            max_topology_bytes: 16 << 20,
+            max_session_memory_bytes: 320 << 20,
+            max_e2_message_bytes: 1 << 20,
+            e2_receive_buffer_bytes: 32 << 20,
+            e2_message_deadline_ms: 10_000,
+            e2_decode_memory_bytes: 160 << 20,
+            max_topology_bytes: 8 << 20,
+            topology_refresh_ms: 30_000,
+            memory_limit_bytes: 1 << 30,
+            http_body_read_timeout_ms: 10_000,
             max_e2_streams: 256,
             e2_keepalive_s: 30,
             max_sessions: 100_000,
+            max_unplanned_sessions: 10_000,
             session_idle_expiry_s: 3600,
             http_header_read_timeout_ms: 10_000,
             http_write_timeout_ms: 10_000,
             max_report_age_ms: 1000,
             max_http_connections: 1024,
+            max_http_connections_per_peer: 256,
             tls_cert_file: None,
             tls_key_file: None,
             grpc_client_ca_file: None,
@@ -343,8 +393,8 @@ impl XappConfig {
         if self.max_plans_per_request == 0 {
             p.push("max_plans_per_request: must be > 0".into());
         }
-        if self.max_plan_memory_bytes < 1 << 20 {
-            p.push("max_plan_memory_bytes: must be at least 1 MiB".into());
+        if self.max_session_memory_bytes < 1 << 20 {
+            p.push("max_session_memory_bytes: must be at least 1 MiB".into());
         }
         if self.max_e2_message_bytes < 64 << 10 {
             p.push("max_e2_message_bytes: must be at least 64 KiB".into());
@@ -352,10 +402,40 @@ impl XappConfig {
         if self.max_topology_bytes < 64 << 10 {
             p.push("max_topology_bytes: must be at least 64 KiB".into());
         }
+        if self.unplanned_ues == UnplannedUes::A3
+            && self.max_unplanned_sessions >= self.max_sessions
+        {
+            p.push(format!(
+                "max_unplanned_sessions: must be below max_sessions ({}), got {}",
+                self.max_sessions, self.max_unplanned_sessions
+            ));
+        }
+        if self.e2_receive_buffer_bytes < self.max_e2_message_bytes {
+            p.push(format!(
+                "e2_receive_buffer_bytes: must be at least max_e2_message_bytes ({}), got {}",
+                self.max_e2_message_bytes, self.e2_receive_buffer_bytes
+            ));
+        }
+        let one_decode = self
+            .max_e2_message_bytes
+            .saturating_mul(DECODE_AMPLIFICATION);
+        if self.e2_decode_memory_bytes < one_decode {
+            p.push(format!(
+                "e2_decode_memory_bytes: must hold one decode of a max_e2_message_bytes message \
+                 ({} x {DECODE_AMPLIFICATION} = {one_decode}), got {}",
+                self.max_e2_message_bytes, self.e2_decode_memory_bytes
+            ));
+        }
+        p.extend(self.budget_problem(0));
         for (key, v) in [
             ("max_e2_streams", self.max_e2_streams),
             ("max_sessions", self.max_sessions),
+            ("max_unplanned_sessions", self.max_unplanned_sessions),
             ("max_http_connections", self.max_http_connections),
+            (
+                "max_http_connections_per_peer",
+                self.max_http_connections_per_peer,
+            ),
         ] {
             if v == 0 {
                 p.push(format!("{key}: must be > 0"));
@@ -391,6 +471,9 @@ impl XappConfig {
                 self.http_header_read_timeout_ms,
             ),
             ("http_write_timeout_ms", self.http_write_timeout_ms),
+            ("http_body_read_timeout_ms", self.http_body_read_timeout_ms),
+            ("e2_message_deadline_ms", self.e2_message_deadline_ms),
+            ("topology_refresh_ms", self.topology_refresh_ms),
             ("state_snapshot_ms", self.state_snapshot_ms),
             ("map_snapshot_ms", self.map_snapshot_ms),
         ] {
@@ -400,7 +483,74 @@ impl XappConfig {
         }
         p
     }
+
+    /// What the xApp may hold at most, by the key that bounds it, bytes: each budget the
+    /// configuration sets, plus `map_bytes` (the radio map at its scenario's `max_squares`)
+    /// and the process itself ([`PROCESS_BYTES`]). Every part a peer or client can grow is
+    /// here; [`XappConfig::validate`] checks that they add up within `memory_limit_bytes`.
+    pub fn memory_budget(&self, map_bytes: u64) -> Vec<(&'static str, u64)> {
+        let mut b = vec![
+            ("process (binary, runtime, model, buffers)", PROCESS_BYTES),
+            ("max_session_memory_bytes", self.max_session_memory_bytes),
+            (
+                "e2_receive_buffer_bytes",
+                self.e2_receive_buffer_bytes as u64,
+            ),
+            ("e2_decode_memory_bytes", self.e2_decode_memory_bytes as u64),
+            (
+                "max_topology_bytes (x3)",
+                3 * self.max_topology_bytes as u64,
+            ),
+            (
+                "max_plan_bytes x PLAN_POSTS_AT_ONCE (x4: body and parse)",
+                4 * (self.max_plan_bytes * crate::xapp::a1::PLAN_POSTS_AT_ONCE) as u64,
+            ),
+        ];
+        if self.state_dir.is_some() {
+            b.push((
+                "state_dir (redb's cache)",
+                crate::xapp::store::CACHE_BYTES as u64,
+            ));
+        }
+        if map_bytes > 0 {
+            b.push(("the radio map at its max_squares", map_bytes));
+        }
+        b
+    }
+
+    /// Why the budget does not fit `memory_limit_bytes` (with 10 % headroom), naming every
+    /// part; `None` when it does.
+    pub fn budget_problem(&self, map_bytes: u64) -> Option<String> {
+        let parts = self.memory_budget(map_bytes);
+        let total: u64 = parts.iter().map(|(_, v)| v).sum();
+        let room = self.memory_limit_bytes / 10 * 9;
+        (total > room).then(|| {
+            let list: Vec<String> = parts
+                .iter()
+                .map(|(k, v)| format!("{k} {} MiB", v >> 20))
+                .collect();
+            format!(
+                "memory_limit_bytes: the budgets add up to {} MiB, over 90 % of the limit \
+                 ({} MiB): {}; lower max_session_memory_bytes (or the others), or raise \
+                 memory_limit_bytes with the pod's limit",
+                total >> 20,
+                room >> 20,
+                list.join(", ")
+            )
+        })
+    }
 }
+
+/// Memory the process takes before any session or message, bytes: the binary, the runtime's
+/// threads and stacks, the model and its batch, the allocator's reserve. 96 MiB: the
+/// measured ~60 MB resident of an idle `serve`, with room.
+pub const PROCESS_BYTES: u64 = 96 << 20;
+
+/// Bytes one APER decode of an E2SM-KPM indication may take per byte of message: the worst
+/// measured with a margin (`tests/memory.rs`: a message of label-less one-letter
+/// measurements, the densest in decoded objects per byte, peaked at 129x). Reserved before
+/// each decode from `e2_decode_memory_bytes`.
+pub const DECODE_AMPLIFICATION: usize = 160;
 
 /// Keys the xApp no longer reads, and what replaced them (issue 12 retired the own E2
 /// endpoint): named in the error instead of a bare "unknown field".
@@ -414,6 +564,11 @@ const RETIRED_KEYS: &[(&str, &str)] = &[
         "e2_client_ca_file",
         "renamed `grpc_client_ca_file` (mutual TLS for the gRPC listener's clients; toward E2T \
          see `e2t_ca_file`, `e2t_cert_file`, `e2t_key_file`)",
+    ),
+    (
+        "max_plan_memory_bytes",
+        "renamed `max_session_memory_bytes`: it now counts each session's own state beside its \
+         plan, within `memory_limit_bytes`",
     ),
     (
         "requestor_id",
@@ -473,6 +628,38 @@ mod tests {
             Some(PathBuf::from("/x.json"))
         );
         assert_eq!(XappConfig::descriptor_path(None, None), None);
+    }
+
+    #[test]
+    fn the_default_budget_fits_the_deployments_limit_with_state_and_a_full_map() {
+        let scenario = crate::scenario::Scenario::default_scenario();
+        let map = crate::radio::map::RadioMap::new(
+            scenario.map.clone(),
+            scenario.cells.len(),
+            scenario.network_hash(),
+        );
+        let full_map = scenario.map.max_squares as u64 * map.bytes_per_square() as u64 * 5 / 4;
+        let c = XappConfig {
+            state_dir: Some("/state".into()),
+            ..XappConfig::default()
+        };
+        let parts = c.memory_budget(full_map);
+        let total: u64 = parts.iter().map(|(_, v)| v).sum();
+        eprintln!("{parts:?}: {} MiB", total >> 20);
+        assert_eq!(c.budget_problem(full_map), None);
+        // What the old defaults allowed is refused, each part named.
+        let old = XappConfig {
+            max_session_memory_bytes: 768 << 20,
+            ..c
+        };
+        let e = old.budget_problem(full_map).unwrap();
+        for key in [
+            "memory_limit_bytes",
+            "max_session_memory_bytes 768 MiB",
+            "e2_decode_memory_bytes",
+        ] {
+            assert!(e.contains(key), "{e}");
+        }
     }
 
     #[test]

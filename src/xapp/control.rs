@@ -177,6 +177,22 @@ impl NodeWorker {
             let Some(s) = shard.get_mut(key) else {
                 continue;
             };
+            // A UE is bound to the node that serves it: another node's report of it is used
+            // only when a handover we commanded to this node's cell, or the serving node's
+            // silence about it (a radio link failure, a re-establishment), explains the move.
+            if let (Some(cur), Some(heard)) = (s.cmd.serving(), s.serving_heard) {
+                if cur != serving && !self.served.get(cur).copied().unwrap_or(false) {
+                    let commanded = s.cmd.pending().is_some_and(|p| p.target() == serving)
+                        || s.cmd.awaiting().iter().any(|a| a.target == serving);
+                    let silent = received.saturating_duration_since(heard)
+                        >= crate::xapp::sessions::NODE_SILENCE;
+                    if !commanded && !silent {
+                        Metrics::reason(&m.invalid_ue_reports, InvalidReport::OtherNodesUe);
+                        continue;
+                    }
+                }
+            }
+            s.serving_heard = Some(received);
             s.last_seen = received;
             let outage = sinr_db[serving] < sh.params.sinr_threshold_db;
             n_outage += outage as u64;
@@ -532,6 +548,94 @@ mod tests {
     }
 
     const T0_MS: i64 = 1_797_195_600_000; // 2026-12-13T21:00:00Z
+
+    #[test]
+    fn another_nodes_report_cannot_move_a_ue_without_a_handover_that_explains_it() {
+        let sh = shared("greedy");
+        sh.store_plans(vec![plan("1")]).unwrap();
+        // Node A serves cells 0 and 1, node B cells 2 to 4.
+        let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
+        let mut b = NodeWorker::new(sh.clone(), 2, "gnb-b", &[2, 3, 4], &[0, 1]).unwrap();
+        let t0 = Instant::now();
+        let on = |w: &mut NodeWorker, t: Duration, ms: i64, serving: usize, sinr: &[f64]| {
+            let r = w.resolve(&indication(T0_MS + ms, vec![report(1, serving, sinr)]));
+            w.on_indication_at(&r, t0 + t)
+        };
+        let weak_elsewhere = [10.0, 0.0, -5.0, -5.0, -5.0];
+        assert!(on(&mut a, Duration::ZERO, 0, 0, &weak_elsewhere).is_empty());
+        // B claims the UE (on its cell 2, strongest at 4) while A still reports it: not used,
+        // and no handover is commanded through B.
+        for k in 1..=10u32 {
+            let t = Duration::from_millis(100 * k as u64);
+            let c = on(&mut b, t, 100 * k as i64, 2, &[-5.0, -5.0, 0.0, -5.0, 20.0]);
+            assert!(c.is_empty(), "B commanded a handover of A's UE");
+            on(&mut a, t, 100 * k as i64, 0, &weak_elsewhere);
+        }
+        let v = sh.session_view("1").unwrap();
+        assert_eq!((v.serving_cell, v.stats.handovers), (Some(0), 0));
+        assert_eq!(
+            metric(
+                &sh,
+                "uav_handover_invalid_ue_reports_total{reason=\"other-nodes-ue\"}"
+            ),
+            Some(10.0)
+        );
+        // A falls silent about the UE for a second (a radio link failure, re-established on
+        // B): B's report is believed.
+        let t = Duration::from_millis(2100);
+        on(&mut b, t, 2100, 2, &[-5.0, -5.0, 10.0, -5.0, 0.0]);
+        assert_eq!(sh.session_view("1").unwrap().serving_cell, Some(2));
+        // A handover we commanded explains a move at once: from B's cell 2 to A's cell 1.
+        let c = on(
+            &mut b,
+            t + Duration::from_millis(100),
+            2200,
+            2,
+            &[-5.0, 20.0, 0.0, -5.0, -5.0],
+        );
+        assert_eq!(c.len(), 1);
+        assert_eq!(c[0].target, 1);
+        let t = t + Duration::from_millis(200);
+        on(&mut a, t, 2300, 1, &[-5.0, 20.0, 0.0, -5.0, -5.0]);
+        assert_eq!(sh.session_view("1").unwrap().serving_cell, Some(1));
+    }
+
+    #[test]
+    fn ues_without_a_plan_never_keep_a_planned_uavs_plan_out() {
+        let config = XappConfig {
+            policy: "greedy".into(),
+            unplanned_ues: UnplannedUes::A3,
+            max_sessions: 10,
+            max_unplanned_sessions: 3,
+            ..XappConfig::default()
+        };
+        let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0], &[1, 2, 3, 4]).unwrap();
+        // A node inventing 50 UEs: three sessions, the rest skipped and counted.
+        let made_up = (100..150)
+            .map(|ue| report(ue, 0, &[10.0, 0.0, -5.0, -5.0, -5.0]))
+            .collect();
+        feed(&mut w, indication(T0_MS, made_up));
+        assert_eq!(sh.session_count(), 3);
+        assert_eq!(
+            metric(
+                &sh,
+                "uav_handover_invalid_ue_reports_total{reason=\"session-limit\"}"
+            ),
+            Some(47.0)
+        );
+        // The seven places left are the planned UAVs', all of them.
+        let plans = (0..7).map(|u| plan(&u.to_string())).collect();
+        sh.store_plans(plans).unwrap();
+        assert!(
+            sh.store_plans(vec![plan("7")]).is_err(),
+            "the eighth is over max_sessions"
+        );
+        // An unplanned UE that is given a plan becomes planned: counted once.
+        sh.remove_uav("0");
+        sh.store_plans(vec![plan("100")]).unwrap();
+        assert_eq!(sh.session_count(), 9);
+    }
 
     #[test]
     fn greedy_commands_a_handover_and_the_ack_moves_the_serving_cell() {

@@ -30,9 +30,18 @@ pub struct Durable {
     pub(crate) snapshotting: Mutex<()>,
     /// Reports the map held when it was last saved.
     map_saved_reports: AtomicU64,
+    /// Sessions the last snapshot wrote (those that changed).
+    pub(crate) last_written: std::sync::atomic::AtomicUsize,
 }
 
 impl Durable {
+    /// Counts the state's writes in `health` (the metrics) from now on.
+    pub(crate) fn set_health(&mut self, health: crate::xapp::store::WriteHealth) {
+        health.ok();
+        self.store.health = health.clone();
+        self.journal.health = health;
+    }
+
     /// Opens the state in `dir` for a network of `network_hash`: the state file, what it holds,
     /// and the journal records after it (the journal continues in a new generation).
     pub fn open(dir: &Path, network_hash: &str) -> Result<(Self, Loaded, Replay), StateFileError> {
@@ -90,6 +99,7 @@ impl Durable {
             journal,
             snapshotting: Mutex::new(()),
             map_saved_reports: AtomicU64::new(0),
+            last_written: Default::default(),
         };
         Ok((d, loaded, replay))
     }
@@ -166,6 +176,7 @@ impl Shared {
         for (ue, st) in &loaded.sessions {
             self.sessions.with_session(ue, |s| {
                 s.cmd = CommandState::from_stored(st, n_cells, now);
+                s.saved = Some(st.clone());
             });
         }
         for (name, v) in &loaded.counters {
@@ -211,8 +222,9 @@ impl Shared {
         Ok(())
     }
 
-    /// Writes the sessions' command state and counters and the metric counters to the state
-    /// file (no-op without `state_dir`), then deletes the journal generations it holds.
+    /// Writes the sessions' command state and counters that changed since the last snapshot,
+    /// and the metric counters, to the state file (no-op without `state_dir`), then deletes
+    /// the journal generations it holds.
     pub fn snapshot(&self) -> Result<(), StateFileError> {
         let Some(d) = &self.durable else {
             return Ok(());
@@ -222,16 +234,27 @@ impl Shared {
         // journal records applied to it: every record up to `seq` is, as the record and the
         // session change are made under the session's lock).
         let (seq, generation, counters) = d.journal.rotate(|| self.metrics.durable_counters())?;
-        let mut sessions = Vec::with_capacity(self.sessions.held());
-        for shard in self.sessions.each() {
-            sessions.extend(
-                shard
-                    .values()
-                    .filter(|s| s.plan.is_some())
-                    .map(|s| (s.ue_id.clone(), s.cmd.to_stored())),
-            );
+        // Only the sessions whose command state changed since the last snapshot wrote them:
+        // 100,000 idle sessions were rewritten every second (32 s of CPU a minute, and redb's
+        // copy-on-write pages grew the file past its volume).
+        let mut sessions = Vec::new();
+        for mut shard in self.sessions.each() {
+            for s in shard.values_mut().filter(|s| s.plan.is_some()) {
+                let st = s.cmd.to_stored();
+                if s.saved.as_ref() != Some(&st) {
+                    sessions.push((s.ue_id.clone(), st.clone()));
+                    s.saved = Some(st);
+                }
+            }
         }
-        d.store.snapshot(&sessions, &counters, seq)?;
+        if let Err(e) = d.store.snapshot(&sessions, &counters, seq) {
+            // Not written: the next snapshot writes them again.
+            for (ue, _) in &sessions {
+                self.sessions.with_session(ue, |s| s.saved = None);
+            }
+            return Err(e);
+        }
+        d.last_written.store(sessions.len(), Ordering::Relaxed);
         d.journal.remove_before(generation)
     }
 
@@ -305,6 +328,47 @@ mod tests {
                 Ok(sh) => assert_eq!(sh.session_count(), 50, "{keep} bytes: started with less"),
             }
         }
+    }
+
+    #[test]
+    fn an_idle_snapshot_rewrites_no_session() {
+        let dir = tempfile::tempdir().unwrap();
+        let sh = open(dir.path());
+        let plans = (0..50)
+            .map(|u| crate::wire::plan::test_plan(&u.to_string()))
+            .collect();
+        sh.store_plans(plans).unwrap();
+        let written = |sh: &Shared| {
+            sh.snapshot().unwrap();
+            let d = sh.durable.as_ref().unwrap();
+            d.last_written.load(Ordering::Relaxed)
+        };
+        assert_eq!(written(&sh), 50);
+        assert_eq!(written(&sh), 0, "nothing changed");
+        // One UE reports: its session alone is written.
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1], &[2, 3, 4]).unwrap();
+        let ind = sm::Indication {
+            collection_time_ms: T0_MS,
+            ues: vec![sm::UeReport {
+                ue: 7,
+                serving: cell_cgi(0),
+                cells: (0..5)
+                    .map(|k| sm::CellMeasurement {
+                        cgi: cell_cgi(k),
+                        rsrp_dbm: -90.0,
+                        sinr_db: if k == 0 { 10.0 } else { -5.0 },
+                    })
+                    .collect(),
+            }],
+        };
+        let r = w.resolve(&ind);
+        w.on_indication(&r);
+        assert_eq!(written(&sh), 1);
+        // And after a restart what was restored is what is on disk: nothing to write.
+        drop((w, sh));
+        let sh = open(dir.path());
+        assert_eq!(sh.session_view("7").unwrap().stats.reports, 1);
+        assert_eq!(written(&sh), 0);
     }
 
     #[derive(Debug, Clone)]

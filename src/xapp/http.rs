@@ -39,6 +39,7 @@ pub async fn serve(
     let header_timeout = Duration::from_millis(c.http_header_read_timeout_ms);
     let write_timeout = Duration::from_millis(c.http_write_timeout_ms);
     let permits = Arc::new(Semaphore::new(c.max_http_connections));
+    let per_peer = Arc::new(PeerSlots::new(c.max_http_connections_per_peer));
     let graceful = GracefulShutdown::new();
     loop {
         let (stream, peer) = tokio::select! {
@@ -53,6 +54,14 @@ pub async fn serve(
                 }
             },
         };
+        let Some(peer_slot) = per_peer.take(peer.ip()) else {
+            Metrics::reason(
+                &shared.metrics.connections_refused,
+                ConnectionRefused::MaxHttpConnectionsPerPeer,
+            );
+            drop(stream);
+            continue;
+        };
         let Ok(permit) = permits.clone().try_acquire_owned() else {
             Metrics::reason(
                 &shared.metrics.connections_refused,
@@ -61,6 +70,7 @@ pub async fn serve(
             drop(stream);
             continue;
         };
+        let permit = (permit, peer_slot);
         let _ = stream.set_nodelay(true);
         let stream = WriteStall::new(
             stream,
@@ -110,6 +120,55 @@ pub async fn serve(
     }
     graceful.shutdown().await;
     Ok(())
+}
+
+/// Connections open per peer address, each at most `max` (`max_http_connections_per_peer`):
+/// one client dripping bodies or headers cannot hold every slot, and the kubelet's probes,
+/// from the node's address, find one.
+struct PeerSlots {
+    open: std::sync::Mutex<std::collections::HashMap<std::net::IpAddr, usize>>,
+    max: usize,
+}
+
+/// One connection's place in [`PeerSlots`], given back on drop.
+struct PeerSlot {
+    slots: Arc<PeerSlots>,
+    ip: std::net::IpAddr,
+}
+
+impl PeerSlots {
+    fn new(max: usize) -> Self {
+        PeerSlots {
+            open: Default::default(),
+            max,
+        }
+    }
+
+    /// A place for a connection from `ip`, if it holds fewer than `max`.
+    fn take(self: &Arc<Self>, ip: std::net::IpAddr) -> Option<PeerSlot> {
+        let mut open = crate::xapp::session_store::lock(&self.open);
+        let n = open.entry(ip).or_insert(0);
+        if *n >= self.max {
+            return None;
+        }
+        *n += 1;
+        Some(PeerSlot {
+            slots: self.clone(),
+            ip,
+        })
+    }
+}
+
+impl Drop for PeerSlot {
+    fn drop(&mut self) {
+        let mut open = crate::xapp::session_store::lock(&self.slots.open);
+        if let Some(n) = open.get_mut(&self.ip) {
+            *n -= 1;
+            if *n == 0 {
+                open.remove(&self.ip);
+            }
+        }
+    }
 }
 
 /// A connection whose writes may stay pending at most `limit`: a write or flush that cannot

@@ -102,6 +102,15 @@ impl Replay {
     }
 }
 
+/// Largest journal file read, bytes: one generation holds the commands between two snapshots
+/// (about 100 bytes each). 64 MiB: 600,000 commands.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+/// Longest journal line read, bytes (a record is about 100; its UE id at most
+/// `MAX_UE_ID_BYTES`).
+pub const MAX_LINE_BYTES: usize = 4096;
+/// Highest sequence number read: room for 2^63 appends after it, so numbers never wrap.
+pub const MAX_SEQ: u64 = 1 << 63;
+
 fn file_name(generation: u64) -> String {
     format!("journal-{generation}.jsonl")
 }
@@ -131,6 +140,24 @@ fn files(dir: &Path) -> Result<Vec<(u64, PathBuf)>, StateFileError> {
     for entry in entries {
         let entry = entry.map_err(|e| io(dir, e))?;
         if let Some(g) = entry.file_name().to_str().and_then(generation_of) {
+            // A link could point the replay (or the next append) anywhere: refused.
+            let kind = entry.file_type().map_err(|e| io(&entry.path(), e))?;
+            if g > MAX_SEQ {
+                return Err(StateFileError::Open {
+                    path: entry.path(),
+                    detail: format!(
+                        "generation {g} is over {MAX_SEQ}: not a file the xApp wrote; remove it"
+                    ),
+                });
+            }
+            if !kind.is_file() {
+                return Err(StateFileError::Open {
+                    path: entry.path(),
+                    detail: "is not a regular file (a symbolic link?): the journal is only \
+                             read from files the xApp wrote; remove it"
+                        .into(),
+                });
+            }
             out.push((g, entry.path()));
         }
     }
@@ -143,10 +170,45 @@ pub fn read(dir: &Path) -> Result<Replay, StateFileError> {
     let mut replay = Replay::default();
     for (generation, path) in files(dir)? {
         replay.generation = generation;
+        let damaged = |detail: String| StateFileError::Open {
+            path: path.clone(),
+            detail: format!(
+                "{detail}: the journal is damaged; move it away to start from the last snapshot"
+            ),
+        };
+        let size = std::fs::metadata(&path).map_err(|e| io(&path, e))?.len();
+        if size > MAX_FILE_BYTES {
+            return Err(damaged(format!(
+                "{size} bytes, over the {MAX_FILE_BYTES} one generation (the commands between \
+                 two snapshots) can hold"
+            )));
+        }
         let text = std::fs::read_to_string(&path).map_err(|e| io(&path, e))?;
         let lines: Vec<&str> = text.lines().collect();
         for (n, line) in lines.iter().enumerate() {
+            if line.len() > MAX_LINE_BYTES {
+                return Err(damaged(format!(
+                    "line {} is {} bytes, over the {MAX_LINE_BYTES} a record takes",
+                    n + 1,
+                    line.len()
+                )));
+            }
             match serde_json::from_str::<Record>(line) {
+                Ok(r) if r.seq == 0 || r.seq > MAX_SEQ => {
+                    return Err(damaged(format!(
+                        "line {} has sequence number {}, outside 1..={MAX_SEQ}",
+                        n + 1,
+                        r.seq
+                    )));
+                }
+                Ok(r) if r.ue.len() > crate::wire::plan::MAX_UE_ID_BYTES => {
+                    return Err(damaged(format!(
+                        "line {} names a UE id of {} bytes, over {}",
+                        n + 1,
+                        r.ue.len(),
+                        crate::wire::plan::MAX_UE_ID_BYTES
+                    )));
+                }
                 Ok(r) => replay.records.push(r),
                 // A kill in the middle of an append leaves a torn last line (in this file, or
                 // in an older one when a later process was killed before its first snapshot).
@@ -183,6 +245,8 @@ struct Inner {
 pub struct Journal {
     dir: PathBuf,
     inner: Mutex<Inner>,
+    /// The write metrics (a failed append counts).
+    pub(crate) health: crate::xapp::store::WriteHealth,
 }
 
 impl std::fmt::Debug for Journal {
@@ -203,6 +267,15 @@ fn create(dir: &Path, generation: u64) -> Result<File, StateFileError> {
 impl Journal {
     /// Opens a new generation after `replay`'s, numbering records after `last_seq`.
     pub fn open(dir: &Path, replay: &Replay, last_seq: u64) -> Result<Self, StateFileError> {
+        if last_seq > MAX_SEQ {
+            return Err(StateFileError::Open {
+                path: dir.to_path_buf(),
+                detail: format!(
+                    "the snapshot holds journal record {last_seq}, over {MAX_SEQ}: the state is \
+                     damaged; move state_dir's files away"
+                ),
+            });
+        }
         let generation = replay.generation + 1;
         Ok(Journal {
             dir: dir.to_path_buf(),
@@ -212,6 +285,7 @@ impl Journal {
                 generation,
                 seq: last_seq.max(replay.last_seq()),
             }),
+            health: Default::default(),
         })
     }
 
@@ -242,6 +316,7 @@ impl Journal {
         match g.file.write_all(&line) {
             Ok(()) => g.len += line.len() as u64,
             Err(e) => {
+                self.health.failed();
                 // E.g. a full disk: cut a partial line off, so that later lines stay whole.
                 let len = g.len;
                 let cut = g.file.set_len(len);
@@ -261,6 +336,12 @@ impl Journal {
     /// ones may go once the snapshot is committed: [`Self::remove_before`]) and `read`'s value.
     pub fn rotate<T>(&self, read: impl FnOnce() -> T) -> Result<(u64, u64, T), StateFileError> {
         let mut g = crate::xapp::session_store::lock(&self.inner);
+        // A generation with no record goes on (a snapshot that failed, or an idle second,
+        // leaves no empty file behind).
+        if g.len == 0 {
+            let current = g.generation;
+            return Ok((g.seq, current, read()));
+        }
         let next = g.generation + 1;
         g.file = create(&self.dir, next)?;
         g.len = 0;
@@ -335,5 +416,71 @@ mod tests {
         .unwrap();
         let e = read(dir.path()).unwrap_err().to_string();
         assert!(e.contains("journal-1.jsonl") && e.contains("line 1"), "{e}");
+    }
+
+    #[test]
+    fn a_snapshot_with_no_new_record_leaves_no_empty_journal_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let j = Journal::open(dir.path(), &Replay::default(), 0).unwrap();
+        // Failed snapshots (or idle seconds) one after the other: one file, not one each.
+        for _ in 0..5 {
+            let (_, g, ()) = j.rotate(|| {}).unwrap();
+            assert_eq!(g, 1);
+        }
+        assert_eq!(files(dir.path()).unwrap().len(), 1);
+        j.append("u1", Event::Failed { instance: 1 }, || {});
+        let (seq, g, ()) = j.rotate(|| {}).unwrap();
+        assert_eq!((seq, g), (1, 2));
+    }
+
+    #[test]
+    fn a_planted_journal_is_refused_naming_what_is_wrong() {
+        let cases: [(&str, String, &str); 4] = [
+            (
+                "journal-1.jsonl",
+                format!(
+                    "{{\"seq\":{},\"ue\":\"u\",\"event\":\"failed\",\"instance\":1}}\n",
+                    u64::MAX
+                ),
+                "sequence number",
+            ),
+            (
+                "journal-1.jsonl",
+                format!(
+                    "{{\"seq\":1,\"ue\":\"{}\",\"event\":\"failed\",\"instance\":1}}\n",
+                    "u".repeat(5000)
+                ),
+                "bytes, over",
+            ),
+            (
+                "journal-1.jsonl",
+                format!(
+                    "{{\"seq\":1,\"ue\":\"{}\",\"event\":\"failed\",\"instance\":1}}\n",
+                    "u".repeat(100)
+                ),
+                "UE id",
+            ),
+            (
+                "journal-18446744073709551615.jsonl",
+                String::new(),
+                "generation",
+            ),
+        ];
+        for (name, text, says) in cases {
+            let dir = tempfile::tempdir().unwrap();
+            std::fs::write(dir.path().join(name), text).unwrap();
+            let e = read(dir.path()).unwrap_err().to_string();
+            assert!(e.contains(name) && e.contains(says), "{name}: {e}");
+        }
+        // A link is not followed.
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("elsewhere");
+        std::fs::write(&target, "").unwrap();
+        std::os::unix::fs::symlink(&target, dir.path().join(file_name(1))).unwrap();
+        let e = read(dir.path()).unwrap_err().to_string();
+        assert!(e.contains("not a regular file"), "{e}");
+        // And a snapshot that names a record past the bound stops the journal opening.
+        let dir = tempfile::tempdir().unwrap();
+        assert!(Journal::open(dir.path(), &Replay::default(), u64::MAX).is_err());
     }
 }

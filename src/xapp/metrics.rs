@@ -81,6 +81,10 @@ label_values! {
         FailureForUnknownControl => "failure-for-unknown-control",
         /// An answer naming a command sent to another node.
         AnswerFromAnotherNode => "answer-from-another-node",
+        /// A stream ended: its partial message would pass `e2_receive_buffer_bytes`.
+        ReceiveBudget => "receive-budget",
+        /// A stream ended: its message stayed partial past `e2_message_deadline_ms`.
+        MessageDeadline => "message-deadline",
     }
 }
 
@@ -89,7 +93,7 @@ label_values! {
     pub enum PlanRefused {
         /// 400: a field is invalid (including the duration and count limits).
         Invalid => "invalid",
-        /// 507: `max_plan_memory_bytes`.
+        /// 507: `max_session_memory_bytes`.
         Memory => "memory",
         /// 507: `max_sessions`.
         Sessions => "sessions",
@@ -105,6 +109,12 @@ label_values! {
         MaxE2Streams => "max-e2-streams",
         /// Closed: the client stopped reading.
         HttpWriteTimeout => "http-write-timeout",
+        /// `max_http_connections_per_peer`: one address holds its share.
+        MaxHttpConnectionsPerPeer => "max-http-connections-per-peer",
+        /// The gRPC listener's cap (`GRPC_CONNECTIONS`).
+        MaxGrpcConnections => "max-grpc-connections",
+        /// Closed: a request body did not arrive within `http_body_read_timeout_ms`.
+        HttpBodyTimeout => "http-body-timeout",
     }
 }
 
@@ -113,6 +123,9 @@ label_values! {
     pub enum Shed {
         /// Collected longer ago than `max_report_age_ms`.
         Stale => "stale",
+        /// Received while the indications waiting to be decoded already hold
+        /// `e2_receive_buffer_bytes` (the xApp is behind: more nodes send than it decodes).
+        ReceiveBudget => "receive-budget",
     }
 }
 
@@ -171,10 +184,10 @@ pub struct Metrics {
     pub connected_e2_nodes: Gauge,
     /// Flight plans held.
     pub flight_plans: Gauge,
-    /// Memory the held flight plans take, bytes (bounded by `max_plan_memory_bytes`).
-    pub plan_memory_bytes: Gauge,
+    /// Memory the held flight plans take, bytes (bounded by `max_session_memory_bytes`).
+    pub session_memory_bytes: Gauge,
     /// Flight-plan posts refused, by reason (`invalid`: 400, naming the field, including
-    /// the duration and count limits; `memory`: 507, `max_plan_memory_bytes`).
+    /// the duration and count limits; `memory`: 507, `max_session_memory_bytes`).
     pub plans_refused: Family<Reason<PlanRefused>, Counter>,
     /// Connections and streams refused at a limit, by reason (`max-http-connections`,
     /// `max-e2-streams`; `http-write-timeout`: closed, the client stopped reading).
@@ -191,6 +204,10 @@ pub struct Metrics {
     pub map_squares: Gauge,
     /// Memory the radio map's tables take, bytes.
     pub map_memory_bytes: Gauge,
+    /// Writes to `state_dir` that failed.
+    pub state_write_errors: Counter,
+    /// 1 while the last write to `state_dir` succeeded, 0 after a failed one.
+    pub state_durable: Gauge,
     /// UE reports mapped (de-filtered, at a known position).
     pub map_reports: Counter,
     /// Map-policy decisions, by whether the map knew the next step (`step`: `mapped`,
@@ -229,7 +246,7 @@ impl Metrics {
             active_uavs: Gauge::default(),
             connected_e2_nodes: Gauge::default(),
             flight_plans: Gauge::default(),
-            plan_memory_bytes: Gauge::default(),
+            session_memory_bytes: Gauge::default(),
             plans_refused: Family::default(),
             connections_refused: Family::default(),
             sessions_expired: Counter::default(),
@@ -238,6 +255,8 @@ impl Metrics {
             report_age_seconds: Histogram::new(buckets()),
             map_squares: Gauge::default(),
             map_memory_bytes: Gauge::default(),
+            state_write_errors: Counter::default(),
+            state_durable: Gauge::default(),
             map_reports: Counter::default(),
             map_decisions: Family::default(),
         };
@@ -332,9 +351,9 @@ impl Metrics {
             m.flight_plans.clone(),
         );
         r.register(
-            names::PLAN_MEMORY_BYTES,
-            "Memory the held flight plans take, bytes",
-            m.plan_memory_bytes.clone(),
+            names::SESSION_MEMORY_BYTES,
+            "Memory the sessions and their flight plans take, bytes",
+            m.session_memory_bytes.clone(),
         );
         r.register(
             names::PLANS_REFUSED,
@@ -376,6 +395,16 @@ impl Metrics {
             names::MAP_MEMORY_BYTES,
             "Memory the radio map's tables take, bytes",
             m.map_memory_bytes.clone(),
+        );
+        r.register(
+            names::STATE_WRITE_ERRORS,
+            "Writes to state_dir that failed",
+            m.state_write_errors.clone(),
+        );
+        r.register(
+            names::STATE_DURABLE,
+            "1 while the last write to state_dir succeeded, 0 after a failed one",
+            m.state_durable.clone(),
         );
         r.register(
             names::MAP_REPORTS,

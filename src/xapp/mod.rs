@@ -51,6 +51,8 @@ pub use nodes::NodeInfo;
 pub use ric::e2t;
 pub use state::Shared;
 
+use metrics::{ConnectionRefused, Metrics};
+
 /// How long shutdown waits, in all, for the servers to drain, the E2T client to unsubscribe and
 /// the last snapshots.
 pub const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
@@ -93,6 +95,69 @@ async fn save_periodically(
         }
         if last {
             return;
+        }
+    }
+}
+
+/// Most connections the gRPC listener (health, reflection) holds at once.
+pub const GRPC_CONNECTIONS: usize = 64;
+/// Most streams one gRPC connection may open at once.
+pub const GRPC_STREAMS: u32 = 16;
+
+/// A gRPC connection holding its place under [`GRPC_CONNECTIONS`].
+mod capped {
+    use std::pin::Pin;
+    use std::task::{Context, Poll};
+
+    use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
+    use tokio::net::TcpStream;
+    use tonic::transport::server::{Connected, TcpConnectInfo};
+
+    /// The connection and its permit (released when hyper drops the connection).
+    pub struct Capped {
+        inner: TcpStream,
+        _permit: tokio::sync::OwnedSemaphorePermit,
+    }
+
+    impl Capped {
+        pub fn new(inner: TcpStream, permit: tokio::sync::OwnedSemaphorePermit) -> Self {
+            Capped {
+                inner,
+                _permit: permit,
+            }
+        }
+    }
+
+    impl Connected for Capped {
+        type ConnectInfo = TcpConnectInfo;
+        fn connect_info(&self) -> TcpConnectInfo {
+            self.inner.connect_info()
+        }
+    }
+
+    impl AsyncRead for Capped {
+        fn poll_read(
+            self: Pin<&mut Self>,
+            cx: &mut Context<'_>,
+            buf: &mut ReadBuf<'_>,
+        ) -> Poll<std::io::Result<()>> {
+            Pin::new(&mut self.get_mut().inner).poll_read(cx, buf)
+        }
+    }
+
+    impl AsyncWrite for Capped {
+        fn poll_write(
+            self: Pin<&mut Self>,
+            cx: &mut Context<'_>,
+            buf: &[u8],
+        ) -> Poll<std::io::Result<usize>> {
+            Pin::new(&mut self.get_mut().inner).poll_write(cx, buf)
+        }
+        fn poll_flush(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<std::io::Result<()>> {
+            Pin::new(&mut self.get_mut().inner).poll_flush(cx)
+        }
+        fn poll_shutdown(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<std::io::Result<()>> {
+            Pin::new(&mut self.get_mut().inner).poll_shutdown(cx)
         }
     }
 }
@@ -156,7 +221,25 @@ pub async fn run(
     if let Some(tls) = security.grpc_tls.clone() {
         builder = builder.tls_config(tls).map_err(XappError::Tls)?;
     }
+    // At most GRPC_CONNECTIONS connections of GRPC_STREAMS streams each (50 connections of
+    // 1,000 `Health/Watch` streams took 276 MB): more connections are closed on accept.
+    let grpc_permits = Arc::new(tokio::sync::Semaphore::new(GRPC_CONNECTIONS));
+    let refused = shared.metrics.connections_refused.clone();
+    let incoming = tokio_stream::StreamExt::filter_map(
+        TcpListenerStream::new(listeners.grpc),
+        move |accepted| match accepted {
+            Ok(stream) => match grpc_permits.clone().try_acquire_owned() {
+                Ok(permit) => Some(Ok(capped::Capped::new(stream, permit))),
+                Err(_) => {
+                    Metrics::reason(&refused, ConnectionRefused::MaxGrpcConnections);
+                    None
+                }
+            },
+            Err(e) => Some(Err(e)),
+        },
+    );
     let grpc = builder
+        .max_concurrent_streams(Some(GRPC_STREAMS))
         .tcp_nodelay(true)
         // A peer lost without FIN is found by HTTP/2 pings (and TCP keepalive probes) instead
         // of staying "connected" for ever.
@@ -166,10 +249,7 @@ pub async fn run(
         .add_service(health_service)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
-        .serve_with_incoming_shutdown(
-            TcpListenerStream::new(listeners.grpc),
-            shutdown.clone().cancelled_owned(),
-        );
+        .serve_with_incoming_shutdown(incoming, shutdown.clone().cancelled_owned());
     let app = a1::app(a1::AppState {
         shared: shared.clone(),
         ready: ready.clone(),
@@ -194,6 +274,20 @@ pub async fn run(
         model = shared.model().map(|m| m.label()).unwrap_or("-"),
         "uav-handover xApp serving"
     );
+    // Plaintext and open writes are right for a loopback demo or a container behind its
+    // NetworkPolicy; on any other address, say so once.
+    let exposed = [grpc_addr, http_addr].iter().any(|a| !a.ip().is_loopback());
+    if exposed && (security.http_tls.is_none() || security.api_token.is_none()) {
+        tracing::warn!(
+            grpc = %grpc_addr,
+            http = %http_addr,
+            tls = security.http_tls.is_some(),
+            api_token = security.api_token.is_some(),
+            "listening beyond loopback without TLS (tls_cert_file) or without a write token \
+             (api_token_file): anyone who reaches these ports can read, and without a token \
+             post or delete flight plans; fine behind a NetworkPolicy, as deploy/ sets one"
+        );
+    }
     ready.store(true, Ordering::Release);
     tokio::spawn(expire_sessions(shared.clone(), shutdown.clone()));
     // The E2T client (SD-RAN), when configured: it ends with the token.

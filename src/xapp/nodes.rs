@@ -87,9 +87,26 @@ pub struct NodeRegistry {
     /// A small key per node identity ever seen (global E2 node id), stable across reconnects:
     /// what a command records as the node that may answer it.
     keys: Mutex<HashMap<String, u32>>,
+    /// Nodes the last topology listing gave (within `max_e2_streams`), once one was read.
+    listed: Mutex<Option<usize>>,
 }
 
 impl NodeRegistry {
+    /// Records that the topology lists `n` nodes to subscribe to.
+    pub(crate) fn set_listed(&self, n: usize) {
+        *lock(&self.listed) = Some(n);
+    }
+
+    /// Nodes the last topology listing gave, `None` before the first.
+    pub fn listed(&self) -> Option<usize> {
+        *lock(&self.listed)
+    }
+
+    /// Nodes subscribed now.
+    pub fn subscribed(&self) -> usize {
+        lock(&self.nodes).len()
+    }
+
     /// The connected nodes, by connection id.
     pub fn list(&self) -> Vec<NodeInfo> {
         let mut v: Vec<_> = lock(&self.nodes).values().cloned().collect();

@@ -1,7 +1,7 @@
 //! The UAV sessions by UE id: sharded so that the streams of different nodes, each locking the
 //! sessions of its own UEs one at a time, rarely wait for each other; with the accounting of
 //! what they hold (sessions against `max_sessions`, plan memory against
-//! `max_plan_memory_bytes`), counted as sessions come and go rather than recounted per post.
+//! `max_session_memory_bytes`), counted as sessions come and go rather than recounted per post.
 
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
@@ -58,7 +58,10 @@ pub struct SessionStore {
     shards: Box<[Mutex<HashMap<String, UavSession>>]>,
     /// Sessions held (bounded by `max_sessions`).
     held: AtomicUsize,
-    /// Memory the held plans take, bytes (bounded by `max_plan_memory_bytes`).
+    /// Of them, sessions without a plan (`unplanned_ues = "a3"`; bounded by
+    /// `max_unplanned_sessions`).
+    unplanned: AtomicUsize,
+    /// Memory the held plans take, bytes (bounded by `max_session_memory_bytes`).
     plan_bytes: AtomicU64,
 }
 
@@ -69,6 +72,7 @@ impl Default for SessionStore {
                 .map(|_| Mutex::new(HashMap::new()))
                 .collect(),
             held: AtomicUsize::new(0),
+            unplanned: AtomicUsize::new(0),
             plan_bytes: AtomicU64::new(0),
         }
     }
@@ -120,14 +124,32 @@ impl SessionStore {
         self.plan_bytes.fetch_sub(bytes, Ordering::AcqRel);
     }
 
-    /// Counts one more session if `max` leaves room.
-    pub(crate) fn try_add_session(&self, max: usize) -> bool {
+    /// Sessions without a plan held.
+    pub fn unplanned(&self) -> usize {
+        self.unplanned.load(Ordering::Acquire)
+    }
+
+    /// Counts one more session without a plan if `max` (all sessions) and `max_unplanned`
+    /// leave room.
+    pub(crate) fn try_add_unplanned(&self, max: usize, max_unplanned: usize) -> bool {
+        let unplanned = self.unplanned.fetch_add(1, Ordering::AcqRel);
         let held = self.held.fetch_add(1, Ordering::AcqRel);
-        if held >= max {
-            self.held.fetch_sub(1, Ordering::AcqRel);
+        if held >= max || unplanned >= max_unplanned {
+            self.forget_unplanned_count();
             return false;
         }
         true
+    }
+
+    /// Takes back a count of [`SessionStore::try_add_unplanned`] whose session was not made.
+    pub(crate) fn forget_unplanned_count(&self) {
+        self.held.fetch_sub(1, Ordering::AcqRel);
+        self.unplanned.fetch_sub(1, Ordering::AcqRel);
+    }
+
+    /// A session without a plan was given one.
+    pub(crate) fn planned(&self) {
+        self.unplanned.fetch_sub(1, Ordering::AcqRel);
     }
 
     /// Counts one more session, already checked against the limit.
@@ -141,11 +163,13 @@ impl SessionStore {
         self.release_plan_bytes(s.plan_bytes);
         if s.plan.is_some() {
             m.flight_plans.dec();
+        } else {
+            self.unplanned.fetch_sub(1, Ordering::AcqRel);
         }
         if s.cmd.serving().is_some() {
             m.active_uavs.dec();
         }
-        m.plan_memory_bytes.set(self.plan_bytes() as i64);
+        m.session_memory_bytes.set(self.plan_bytes() as i64);
     }
 
     /// Removes `ue`'s session; whether there was one.
@@ -184,6 +208,30 @@ impl SessionStore {
             .sum()
     }
 
+    /// The views of the sessions from `offset` in UE id order, at most `limit`, and how many
+    /// sessions there are: the ids are sorted, only the page's views built. A session removed
+    /// between the two steps is left out of the page.
+    pub fn page(
+        &self,
+        offset: usize,
+        limit: usize,
+        cells: &CellTable,
+    ) -> (usize, Vec<SessionView>) {
+        let mut ids: Vec<String> = Vec::new();
+        for shard in self.each() {
+            ids.extend(shard.keys().cloned());
+        }
+        let total = ids.len();
+        ids.sort_unstable();
+        let views = ids
+            .iter()
+            .skip(offset)
+            .take(limit)
+            .filter_map(|ue| self.with_session(ue, |s| s.view(false, cells)))
+            .collect();
+        (total, views)
+    }
+
     /// JSON views of every session, sorted by UE id.
     pub fn views(&self, cells: &CellTable) -> Vec<SessionView> {
         let mut v: Vec<_> = Vec::new();
@@ -214,8 +262,31 @@ mod tests {
         assert_eq!(s.plan_bytes(), 60);
         // Replacing a 20-byte plan frees it.
         s.reserve_plan_bytes(50, 20, 100).unwrap();
-        assert!(s.try_add_session(1));
-        assert!(!s.try_add_session(1));
+        assert!(s.try_add_unplanned(1, 10));
+        assert!(!s.try_add_unplanned(1, 10));
         assert_eq!(s.held(), 1);
+    }
+
+    #[test]
+    fn a_page_is_the_sessions_from_its_offset_in_ue_id_order() {
+        let sh = crate::xapp::Shared::new(
+            crate::xapp::XappConfig {
+                policy: "a3".into(),
+                ..Default::default()
+            },
+            crate::scenario::Scenario::default_scenario(),
+            None,
+        )
+        .unwrap();
+        let plans = (0..30)
+            .map(|u| crate::wire::plan::test_plan(&format!("u{u:02}")))
+            .collect();
+        sh.store_plans(plans).unwrap();
+        let (total, page) = sh.session_page(10, 5);
+        assert_eq!(total, 30);
+        let ids: Vec<_> = page.iter().map(|v| v.ue_id.as_str()).collect();
+        assert_eq!(ids, ["u10", "u11", "u12", "u13", "u14"]);
+        assert_eq!(sh.session_page(28, 5).1.len(), 2);
+        assert!(sh.session_page(40, 5).1.is_empty());
     }
 }

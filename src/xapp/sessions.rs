@@ -51,13 +51,26 @@ pub struct UavSession {
     pub cmd: CommandState,
     /// Last telemetry, overriding the plan's position while fresh.
     pub telemetry: Option<Telemetry>,
-    /// Memory the held plan takes, bytes (counted against `max_plan_memory_bytes`).
+    /// Memory the held plan takes, bytes (counted against `max_session_memory_bytes`).
     pub plan_bytes: u64,
     /// Last report or plan update (idle expiry, `session_idle_expiry_s`).
     pub last_seen: Instant,
+    /// Last report accepted from the node serving the UE: another node's claim of the UE is
+    /// believed once that node has been silent about it for [`NODE_SILENCE`]. `None` until
+    /// the first report after the session was made, its plan replaced (a new flight) or the
+    /// xApp restarted: that report binds the UE to its node, whichever it is.
+    pub serving_heard: Option<Instant>,
     /// The UE's reports on their way into the radio map (de-filtering state).
     pub feed: ReportFeed,
+    /// What the state file holds of its command state, as of the last snapshot that wrote
+    /// it: a snapshot writes only the sessions that differ (`None`: not written yet).
+    pub(crate) saved: Option<crate::xapp::store::StoredSession>,
 }
+
+/// How long the node serving a UE must have been silent about it before another node's
+/// report of it is believed without a handover we commanded (radio link failure and
+/// re-establishment on another node): ten report periods.
+pub const NODE_SILENCE: std::time::Duration = std::time::Duration::from_secs(1);
 
 /// Where a report puts the UAV on its plan: the plan step, the position then and next.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,7 +102,9 @@ impl UavSession {
             telemetry: None,
             plan_bytes: 0,
             last_seen: Instant::now(),
+            serving_heard: None,
             feed: ReportFeed::new(0, 0),
+            saved: None,
         }
     }
 }

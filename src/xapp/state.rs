@@ -32,7 +32,7 @@ use crate::xapp::sessions::{SessionView, UavSession, plan_context};
 pub enum StoreError {
     /// They would take the held plans past the memory limit.
     #[error(
-        "the plans need {need} bytes and {held} of {cap} are held (max_plan_memory_bytes): \
+        "the sessions need {need} bytes and {held} of {cap} are held (max_session_memory_bytes): \
          delete finished jobs (DELETE /a1-ei/v1/ei-jobs/{{ei_job_id}}) or UAVs \
          (DELETE /v1/uavs/{{ue_id}}), or raise the limit"
     )]
@@ -59,6 +59,33 @@ pub enum StoreError {
         /// The limit.
         cap: usize,
     },
+}
+
+/// Memory one session takes besides its plan, bytes, for `policy` on `n_cells` cells: the
+/// session, its UE id, A3's and the policy's fixed state, the report feed, the command state,
+/// each with the allocator's rounding. Measured by `tests/memory.rs`
+/// (`a_session_takes_no_more_than_it_is_counted`), with a margin.
+pub fn session_overhead_bytes(_policy: PolicyKind, n_cells: usize) -> u64 {
+    4096 + 256 * n_cells as u64
+}
+
+/// What one waypoint of a held plan is counted, bytes: 32 in memory
+/// (`size_of::<Waypoint>()`) and about 64 as the state file's JSON, so that
+/// `max_session_memory_bytes` bounds the plans on disk too (the deployment's `emptyDir`).
+pub const WAYPOINT_BYTES: u64 = 96;
+
+/// Memory a policy's state takes per plan step once reset on a plan, bytes, beyond the plan's
+/// own samples: the planner's cost-to-go (8 B a cell), MOP's copy of the prediction (8 B a
+/// cell), the map-planner's estimate along the plan (mean, variance, count), its uncertainty
+/// and its cost-to-go (36 B a cell); the others hold nothing per step. Uncounted, a 2 h plan
+/// under the map-planner held 13 MB more than it was counted (OOM-killed in 1 GiB at 75).
+pub fn policy_bytes_per_step(policy: PolicyKind, n_cells: usize) -> u64 {
+    let n = n_cells as u64;
+    match policy {
+        PolicyKind::Planner | PolicyKind::Mop => 8 * n,
+        PolicyKind::MapPlanner => 36 * n,
+        _ => 0,
+    }
 }
 
 /// State shared by every stream and handler.
@@ -90,10 +117,22 @@ pub struct Shared {
     /// Memory one held plan sample takes, bytes (position; prediction and look-ahead when
     /// the policy reads them).
     plan_sample_bytes: u64,
+    /// Memory one session takes besides its plan's samples, bytes
+    /// ([`session_overhead_bytes`]).
+    session_overhead: u64,
+    /// The same for a session without a plan (A3 only).
+    unplanned_overhead: u64,
     /// The durable state, with `state_dir`.
     pub(crate) durable: Option<Durable>,
     /// The budget of log lines about peers.
     peer_log: PeerLog,
+    /// Bytes of HTTP request bodies that may be held at once
+    /// ([`crate::xapp::a1::PLAN_POSTS_AT_ONCE`] x `max_plan_bytes`).
+    pub(crate) body_budget: Arc<tokio::sync::Semaphore>,
+    /// Bytes of APER decoding that may run at once (`e2_decode_memory_bytes`).
+    pub(crate) decode_budget: Arc<tokio::sync::Semaphore>,
+    /// Bytes of partial E2T messages held over every stream (`e2_receive_buffer_bytes`).
+    pub(crate) e2_receive: Arc<crate::xapp::ric::budget::ReceiveBudget>,
     /// Control requests sent so far (hashed into their instance ids).
     instances: AtomicU64,
     /// A per-process random key (std's `RandomState`, seeded from the OS) that makes instance
@@ -170,16 +209,41 @@ impl Shared {
             .is_some_and(|m| m.normalisation().layout.needs_prediction());
         let plan_sample_bytes = std::mem::size_of::<crate::geometry::Position>() as u64
             + if predictor.is_some() { 8 * n } else { 0 }
-            + if lookahead { 2 * n } else { 0 };
+            + if lookahead { 2 * n } else { 0 }
+            + policy_bytes_per_step(policy, n as usize);
+        // Everything a peer or client can make the xApp hold fits `memory_limit_bytes`, the
+        // radio map at its cap included (its vectors and index at their growth's worst).
+        let map_worst = {
+            let m = map.read().unwrap_or_else(|p| p.into_inner());
+            (scenario.map.max_squares as u64) * (m.bytes_per_square() as u64) * 5 / 4
+        };
+        if let Some(problem) = config.budget_problem(map_worst) {
+            return Err(ConfigError::Invalid(vec![problem]).into());
+        }
+        let session_overhead = session_overhead_bytes(policy, scenario.cells.len());
         let (metrics, registry) = Metrics::new();
+        // Durable until a write to `state_dir` fails (and trivially without one).
+        metrics.state_durable.set(1);
         // What was saved: the snapshot, and the journal records after it.
         let (durable, saved) = match &config.state_dir {
             Some(dir) => {
-                let (d, loaded, replay) = Durable::open(dir, &scenario.network_hash())?;
+                let (mut d, loaded, replay) = Durable::open(dir, &scenario.network_hash())?;
+                d.set_health(crate::xapp::store::WriteHealth {
+                    errors: metrics.state_write_errors.clone(),
+                    durable: metrics.state_durable.clone(),
+                });
                 (Some(d), Some((loaded, replay)))
             }
             None => (None, None),
         };
+        let body_budget = Arc::new(tokio::sync::Semaphore::new(
+            crate::xapp::a1::PLAN_POSTS_AT_ONCE * config.max_plan_bytes,
+        ));
+        let decode_budget = Arc::new(tokio::sync::Semaphore::new(config.e2_decode_memory_bytes));
+        let e2_receive = Arc::new(crate::xapp::ric::budget::ReceiveBudget::new(
+            config.e2_receive_buffer_bytes,
+            std::time::Duration::from_millis(config.e2_message_deadline_ms),
+        ));
         let shared = Arc::new(Shared {
             params,
             config,
@@ -193,10 +257,15 @@ impl Shared {
             metrics,
             registry,
             plan_sample_bytes,
+            session_overhead,
+            unplanned_overhead: session_overhead_bytes(PolicyKind::A3, n as usize),
             instances: AtomicU64::new(0),
             instance_key: std::collections::hash_map::RandomState::new(),
             durable,
             peer_log: PeerLog::new(),
+            body_budget,
+            decode_budget,
+            e2_receive,
             scenario,
         });
         if let Some((loaded, replay)) = saved {
@@ -248,20 +317,25 @@ impl Shared {
         s
     }
 
-    /// The memory `plan` takes once held (sampled at the report period), bytes.
-    pub fn plan_memory_bytes(&self, plan: &PlanRecord) -> u64 {
+    /// The memory a session with `plan` takes once held, bytes: the session's own state
+    /// ([`session_overhead_bytes`]) and the plan sampled at the report period.
+    pub fn session_memory_bytes(&self, plan: &PlanRecord) -> u64 {
         let samples = (plan.plan.duration_s() / self.params.step_s).floor() as u64 + 2;
-        samples * self.plan_sample_bytes
+        // The waypoints as posted are held too (a short plan of 10,000 waypoints takes 320 kB
+        // in them and little in samples), and written to the state file: counted at
+        // WAYPOINT_BYTES, so that the budget bounds the state file as well.
+        let waypoints = plan.plan.waypoints.len() as u64 * WAYPOINT_BYTES;
+        self.session_overhead + samples * self.plan_sample_bytes + waypoints
     }
 
     /// Memory the held plans take, bytes.
-    pub fn held_plan_bytes(&self) -> u64 {
+    pub fn held_session_bytes(&self) -> u64 {
         self.sessions.plan_bytes()
     }
 
     /// Stores flight plans (A1-EI job results); a new plan for a known UE replaces its plan and
     /// resets its policy, keeping its serving cell and counters. All or nothing: when the plans
-    /// would take the held plans past `max_plan_memory_bytes`, or the sessions past
+    /// would take the held plans past `max_session_memory_bytes`, or the sessions past
     /// `max_sessions`, none is stored.
     pub fn store_plans(&self, plans: Vec<PlanRecord>) -> Result<(), StoreError> {
         self.insert_plans(plans, true)
@@ -274,18 +348,28 @@ impl Shared {
         plans: Vec<PlanRecord>,
         durable: bool,
     ) -> Result<(), StoreError> {
-        let need: u64 = plans.iter().map(|p| self.plan_memory_bytes(p)).sum();
+        let need: u64 = plans.iter().map(|p| self.session_memory_bytes(p)).sum();
         // What the plans they replace free (a UE's new plan replaces its old one), and how many
         // UEs are new.
-        let (mut freed, mut new_ues) = (0u64, 0usize);
+        let (mut freed, mut new_ues, mut converted) = (0u64, 0usize, 0usize);
         for p in &plans {
             match self.sessions.shard(&p.ue_id).get(&p.ue_id) {
-                Some(s) => freed += s.plan_bytes,
+                Some(s) => {
+                    freed += s.plan_bytes;
+                    converted += s.plan.is_none() as usize;
+                }
                 None => new_ues += 1,
             }
         }
         let held_sessions = self.sessions.held();
-        if held_sessions + new_ues > self.config.max_sessions {
+        // Planned UAVs keep their room: sessions without a plan take at most
+        // `max_unplanned_sessions` of `max_sessions`, reserved for them.
+        let reserve = match self.config.unplanned_ues {
+            crate::xapp::config::UnplannedUes::A3 => self.config.max_unplanned_sessions,
+            crate::xapp::config::UnplannedUes::Ignore => 0,
+        };
+        let planned = held_sessions.saturating_sub(self.sessions.unplanned());
+        if planned + new_ues + converted > self.config.max_sessions.saturating_sub(reserve) {
             Metrics::reason(&self.metrics.plans_refused, PlanRefused::Sessions);
             return Err(StoreError::Sessions {
                 held: held_sessions,
@@ -293,7 +377,7 @@ impl Shared {
                 cap: self.config.max_sessions,
             });
         }
-        let cap = self.config.max_plan_memory_bytes;
+        let cap = self.config.max_session_memory_bytes;
         if let Err(held) = self.sessions.reserve_plan_bytes(need, freed, cap) {
             Metrics::reason(&self.metrics.plans_refused, PlanRefused::Memory);
             return Err(StoreError::PlanMemory { need, held, cap });
@@ -307,7 +391,7 @@ impl Shared {
         }
         for p in plans {
             let ue = p.ue_id.clone();
-            let bytes = self.plan_memory_bytes(&p);
+            let bytes = self.session_memory_bytes(&p);
             let mut s = self.new_session(&ue, Some(Arc::new(p)));
             s.plan_bytes = bytes;
             let mut shard = self.sessions.shard(&ue);
@@ -315,9 +399,11 @@ impl Shared {
                 Some(old) => {
                     self.sessions.release_plan_bytes(old.plan_bytes);
                     if old.plan.is_none() {
+                        self.sessions.planned();
                         self.metrics.flight_plans.inc();
                     }
                     s.cmd = old.cmd;
+                    s.saved = old.saved;
                     s.telemetry = old.telemetry;
                 }
                 None => {
@@ -333,18 +419,32 @@ impl Shared {
             shard.insert(ue, s);
         }
         self.metrics
-            .plan_memory_bytes
-            .set(self.held_plan_bytes() as i64);
+            .session_memory_bytes
+            .set(self.held_session_bytes() as i64);
         Ok(())
     }
 
     /// A session for a UE reporting without a plan (`unplanned_ues = "a3"`), if the session
-    /// limit leaves room; the caller inserts it.
+    /// limit and the memory budget leave room; the caller inserts it.
     pub(crate) fn unplanned_session(&self, ue_id: &str) -> Option<UavSession> {
-        if !self.sessions.try_add_session(self.config.max_sessions) {
+        let c = &self.config;
+        if !self
+            .sessions
+            .try_add_unplanned(c.max_sessions, c.max_unplanned_sessions)
+        {
             return None;
         }
-        Some(self.new_session(ue_id, None))
+        let (need, cap) = (self.unplanned_overhead, c.max_session_memory_bytes);
+        if self.sessions.reserve_plan_bytes(need, 0, cap).is_err() {
+            self.sessions.forget_unplanned_count();
+            return None;
+        }
+        let mut s = self.new_session(ue_id, None);
+        s.plan_bytes = need;
+        self.metrics
+            .session_memory_bytes
+            .set(self.held_session_bytes() as i64);
+        Some(s)
     }
 
     /// Removes UE `ue_id`'s session; false if there was none.
@@ -410,6 +510,12 @@ impl Shared {
     /// JSON views of every session, sorted by UE id.
     pub fn session_views(&self) -> Vec<SessionView> {
         self.sessions.views(&self.cells)
+    }
+
+    /// The sessions in UE id order from `offset`, at most `limit`, and how many there are:
+    /// only the page's views are built.
+    pub fn session_page(&self, offset: usize, limit: usize) -> (usize, Vec<SessionView>) {
+        self.sessions.page(offset, limit, &self.cells)
     }
 
     /// One session's view, with its plan.

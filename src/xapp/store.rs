@@ -37,6 +37,11 @@ const PLANS: TableDefinition<&str, &[u8]> = TableDefinition::new("plans");
 const SESSIONS: TableDefinition<&str, &[u8]> = TableDefinition::new("sessions");
 const COUNTERS: TableDefinition<&str, u64> = TableDefinition::new("counters");
 const MAP: TableDefinition<&str, &[u8]> = TableDefinition::new("radio_map");
+/// redb's page cache, bytes (its own default is 1 GiB, the whole pod: with 100,000 sessions
+/// it took ~250 MB more resident). 32 MiB: the sessions' and plans' hot pages; counted in
+/// the memory budget.
+pub const CACHE_BYTES: usize = 32 << 20;
+
 /// The [`META`] row of the last journal record the counters hold.
 const JOURNAL_SEQ: &str = "journal_seq";
 /// The one row of [`MAP`].
@@ -69,6 +74,44 @@ pub enum StateFileError {
 
 fn io(e: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> StateFileError {
     StateFileError::Io(e.into())
+}
+
+/// Why `path` (the state file in `dir`) cannot be the state file: a link (its target could be
+/// anywhere, and a dangling one would be created empty), or a directory or file the xApp
+/// cannot write.
+fn check_file(path: &Path, dir: &Path) -> Result<(), String> {
+    use std::io::ErrorKind;
+    let unwritable = |e: std::io::Error| {
+        format!(
+            "cannot be written ({e}): state_dir must be a writable volume owned by the xApp's \
+             user (uid 10001 in the image; the pod's fsGroup), not a read-only mount"
+        )
+    };
+    match std::fs::symlink_metadata(path) {
+        Ok(m) if m.file_type().is_symlink() => Err(
+            "is a symbolic link: the state file must be a regular file in state_dir; remove the \
+             link"
+                .into(),
+        ),
+        Ok(m) if !m.is_file() => Err("is not a regular file; remove it".into()),
+        Ok(_) => std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open(path)
+            .map(drop)
+            .map_err(unwritable),
+        Err(e) if e.kind() == ErrorKind::NotFound => {
+            let probe = dir.join(".uav-handover-write-test");
+            let made = std::fs::OpenOptions::new()
+                .write(true)
+                .create(true)
+                .truncate(true)
+                .open(&probe);
+            let _ = std::fs::remove_file(&probe);
+            made.map(drop).map_err(unwritable)
+        }
+        Err(e) => Err(format!("cannot be read: {e}")),
+    }
 }
 
 /// A command in flight when the snapshot was taken.
@@ -115,11 +158,43 @@ pub struct Loaded {
     pub journal_seq: u64,
 }
 
+/// How the state file's writes are going, as the metrics show it.
+#[derive(Debug, Clone, Default)]
+pub struct WriteHealth {
+    /// Failed writes (`state_write_errors_total`).
+    pub errors: prometheus_client::metrics::counter::Counter,
+    /// 1 while the last write succeeded (`state_durable`).
+    pub durable: prometheus_client::metrics::gauge::Gauge,
+}
+
+impl WriteHealth {
+    /// A write failed.
+    pub(crate) fn failed(&self) {
+        self.errors.inc();
+        self.durable.set(0);
+    }
+
+    /// A write succeeded.
+    pub(crate) fn ok(&self) {
+        self.durable.set(1);
+    }
+}
+
+/// Opens the database (the file, or in tests a backend that fails on demand).
+type Opener = Box<dyn Fn() -> Result<Database, redb::DatabaseError> + Send + Sync>;
+
 /// The open state file.
 pub struct Store {
-    db: Database,
+    /// `None` while it is closed to be opened again after a failed write.
+    db: std::sync::RwLock<Option<Database>>,
     path: PathBuf,
     created: bool,
+    opener: Opener,
+    /// Set by a failed write: redb refuses every write after an I/O error until the file is
+    /// opened again, so the next write first does that.
+    broken: std::sync::atomic::AtomicBool,
+    /// The write metrics.
+    pub(crate) health: WriteHealth,
 }
 
 impl std::fmt::Debug for Store {
@@ -137,18 +212,45 @@ impl Store {
             detail,
         };
         std::fs::create_dir_all(dir).map_err(|e| open_err(format!("cannot create: {e}")))?;
-        let db = Database::create(&path).map_err(|e| {
+        check_file(&path, dir).map_err(open_err)?;
+        let file = path.clone();
+        let opener: Opener = Box::new(move || {
+            Database::builder()
+                .set_cache_size(CACHE_BYTES)
+                .create(&file)
+        });
+        Self::open_with(path, network_hash, opener)
+    }
+
+    /// [`Store::open`] through `opener` (a test's failing backend).
+    fn open_with(
+        path: PathBuf,
+        network_hash: &str,
+        opener: Opener,
+    ) -> Result<Self, StateFileError> {
+        let open_err = |detail: String| StateFileError::Open {
+            path: path.clone(),
+            detail,
+        };
+        let db = opener().map_err(|e| {
             open_err(format!(
                 "not a uav-handover state file ({e}); move it away or pick another --state-dir"
             ))
         })?;
         let mut store = Store {
-            db,
+            db: std::sync::RwLock::new(Some(db)),
             path: path.clone(),
             created: false,
+            opener,
+            broken: Default::default(),
+            health: WriteHealth::default(),
         };
         let (version, hash) = {
-            let r = store.db.begin_read().map_err(io)?;
+            let g = store.read_db();
+            let Some(db) = g.as_ref() else {
+                return Err(open_err("closed".into()));
+            };
+            let r = db.begin_read().map_err(io)?;
             match r.open_table(META) {
                 Ok(t) => (
                     t.get("version").map_err(io)?.map(|v| v.value().to_string()),
@@ -162,13 +264,15 @@ impl Store {
         };
         match (version, hash) {
             (None, None) => {
-                let w = store.db.begin_write().map_err(io)?;
-                {
-                    let mut t = w.open_table(META).map_err(io)?;
-                    t.insert("version", STATE_VERSION).map_err(io)?;
-                    t.insert("network_hash", network_hash).map_err(io)?;
-                }
-                w.commit().map_err(io)?;
+                store.write(|db| {
+                    let w = db.begin_write().map_err(io)?;
+                    {
+                        let mut t = w.open_table(META).map_err(io)?;
+                        t.insert("version", STATE_VERSION).map_err(io)?;
+                        t.insert("network_hash", network_hash).map_err(io)?;
+                    }
+                    w.commit().map_err(io)
+                })?;
                 store.created = true;
             }
             (Some(v), _) if v != STATE_VERSION => {
@@ -184,7 +288,70 @@ impl Store {
             }
             _ => {}
         }
+        // Pages freed by earlier snapshots given back: the file is as small as what it holds
+        // each time the xApp starts.
+        if !store.created {
+            let mut g = store.db.write().unwrap_or_else(|p| p.into_inner());
+            if let Some(db) = g.as_mut() {
+                if let Err(e) = db.compact() {
+                    tracing::warn!(file = %path.display(), "state file not compacted: {e}");
+                }
+            }
+        }
         Ok(store)
+    }
+
+    fn read_db(&self) -> std::sync::RwLockReadGuard<'_, Option<Database>> {
+        self.db.read().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Runs the write `f`: on the file opened again first when an earlier write failed;
+    /// counted in the write metrics either way.
+    fn write(
+        &self,
+        f: impl FnOnce(&Database) -> Result<(), StateFileError>,
+    ) -> Result<(), StateFileError> {
+        use std::sync::atomic::Ordering;
+        if self.broken.load(Ordering::Acquire) {
+            self.reopen();
+        }
+        let r = match self.read_db().as_ref() {
+            Some(db) => f(db),
+            None => Err(StateFileError::Open {
+                path: self.path.clone(),
+                detail: "closed after a failed write and not opened again yet".into(),
+            }),
+        };
+        match &r {
+            Ok(()) => self.health.ok(),
+            Err(_) => {
+                self.health.failed();
+                self.broken.store(true, Ordering::Release);
+            }
+        }
+        r
+    }
+
+    /// Closes the file and opens it again (after a failed write: a full disk that has space
+    /// again, a transient I/O error).
+    fn reopen(&self) {
+        use std::sync::atomic::Ordering;
+        let mut g = self.db.write().unwrap_or_else(|p| p.into_inner());
+        if !self.broken.load(Ordering::Acquire) {
+            return;
+        }
+        // The old one first: it holds the file's lock.
+        *g = None;
+        match (self.opener)() {
+            Ok(db) => {
+                *g = Some(db);
+                self.broken.store(false, Ordering::Release);
+                tracing::info!(file = %self.path.display(), "state file opened again after a failed write");
+            }
+            Err(e) => {
+                tracing::warn!(file = %self.path.display(), "state file not opened again yet: {e}")
+            }
+        }
     }
 
     /// Whether this open created the state (no file, or an empty one, was there).
@@ -199,7 +366,14 @@ impl Store {
 
     /// Everything stored.
     pub fn load(&self) -> Result<Loaded, StateFileError> {
-        let r = self.db.begin_read().map_err(io)?;
+        let g = self.read_db();
+        let Some(db) = g.as_ref() else {
+            return Err(StateFileError::Open {
+                path: self.path.clone(),
+                detail: "closed after a failed write".into(),
+            });
+        };
+        let r = db.begin_read().map_err(io)?;
         let mut out = Loaded::default();
         if let Ok(t) = r.open_table(META) {
             if let Some(v) = t.get(JOURNAL_SEQ).map_err(io)? {
@@ -255,63 +429,165 @@ impl Store {
         plans: &[PlanRecord],
         removed: &[String],
     ) -> Result<(), StateFileError> {
-        let w = self.db.begin_write().map_err(io)?;
-        {
-            let mut t = w.open_table(PLANS).map_err(io)?;
-            for p in plans {
-                let bytes = serde_json::to_vec(p).map_err(io)?;
-                t.insert(p.ue_id.as_str(), bytes.as_slice()).map_err(io)?;
+        self.write(|db| {
+            let w = db.begin_write().map_err(io)?;
+            {
+                let mut t = w.open_table(PLANS).map_err(io)?;
+                for p in plans {
+                    let bytes = serde_json::to_vec(p).map_err(io)?;
+                    t.insert(p.ue_id.as_str(), bytes.as_slice()).map_err(io)?;
+                }
+                let mut s = w.open_table(SESSIONS).map_err(io)?;
+                for ue in removed {
+                    t.remove(ue.as_str()).map_err(io)?;
+                    s.remove(ue.as_str()).map_err(io)?;
+                }
             }
-            let mut s = w.open_table(SESSIONS).map_err(io)?;
-            for ue in removed {
-                t.remove(ue.as_str()).map_err(io)?;
-                s.remove(ue.as_str()).map_err(io)?;
-            }
-        }
-        w.commit().map_err(io)
+            w.commit().map_err(io)
+        })
     }
 
     /// Replaces the stored radio map with `json`.
     pub fn put_map(&self, json: &str) -> Result<(), StateFileError> {
-        let w = self.db.begin_write().map_err(io)?;
-        {
-            let mut t = w.open_table(MAP).map_err(io)?;
-            t.insert(MAP_KEY, json.as_bytes()).map_err(io)?;
-        }
-        w.commit().map_err(io)
+        self.write(|db| {
+            let w = db.begin_write().map_err(io)?;
+            {
+                let mut t = w.open_table(MAP).map_err(io)?;
+                t.insert(MAP_KEY, json.as_bytes()).map_err(io)?;
+            }
+            w.commit().map_err(io)
+        })
     }
 
-    /// Replaces the stored sessions and counters with these; the counters hold the journal's
-    /// records up to `journal_seq`.
+    /// Writes these sessions (replacing their rows; the others stay) and the counters; the
+    /// counters hold the journal's records up to `journal_seq`. A removed session's row goes
+    /// with its plan ([`Store::put_plans`]).
     pub fn snapshot(
         &self,
         sessions: &[(String, StoredSession)],
         counters: &[(&str, u64)],
         journal_seq: u64,
     ) -> Result<(), StateFileError> {
-        let w = self.db.begin_write().map_err(io)?;
-        {
-            let mut m = w.open_table(META).map_err(io)?;
-            m.insert(JOURNAL_SEQ, journal_seq.to_string().as_str())
-                .map_err(io)?;
-            let mut s = w.open_table(SESSIONS).map_err(io)?;
-            s.retain(|_, _| false).map_err(io)?;
-            for (ue, st) in sessions {
-                let bytes = serde_json::to_vec(st).map_err(io)?;
-                s.insert(ue.as_str(), bytes.as_slice()).map_err(io)?;
+        self.write(|db| {
+            let w = db.begin_write().map_err(io)?;
+            {
+                let mut m = w.open_table(META).map_err(io)?;
+                m.insert(JOURNAL_SEQ, journal_seq.to_string().as_str())
+                    .map_err(io)?;
+                let mut s = w.open_table(SESSIONS).map_err(io)?;
+                for (ue, st) in sessions {
+                    let bytes = serde_json::to_vec(st).map_err(io)?;
+                    s.insert(ue.as_str(), bytes.as_slice()).map_err(io)?;
+                }
+                let mut c = w.open_table(COUNTERS).map_err(io)?;
+                for (name, v) in counters {
+                    c.insert(*name, *v).map_err(io)?;
+                }
             }
-            let mut c = w.open_table(COUNTERS).map_err(io)?;
-            for (name, v) in counters {
-                c.insert(*name, *v).map_err(io)?;
-            }
-        }
-        w.commit().map_err(io)
+            w.commit().map_err(io)
+        })
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The state file through a backend whose writes fail while `fail` is set (a full disk).
+    #[derive(Debug)]
+    struct Faulty {
+        inner: redb::backends::FileBackend,
+        fail: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    }
+
+    impl Faulty {
+        fn check(&self) -> std::io::Result<()> {
+            if self.fail.load(std::sync::atomic::Ordering::Relaxed) {
+                return Err(std::io::Error::new(
+                    std::io::ErrorKind::StorageFull,
+                    "No space left on device",
+                ));
+            }
+            Ok(())
+        }
+    }
+
+    impl redb::StorageBackend for Faulty {
+        fn len(&self) -> std::io::Result<u64> {
+            self.inner.len()
+        }
+        fn read(&self, offset: u64, out: &mut [u8]) -> std::io::Result<()> {
+            self.inner.read(offset, out)
+        }
+        fn set_len(&self, len: u64) -> std::io::Result<()> {
+            self.check()?;
+            self.inner.set_len(len)
+        }
+        fn sync_data(&self) -> std::io::Result<()> {
+            self.check()?;
+            self.inner.sync_data()
+        }
+        fn write(&self, offset: u64, data: &[u8]) -> std::io::Result<()> {
+            self.check()?;
+            self.inner.write(offset, data)
+        }
+    }
+
+    #[test]
+    fn after_a_full_disk_the_file_is_opened_again_and_writes_resume() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join(STATE_FILE);
+        let fail = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let (p, f) = (path.clone(), fail.clone());
+        let opener: Opener = Box::new(move || {
+            let file = std::fs::OpenOptions::new()
+                .read(true)
+                .write(true)
+                .create(true)
+                .truncate(false)
+                .open(&p)
+                .map_err(|e| redb::DatabaseError::Storage(e.into()))?;
+            Database::builder().create_with_backend(Faulty {
+                inner: redb::backends::FileBackend::new(file)?,
+                fail: f.clone(),
+            })
+        });
+        let s = Store::open_with(path, "net-1", opener).unwrap();
+        s.put_plans(&[plan("1")], &[]).unwrap();
+        assert_eq!(s.health.durable.get(), 1);
+        fail.store(true, std::sync::atomic::Ordering::Relaxed);
+        assert!(s.put_plans(&[plan("2")], &[]).is_err());
+        assert!(
+            s.put_plans(&[plan("2")], &[]).is_err(),
+            "the disk is still full"
+        );
+        assert_eq!((s.health.durable.get(), s.health.errors.get()), (0, 2));
+        // Space again: the next write opens the file again and succeeds; nothing is lost.
+        fail.store(false, std::sync::atomic::Ordering::Relaxed);
+        s.put_plans(&[plan("3")], &[]).unwrap();
+        assert_eq!(s.health.durable.get(), 1);
+        let ues: Vec<String> = s
+            .load()
+            .unwrap()
+            .plans
+            .into_iter()
+            .map(|p| p.ue_id)
+            .collect();
+        assert_eq!(ues, ["1", "3"]);
+    }
+
+    #[test]
+    fn a_linked_or_unwritable_state_file_is_refused_with_the_right_advice() {
+        let dir = tempfile::tempdir().unwrap();
+        let elsewhere = dir.path().join("elsewhere.redb");
+        std::os::unix::fs::symlink(&elsewhere, dir.path().join(STATE_FILE)).unwrap();
+        let e = Store::open(dir.path(), "net-1").unwrap_err().to_string();
+        assert!(e.contains("symbolic link") && e.contains(STATE_FILE), "{e}");
+        assert!(
+            !elsewhere.exists(),
+            "the dangling link's target was created"
+        );
+    }
 
     fn plan(ue: &str) -> PlanRecord {
         crate::wire::plan::test_plan(ue)

@@ -119,3 +119,93 @@ pub fn topology_file(dir: &Path, layout: &[(Vec<usize>, Vec<usize>)]) -> PathBuf
     std::fs::write(&file, json).unwrap();
     file
 }
+
+/// A fake onos-topo (`List` only), its objects set by the test: a topology that changes while
+/// the xApp runs.
+#[derive(Clone, Default)]
+pub struct FakeTopo {
+    objects: Arc<Mutex<Vec<uav_handover::e2::onos::topo::Object>>>,
+}
+
+impl FakeTopo {
+    /// Lists `topology` from now on.
+    pub fn set(&self, topology: &uav_handover::e2::topology::Topology) {
+        *self.objects.lock().unwrap() = topology.to_objects();
+    }
+}
+
+#[tonic::async_trait]
+impl uav_handover::e2::onos::topo::topo_server::Topo for FakeTopo {
+    type QueryStream = ReceiverStream<Result<uav_handover::e2::onos::topo::QueryResponse, Status>>;
+    type WatchStream = ReceiverStream<Result<uav_handover::e2::onos::topo::WatchResponse, Status>>;
+
+    async fn list(
+        &self,
+        _: Request<uav_handover::e2::onos::topo::ListRequest>,
+    ) -> Result<Response<uav_handover::e2::onos::topo::ListResponse>, Status> {
+        let objects = self.objects.lock().unwrap().clone();
+        Ok(Response::new(uav_handover::e2::onos::topo::ListResponse {
+            objects,
+        }))
+    }
+    async fn create(
+        &self,
+        _: Request<uav_handover::e2::onos::topo::CreateRequest>,
+    ) -> Result<Response<uav_handover::e2::onos::topo::CreateResponse>, Status> {
+        Err(Status::unimplemented("List only"))
+    }
+    async fn get(
+        &self,
+        _: Request<uav_handover::e2::onos::topo::GetRequest>,
+    ) -> Result<Response<uav_handover::e2::onos::topo::GetResponse>, Status> {
+        Err(Status::unimplemented("List only"))
+    }
+    async fn update(
+        &self,
+        _: Request<uav_handover::e2::onos::topo::UpdateRequest>,
+    ) -> Result<Response<uav_handover::e2::onos::topo::UpdateResponse>, Status> {
+        Err(Status::unimplemented("List only"))
+    }
+    async fn delete(
+        &self,
+        _: Request<uav_handover::e2::onos::topo::DeleteRequest>,
+    ) -> Result<Response<uav_handover::e2::onos::topo::DeleteResponse>, Status> {
+        Err(Status::unimplemented("List only"))
+    }
+    async fn query(
+        &self,
+        _: Request<uav_handover::e2::onos::topo::QueryRequest>,
+    ) -> Result<Response<Self::QueryStream>, Status> {
+        Err(Status::unimplemented("List only"))
+    }
+    async fn watch(
+        &self,
+        _: Request<uav_handover::e2::onos::topo::WatchRequest>,
+    ) -> Result<Response<Self::WatchStream>, Status> {
+        Err(Status::unimplemented("List only"))
+    }
+}
+
+impl FakeE2t {
+    /// [`FakeE2t::serve`] with a [`FakeTopo`] on the same address.
+    pub async fn serve_with_topo(queue: usize) -> (Self, FakeTopo, String) {
+        let fake = FakeE2t {
+            queue,
+            subs: Arc::default(),
+        };
+        let topo = FakeTopo::default();
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let addr = listener.local_addr().unwrap().to_string();
+        tokio::spawn(
+            tonic::transport::Server::builder()
+                .add_service(
+                    e2t::subscription_service_server::SubscriptionServiceServer::new(fake.clone()),
+                )
+                .add_service(uav_handover::e2::onos::topo::topo_server::TopoServer::new(
+                    topo.clone(),
+                ))
+                .serve_with_incoming(tokio_stream::wrappers::TcpListenerStream::new(listener)),
+        );
+        (fake, topo, addr)
+    }
+}

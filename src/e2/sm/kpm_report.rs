@@ -261,6 +261,37 @@ pub fn encode_indication(ind: &Indication, sender: &str) -> Result<(Vec<u8>, Vec
     ))
 }
 
+/// An indication message of `ues` UE reports of `items` measurements each, every one a
+/// one-letter name without labels and a `noValue` record: the densest message in decoded
+/// objects per byte (a few bytes on the wire, a name and a label list decoded), what
+/// `e2_decode_memory_bytes` is sized by (`DECODE_AMPLIFICATION`, measured by
+/// `tests/memory.rs`). It decodes as APER and is refused after (the names name no cell). For
+/// the memory tests; the xApp never sends it.
+#[doc(hidden)]
+pub fn novalue_flood(ues: usize, items: usize) -> Result<Vec<u8>, SmError> {
+    let n = items.max(1);
+    let list = (0..ues.max(1))
+        .map(|u| {
+            let f1 = k::E2SMKPMIndicationMessageFormat1::new(
+                k::MeasurementData(vec![k::MeasurementDataItem::new(
+                    k::MeasurementRecord(vec![k::MeasurementRecordItem::noValue(()); n]),
+                    None,
+                )]),
+                Some(measurement_info(std::iter::repeat_n("x", n))?),
+                None,
+            );
+            Ok(k::UEMeasurementReportItem::new(
+                ueid!(kc, check_ue("UEID", u as u64 + 1)?),
+                f1,
+            ))
+        })
+        .collect::<Result<Vec<_>, SmError>>()?;
+    let message = k::E2SMKPMIndicationMessage::new(
+        k::E2SMKPMIndicationMessageFormat3::new(k::UEMeasurementReportList(list)).into(),
+    );
+    encode("E2SM-KPM-IndicationMessage", &message)
+}
+
 /// Decodes only an indication header's collection start time, Unix ms (the cheap part: what
 /// the xApp reads to shed a stale indication without decoding its message).
 pub fn decode_indication_time(header: &[u8]) -> Result<i64, SmError> {

@@ -174,6 +174,6 @@ mod rc_control;
 pub use kpm_report::{
     CellMeasurement, Indication, KpmSubscription, UeReport, decode_indication,
     decode_indication_message, decode_indication_time, decode_kpm_subscription, encode_indication,
-    encode_kpm_subscription,
+    encode_kpm_subscription, novalue_flood,
 };
 pub use rc_control::{Handover, decode_handover, encode_handover};

@@ -12,6 +12,7 @@
 //! in `protocol_errors_total`), which is opened again after a [`Backoff`], as is one E2T ends;
 //! the other nodes go on. A UE is named by its AMF UE NGAP ID.
 
+use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
@@ -21,12 +22,14 @@ use tokio_util::sync::CancellationToken;
 use tonic::transport::{Channel, Endpoint};
 
 use super::Backoff;
+use super::budget::{Bounded, ReceiveRefused};
 use super::e2t_control;
 pub use super::error::{E2tSetupError, SubscriptionError};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, Answer, pacing, sm};
 use crate::xapp::XappError;
+use crate::xapp::config::DECODE_AMPLIFICATION;
 use crate::xapp::control::NodeWorker;
 use crate::xapp::metrics::{ConnectionRefused, Metrics, ProtocolError, Shed};
 use crate::xapp::nodes::NodeInfo;
@@ -38,6 +41,13 @@ pub const APP_ID: &str = "uav-handover";
 const MAX_BACKOFF: Duration = Duration::from_secs(5);
 /// How long a topology List may take before it is tried again.
 const LIST_DEADLINE: Duration = Duration::from_secs(10);
+/// Longest wait for the emulator's answer to a pacing note (it waits up to 30 s itself for
+/// the controls the note announces).
+const PACING_DEADLINE: Duration = Duration::from_secs(40);
+/// How long a Subscribe may go unanswered before it is tried again.
+const SUBSCRIBE_DEADLINE: Duration = Duration::from_secs(10);
+/// Largest control or pacing answer read, bytes.
+const ANSWER_BYTES: usize = 64 << 10;
 /// How long E2T may be unreachable before the xApp says so at info.
 const UNREACHABLE_NOTICE: Duration = Duration::from_secs(5);
 
@@ -119,57 +129,166 @@ pub fn check(shared: &Shared) -> Result<(), XappError> {
     Ok(())
 }
 
-/// Runs the E2T client until `cancel`: the topology, then one task per E2 node.
+/// Runs the E2T client until `cancel`: the topology, then one task per E2 node; with
+/// `topo_address`, the topology is listed again every `topology_refresh_ms`, so that a node
+/// that joins later is subscribed, one that leaves is let go and one whose cells changed is
+/// subscribed again with them.
 pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), XappError> {
     let Some(addr) = shared.config.e2t_address.clone() else {
         return Ok(());
     };
     let e2t_channel = endpoint(&shared, &addr, "e2t_address")?.connect_lazy();
-    let topology = match (&shared.config.topology_file, &shared.config.topo_address) {
-        (Some(f), _) => Topology::from_file(f).map_err(E2tSetupError::from)?,
-        (None, Some(t)) => {
-            let ch = endpoint(&shared, t, "topo_address")?.connect_lazy();
-            let max = shared.config.max_topology_bytes;
-            let Some(t) = list_topology(ch, max, &cancel).await else {
-                return Ok(());
-            };
-            t
-        }
+    let topo = match (&shared.config.topology_file, &shared.config.topo_address) {
+        (Some(_), _) => None,
+        (None, Some(t)) => Some(endpoint(&shared, t, "topo_address")?.connect_lazy()),
         (None, None) => return Err(E2tSetupError::NoTopology.into()),
     };
-    // `max_e2_streams` bounds the subscriptions (one stream each).
-    let max = shared.config.max_e2_streams;
-    if topology.nodes.len() > max {
-        tracing::warn!(
-            listed = topology.nodes.len(),
-            max,
-            "more E2 nodes than max_e2_streams: subscribing to the first {max}"
-        );
-        for _ in max..topology.nodes.len() {
-            Metrics::reason(
-                &shared.metrics.connections_refused,
-                ConnectionRefused::MaxE2Streams,
+    let refresh = Duration::from_millis(shared.config.topology_refresh_ms);
+    let mut running: HashMap<String, Running> = HashMap::new();
+    let (mut said_nodes, mut said_skipped, mut said_over) = (None, 0, 0);
+    loop {
+        let (topology, skipped) = match (&shared.config.topology_file, &topo) {
+            (Some(f), _) => (
+                Topology::from_file(f).map_err(E2tSetupError::from)?,
+                Vec::new(),
+            ),
+            (None, Some(ch)) => {
+                let max = shared.config.max_topology_bytes;
+                // The first listing is waited for (retried); later ones are tried once each
+                // period, the nodes running meanwhile.
+                let listed = if running.is_empty() && said_nodes.is_none() {
+                    list_topology(ch.clone(), max, &cancel).await
+                } else {
+                    match list_once(ch.clone(), max).await {
+                        Ok(t) => Some(t),
+                        Err(e) => {
+                            tracing::debug!("topology listing failed ({e}); the nodes go on");
+                            None
+                        }
+                    }
+                };
+                match listed {
+                    Some(t) => t,
+                    None if cancel.is_cancelled() => break,
+                    None => {
+                        tokio::select! {
+                            _ = cancel.cancelled() => break,
+                            _ = tokio::time::sleep(refresh) => continue,
+                        }
+                    }
+                }
+            }
+            (None, None) => return Err(E2tSetupError::NoTopology.into()),
+        };
+        // Said (and counted) when it changes, not at every listing.
+        if skipped.len() != said_skipped {
+            said_skipped = skipped.len();
+            if let Some(first) = skipped.first() {
+                tracing::warn!(
+                    skipped = skipped.len(),
+                    "onos-topo objects left out of the topology (the rest is used); the \
+                     first: {}",
+                    first.to_string().escape_debug()
+                );
+            }
+        }
+        let over = topology
+            .nodes
+            .len()
+            .saturating_sub(shared.config.max_e2_streams);
+        if over != said_over {
+            said_over = over;
+            if over > 0 {
+                tracing::warn!(
+                    listed = topology.nodes.len(),
+                    max = shared.config.max_e2_streams,
+                    "more E2 nodes than max_e2_streams: subscribing to the first max_e2_streams"
+                );
+                for _ in 0..over {
+                    Metrics::reason(
+                        &shared.metrics.connections_refused,
+                        ConnectionRefused::MaxE2Streams,
+                    );
+                }
+            }
+        }
+        let wanted: Vec<NodeTopology> = topology
+            .nodes
+            .into_iter()
+            .take(shared.config.max_e2_streams)
+            .collect();
+        shared.nodes.set_listed(wanted.len());
+        if said_nodes != Some(wanted.len()) {
+            said_nodes = Some(wanted.len());
+            tracing::info!(e2t = %addr, nodes = wanted.len(), "E2T client: subscribing to every E2 node");
+        }
+        // Nodes gone from the listing, or listed with other cells: their task ends.
+        running.retain(|id, r| {
+            let keep = wanted.iter().any(|n| &n.id == id && *n == r.node);
+            if !keep {
+                r.cancel.cancel();
+            }
+            keep
+        });
+        for node in wanted {
+            if running.contains_key(&node.id) {
+                continue;
+            }
+            let token = cancel.child_token();
+            let task = tokio::spawn(node_loop(
+                shared.clone(),
+                e2t_channel.clone(),
+                node.clone(),
+                token.clone(),
+            ));
+            running.insert(
+                node.id.clone(),
+                Running {
+                    node,
+                    cancel: token,
+                    task,
+                },
             );
         }
+        if topo.is_none() {
+            // A file does not change under a running xApp: read once.
+            cancel.cancelled().await;
+            break;
+        }
+        tokio::select! {
+            _ = cancel.cancelled() => break,
+            _ = tokio::time::sleep(refresh) => {}
+        }
     }
-    tracing::info!(
-        e2t = %addr,
-        nodes = topology.nodes.len().min(max),
-        "E2T client: subscribing to every E2 node"
-    );
-    let mut tasks = Vec::new();
-    for node in topology.nodes.into_iter().take(max) {
-        tasks.push(tokio::spawn(node_loop(
-            shared.clone(),
-            e2t_channel.clone(),
-            node,
-            cancel.clone(),
-        )));
-    }
-    for t in tasks {
-        let _ = t.await;
+    for (_, r) in running {
+        let _ = r.task.await;
     }
     Ok(())
+}
+
+/// A node's task and what it was started for.
+struct Running {
+    node: NodeTopology,
+    cancel: CancellationToken,
+    task: tokio::task::JoinHandle<()>,
+}
+
+/// A listing: the topology and the objects left out of it.
+type Listing = (Topology, Vec<e2::topology::TopologyError>);
+
+/// One topology listing, within [`LIST_DEADLINE`].
+async fn list_once(ch: Channel, max_bytes: usize) -> Result<Listing, String> {
+    let mut client = topo::topo_client::TopoClient::new(ch).max_decoding_message_size(max_bytes);
+    let mut req = tonic::Request::new(topo::ListRequest::default());
+    // A List that is never answered is retried, not waited on for ever.
+    req.set_timeout(LIST_DEADLINE);
+    let r = client.list(req).await.map_err(|s| s.to_string())?;
+    let objects = r.into_inner().objects;
+    // Building it is CPU work on an untrusted listing: off the async workers.
+    let built = tokio::task::spawn_blocking(move || Topology::from_objects_skipping(&objects))
+        .await
+        .map_err(|e| e.to_string())?;
+    built.map_err(|e| e.to_string())
 }
 
 /// Lists E2 nodes, cells and `contains` relations until it works or `cancel` fires.
@@ -177,30 +296,16 @@ async fn list_topology(
     ch: Channel,
     max_bytes: usize,
     cancel: &CancellationToken,
-) -> Option<Topology> {
+) -> Option<Listing> {
     let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
     let mut said = false;
     loop {
-        let mut client =
-            topo::topo_client::TopoClient::new(ch.clone()).max_decoding_message_size(max_bytes);
-        let mut req = tonic::Request::new(topo::ListRequest::default());
-        // A List that is never answered is retried, not waited on for ever.
-        req.set_timeout(LIST_DEADLINE);
-        let r = client.list(req).await;
-        match r.map_err(|s| s.to_string()).and_then(|r| {
-            Topology::from_objects_skipping(&r.into_inner().objects).map_err(|e| e.to_string())
-        }) {
-            Ok((t, skipped)) => {
-                if let Some(first) = skipped.first() {
-                    tracing::warn!(
-                        skipped = skipped.len(),
-                        "onos-topo objects left out of the topology (the rest is used); the \
-                         first: {}",
-                        first.to_string().escape_debug()
-                    );
-                }
-                return Some(t);
-            }
+        let r = tokio::select! {
+            _ = cancel.cancelled() => return None,
+            r = list_once(ch.clone(), max_bytes) => r,
+        };
+        match r {
+            Ok(t) => return Some(t),
             // Said once at info (an xApp started before its RIC waits for it), then at debug.
             Err(e) if !said => {
                 said = true;
@@ -327,7 +432,7 @@ struct Subscription<'a> {
 /// What an open subscription handles.
 struct Open {
     stream: tonic::Streaming<e2t::SubscribeResponse>,
-    subs: e2t::subscription_service_client::SubscriptionServiceClient<Channel>,
+    subs: e2t::subscription_service_client::SubscriptionServiceClient<Bounded>,
     connection: u64,
     /// The emulator's pacing offer (the subscription's serial), if any.
     pace: Option<u64>,
@@ -371,9 +476,11 @@ impl Subscription<'_> {
             return Err(SubscriptionError::NoScenarioCell(node.id.clone()));
         }
         let max = sh.config.max_e2_message_bytes;
-        let mut subs =
-            e2t::subscription_service_client::SubscriptionServiceClient::new(self.ch.clone())
-                .max_decoding_message_size(max);
+        // Its partial messages count against `e2_receive_buffer_bytes` with every other
+        // stream's, and must complete within `e2_message_deadline_ms` ([`Bounded`]).
+        let bounded = Bounded::new(self.ch.clone(), sh.e2_receive.clone());
+        let mut subs = e2t::subscription_service_client::SubscriptionServiceClient::new(bounded)
+            .max_decoding_message_size(max);
         let (trigger, action) = sm::encode_kpm_subscription(&sm::KpmSubscription {
             period_ms: sh.config.report_period_ms,
             measurements: e2::KPM_MEASUREMENTS.map(String::from).to_vec(),
@@ -396,9 +503,18 @@ impl Subscription<'_> {
                 nanos: 0,
             }),
         };
+        // A Subscribe that E2T never answers is tried again, not waited on for ever (the
+        // deadline is on the answer's headers; the stream itself lives as long as E2T keeps it).
         let response = tokio::select! {
             _ = self.cancel.cancelled() => return Ok(None),
-            r = subs.subscribe(req) => r.map_err(SubscriptionError::Subscribe)?,
+            r = tokio::time::timeout(SUBSCRIBE_DEADLINE, subs.subscribe(req)) => match r {
+                Ok(r) => r.map_err(SubscriptionError::Subscribe)?,
+                Err(_) => {
+                    return Err(SubscriptionError::Subscribe(tonic::Status::deadline_exceeded(
+                        format!("no answer within {} s", SUBSCRIBE_DEADLINE.as_secs()),
+                    )));
+                }
+            },
         };
         // The emulator's pacing offer names the subscription (see `pacing.proto`).
         let pace = response
@@ -440,8 +556,11 @@ impl Subscription<'_> {
     ) -> SubscriptionEnd {
         let sh = &self.shared;
         let node = &self.node.id;
-        let control = e2t::control_service_client::ControlServiceClient::new(self.ch.clone());
-        let mut pacing = pacing::pacing_client::PacingClient::new(self.ch.clone());
+        // Their answers are a few hundred bytes: a larger one is E2T's protocol error.
+        let control = e2t::control_service_client::ControlServiceClient::new(self.ch.clone())
+            .max_decoding_message_size(ANSWER_BYTES);
+        let mut pacing = pacing::pacing_client::PacingClient::new(self.ch.clone())
+            .max_decoding_message_size(ANSWER_BYTES);
         let timeout = Duration::from_millis(sh.config.control_timeout_ms);
         let (mut indications, mut controls) = (0u64, 0u64);
         let end = |indications, reason| SubscriptionEnd {
@@ -466,12 +585,16 @@ impl Subscription<'_> {
                 Ok(Some(m)) => m,
                 Ok(None) => return end(indications, EndReason::Closed),
                 Err(s) => {
+                    let reason = match ReceiveRefused::of(&s) {
+                        Some(ReceiveRefused::Budget { .. }) => Some(ProtocolError::ReceiveBudget),
+                        Some(ReceiveRefused::Deadline(_)) => Some(ProtocolError::MessageDeadline),
+                        None => None,
+                    };
                     let e = SubscriptionError::Stream(s);
-                    if e.is_protocol() {
-                        Metrics::reason(
-                            &sh.metrics.protocol_errors,
-                            ProtocolError::UndecodableMessage,
-                        );
+                    if let Some(r) =
+                        reason.or(e.is_protocol().then_some(ProtocolError::UndecodableMessage))
+                    {
+                        Metrics::reason(&sh.metrics.protocol_errors, r);
                     }
                     return end(indications, EndReason::Error(e));
                 }
@@ -506,9 +629,47 @@ impl Subscription<'_> {
                 Metrics::reason(&sh.metrics.indications_shed, Shed::Stale);
                 continue;
             }
-            let decoded = match sm::decode_indication_message(collected_ms, &ind.payload) {
-                Ok(d) => d,
-                Err(e) => return undecodable(e),
+            // APER decoding is the costly part (milliseconds for hundreds of UEs, ~1 s for a
+            // hostile message at the size limit): off the async workers, which answer the
+            // health probes, within the decoding memory budget (`e2_decode_memory_bytes`, the
+            // message's size times DECODE_AMPLIFICATION reserved before it starts).
+            // Waiting for its decode, the message holds its bytes in the receive budget; with
+            // no room (more nodes send than the xApp decodes) it is shed.
+            let Some(held) = sh.e2_receive.hold_message(ind.payload.len()) else {
+                sh.metrics.indications_received.inc();
+                sh.nodes.indication(open.connection);
+                Metrics::reason(&sh.metrics.indications_shed, Shed::ReceiveBudget);
+                continue;
+            };
+            let need = ind
+                .payload
+                .len()
+                .saturating_mul(DECODE_AMPLIFICATION)
+                .clamp(1, sh.config.e2_decode_memory_bytes.min(u32::MAX as usize))
+                as u32;
+            let permit = tokio::select! {
+                _ = self.cancel.cancelled() => {
+                    unsubscribe(open.subs, node).await;
+                    return end(indications, EndReason::Cancelled);
+                }
+                p = sh.decode_budget.clone().acquire_many_owned(need) => p,
+            };
+            let payload = ind.payload;
+            let decoded = tokio::task::spawn_blocking(move || {
+                let _reserved = (permit, held);
+                sm::decode_indication_message(collected_ms, &payload)
+            })
+            .await;
+            let decoded = match decoded {
+                Ok(Ok(d)) => d,
+                Ok(Err(e)) => return undecodable(e),
+                // The decoder panicked on this message: a protocol error like any other.
+                Err(_) => {
+                    return undecodable(sm::SmError::Unsupported {
+                        what: "indication",
+                        detail: "the APER decoder failed on it".into(),
+                    });
+                }
             };
             let resolved = open.worker.resolve(&decoded);
             let commands = open.worker.on_indication(&resolved);
@@ -530,12 +691,15 @@ impl Subscription<'_> {
                 ));
             }
             if let Some(subscription) = open.pace {
-                let note = pacing::ProcessedRequest {
+                let mut note = tonic::Request::new(pacing::ProcessedRequest {
                     e2_node_id: node.clone(),
                     indications,
                     controls,
                     subscription,
-                };
+                });
+                // An E2T that offers pacing and never answers the note ends this subscription
+                // (it is opened again after a backoff), not the node's loop for ever.
+                note.set_timeout(PACING_DEADLINE);
                 if let Err(s) = pacing.processed(note).await {
                     return end(indications, EndReason::Error(SubscriptionError::Pacing(s)));
                 }
@@ -554,7 +718,7 @@ fn unix_ms() -> i64 {
 /// Ends the subscription at E2T on shutdown (best effort, 1 s), so that it does not outlive the
 /// xApp until its transaction timeout.
 async fn unsubscribe(
-    mut subs: e2t::subscription_service_client::SubscriptionServiceClient<Channel>,
+    mut subs: e2t::subscription_service_client::SubscriptionServiceClient<Bounded>,
     node: &str,
 ) {
     let mut req = tonic::Request::new(e2t::UnsubscribeRequest {

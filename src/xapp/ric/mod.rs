@@ -8,6 +8,7 @@
 //!
 //! [`Backoff`] is the retry schedule they share.
 
+pub mod budget;
 pub mod e2t;
 pub mod e2t_control;
 pub mod error;
