@@ -15,6 +15,7 @@
 #    memory (the cgroup's), readiness, the plans counted.
 # 3. kill -9 and start again on that state: ready, the same plans, not OOM-killed.
 # 4. The same posting with 2 h plans (the longest allowed: the most memory per plan).
+# 5. The worst E2T input (tests/memory.rs's flood, its test binary) under the same limits.
 # Prints one line per measurement; exits non-zero when a check fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -157,4 +158,15 @@ rm -rf "${work:?}/state"/*
 run
 post_until_full 7200 20 1000000 5
 check_alive "after the 2 h plans"
+echo "== the worst E2T input under the same limits: tests/memory.rs's flood (40 nodes at once, each"
+echo "   the densest indication at max_e2_message_bytes) run in a container of the base image"
+mem_test=$(ls -t "${CARGO_TARGET_DIR:-target}"/release/deps/memory-* 2>/dev/null | grep -v '\.d$' | head -1 || true)
+if [ -n "$mem_test" ]; then
+  docker run --rm --memory 1g --memory-swap 1g --read-only --tmpfs /tmp --user 10001:10001 \
+    --cap-drop ALL --security-opt no-new-privileges -v "$PWD/$mem_test:/memory:ro" -w /tmp \
+    "$base" /memory --nocapture --test-threads 1 the_worst_allowed_e2t_input 2>&1 |
+    grep -E "nodes,|test result" || { echo "FAIL: the E2T flood under 1 GiB" >&2; exit 1; }
+else
+  echo "no tests/memory.rs binary (cargo test --release --no-run builds it): skipped"
+fi
 echo "== all container checks passed"
