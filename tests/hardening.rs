@@ -568,3 +568,32 @@ fn a_start_up_error_is_one_json_line_with_its_message_at_the_top_when_json_is_as
     assert_eq!(v["level"], "ERROR");
     assert!(v["message"].as_str().unwrap().contains("policy"), "{v}");
 }
+
+#[test]
+fn serving_beyond_loopback_in_plaintext_without_a_token_says_so_at_start_up() {
+    use std::io::{BufRead, BufReader};
+    use std::process::{Command, Stdio};
+    let warned = |http: &str| {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_uav-handover"))
+            .args(["serve", "--policy", "a3", "--grpc-listen", "127.0.0.1:0"])
+            .args(["--http-listen", http])
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut said = false;
+        for line in BufReader::new(child.stderr.take().unwrap()).lines() {
+            let line = line.unwrap();
+            said |= line.contains("listening beyond loopback without TLS");
+            // The warning comes before readiness: the serving line is the last to wait for.
+            if line.contains("xApp serving") {
+                break;
+            }
+        }
+        let _ = child.kill();
+        let _ = child.wait();
+        said
+    };
+    assert!(warned("0.0.0.0:0"), "no warning on 0.0.0.0");
+    assert!(!warned("127.0.0.1:0"), "a warning on loopback");
+}

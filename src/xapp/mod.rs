@@ -262,18 +262,6 @@ pub async fn run(
         security.http_tls.clone(),
         shutdown.clone(),
     );
-    tracing::info!(
-        grpc = %grpc_addr,
-        e2t = shared.config.e2t_address.as_deref().unwrap_or("-"),
-        http = %http_addr,
-        policy = shared.policy.as_str(),
-        tls = security.http_tls.is_some(),
-        e2t_tls = shared.config.e2t_ca_file.is_some(),
-        grpc_mtls = shared.config.grpc_client_ca_file.is_some(),
-        api_token = security.api_token.is_some(),
-        model = shared.model().map(|m| m.label()).unwrap_or("-"),
-        "uav-handover xApp serving"
-    );
     // Plaintext and open writes are right for a loopback demo or a container behind its
     // NetworkPolicy; on any other address, say so once.
     let exposed = [grpc_addr, http_addr].iter().any(|a| !a.ip().is_loopback());
@@ -288,6 +276,18 @@ pub async fn run(
              post or delete flight plans; fine behind a NetworkPolicy, as deploy/ sets one"
         );
     }
+    tracing::info!(
+        grpc = %grpc_addr,
+        e2t = shared.config.e2t_address.as_deref().unwrap_or("-"),
+        http = %http_addr,
+        policy = shared.policy.as_str(),
+        tls = security.http_tls.is_some(),
+        e2t_tls = shared.config.e2t_ca_file.is_some(),
+        grpc_mtls = shared.config.grpc_client_ca_file.is_some(),
+        api_token = security.api_token.is_some(),
+        model = shared.model().map(|m| m.label()).unwrap_or("-"),
+        "uav-handover xApp serving"
+    );
     ready.store(true, Ordering::Release);
     tokio::spawn(expire_sessions(shared.clone(), shutdown.clone()));
     // The E2T client (SD-RAN), when configured: it ends with the token.
