@@ -23,7 +23,8 @@ struct Cli {
 enum LogFormat {
     /// Human-readable lines.
     Text,
-    /// One JSON object per line (`timestamp`, `level`, `fields`, span context).
+    /// One JSON object per line (`timestamp`, `level`, `message` and the event's fields at the
+    /// top level).
     Json,
 }
 
