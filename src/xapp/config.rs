@@ -97,7 +97,8 @@ pub struct XappConfig {
     /// Memory the APER decoding of indications may take at once, bytes, over every node:
     /// each decode reserves its message's size times [`DECODE_AMPLIFICATION`] (the worst
     /// measured, a hostile message of label-less measurements, with a margin) before it
-    /// starts, off the async workers. 160 MiB: one decode of a `max_e2_message_bytes`
+    /// starts; messages over 512 KiB are decoded off the async workers. 160 MiB: one decode
+    /// of a `max_e2_message_bytes`
     /// message, or three of the emulator's 267 kB.
     pub e2_decode_memory_bytes: usize,
     /// Largest onos-topo `List` answer read, bytes (tonic's own default is 4 MiB; a city's

@@ -46,6 +46,9 @@ const LIST_DEADLINE: Duration = Duration::from_secs(10);
 const PACING_DEADLINE: Duration = Duration::from_secs(40);
 /// How long a Subscribe may go unanswered before it is tried again.
 const SUBSCRIBE_DEADLINE: Duration = Duration::from_secs(10);
+/// Largest indication decoded on the async worker that received it, bytes; larger ones are
+/// decoded on the blocking pool (the worst in place, a hostile 512 KiB, blocks ~0.13 s).
+const DECODE_IN_PLACE_BYTES: usize = 512 << 10;
 /// Largest control or pacing answer read, bytes.
 const ANSWER_BYTES: usize = 64 << 10;
 /// How long E2T may be unreachable before the xApp says so at info.
@@ -629,10 +632,11 @@ impl Subscription<'_> {
                 Metrics::reason(&sh.metrics.indications_shed, Shed::Stale);
                 continue;
             }
-            // APER decoding is the costly part (milliseconds for hundreds of UEs, ~1 s for a
-            // hostile message at the size limit): off the async workers, which answer the
-            // health probes, within the decoding memory budget (`e2_decode_memory_bytes`, the
-            // message's size times DECODE_AMPLIFICATION reserved before it starts).
+            // APER decoding is the costly part (milliseconds for hundreds of UEs, 0.25 s for a
+            // hostile message at the size limit), within the decoding memory budget
+            // (`e2_decode_memory_bytes`, the message's size times DECODE_AMPLIFICATION
+            // reserved before it starts); large messages off the async workers, which answer
+            // the health probes.
             // Waiting for its decode, the message holds its bytes in the receive budget; with
             // no room (more nodes send than the xApp decodes) it is shed.
             let Some(held) = sh.e2_receive.hold_message(ind.payload.len()) else {
@@ -655,11 +659,19 @@ impl Subscription<'_> {
                 p = sh.decode_budget.clone().acquire_many_owned(need) => p,
             };
             let payload = ind.payload;
-            let decoded = tokio::task::spawn_blocking(move || {
+            // Small messages (the emulator's 500 UEs are 267 kB: ~5 ms) decode in place: the
+            // hop to the blocking pool cost 15 % of the decisions and doubled p99 in `bench`.
+            // Larger ones (up to 21 ms, or 0.25 s for a hostile 1 MiB) go to the pool.
+            let decoded = if payload.len() <= DECODE_IN_PLACE_BYTES {
                 let _reserved = (permit, held);
-                sm::decode_indication_message(collected_ms, &payload)
-            })
-            .await;
+                Ok(sm::decode_indication_message(collected_ms, &payload))
+            } else {
+                tokio::task::spawn_blocking(move || {
+                    let _reserved = (permit, held);
+                    sm::decode_indication_message(collected_ms, &payload)
+                })
+                .await
+            };
             let decoded = match decoded {
                 Ok(Ok(d)) => d,
                 Ok(Err(e)) => return undecodable(e),
