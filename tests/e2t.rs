@@ -590,11 +590,6 @@ async fn a_node_that_joins_later_is_subscribed_and_one_that_leaves_let_go() {
         None,
     )
     .await;
-    fake.subscription(&emulator::e2t::node_id(0), 1).await;
-    assert_eq!(x.shared.nodes().len(), 1);
-    // A second node joins the RIC: subscribed at the next listing.
-    topo.set(&layout(2));
-    fake.subscription(&emulator::e2t::node_id(1), 1).await;
     let wait_nodes = |n: usize| {
         let sh = x.shared.clone();
         async move {
@@ -605,6 +600,12 @@ async fn a_node_that_joins_later_is_subscribed_and_one_that_leaves_let_go() {
             sh.nodes().len()
         }
     };
+    // The xApp registers a node once E2T answered its Subscribe.
+    fake.subscription(&emulator::e2t::node_id(0), 1).await;
+    assert_eq!(wait_nodes(1).await, 1);
+    // A second node joins the RIC: subscribed at the next listing.
+    topo.set(&layout(2));
+    fake.subscription(&emulator::e2t::node_id(1), 1).await;
     assert_eq!(wait_nodes(2).await, 2);
     // It leaves again: let go (and not subscribed again).
     topo.set(&layout(1));

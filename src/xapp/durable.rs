@@ -298,17 +298,20 @@ mod tests {
     /// Nodes: 0 serves cells 0 and 1, 1 serves 2 to 4; each declares the others.
     const SERVES: [&[usize]; 2] = [&[0, 1], &[2, 3, 4]];
 
+    /// The xApp on `dir` with plans for UEs 0 to 49.
+    fn fifty_uavs(dir: &std::path::Path) -> Arc<Shared> {
+        let sh = open(dir);
+        let plans = (0..50)
+            .map(|u| crate::wire::plan::test_plan(&u.to_string()))
+            .collect();
+        sh.store_plans(plans).unwrap();
+        sh
+    }
+
     #[test]
     fn a_damaged_state_file_stops_start_up_naming_it_without_a_panic() {
         let dir = tempfile::tempdir().unwrap();
-        {
-            let sh = open(dir.path());
-            let plans = (0..50)
-                .map(|u| crate::wire::plan::test_plan(&u.to_string()))
-                .collect();
-            sh.store_plans(plans).unwrap();
-            sh.snapshot().unwrap();
-        }
+        fifty_uavs(dir.path()).snapshot().unwrap();
         let file = dir.path().join(STATE_FILE);
         let full = std::fs::read(&file).unwrap();
         for keep in [4096, full.len() / 2, full.len() * 9 / 10, full.len() - 1, 0] {
@@ -333,11 +336,7 @@ mod tests {
     #[test]
     fn an_idle_snapshot_rewrites_no_session() {
         let dir = tempfile::tempdir().unwrap();
-        let sh = open(dir.path());
-        let plans = (0..50)
-            .map(|u| crate::wire::plan::test_plan(&u.to_string()))
-            .collect();
-        sh.store_plans(plans).unwrap();
+        let sh = fifty_uavs(dir.path());
         let written = |sh: &Shared| {
             sh.snapshot().unwrap();
             let d = sh.durable.as_ref().unwrap();

@@ -68,19 +68,7 @@ impl e2t::subscription_service_server::SubscriptionService for FakeE2t {
 impl FakeE2t {
     /// Serves a fake E2T on loopback holding `queue` indications per subscriber; its address.
     pub async fn serve(queue: usize) -> (Self, String) {
-        let fake = FakeE2t {
-            queue,
-            subs: Arc::default(),
-        };
-        let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-        let addr = listener.local_addr().unwrap().to_string();
-        tokio::spawn(
-            tonic::transport::Server::builder()
-                .add_service(
-                    e2t::subscription_service_server::SubscriptionServiceServer::new(fake.clone()),
-                )
-                .serve_with_incoming(tokio_stream::wrappers::TcpListenerStream::new(listener)),
-        );
+        let (fake, _topo, addr) = Self::serve_with_topo(queue).await;
         (fake, addr)
     }
 
