@@ -16,9 +16,11 @@
 //! - [`flight`]: 4-D flight plans, the mission generator, WGS84 <-> local frame (pure).
 //! - [`policy`]: the handover schemes behind one trait (pure).
 //! - [`sim`]: one UAV, one path, one policy; the KPIs (pure).
-//! - [`learn`]: DQN/DDQN training, weight averaging, fine-tuning, ONNX export.
+//! - [`learn`]: DQN/DDQN and PPO/A2C training, weight averaging, fine-tuning, ONNX export, the
+//!   RL methods comparison.
 //! - [`eval`]: the evaluator: paths x episodes x policies in parallel, tables, JSON, plots.
 //! - [`plot`]: PNG rendering helpers shared by the evaluator and the CLI.
+//! - [`figures`]: the paper's figures only `reproduce` draws (RL comparison, similarity, 3-D).
 //! - [`models`]: the shipped DDQN models, embedded.
 //! - [`e2`]: E2 as SD-RAN's E2T carries it: the generated E2T/topology APIs, the E2SM-KPM and
 //!   E2SM-RC codecs, the topology, the control loop's decoded messages, NR CGI handling.
@@ -33,6 +35,7 @@
 pub mod e2;
 pub mod emulator;
 pub mod eval;
+pub mod figures;
 pub mod flight;
 pub mod geometry;
 pub mod learn;

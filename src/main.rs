@@ -37,8 +37,12 @@ enum Command {
     /// Measure how rough the world is along the paths: LoS flips per 100 m, their clustering,
     /// the per-step SINR change.
     Realism(cli::realism::RealismArgs),
-    /// Train DQN/DDQN agents per path, average them, fine-tune on held-out paths, export ONNX.
+    /// Train DQN/DDQN or PPO/A2C agents per path, average them, fine-tune on held-out paths,
+    /// export ONNX.
     Train(Box<cli::train::TrainArgs>),
+    /// Regenerate every table and figure of the paper this project can, with `paper.md`
+    /// setting ours beside the paper's (resumable; `--quick` for minutes).
+    Reproduce(Box<cli::reproduce::ReproduceArgs>),
     /// Show a model's metadata; optionally its Q-values on random states (for cross-checks).
     Inspect(cli::inspect::InspectArgs),
     /// Run the xApp: a client of SD-RAN's E2T (--e2t), HTTP for A1-EI flight plans, REST and
@@ -58,6 +62,7 @@ fn main() -> ExitCode {
     let quiet = match &cli.command {
         Command::Evaluate(a) => a.quiet,
         Command::Train(a) => a.quiet,
+        Command::Reproduce(a) => a.quiet,
         Command::Emulate(a) => a.flight.quiet,
         Command::Demo(a) => a.flight.quiet,
         Command::Bench(a) => a.flight.quiet,
@@ -70,6 +75,7 @@ fn main() -> ExitCode {
         Command::Paths(a) => cli::paths::run(a),
         Command::Realism(a) => cli::realism::run(a),
         Command::Train(a) => cli::train::run(*a),
+        Command::Reproduce(a) => cli::reproduce::run(*a),
         Command::Inspect(a) => cli::inspect::run(a),
         Command::Serve(a) => cli::serve::run(*a),
         Command::Emulate(a) => cli::emulate::run(*a),

@@ -14,7 +14,8 @@ pub const MODELS_DIR: &str = "models";
 /// --radio-map`), in a preset's directory.
 pub const RADIO_MAP_FILE: &str = "radio_map.json";
 
-/// The weight-averaged model of `algo` (`ddqn`, `dqn`).
+/// The weight-averaged model of `algo` (`ddqn`, `dqn`, `map-ddqn`, `ppo`, `a2c`; for PPO and
+/// A2C the actor).
 pub fn global_model_file(algo: &str) -> String {
     format!("{algo}-global.onnx")
 }
@@ -47,6 +48,10 @@ pub fn artefact_file(kind: PolicyKind) -> Option<String> {
         PolicyKind::Dqn => global_model_file("dqn"),
         PolicyKind::DdqnFt => finetuned_model_file("ddqn"),
         PolicyKind::DqnFt => finetuned_model_file("dqn"),
+        PolicyKind::Ppo => global_model_file("ppo"),
+        PolicyKind::A2c => global_model_file("a2c"),
+        PolicyKind::PpoFt => finetuned_model_file("ppo"),
+        PolicyKind::A2cFt => finetuned_model_file("a2c"),
         _ => return None,
     })
 }

@@ -122,3 +122,110 @@ fn synchronised_averaging_is_reproducible_and_ends_in_the_average() {
     let single = pipeline::run(&options(Algo::Ddqn), &|_| {}).unwrap();
     assert_ne!(single.global, a.global, "rounds change the result");
 }
+
+/// PPO or A2C on the small budget, with rollouts short enough to learn within it.
+fn pg_options(algo: Algo) -> TrainOptions {
+    let mut o = options(algo);
+    if let Some(pg) = o.hyper.pg.as_mut() {
+        pg.n_steps = pg.n_steps.min(256);
+    }
+    o
+}
+
+#[test]
+fn ppo_and_a2c_run_the_pipeline_with_the_same_weights_on_one_thread_and_two() {
+    for algo in [Algo::Ppo, Algo::A2c] {
+        let o = pg_options(algo);
+        let pool = |n| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap()
+        };
+        let one = pool(1).install(|| pipeline::run(&o, &|_| {}).unwrap());
+        let two = pool(2).install(|| pipeline::run(&o, &|_| {}).unwrap());
+        assert_eq!(one.global, two.global, "{algo:?}");
+        let (ft1, curve) = one.finetuned.unwrap();
+        assert_eq!(ft1, two.finetuned.unwrap().0, "{algo:?}");
+        // The actor is averaged, fine-tuned with its lower layers frozen, and logs entropy.
+        let models: Vec<_> = one.individual.iter().map(|(_, m, _)| m.clone()).collect();
+        assert_eq!(average(&models).unwrap(), one.global);
+        assert_eq!(ft1.layers[0], one.global.layers[0]);
+        assert_ne!(
+            ft1.layers[3], one.global.layers[3],
+            "{algo:?} fine-tuning learned"
+        );
+        for l in one.individual.iter().flat_map(|(_, _, c)| c).chain(&curve) {
+            assert!(
+                l.entropy > 0.0 && l.entropy <= 3f64.ln() + 1e-9,
+                "{algo:?} entropy {}",
+                l.entropy
+            );
+            assert!(l.value_loss.is_finite() && l.approx_kl.is_finite(), "{l:?}");
+        }
+        let mut o2 = o.clone();
+        o2.hyper.seed = 4;
+        assert_ne!(pipeline::run(&o2, &|_| {}).unwrap().global, one.global);
+    }
+}
+
+#[test]
+fn an_exported_ppo_actor_serves_its_logits_through_tract() {
+    let o = pg_options(Algo::Ppo);
+    let out = pipeline::run(&o, &|_| {}).unwrap();
+    let md = onnx::metadata(&o.scenario, Algo::Ppo, "global", &o.hyper, "test", "none");
+    let bytes = onnx::to_onnx_bytes(&out.global, &md);
+    let model = Arc::new(QModel::from_bytes(&bytes, &o.scenario, "t").unwrap());
+    assert_eq!(model.algo(), "ppo");
+    let x = [
+        0.1f32, -0.2, 0.8, 0.1, -0.2, 0.8, 0.3, -0.1, -0.4, 0.5, 0.0, 1.0, 0.5,
+    ];
+    let mut q = Vec::new();
+    model.session().unwrap().q_values(&x, 1, &mut q).unwrap();
+    let rust = out.global.q_values(&x, &mut Workspace::default());
+    for k in 0..3 {
+        assert!((q[k] - rust[k]).abs() <= 1e-5, "{q:?} vs {rust:?}");
+    }
+}
+
+#[test]
+fn the_rl_comparison_reports_every_learner_over_its_seeds() {
+    use uav_handover::learn::compare::{self, CompareOptions};
+    let mut base = options(Algo::Ddqn);
+    base.paths = vec![0];
+    base.fine_tune = FineTune::none();
+    base.reward = RewardKind::Paper;
+    let mut o = CompareOptions {
+        base,
+        algos: vec![Algo::Dqn, Algo::Ddqn, Algo::Ppo, Algo::A2c],
+        seeds: vec![0, 1],
+        tuned: false,
+        held_out: vec![8],
+        held_out_flights: 1,
+    };
+    let c = compare::run(&o, &|_, _, _| {}).unwrap();
+    assert_eq!(c.runs.len(), 8);
+    assert_eq!(c.summary.len(), 4);
+    assert!(c.runs.iter().all(|r| r.curve.len() == 2));
+    // Never handing over is what a collapsed learner converges to: no handover, some outage.
+    assert_eq!(c.stay_held_out.handovers, 0.0);
+    assert!(c.stay_reward <= 0.0);
+    // DQN explores uniformly at first: its entropy starts at ln 3.
+    let dqn = c.runs.iter().find(|r| r.algo == Algo::Dqn).unwrap();
+    assert!(
+        (dqn.curve[0].entropy - 3f64.ln()).abs() < 0.05,
+        "{:?}",
+        dqn.curve[0]
+    );
+    // The tuned recipe reruns PPO and A2C only and shares the value-based runs.
+    o.tuned = true;
+    o.algos = vec![Algo::Ppo, Algo::A2c];
+    let mut t = compare::run(&o, &|_, _, _| {}).unwrap();
+    assert_eq!(t.runs.len(), 4);
+    t.merge_value_based(&c);
+    assert_eq!(t.runs.len(), 8);
+    let order: Vec<Algo> = t.summary.iter().map(|s| s.algo).collect();
+    assert_eq!(order, vec![Algo::Dqn, Algo::Ddqn, Algo::Ppo, Algo::A2c]);
+    let csv = compare::to_csv(&t);
+    assert_eq!(csv.lines().count(), 1 + 8 * 2);
+}

@@ -37,14 +37,15 @@ pub struct EvaluateArgs {
     #[arg(long, default_value_t = 500)]
     episodes: usize,
     /// Policies, comma separated: greedy, greedy-tuned, a3, mop, planner, oracle, and the
-    /// learned map-planner (alias rem-planner), ddqn, dqn, ddqn-ft, dqn-ft. Default: the
+    /// learned map-planner (alias rem-planner), ddqn, dqn, ddqn-ft, dqn-ft, ppo, a2c, ppo-ft,
+    /// a2c-ft. Default: the
     /// baselines, map-planner (its maps are built in the run, see --prior-flights), ddqn when
     /// its model exists for the preset, and any policy named by --model.
     #[arg(long, value_delimiter = ',')]
     policies: Option<Vec<String>>,
     /// A learned policy's ONNX model, `NAME=FILE` (repeatable) or just `FILE` for ddqn. Default:
     /// `MODELS_DIR/<preset>/ddqn-global.onnx`, `dqn-global.onnx`, `ddqn-finetuned.onnx` (ddqn-ft),
-    /// `dqn-finetuned.onnx` (dqn-ft).
+    /// `dqn-finetuned.onnx` (dqn-ft), and likewise `ppo-*`, `a2c-*`.
     #[arg(long, value_name = "[NAME=]FILE")]
     model: Vec<String>,
     /// Where the shipped models and radio maps live. The default `models` is looked up in the
@@ -145,7 +146,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             .with_context(|| {
                 format!(
                     "--model {m}: `{name}` is not a model policy (ddqn, map-ddqn, dqn, ddqn-ft, \
-                     dqn-ft)"
+                     dqn-ft, ppo, a2c, ppo-ft, a2c-ft)"
                 )
             })?;
         model_files.push((kind, PathBuf::from(file)));

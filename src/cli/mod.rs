@@ -7,5 +7,7 @@ pub mod evaluate;
 pub mod inspect;
 pub mod paths;
 pub mod realism;
+pub mod reproduce;
+pub mod reproduce_report;
 pub mod serve;
 pub mod train;

@@ -23,7 +23,7 @@ use super::common::{ScenarioArgs, parse_paths, progress_bar, write_file};
 pub struct TrainArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// Algorithms, comma separated: ddqn, dqn (both: the comparison plots).
+    /// Algorithms, comma separated: ddqn, dqn, ppo, a2c (several: the comparison plots).
     #[arg(long, default_value = "ddqn", value_delimiter = ',')]
     algo: Vec<String>,
     /// Training paths (paper: the eight training paths 0-7).
@@ -50,6 +50,10 @@ pub struct TrainArgs {
     /// Replay buffer capacity, transitions (paper: 10 000).
     #[arg(long, default_value_t = 10_000)]
     buffer: usize,
+    /// PPO and A2C: `default` (Stable-Baselines3's published defaults) or `tuned` (rewards and
+    /// advantages normalised, an entropy bonus 0.05 decaying to 0.005, A2C rollouts of 128).
+    #[arg(long, default_value = "default")]
+    pg_recipe: String,
     /// Handover penalty of the reward: paper (Eq. soft_HO) or cost (beta per handover).
     #[arg(long, default_value = "paper")]
     reward: String,
@@ -98,7 +102,8 @@ pub struct TrainArgs {
     pub(crate) quiet: bool,
 }
 
-fn git_commit() -> String {
+/// The short commit of the working tree, `-dirty` when it has changes.
+pub(crate) fn git_commit() -> String {
     let run = |args: &[&str]| {
         std::process::Command::new("git")
             .args(args)
@@ -117,6 +122,28 @@ fn git_commit() -> String {
     }
 }
 
+/// The columns of `<algo>-training.csv`; `epsilon` and `td_loss` are the DQN's, `value_loss`
+/// and `approx_kl` PPO's and A2C's (`NaN` where a learner has none).
+pub(crate) const TRAINING_CSV_HEADER: &str = "phase,path,episode,reward,handovers,outage_pct,\
+                                              epsilon,td_loss,entropy,value_loss,approx_kl\n";
+
+/// One row of `<algo>-training.csv`.
+pub(crate) fn training_csv_row(phase: &str, l: &EpisodeLog) -> String {
+    format!(
+        "{phase},{},{},{:.4},{},{:.4},{:.4},{:.6},{:.5},{:.6},{:.6}\n",
+        l.path,
+        l.episode,
+        l.reward,
+        l.handovers,
+        l.outage_pct,
+        l.epsilon,
+        l.td_loss,
+        l.entropy,
+        l.value_loss,
+        l.approx_kl
+    )
+}
+
 /// Episode reward against episode, as a 10-episode moving average.
 fn reward_curve(c: &[EpisodeLog]) -> Vec<(f64, f64)> {
     let r: Vec<f64> = c.iter().map(|l| l.reward).collect();
@@ -127,8 +154,19 @@ fn reward_curve(c: &[EpisodeLog]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Runs `train`.
+/// Runs `train`, recording the command line it was started with.
 pub fn run(a: TrainArgs) -> Result<()> {
+    // The command as a user would type it, whatever the binary's path.
+    let command = std::iter::once("uav-handover".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
+    run_as(a, command)
+}
+
+/// Runs `train` and records `command` as the command behind its models (for callers such as
+/// `reproduce`, whose own command line is not the training's).
+pub fn run_as(a: TrainArgs, command: String) -> Result<()> {
     let scenario = a.scenario.load()?;
     let algos: Vec<Algo> = a
         .algo
@@ -159,6 +197,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
          most 8 earlier flights of its path), got {:?}",
         a.familiarity
     );
+    let tuned = match a.pg_recipe.as_str() {
+        "default" => false,
+        "tuned" => true,
+        other => anyhow::bail!("--pg-recipe: `{other}` is not default or tuned"),
+    };
     let observation: Layout = a
         .observation
         .parse()
@@ -173,11 +216,6 @@ pub fn run(a: TrainArgs) -> Result<()> {
     let dir = a.out.join(scenario.radio.preset.as_str());
     std::fs::create_dir_all(dir.join("per-path"))
         .with_context(|| format!("creating {}", dir.display()))?;
-    // The command as a user would type it, whatever the binary's path.
-    let command = std::iter::once("uav-handover".to_string())
-        .chain(std::env::args().skip(1))
-        .collect::<Vec<_>>()
-        .join(" ");
     let commit = git_commit();
     let mut results: Vec<(Algo, TrainOutput)> = Vec::new();
     let base = TrainOptions {
@@ -222,6 +260,9 @@ pub fn run(a: TrainArgs) -> Result<()> {
         hyper.buffer = a.buffer;
         hyper.observation = observation;
         hyper.horizon_steps = a.horizon_steps;
+        if tuned {
+            hyper.pg = hyper.pg.map(|pg| pg.tuned());
+        }
         let opts = TrainOptions {
             hyper: hyper.clone(),
             ..base.clone()
@@ -237,8 +278,8 @@ pub fn run(a: TrainArgs) -> Result<()> {
         let on_episode = |l: &EpisodeLog| {
             bar.inc(1);
             bar.set_message(format!(
-                "path {} ep {} reward {:.1} HO {} outage {:.2} % eps {:.2}",
-                l.path, l.episode, l.reward, l.handovers, l.outage_pct, l.epsilon
+                "path {} ep {} reward {:.1} HO {} outage {:.2} % entropy {:.2}",
+                l.path, l.episode, l.reward, l.handovers, l.outage_pct, l.entropy
             ));
         };
         let out = pipeline::run(&opts, &on_episode)?;
@@ -280,8 +321,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
                 dir.join(models::per_path_model_file(name, *p)),
             )?;
         }
-        let mut csv =
-            String::from("phase,path,episode,reward,handovers,outage_pct,epsilon,td_loss\n");
+        let mut csv = String::from(TRAINING_CSV_HEADER);
         let rows = out
             .individual
             .iter()
@@ -292,10 +332,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
                     .flat_map(|(_, c)| c.iter().map(|l| ("finetune", l))),
             );
         for (phase, l) in rows {
-            csv.push_str(&format!(
-                "{phase},{},{},{:.4},{},{:.4},{:.4},{:.6}\n",
-                l.path, l.episode, l.reward, l.handovers, l.outage_pct, l.epsilon, l.td_loss
-            ));
+            csv.push_str(&training_csv_row(phase, l));
         }
         write_file(&dir.join(models::training_log_file(name)), csv.as_bytes())?;
         let summary = json!({
@@ -310,6 +347,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             "fine_tune_settings": opts.fine_tune,
             "fine_tune_hyperparameters": out.fine_tune_hyper,
             "fine_tune_lr_factor": a.fine_tune_lr_factor,
+            "pg_recipe": algo.policy_gradient().then_some(a.pg_recipe.as_str()),
             "frozen_layers": a.frozen,
             "sync_every": a.sync_every,
             "select_every": a.select_every,

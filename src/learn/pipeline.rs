@@ -23,8 +23,9 @@ use serde::Serialize;
 
 use super::averaging::{average, cosine_similarity, euclidean_distance};
 use super::env::{Env, RewardConfig, RewardKind};
+use super::learner::Learner;
 use super::qnet::QNet;
-use super::trainer::{EpisodeLog, Hyper, RunSpec, Trainer, greedy_cost};
+use super::trainer::{EpisodeLog, Hyper, RunSpec, greedy_cost};
 use crate::flight;
 use crate::radio::Channel;
 use crate::scenario::Scenario;
@@ -211,6 +212,7 @@ pub fn build_radio_map(o: &TrainOptions, flights: usize) -> crate::radio::map::R
 fn individual_spec(id: usize) -> RunSpec {
     RunSpec {
         init: None,
+        init_critic: None,
         frozen: 0,
         episode_offset: TRAIN_EPISODE_OFFSET,
         stream: id as u64,
@@ -311,12 +313,14 @@ impl Selection {
 /// episodes (all of them when 0, the paper's single round) from the current average, then the
 /// average is taken and handed back to all. With selection on, the average is scored every
 /// `select_every` episodes and the best one is the global model; otherwise the last average is.
+/// Returns the individual models with their curves, the global model and (PPO, A2C) the
+/// averaged critic, the last round's: selection scores the actor only.
 #[allow(clippy::type_complexity)]
 fn individual_and_average(
     st: &Setup<'_>,
     on_episode: &(dyn Fn(&EpisodeLog) + Sync),
     checkpoints: &mut Vec<Checkpoint>,
-) -> anyhow::Result<(Vec<(usize, QNet, Vec<EpisodeLog>)>, QNet)> {
+) -> anyhow::Result<(Vec<(usize, QNet, Vec<EpisodeLog>)>, QNet, Option<QNet>)> {
     let o = st.o;
     let episodes = o.hyper.episodes;
     let round = if o.sync_every == 0 {
@@ -325,7 +329,7 @@ fn individual_and_average(
         o.sync_every
     };
     // Per training path: its trainer and one environment per world.
-    let mut runs: Vec<(usize, Trainer, Vec<Env<'_>>)> = (0..o.paths.len())
+    let mut runs: Vec<(usize, Learner, Vec<Env<'_>>)> = (0..o.paths.len())
         .map(|i| {
             let p = &st.train_paths[0][i];
             let total = episodes * p.positions.len().saturating_sub(1);
@@ -334,7 +338,7 @@ fn individual_and_average(
                 .collect();
             (
                 p.id,
-                Trainer::new(&o.hyper, &individual_spec(p.id), total),
+                Learner::new(&o.hyper, &individual_spec(p.id), total),
                 envs,
             )
         })
@@ -345,9 +349,17 @@ fn individual_and_average(
         Vec::new()
     };
     let mut selection = Selection::new("global");
-    let average_of = |runs: &[(usize, Trainer, Vec<Env<'_>>)]| {
+    let average_of = |runs: &[(usize, Learner, Vec<Env<'_>>)]| {
         let models: Vec<QNet> = runs.iter().map(|(_, t, _)| t.online().clone()).collect();
         average(&models).ok_or_else(|| anyhow::anyhow!("individual models differ in shape"))
+    };
+    // PPO/A2C: the critics are averaged beside the actors (none for DQN/DDQN).
+    let critic_average = |runs: &[(usize, Learner, Vec<Env<'_>>)]| {
+        let critics: Vec<QNet> = runs
+            .iter()
+            .filter_map(|(_, t, _)| t.critic().cloned())
+            .collect();
+        average(&critics)
     };
     let mut done = 0;
     while done < episodes {
@@ -366,8 +378,9 @@ fn individual_and_average(
                 selection.offer(&avg, validation_cost(&avg, &mut val), done, checkpoints);
             }
             if done < episodes {
+                let critic = critic_average(&runs);
                 for (_, t, _) in &mut runs {
-                    t.set_weights(&avg);
+                    t.set_weights(&avg, critic.as_ref());
                 }
             }
         }
@@ -376,14 +389,15 @@ fn individual_and_average(
         Some((_, net)) => net,
         None => average_of(&runs)?,
     };
+    let global_critic = critic_average(&runs);
     let individual = runs
         .into_iter()
         .map(|(id, t, _)| {
-            let (net, curve) = t.finish();
+            let (net, _, curve) = t.finish();
             (id, net, curve)
         })
         .collect();
-    Ok((individual, global))
+    Ok((individual, global, global_critic))
 }
 
 /// Phase 3, fine-tuning: `global` trained further on the held-out paths (cycling through
@@ -393,6 +407,7 @@ fn individual_and_average(
 fn fine_tune(
     st: &Setup<'_>,
     global: &QNet,
+    global_critic: Option<&QNet>,
     on_episode: &(dyn Fn(&EpisodeLog) + Sync),
     checkpoints: &mut Vec<Checkpoint>,
 ) -> Option<(QNet, Vec<EpisodeLog>)> {
@@ -404,6 +419,7 @@ fn fine_tune(
     let h = ft.hyper(&o.hyper);
     let spec = RunSpec {
         init: Some(global.clone()),
+        init_critic: global_critic.cloned(),
         frozen: ft.frozen,
         episode_offset: FINE_TUNE_EPISODE_OFFSET,
         stream: ft.stream,
@@ -412,7 +428,7 @@ fn fine_tune(
     let total_steps: usize = (0..h.episodes)
         .map(|e| envs[e % envs.len()].steps().saturating_sub(1))
         .sum();
-    let mut t = Trainer::new(&h, &spec, total_steps);
+    let mut t = Learner::new(&h, &spec, total_steps);
     let mut val = if o.select_every > 0 {
         st.envs(0, &st.tune_paths)
     } else {
@@ -430,7 +446,7 @@ fn fine_tune(
             selection.offer(t.online(), cost, e + 1, checkpoints);
         }
     }
-    let (last, curve) = t.finish();
+    let (last, _, curve) = t.finish();
     Some((selection.best.map_or(last, |(_, net)| net), curve))
 }
 
@@ -478,11 +494,11 @@ pub fn run(
     let mut checkpoints = Vec::new();
 
     let t0 = std::time::Instant::now();
-    let (individual, global) = individual_and_average(&st, on_episode, &mut checkpoints)?;
+    let (individual, global, critic) = individual_and_average(&st, on_episode, &mut checkpoints)?;
     let wall_individual = t0.elapsed().as_secs_f64();
 
     let t1 = std::time::Instant::now();
-    let finetuned = fine_tune(&st, &global, on_episode, &mut checkpoints);
+    let finetuned = fine_tune(&st, &global, critic.as_ref(), on_episode, &mut checkpoints);
     let wall_tune = t1.elapsed().as_secs_f64();
 
     // Phase 4, similarity of each individual model to the global and the fine-tuned model.

@@ -345,6 +345,13 @@ impl Adam {
         }
     }
 
+    /// The same optimiser with Adam's `eps` set (Stable-Baselines3's actor-critic policies use
+    /// 1e-5).
+    pub fn with_eps(mut self, eps: f32) -> Self {
+        self.eps = eps;
+        self
+    }
+
     /// One step on the layers from `first_layer` on (earlier layers are frozen).
     pub fn step(&mut self, net: &mut QNet, g: &Grads, first_layer: usize) {
         self.t += 1;

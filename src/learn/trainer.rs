@@ -14,6 +14,7 @@
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
+use super::actor_critic::PgHyper;
 use super::env::Env;
 use super::qnet::{Adam, Grads, QNet, Workspace, huber};
 use super::replay::{Batch, Replay};
@@ -28,15 +29,26 @@ pub enum Algo {
     Dqn,
     /// Double DQN (van Hasselt et al. 2016).
     Ddqn,
+    /// Proximal policy optimisation (Schulman et al. 2017), [`super::actor_critic`].
+    Ppo,
+    /// Synchronous advantage actor-critic (Mnih et al. 2016), [`super::actor_critic`].
+    A2c,
 }
 
 impl Algo {
-    /// `dqn` or `ddqn`.
+    /// `dqn`, `ddqn`, `ppo` or `a2c`.
     pub fn as_str(self) -> &'static str {
         match self {
             Algo::Dqn => "dqn",
             Algo::Ddqn => "ddqn",
+            Algo::Ppo => "ppo",
+            Algo::A2c => "a2c",
         }
+    }
+
+    /// Whether it is a policy-gradient learner (an actor and a critic, [`super::actor_critic`]).
+    pub fn policy_gradient(self) -> bool {
+        matches!(self, Algo::Ppo | Algo::A2c)
     }
 }
 
@@ -46,12 +58,18 @@ impl std::str::FromStr for Algo {
         match s {
             "dqn" => Ok(Algo::Dqn),
             "ddqn" => Ok(Algo::Ddqn),
-            _ => Err(format!("unknown algorithm `{s}`: expected dqn or ddqn")),
+            "ppo" => Ok(Algo::Ppo),
+            "a2c" => Ok(Algo::A2c),
+            _ => Err(format!(
+                "unknown algorithm `{s}`: expected dqn, ddqn, ppo or a2c"
+            )),
         }
     }
 }
 
-/// Hyperparameters; paper Table "DDQN Training Hyperparameters" where it gives them.
+/// Hyperparameters; paper Table "DDQN Training Hyperparameters" where it gives them. The
+/// exploration, target-network and replay fields are the DQN's; PPO and A2C read `hidden`,
+/// `lr`, `gamma`, `max_grad_norm`, `episodes`, `seed`, the observation, and [`PgHyper`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Hyper {
     /// DQN or DDQN.
@@ -90,6 +108,9 @@ pub struct Hyper {
     /// Look-ahead horizon of [`Layout::Predicted`], steps (ours: 300, 30 s).
     #[serde(default = "default_horizon")]
     pub horizon_steps: usize,
+    /// PPO's and A2C's own hyperparameters (`None` for DQN and DDQN).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pg: Option<PgHyper>,
 }
 
 fn default_horizon() -> usize {
@@ -102,9 +123,10 @@ impl Hyper {
     /// batch, episodes); ours where it is silent or where we measured better (marked "ours" on
     /// each field: exploration schedule, warm-up, gradient clip, and `train_freq` 4 where the
     /// paper's Algorithm trains every step, see MODEL_CARD.md). `train --train-freq 1` gives
-    /// the paper's.
+    /// the paper's. PPO and A2C: Stable-Baselines3's published defaults ([`PgHyper::ppo`],
+    /// [`PgHyper::a2c`]; learning rate 3e-4 and 7e-4, gradient clip 0.5) on the same network.
     pub fn defaults(algo: Algo) -> Self {
-        Hyper {
+        let dqn = Hyper {
             algo,
             hidden: vec![128, 128, 128],
             lr: 1e-3,
@@ -122,6 +144,22 @@ impl Hyper {
             seed: 0,
             observation: Layout::Paper,
             horizon_steps: DEFAULT_HORIZON_STEPS,
+            pg: None,
+        };
+        match algo {
+            Algo::Dqn | Algo::Ddqn => dqn,
+            Algo::Ppo => Hyper {
+                lr: 3e-4,
+                max_grad_norm: 0.5,
+                pg: Some(PgHyper::ppo()),
+                ..dqn
+            },
+            Algo::A2c => Hyper {
+                lr: 7e-4,
+                max_grad_norm: 0.5,
+                pg: Some(PgHyper::a2c()),
+                ..dqn
+            },
         }
     }
 
@@ -156,15 +194,27 @@ pub struct EpisodeLog {
     pub outage_pct: f64,
     /// Exploration rate at the episode's end.
     pub epsilon: f32,
-    /// Mean TD loss over the episode's gradient steps (`losses/td_loss`).
+    /// Mean TD loss over the episode's gradient steps (`losses/td_loss`; DQN and DDQN).
     pub td_loss: f64,
+    /// Mean entropy of the behaviour policy over the episode's steps, nats (paper Fig. "RL
+    /// Methods Comparison" (b)): the actor's softmax for PPO and A2C, the epsilon-greedy
+    /// distribution over the three actions for DQN and DDQN.
+    pub entropy: f64,
+    /// Mean value loss over the episode's updates (PPO, A2C; `losses/value_loss`).
+    pub value_loss: f64,
+    /// Mean approximate KL of each update's policy to the rollout's (PPO, A2C;
+    /// `train/approx_kl`).
+    pub approx_kl: f64,
 }
 
 /// Options of one training run beyond the hyperparameters.
 #[derive(Debug, Clone)]
 pub struct RunSpec {
-    /// Start from these weights (fine-tuning) instead of a fresh initialisation.
+    /// Start from these weights (fine-tuning) instead of a fresh initialisation (the Q-network,
+    /// or the actor).
     pub init: Option<QNet>,
+    /// The critic to start from (PPO, A2C).
+    pub init_critic: Option<QNet>,
     /// Layers `0..frozen` are not updated (fine-tuning).
     pub frozen: usize,
     /// Episode indices of the flights, from `episode_offset` on (kept apart from the
@@ -258,7 +308,10 @@ impl Trainer {
         let h = self.h.clone();
         let mut obs = env.reset(self.episode_offset + self.episode as u64);
         let (mut ret, mut loss_sum, mut loss_n) = (0.0f64, 0.0f64, 0usize);
+        let (mut ent_sum, mut steps) = (0.0f64, 0usize);
         loop {
+            ent_sum += epsilon_greedy_entropy(self.epsilon()) as f64;
+            steps += 1;
             // 1. Act, epsilon-greedy.
             let action = if self.rng.random::<f32>() < self.epsilon() {
                 self.rng.random_range(0..N_ACTIONS)
@@ -300,6 +353,9 @@ impl Trainer {
             } else {
                 f64::NAN
             },
+            entropy: ent_sum / steps.max(1) as f64,
+            value_loss: f64::NAN,
+            approx_kl: f64::NAN,
         };
         on_episode(&log);
         self.curve.push(log);
@@ -382,6 +438,15 @@ pub fn greedy_cost(net: &QNet, env: &mut Env<'_>, episode: u64) -> f64 {
     env.kpis().cost
 }
 
+/// The entropy (nats) of epsilon-greedy over [`N_ACTIONS`] actions: the greedy one with
+/// probability `1 - eps + eps / n`, each other with `eps / n`.
+pub fn epsilon_greedy_entropy(eps: f32) -> f32 {
+    let n = N_ACTIONS as f32;
+    let term = |p: f32| if p > 0.0 { -p * p.ln() } else { 0.0 };
+    let eps = eps.clamp(0.0, 1.0);
+    term(1.0 - eps + eps / n) + (n - 1.0) * term(eps / n)
+}
+
 /// The TD targets of a minibatch: DQN maximises the target network over `s'`; DDQN evaluates
 /// the target network at the online network's argmax.
 fn td_targets(
@@ -396,7 +461,7 @@ fn td_targets(
     let q_target = target.forward(&b.s2, n, ws2);
     let q_online_next: Option<&[f32]> = match h.algo {
         Algo::Ddqn => Some(online.forward(&b.s2, n, ws)),
-        Algo::Dqn => None,
+        Algo::Dqn | Algo::Ppo | Algo::A2c => None,
     };
     (0..n)
         .map(|j| {
@@ -443,5 +508,13 @@ mod tests {
         // Terminal: no bootstrap in either.
         assert_eq!(dqn[1], -1.0);
         assert_eq!(ddqn[1], -1.0);
+    }
+
+    #[test]
+    fn epsilon_greedy_entropy_runs_from_uniform_to_zero() {
+        assert!((epsilon_greedy_entropy(1.0) - 3f32.ln()).abs() < 1e-6);
+        assert_eq!(epsilon_greedy_entropy(0.0), 0.0);
+        let mid = epsilon_greedy_entropy(0.3);
+        assert!(mid > 0.0 && mid < 3f32.ln());
     }
 }

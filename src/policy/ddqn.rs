@@ -22,7 +22,7 @@ use crate::scenario::Scenario;
 
 /// Metadata key of the network hash.
 pub const KEY_NETWORK_HASH: &str = "uav_handover.network_hash";
-/// Metadata key of the algorithm (`dqn` or `ddqn`).
+/// Metadata key of the algorithm (`dqn`, `ddqn`, `ppo` or `a2c`).
 pub const KEY_ALGO: &str = "uav_handover.algo";
 
 /// Why a model cannot be used.

@@ -41,11 +41,19 @@ pub enum PolicyKind {
     DdqnFt,
     /// The DQN fine-tuned on the held-out paths.
     DqnFt,
+    /// The global (weight-averaged) PPO actor, acting greedily ([`crate::learn::actor_critic`]).
+    Ppo,
+    /// The global (weight-averaged) A2C actor, acting greedily.
+    A2c,
+    /// The PPO actor fine-tuned on the held-out paths.
+    PpoFt,
+    /// The A2C actor fine-tuned on the held-out paths.
+    A2cFt,
 }
 
 impl PolicyKind {
     /// Every kind, in the evaluator's default order.
-    pub const ALL: [PolicyKind; 12] = [
+    pub const ALL: [PolicyKind; 16] = [
         PolicyKind::Greedy,
         PolicyKind::GreedyTuned,
         PolicyKind::A3,
@@ -58,6 +66,10 @@ impl PolicyKind {
         PolicyKind::Dqn,
         PolicyKind::DdqnFt,
         PolicyKind::DqnFt,
+        PolicyKind::Ppo,
+        PolicyKind::A2c,
+        PolicyKind::PpoFt,
+        PolicyKind::A2cFt,
     ];
 
     /// The name used on the command line, in configuration, reports and metrics.
@@ -75,6 +87,10 @@ impl PolicyKind {
             PolicyKind::Dqn => "dqn",
             PolicyKind::DdqnFt => "ddqn-ft",
             PolicyKind::DqnFt => "dqn-ft",
+            PolicyKind::Ppo => "ppo",
+            PolicyKind::A2c => "a2c",
+            PolicyKind::PpoFt => "ppo-ft",
+            PolicyKind::A2cFt => "a2c-ft",
         }
     }
 
@@ -91,7 +107,8 @@ impl PolicyKind {
         )
     }
 
-    /// Whether it is served from an ONNX model (the DQN/DDQN family).
+    /// Whether it is served from an ONNX model (the DQN/DDQN family, and the PPO/A2C actors,
+    /// whose logits are served as Q-values are: the argmax decides).
     pub const fn uses_model(self) -> bool {
         matches!(
             self,
@@ -100,6 +117,10 @@ impl PolicyKind {
                 | PolicyKind::Dqn
                 | PolicyKind::DdqnFt
                 | PolicyKind::DqnFt
+                | PolicyKind::Ppo
+                | PolicyKind::A2c
+                | PolicyKind::PpoFt
+                | PolicyKind::A2cFt
         )
     }
 
@@ -109,10 +130,15 @@ impl PolicyKind {
     }
 
     /// Whether the xApp can run it under this name: deployable, and not an offline label.
-    /// `ddqn-ft`/`dqn-ft` name the evaluator's fine-tuned files, which the xApp serves as
-    /// `ddqn`/`dqn` with `--model`. `map-planner` runs on the map the xApp learns online.
+    /// `ddqn-ft`/`dqn-ft`/`ppo-ft`/`a2c-ft` name the evaluator's fine-tuned files, which the
+    /// xApp serves as `ddqn`/`dqn`/`ppo`/`a2c` with `--model`. `map-planner` runs on the map
+    /// the xApp learns online.
     pub const fn online(self) -> bool {
-        self.deployable() && !matches!(self, PolicyKind::DdqnFt | PolicyKind::DqnFt)
+        self.deployable()
+            && !matches!(
+                self,
+                PolicyKind::DdqnFt | PolicyKind::DqnFt | PolicyKind::PpoFt | PolicyKind::A2cFt
+            )
     }
 
     /// The policy the xApp serves under `preset` when the configuration says `auto` (the
