@@ -253,7 +253,7 @@ fn train_part(a: &ReproduceArgs, preset: &str, dir: &Path) -> Result<Vec<String>
     }
     if !to_train.is_empty() {
         let cmd = train_command(a, preset, &to_train.join(","), &out);
-        let mut targs: super::train::TrainArgs = parse(&args(&cmd))?;
+        let mut targs: super::train::TrainArgs = parse(&args(&cmd)[1..])?;
         targs.quiet = a.quiet;
         super::train::run_as(targs, format!("uav-handover {cmd}"))?;
         commands.push(format!("uav-handover {cmd}"));
@@ -314,7 +314,7 @@ fn evaluate_part(
         dir.display(),
         dir.join("report.json").display()
     );
-    let mut eargs: super::evaluate::EvaluateArgs = parse(&args(&cmd))?;
+    let mut eargs: super::evaluate::EvaluateArgs = parse(&args(&cmd)[1..])?;
     eargs.quiet = a.quiet;
     super::evaluate::run(eargs)?;
     Ok(vec![format!("uav-handover {cmd}")])
