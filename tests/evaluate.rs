@@ -326,3 +326,85 @@ fn evaluate_serves_a_learned_model_and_refuses_one_for_another_preset() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+#[test]
+fn the_shipped_ppo_and_a2c_actors_are_evaluated_and_served() {
+    use std::io::{Read, Write};
+    let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/3gpp-umi");
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("r.json");
+    let st = bin()
+        .args([
+            "evaluate",
+            "--preset",
+            "3gpp-umi",
+            "--episodes",
+            "1",
+            "--paths",
+            "8",
+            "--quiet",
+            "--policies",
+            "greedy,ppo,a2c,ppo-ft,a2c-ft",
+            "--json",
+        ])
+        .arg(&json)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let names: Vec<&str> = v["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["policy"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["greedy", "ppo", "a2c", "ppo-ft", "a2c-ft"]);
+
+    // `serve --policy ppo` needs the file (only the DDQNs are embedded) and says so ...
+    let out = bin()
+        .args(["serve", "--preset", "3gpp-umi", "--policy", "ppo"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--model") && err.contains("ppo-global.onnx"),
+        "{err}"
+    );
+    // ... and serves the shipped actor given it.
+    let free = || {
+        std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .to_string()
+    };
+    let (grpc, http) = (free(), free());
+    let mut child = bin()
+        .args([
+            "serve", "--preset", "3gpp-umi", "--policy", "ppo", "--model",
+        ])
+        .arg(models.join("ppo-global.onnx"))
+        .args(["--grpc-listen", &grpc, "--http-listen", &http])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    let body = loop {
+        if let Ok(mut s) = std::net::TcpStream::connect(&http) {
+            s.write_all(b"GET /ric/v1/config HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
+                .unwrap();
+            let mut b = String::new();
+            s.read_to_string(&mut b).unwrap();
+            break b;
+        }
+        assert!(started.elapsed().as_secs() < 30, "serve did not start");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(body.contains("\"policy\":\"ppo\""), "{body}");
+    assert!(body.contains("\"algo\":\"ppo\""), "{body}");
+}

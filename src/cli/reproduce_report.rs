@@ -149,6 +149,25 @@ fn rl_section(md: &mut String, out: &Path, preset: &str, parts: &[Value]) -> Res
                 }
             )?;
         }
+        let baselines: Vec<String> = c["baselines"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|b| {
+                Some(format!(
+                    "{} {:.1} ({:.1} handovers)",
+                    b[0].as_str()?,
+                    b[1]["cost"].as_f64()?,
+                    b[1]["handovers"].as_f64()?
+                ))
+            })
+            .collect();
+        writeln!(
+            md,
+            "\nOn the same held-out flights (the evaluator's), cost: {}; never hand over {:.1}.",
+            baselines.join(", "),
+            c["stay_held_out"]["cost"].as_f64().unwrap_or(f64::NAN)
+        )?;
         writeln!(
             md,
             "\n{}\n\nCommand: {}\n",

@@ -2,8 +2,9 @@
 //! trained on the same paths, flights and episode budget, from several seeds; per episode the
 //! training reward and the behaviour policy's entropy, averaged over the paths; and the question
 //! the paper answers from that figure, "do PPO and A2C collapse to a near-deterministic
-//! no-handover policy?", asked of the trained models directly: the greedy actor flown on
-//! held-out flights, its handovers beside those of the rule that never hands over.
+//! no-handover policy?", asked of the trained models directly: the greedy model of every run
+//! through the evaluator on held-out flights, beside the tuned rules, the oracle bound and the
+//! rule that never hands over, on the same realisations.
 //!
 //! Every run is [`super::pipeline::run`] without fine-tuning (so the curve of each path is the
 //! individual curve the paper plots), one per `(algorithm, seed)`; the learner's seed varies,
@@ -13,12 +14,17 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::env::{Env, RewardConfig};
-use super::pipeline::{self, FineTune, TrainOptions, VALIDATION_EPISODE_OFFSET};
-use super::qnet::{QNet, Workspace};
+use super::onnx;
+use super::pipeline::{self, FineTune, TrainOptions};
+use super::qnet::QNet;
 use super::trainer::{Algo, EpisodeLog, Hyper};
 use crate::eval::stats::Stat;
+use crate::eval::{EvalOptions, Report};
 use crate::flight;
-use crate::policy::observation::{Layout, argmax};
+use crate::policy::PolicyKind;
+use crate::policy::ddqn::QModel;
+use crate::policy::observation::Layout;
+use crate::policy::registry::Artefacts;
 use crate::radio::Channel;
 use crate::sim::{Kpis, PreparedPath};
 
@@ -37,7 +43,8 @@ pub struct CompareOptions {
     pub tuned: bool,
     /// Paths the trained models are flown on greedily (held out from training).
     pub held_out: Vec<usize>,
-    /// Flights per held-out path (validation flights, never a training or evaluation flight).
+    /// Flights per held-out path: the evaluator's episodes `0..n` (its own realisations, never a
+    /// training flight), so `evaluate --paths ... --episodes n` flies the same ones.
     pub held_out_flights: u64,
 }
 
@@ -56,7 +63,7 @@ pub struct EpisodeMean {
     pub outage_pct: f64,
 }
 
-/// KPIs of a policy flown on the held-out flights, per flight.
+/// KPIs of a policy flown on the held-out flights, per flight (the evaluator's numbers).
 #[derive(Debug, Clone, Copy, Serialize, Default)]
 pub struct HeldOut {
     /// Handovers per flight.
@@ -65,6 +72,8 @@ pub struct HeldOut {
     pub outage_pct: f64,
     /// Episode cost (`alpha * outage steps + beta * handovers`).
     pub cost: f64,
+    /// 95 % confidence half-width of the cost over the flights.
+    pub cost_ci95: f64,
 }
 
 /// One `(algorithm, seed)` run.
@@ -122,6 +131,9 @@ pub struct Comparison {
     pub stay_reward: f64,
     /// The policy that never hands over, on the held-out flights.
     pub stay_held_out: HeldOut,
+    /// The baselines on the same held-out flights (the evaluator's): greedy, the tuned greedy,
+    /// A3, MOP and the oracle bound.
+    pub baselines: Vec<(String, HeldOut)>,
     /// Every run.
     pub runs: Vec<Run>,
     /// Per learner.
@@ -223,12 +235,66 @@ fn fly(
         })
         .collect();
     let k = per.len().max(1) as f64;
+    let costs: Vec<f64> = per.iter().map(|(x, _)| x.cost).collect();
     let held = HeldOut {
         handovers: per.iter().map(|(x, _)| x.handovers as f64).sum::<f64>() / k,
         outage_pct: per.iter().map(|(x, _)| x.outage_pct).sum::<f64>() / k,
-        cost: per.iter().map(|(x, _)| x.cost).sum::<f64>() / k,
+        cost: costs.iter().sum::<f64>() / k,
+        cost_ci95: Stat::of(&costs).ci95,
     };
     (held, per.iter().map(|(_, r)| r).sum::<f64>() / k)
+}
+
+/// The registry's kind serving `algo`'s global model.
+fn policy_kind(algo: Algo) -> PolicyKind {
+    match algo {
+        Algo::Dqn => PolicyKind::Dqn,
+        Algo::Ddqn => PolicyKind::Ddqn,
+        Algo::Ppo => PolicyKind::Ppo,
+        Algo::A2c => PolicyKind::A2c,
+    }
+}
+
+/// `kinds` through the evaluator on the held-out paths' first `held_out_flights` episodes, in
+/// the training world with the training flights' seed.
+fn held_out_eval(
+    o: &CompareOptions,
+    kinds: &[PolicyKind],
+    learned: Artefacts,
+) -> anyhow::Result<Vec<(String, HeldOut)>> {
+    let b = &o.base;
+    let e = EvalOptions {
+        scenario: b.scenario.clone(),
+        world_seed: b.world_seed,
+        worlds: 1,
+        flight_seed: b.flight_seed,
+        seed: b.seed,
+        paths: o.held_out.clone(),
+        episodes: o.held_out_flights as usize,
+        policies: kinds.to_vec(),
+        sweep_threshold_db: vec![],
+        sweep_margin_db: vec![],
+        sweep_ttt_ms: vec![],
+        plot_path: None,
+        learned,
+        prior_flights: vec![0],
+        map_paths: vec![],
+        map_flights: 0,
+    };
+    let report = Report::from_run(&crate::eval::run(&e, &|_| {})?);
+    Ok(report
+        .results
+        .into_iter()
+        .map(|r| {
+            let h = HeldOut {
+                handovers: r.stats.handovers.mean,
+                outage_pct: r.stats.outage_pct.mean,
+                cost: r.stats.cost.mean,
+                cost_ci95: r.stats.cost.ci95,
+            };
+            (r.policy, h)
+        })
+        .collect())
 }
 
 /// Runs the comparison; `on_episode` after every training episode of every run.
@@ -255,14 +321,18 @@ pub fn run(
         2,
         &stay,
     );
-    let (stay_held_out, _) = fly(
-        &o.base,
-        &channel,
-        &held,
-        VALIDATION_EPISODE_OFFSET,
-        o.held_out_flights,
-        &stay,
-    );
+    let (stay_held_out, _) = fly(&o.base, &channel, &held, 0, o.held_out_flights, &stay);
+    let baselines = held_out_eval(
+        o,
+        &[
+            PolicyKind::Greedy,
+            PolicyKind::GreedyTuned,
+            PolicyKind::A3,
+            PolicyKind::Mop,
+            PolicyKind::Oracle,
+        ],
+        Artefacts::none(),
+    )?;
     let mut runs = Vec::new();
     for &algo in &o.algos {
         for &seed in &o.seeds {
@@ -275,19 +345,28 @@ pub fn run(
                 ..o.base.clone()
             };
             let out = pipeline::run(&opts, &|l| on_episode(algo, seed, l))?;
-            let net = &out.global;
-            let act = |s: &[f32]| {
-                let mut ws = Workspace::default();
-                argmax(net.forward(s, 1, &mut ws))
-            };
-            let (held_out, _) = fly(
-                &opts,
-                &channel,
-                &held,
-                VALIDATION_EPISODE_OFFSET,
-                o.held_out_flights,
-                &act,
+            let kind = policy_kind(algo);
+            let md = onnx::metadata(
+                &opts.scenario,
+                algo,
+                "compare",
+                &opts.hyper,
+                "uav-handover reproduce --parts rl",
+                "",
             );
+            let model = QModel::from_bytes(
+                &onnx::to_onnx_bytes(&out.global, &md),
+                &opts.scenario,
+                "compare",
+            )?;
+            let held_out = held_out_eval(
+                o,
+                &[kind],
+                Artefacts::with_model(kind, std::sync::Arc::new(model)),
+            )?
+            .pop()
+            .map(|(_, h)| h)
+            .unwrap_or_default();
             runs.push(Run {
                 algo,
                 seed,
@@ -307,6 +386,7 @@ pub fn run(
         held_out_paths: o.held_out.clone(),
         stay_reward,
         stay_held_out,
+        baselines,
         runs,
         summary,
     })
