@@ -54,7 +54,7 @@ pub struct ReproduceArgs {
     /// Seeds of the RL comparison (default: 3; `--quick`: 2).
     #[arg(long)]
     seeds: Option<usize>,
-    /// Episodes per path of the RL comparison (default: 300; `--quick`: 3).
+    /// Episodes per path of the RL comparison (default: 200; `--quick`: 3).
     #[arg(long)]
     compare_episodes: Option<usize>,
     /// Evaluation episodes per path (default: 500, the paper's; `--quick`: 2).
@@ -307,7 +307,7 @@ fn evaluate_part(
     let paths = if a.quick { "8,9" } else { "all" };
     let cmd = format!(
         "evaluate --preset {preset} --paths {paths} --episodes {episodes} --policies \
-         greedy,greedy-tuned,a3,mop,planner,oracle,dqn,ddqn,ppo,a2c,dqn-ft,ddqn-ft,ppo-ft,a2c-ft \
+         greedy,greedy-tuned,a3,mop,oracle,dqn,ddqn,ppo,a2c,ddqn-ft,ppo-ft,a2c-ft \
          --models-dir {} --sweep-threshold=-10:5:{} --out {} --json {} --quiet",
         models_dir.display(),
         if a.quick { 5 } else { 1 },
@@ -325,7 +325,7 @@ fn evaluate_part(
 fn compare_part(a: &ReproduceArgs, preset: &str, dir: &Path) -> Result<Vec<String>> {
     let scenario = scenario_of(preset)?;
     let seeds = a.seeds.unwrap_or(if a.quick { 2 } else { 3 });
-    let episodes = a.compare_episodes.unwrap_or(if a.quick { 3 } else { 300 });
+    let episodes = a.compare_episodes.unwrap_or(if a.quick { 3 } else { 200 });
     let mut hyper = Hyper::defaults(Algo::Ddqn);
     hyper.episodes = episodes;
     let mut o = CompareOptions {
@@ -600,4 +600,40 @@ fn tables_md(presets: &[String]) -> Result<String> {
         ));
     }
     Ok(md)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_finished_part_is_not_run_again_unless_forced() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().to_string_lossy().to_string();
+        let mut a: ReproduceArgs = parse(&args(&format!("--out {out} --quick"))).unwrap();
+        let runs = std::cell::Cell::new(0);
+        let body = |_: &Path| {
+            runs.set(runs.get() + 1);
+            Ok(vec!["cmd".to_string()])
+        };
+        let first = part(&a, "tables", body).unwrap();
+        let again = part(&a, "tables", body).unwrap();
+        assert_eq!(runs.get(), 1, "the second call found done.json");
+        assert_eq!(first["commands"], again["commands"]);
+        a.force = true;
+        part(&a, "tables", body).unwrap();
+        assert_eq!(runs.get(), 2);
+    }
+
+    #[test]
+    fn an_unknown_part_or_preset_is_refused_before_anything_runs() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("o").to_string_lossy().to_string();
+        let a: ReproduceArgs = parse(&args(&format!("--out {out} --parts rl,tabels"))).unwrap();
+        let e = run(a).unwrap_err().to_string();
+        assert!(e.contains("tabels"), "{e}");
+        let a: ReproduceArgs = parse(&args(&format!("--out {out} --presets umi"))).unwrap();
+        let e = format!("{:#}", run(a).unwrap_err());
+        assert!(e.contains("umi"), "{e}");
+    }
 }

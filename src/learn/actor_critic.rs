@@ -369,7 +369,7 @@ impl PgTrainer {
             None => {
                 let mut n = QNet::new(
                     &h.sizes(),
-                    &mut stream(Purpose::Other, &[h.seed, 0x6163_746f_72]),
+                    &mut stream(Purpose::Other, &[h.seed, 0x0061_6374_6f72]),
                 );
                 if let Some(last) = n.layers.last_mut() {
                     last.w.iter_mut().for_each(|w| *w *= pg.policy_head_scale);
@@ -386,7 +386,7 @@ impl PgTrainer {
             ),
         };
         PgTrainer {
-            rng: stream(Purpose::Other, &[h.seed, 0x7067_7472_6169_6e, spec.stream]),
+            rng: stream(Purpose::Other, &[h.seed, 0x0070_6774_7261_696e, spec.stream]),
             adam_actor: Adam::new(&actor, h.lr).with_eps(pg.adam_eps),
             adam_critic: Adam::new(&critic, h.lr).with_eps(pg.adam_eps),
             actor,

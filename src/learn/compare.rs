@@ -83,7 +83,8 @@ pub struct Run {
     pub algo: Algo,
     /// Its seed.
     pub seed: u64,
-    /// The training curve, averaged over paths.
+    /// The training curve, averaged over paths (in the CSV, [`to_csv`], not the JSON).
+    #[serde(skip)]
     pub curve: Vec<EpisodeMean>,
     /// The weight-averaged model acting greedily on the held-out flights.
     pub held_out: HeldOut,
