@@ -60,7 +60,8 @@ pub fn rl_comparison(
     root.fill(&WHITE).map_err(&e)?;
     let root = root.titled(title, (FONT, 22)).map_err(&e)?;
     let (left, right) = root.split_horizontally(750);
-    let panels: [(&DrawingArea<_, _>, &str, fn(&(f64, f64)) -> f64, &str); 2] = [
+    type Pick = fn(&(f64, f64)) -> f64;
+    let panels: [(&DrawingArea<_, _>, &str, Pick, &str); 2] = [
         (&left, "(a) training reward", |p| p.0, "episode reward"),
         (&right, "(b) policy entropy", |p| p.1, "entropy (nats)"),
     ];

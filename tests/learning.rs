@@ -210,13 +210,27 @@ fn the_rl_comparison_reports_every_learner_over_its_seeds() {
     // Never handing over is what a collapsed learner converges to: no handover, some outage.
     assert_eq!(c.stay_held_out.handovers, 0.0);
     assert!(c.stay_reward <= 0.0);
-    // DQN explores uniformly at first: its entropy starts at ln 3.
+    // DQN's behaviour entropy falls with epsilon (uniform at first, ln 3), to epsilon 0.01's.
     let dqn = c.runs.iter().find(|r| r.algo == Algo::Dqn).unwrap();
     assert!(
-        (dqn.curve[0].entropy - 3f64.ln()).abs() < 0.05,
+        dqn.curve[0].entropy > dqn.curve[1].entropy,
         "{:?}",
-        dqn.curve[0]
+        dqn.curve
     );
+    assert!(
+        (dqn.curve[1].entropy - 0.045).abs() < 0.01,
+        "{:?}",
+        dqn.curve
+    );
+    for r in &c.runs {
+        assert!(
+            r.curve
+                .iter()
+                .all(|e| e.entropy > 0.0 && e.entropy <= 3f64.ln() + 1e-9),
+            "{:?}",
+            r.curve
+        );
+    }
     // The tuned recipe reruns PPO and A2C only and shares the value-based runs.
     o.tuned = true;
     o.algos = vec![Algo::Ppo, Algo::A2c];

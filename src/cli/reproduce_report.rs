@@ -274,13 +274,11 @@ fn summary_section(md: &mut String, out: &Path, preset: &str, parts: &[Value]) -
     }
     for name in [
         "ddqn-ft",
-        "dqn-ft",
         "ppo",
         "a2c",
         "ppo-ft",
         "a2c-ft",
         "greedy-tuned",
-        "planner",
         "oracle",
     ] {
         let (oh, oo) = ours(name);

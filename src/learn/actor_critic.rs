@@ -386,7 +386,10 @@ impl PgTrainer {
             ),
         };
         PgTrainer {
-            rng: stream(Purpose::Other, &[h.seed, 0x0070_6774_7261_696e, spec.stream]),
+            rng: stream(
+                Purpose::Other,
+                &[h.seed, 0x0070_6774_7261_696e, spec.stream],
+            ),
             adam_actor: Adam::new(&actor, h.lr).with_eps(pg.adam_eps),
             adam_critic: Adam::new(&critic, h.lr).with_eps(pg.adam_eps),
             actor,
