@@ -198,7 +198,7 @@ pub fn similarity(path: &Path, title: &str, algos: &[SimilarityBars]) -> Result<
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(70)
-            .build_cartesian_2d(0.0..n_paths as f64, (y0 - pad)..(y1 + pad))
+            .build_cartesian_2d(-0.5..n_paths as f64 - 0.5, (y0 - pad)..(y1 + pad))
             .map_err(&e)?;
         let labels: Vec<usize> = algos
             .first()
@@ -209,8 +209,9 @@ pub fn similarity(path: &Path, title: &str, algos: &[SimilarityBars]) -> Result<
             .x_desc("individual model (training path)")
             .x_labels(n_paths)
             .x_label_formatter(&|x| {
-                let i = (*x - 0.5).round();
-                if i >= 0.0 && (i as usize) < labels.len() && (x - 0.5 - i).abs() < 0.01 {
+                // Groups are centred on the integers.
+                let i = x.round();
+                if i >= 0.0 && (i as usize) < labels.len() && (x - i).abs() < 0.01 {
                     format!("path {}", labels[i as usize])
                 } else {
                     String::new()
@@ -232,7 +233,7 @@ pub fn similarity(path: &Path, title: &str, algos: &[SimilarityBars]) -> Result<
                 let bars = a.rows.iter().enumerate().filter_map(|(i, r)| {
                     let v = if phase == 0 { pick(r).0 } else { pick(r).1 };
                     v.is_finite().then(|| {
-                        let x = i as f64 + 0.1 + g as f64 * w;
+                        let x = i as f64 - 0.4 + g as f64 * w;
                         Rectangle::new([(x, y0 - pad), (x + w * 0.9, v)], style)
                     })
                 });
@@ -249,10 +250,10 @@ pub fn similarity(path: &Path, title: &str, algos: &[SimilarityBars]) -> Result<
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.9))
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.75))
             .border_style(BLACK)
-            .label_font((FONT, 12))
+            .label_font((FONT, 11))
             .draw()
             .map_err(&e)?;
     }

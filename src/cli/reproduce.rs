@@ -251,6 +251,14 @@ fn train_part(a: &ReproduceArgs, preset: &str, dir: &Path) -> Result<Vec<String>
             None => to_train.push(algo),
         }
     }
+    // The fine-tuning figure of the reused DQN/DDQN (`train` draws it for what it trains).
+    if let Some(src) = a.models_from.as_ref().map(|m| m.join(preset)) {
+        let f = "training-global-finetune.png";
+        if src.join(f).exists() && to_train.iter().all(|a| a.starts_with("ppo") || *a == "a2c") {
+            std::fs::copy(src.join(f), pdir.join(f))
+                .with_context(|| format!("copying {}", src.join(f).display()))?;
+        }
+    }
     if !to_train.is_empty() {
         let cmd = train_command(a, preset, &to_train.join(","), &out);
         let mut targs: super::train::TrainArgs = parse(&args(&cmd)[1..])?;

@@ -67,6 +67,29 @@ pub fn paper_md(out: &Path, presets: &[String], quick: bool, parts: &[Value]) ->
         if quick { " --quick" } else { "" },
         super::train::git_commit()
     )?;
+    // Say it where the evaluation ran on fewer episodes than the paper's 500.
+    let short: Vec<String> = parts
+        .iter()
+        .filter(|p| {
+            p["part"]
+                .as_str()
+                .is_some_and(|n| n.starts_with("evaluate-"))
+        })
+        .filter_map(|p| {
+            let cmd = p["commands"][0].as_str()?;
+            let n = cmd.split("--episodes ").nth(1)?.split_whitespace().next()?;
+            (n != "500").then(|| format!("`{}`: {n}", p["part"].as_str().unwrap_or("?")))
+        })
+        .collect();
+    if !short.is_empty() {
+        writeln!(
+            md,
+            "**Evaluation episodes per path below the paper's 500** ({}): the means are the \
+             same estimands with wider intervals; the 500-episode tables are in \
+             docs/results.md.\n",
+            short.join(", ")
+        )?;
+    }
     if quick {
         writeln!(
             md,
@@ -188,10 +211,12 @@ fn training_section(md: &mut String, out: &Path, preset: &str, parts: &[Value]) 
         "## Figs. \"Individual Path Training Performance\" and \"Global Model Training \
          Performance\", preset `{preset}`\n\nPaper: both learners learn on every path, DDQN \
          with less variance; the DDQN global model fine-tunes faster and better than the DQN's.\n\n\
-         {}\n\n{}\n\n{}\n\nCommand: {}\n",
+         {}\n\n{}\n\n{}\n\nThe same for PPO and A2C (not in the paper):\n\n{}\n\n{}\n\nCommand: {}\n",
         link(out, &format!("{mdir}/dqn-training-individual.png")),
         link(out, &format!("{mdir}/ddqn-training-individual.png")),
         link(out, &format!("{mdir}/training-global-finetune.png")),
+        link(out, &format!("{mdir}/ppo-training-individual.png")),
+        link(out, &format!("{mdir}/a2c-training-individual.png")),
         commands(parts, &dir)
     )?;
     writeln!(
