@@ -9,7 +9,7 @@ use anyhow::Result;
 use plotters::prelude::*;
 
 use crate::flight::FlightPlan;
-use crate::plot::{FONT, colour, err, init_font, smooth};
+use crate::plot::{FONT, colour, err, init_font, legend, smooth};
 use crate::scenario::Scenario;
 
 /// One learner of the comparison: its label and, per seed, its curve `(reward, entropy)` per
@@ -136,18 +136,15 @@ pub fn rl_comparison(
                 .label("never hand over")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
         }
-        chart
-            .configure_series_labels()
-            .position(if k == 0 {
+        legend(
+            &mut chart,
+            if k == 0 {
                 SeriesLabelPosition::LowerRight
             } else {
                 SeriesLabelPosition::UpperRight
-            })
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 12))
-            .draw()
-            .map_err(&e)?;
+            },
+            path,
+        )?;
     }
     root.present().map_err(&e)?;
     Ok(())
@@ -248,14 +245,7 @@ pub fn similarity(path: &Path, title: &str, algos: &[SimilarityBars]) -> Result<
                     .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], style));
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.75))
-            .border_style(BLACK)
-            .label_font((FONT, 11))
-            .draw()
-            .map_err(&e)?;
+        legend(&mut chart, SeriesLabelPosition::LowerRight, path)?;
     }
     root.present().map_err(&e)?;
     Ok(())
@@ -332,14 +322,7 @@ pub fn environment_3d(scenario: &Scenario, plans: &[FlightPlan], path: &Path) ->
             ))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .label_font((FONT, 12))
-        .draw()
-        .map_err(&e)?;
+    legend(&mut chart, SeriesLabelPosition::UpperLeft, path)?;
     root.present().map_err(&e)?;
     Ok(())
 }

@@ -313,16 +313,25 @@ pub fn lines(
             .label(label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
     }
+    legend(&mut chart, SeriesLabelPosition::LowerRight, path)?;
+    root.present().map_err(&e)?;
+    Ok(())
+}
+
+/// Draws the series legend of `chart` at `pos` in the house style (white, black border).
+pub fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    pos: SeriesLabelPosition,
+    path: &Path,
+) -> Result<()> {
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
+        .position(pos)
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
         .label_font((FONT, 12))
         .draw()
-        .map_err(&e)?;
-    root.present().map_err(&e)?;
-    Ok(())
+        .map_err(err(path))
 }
 
 /// Moving average over a window of `w` points (the first points average what there is).
