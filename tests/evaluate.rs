@@ -373,14 +373,7 @@ fn the_shipped_ppo_and_a2c_actors_are_evaluated_and_served() {
         "{err}"
     );
     // ... and serves the shipped actor given it.
-    let free = || {
-        std::net::TcpListener::bind("127.0.0.1:0")
-            .unwrap()
-            .local_addr()
-            .unwrap()
-            .to_string()
-    };
-    let (grpc, http) = (free(), free());
+    let (grpc, http) = (crate::common::free_addr(), crate::common::free_addr());
     let mut child = bin()
         .args([
             "serve", "--preset", "3gpp-umi", "--policy", "ppo", "--model",

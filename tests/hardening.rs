@@ -163,14 +163,7 @@ async fn the_body_limit_and_a_bad_path_answer_json_naming_the_field() {
 fn sigterm_drains_and_exits_cleanly_within_5_s() {
     use std::process::{Command, Stdio};
     use std::time::{Duration, Instant};
-    let free = || {
-        std::net::TcpListener::bind("127.0.0.1:0")
-            .unwrap()
-            .local_addr()
-            .unwrap()
-            .to_string()
-    };
-    let (grpc, http) = (free(), free());
+    let (grpc, http) = (crate::common::free_addr(), crate::common::free_addr());
     let mut child = Command::new(env!("CARGO_BIN_EXE_uav-handover"))
         .args([
             "serve",

@@ -90,22 +90,31 @@ fn global_is_the_average_and_fine_tuning_keeps_the_frozen_layers() {
     );
 }
 
+/// A global model exported to ONNX serves through tract what the Rust forward pass computes:
+/// the DDQN's Q-values, and the PPO actor's logits (under the same output, `q_values`).
 #[test]
-fn an_exported_global_model_serves_its_q_values_through_tract() {
-    let o = options(Algo::Ddqn);
-    let out = pipeline::run(&o, &|_| {}).unwrap();
-    let md = onnx::metadata(&o.scenario, Algo::Ddqn, "global", &o.hyper, "test", "none");
-    let model = Arc::new(
-        QModel::from_bytes(&onnx::to_onnx_bytes(&out.global, &md), &o.scenario, "t").unwrap(),
-    );
-    let x = [
-        0.1f32, -0.2, 0.8, 0.1, -0.2, 0.8, 0.3, -0.1, -0.4, 0.5, 0.0, 1.0, 0.5,
-    ];
-    let mut q = Vec::new();
-    model.session().unwrap().q_values(&x, 1, &mut q).unwrap();
-    let rust = out.global.q_values(&x, &mut Workspace::default());
-    for k in 0..3 {
-        assert!((q[k] - rust[k]).abs() <= 1e-5, "{q:?} vs {rust:?}");
+fn an_exported_global_model_serves_its_outputs_through_tract() {
+    for (algo, o) in [
+        (Algo::Ddqn, options(Algo::Ddqn)),
+        (Algo::Ppo, pg_options(Algo::Ppo)),
+    ] {
+        let out = pipeline::run(&o, &|_| {}).unwrap();
+        let md = onnx::metadata(&o.scenario, algo, "global", &o.hyper, "test", "none");
+        let bytes = onnx::to_onnx_bytes(&out.global, &md);
+        let model = Arc::new(QModel::from_bytes(&bytes, &o.scenario, "t").unwrap());
+        assert_eq!(model.algo(), algo.as_str());
+        let x = [
+            0.1f32, -0.2, 0.8, 0.1, -0.2, 0.8, 0.3, -0.1, -0.4, 0.5, 0.0, 1.0, 0.5,
+        ];
+        let mut q = Vec::new();
+        model.session().unwrap().q_values(&x, 1, &mut q).unwrap();
+        let rust = out.global.q_values(&x, &mut Workspace::default());
+        for k in 0..3 {
+            assert!(
+                (q[k] - rust[k]).abs() <= 1e-5,
+                "{algo:?}: {q:?} vs {rust:?}"
+            );
+        }
     }
 }
 
@@ -166,25 +175,6 @@ fn ppo_and_a2c_run_the_pipeline_with_the_same_weights_on_one_thread_and_two() {
         let mut o2 = o.clone();
         o2.hyper.seed = 4;
         assert_ne!(pipeline::run(&o2, &|_| {}).unwrap().global, one.global);
-    }
-}
-
-#[test]
-fn an_exported_ppo_actor_serves_its_logits_through_tract() {
-    let o = pg_options(Algo::Ppo);
-    let out = pipeline::run(&o, &|_| {}).unwrap();
-    let md = onnx::metadata(&o.scenario, Algo::Ppo, "global", &o.hyper, "test", "none");
-    let bytes = onnx::to_onnx_bytes(&out.global, &md);
-    let model = Arc::new(QModel::from_bytes(&bytes, &o.scenario, "t").unwrap());
-    assert_eq!(model.algo(), "ppo");
-    let x = [
-        0.1f32, -0.2, 0.8, 0.1, -0.2, 0.8, 0.3, -0.1, -0.4, 0.5, 0.0, 1.0, 0.5,
-    ];
-    let mut q = Vec::new();
-    model.session().unwrap().q_values(&x, 1, &mut q).unwrap();
-    let rust = out.global.q_values(&x, &mut Workspace::default());
-    for k in 0..3 {
-        assert!((q[k] - rust[k]).abs() <= 1e-5, "{q:?} vs {rust:?}");
     }
 }
 

@@ -254,7 +254,8 @@ fn train_part(a: &ReproduceArgs, preset: &str, dir: &Path) -> Result<Vec<String>
     // The fine-tuning figure of the reused DQN/DDQN (`train` draws it for what it trains).
     if let Some(src) = a.models_from.as_ref().map(|m| m.join(preset)) {
         let f = "training-global-finetune.png";
-        if src.join(f).exists() && to_train.iter().all(|a| a.starts_with("ppo") || *a == "a2c") {
+        let value_based_reused = !to_train.iter().any(|a| *a == "dqn" || *a == "ddqn");
+        if src.join(f).exists() && value_based_reused {
             std::fs::copy(src.join(f), pdir.join(f))
                 .with_context(|| format!("copying {}", src.join(f).display()))?;
         }
