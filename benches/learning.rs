@@ -1,6 +1,7 @@
 //! Criterion benchmarks of learning and inference: one DDQN training step (batch 64: forward
 //! on s and s', double-DQN target, Huber loss, backward, Adam), the acting forward pass
-//! (batch 1), and one tract decision at batch 1 and 64.
+//! (batch 1), one tract decision at batch 1 and 64, and tract's batch-1 floor
+//! (`tract_floor/*`).
 //!
 //! Run: `cargo bench --bench learning`.
 
@@ -9,6 +10,7 @@ use std::sync::Arc;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rand::Rng;
+use tract_onnx::prelude::*;
 use uav_handover::learn::onnx;
 use uav_handover::learn::qnet::{Adam, Grads, QNet, Workspace, huber};
 use uav_handover::learn::trainer::{Algo, Hyper};
@@ -89,5 +91,43 @@ fn tract_decision(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, training_step, tract_decision);
+/// Where tract's batch-1 floor lies: the shipped shape with a fixed `[1, 13]` input (tract
+/// then plans matrix-vector products), and a one-`Gemm` model (13 -> 3, 39 multiply-adds)
+/// whose time is all tract's per-call cost: input tensor, plan walk, output values.
+fn tract_floor(c: &mut Criterion) {
+    let h = Hyper::defaults(Algo::Ddqn);
+    let mut rng = stream(Purpose::Other, &[4]);
+    let x: Vec<f32> = (0..OBS_DIM).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let shapes: [(&str, Vec<usize>); 2] = [
+        ("shipped_shape_fixed_batch_1", h.sizes()),
+        ("one_gemm_13x3_fixed_batch_1", vec![OBS_DIM, N_ACTIONS]),
+    ];
+    for (name, sizes) in shapes {
+        let net = QNet::new(&sizes, &mut rng);
+        let s = Scenario::default_scenario();
+        let md = onnx::metadata(&s, Algo::Ddqn, "bench", &h, "bench", "none");
+        let bytes = onnx::to_onnx_bytes(&net, &md);
+        let plan = tract_onnx::onnx()
+            .model_for_read(&mut std::io::Cursor::new(bytes))
+            .and_then(|m| m.with_input_fact(0, f32::fact([1, OBS_DIM]).into()))
+            .and_then(|m| m.into_optimized())
+            .and_then(|m| m.into_runnable())
+            .expect("the bench's model loads");
+        let mut state = plan.spawn().expect("state");
+        c.bench_function(&format!("tract_floor/{name}"), |bench| {
+            bench.iter(|| {
+                let input = Tensor::from_shape(&[1, OBS_DIM], &x).expect("shape");
+                let out = state.run(tvec!(input.into())).expect("inference");
+                black_box(
+                    out[0]
+                        .to_plain_array_view::<f32>()
+                        .map(|v| v.iter().sum::<f32>())
+                        .unwrap_or(0.0),
+                );
+            })
+        });
+    }
+}
+
+criterion_group!(benches, training_step, tract_decision, tract_floor);
 criterion_main!(benches);

@@ -8,8 +8,6 @@
 //! bits, leaving 14 for the cell). Code that talks to E2 resolves CGIs through a
 //! [`CellTable`] built from the scenario, never through the numbering.
 
-use std::collections::HashMap;
-
 use crate::policy::CellId;
 use crate::scenario::Scenario;
 
@@ -176,7 +174,9 @@ pub fn cell_cgi(index: usize) -> Cgi {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct CellTable {
     cgis: Vec<Cgi>,
-    cells: HashMap<Cgi, CellId>,
+    /// hashbrown's foldhash, not std's SipHash: six lookups per UE report (1.2 % of the
+    /// xApp's CPU in SipHash at line rate).
+    cells: hashbrown::HashMap<Cgi, CellId>,
 }
 
 impl CellTable {
@@ -192,7 +192,7 @@ impl CellTable {
     /// The table of cells whose CGIs are `cgis`, by index (a repeated CGI resolves to its
     /// first cell).
     pub fn from_cgis(cgis: Vec<Cgi>) -> Self {
-        let mut cells = HashMap::with_capacity(cgis.len());
+        let mut cells = hashbrown::HashMap::with_capacity(cgis.len());
         for (i, &c) in cgis.iter().enumerate() {
             cells.entry(c).or_insert(i);
         }

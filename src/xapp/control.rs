@@ -15,6 +15,7 @@
 //!
 //! Length: ~430 lines of code; the rest are its network-free unit tests, kept at the bottom.
 
+use hashbrown::hash_map::EntryRef;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -156,26 +157,27 @@ impl NodeWorker {
             let key = UeKey::new(ue);
             let key = key.as_str();
             let mut shard = sh.sessions.shard(key);
-            if !shard.contains_key(key) {
-                if sh.config.unplanned_ues == UnplannedUes::Ignore {
-                    n_unknown += 1;
-                    continue;
-                }
-                match sh.unplanned_session(key) {
-                    Some(mut new) => {
-                        // A new session: what an earlier one of this UE journalled does not
-                        // apply to it (nor to a plan filed for it later).
-                        sh.commit(&mut new, Event::Started, live, None);
-                        shard.insert(key.to_string(), new);
-                    }
-                    None => {
-                        Metrics::reason(&m.invalid_ue_reports, InvalidReport::SessionLimit);
+            // One lookup on the hot path (the UE is known), one insert for a new one.
+            let s = match shard.entry_ref(key) {
+                EntryRef::Occupied(o) => o.into_mut(),
+                EntryRef::Vacant(v) => {
+                    if sh.config.unplanned_ues == UnplannedUes::Ignore {
+                        n_unknown += 1;
                         continue;
                     }
+                    match sh.unplanned_session(key) {
+                        Some(mut new) => {
+                            // A new session: what an earlier one of this UE journalled does not
+                            // apply to it (nor to a plan filed for it later).
+                            sh.commit(&mut new, Event::Started, live, None);
+                            v.insert(new)
+                        }
+                        None => {
+                            Metrics::reason(&m.invalid_ue_reports, InvalidReport::SessionLimit);
+                            continue;
+                        }
+                    }
                 }
-            }
-            let Some(s) = shard.get_mut(key) else {
-                continue;
             };
             // A UE is bound to the node that serves it: another node's report of it is used
             // only when a handover we commanded to this node's cell, or the serving node's

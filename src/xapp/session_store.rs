@@ -3,7 +3,6 @@
 //! what they hold (sessions against `max_sessions`, plan memory against
 //! `max_session_memory_bytes`), counted as sessions come and go rather than recounted per post.
 
-use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Mutex, MutexGuard};
 
@@ -53,9 +52,16 @@ impl UeKey {
     }
 }
 
+/// One shard's sessions by UE key. Each report looks its UE up, so the key is held inline in
+/// the table (up to 24 bytes, `CompactString`: a heap key cost a cache miss per report at
+/// 10,000 UAVs, 4.9 % of the xApp's CPU in `memcmp`) and hashed by hashbrown's default
+/// hasher (foldhash, seeded per process) in place of std's SipHash (2.8 %); docs/benchmarks.md,
+/// "E2 at line rate".
+pub(crate) type Shard = hashbrown::HashMap<compact_str::CompactString, UavSession>;
+
 /// The sessions, and what they hold.
 pub struct SessionStore {
-    shards: Box<[Mutex<HashMap<String, UavSession>>]>,
+    shards: Box<[Mutex<Shard>]>,
     /// Sessions held (bounded by `max_sessions`).
     held: AtomicUsize,
     /// Of them, sessions without a plan (`unplanned_ues = "a3"`; bounded by
@@ -69,7 +75,7 @@ impl Default for SessionStore {
     fn default() -> Self {
         SessionStore {
             shards: (0..SESSION_SHARDS)
-                .map(|_| Mutex::new(HashMap::new()))
+                .map(|_| Mutex::new(Shard::default()))
                 .collect(),
             held: AtomicUsize::new(0),
             unplanned: AtomicUsize::new(0),
@@ -80,7 +86,7 @@ impl Default for SessionStore {
 
 impl SessionStore {
     /// The locked shard holding `ue` (FNV-1a of the id).
-    pub(crate) fn shard(&self, ue: &str) -> MutexGuard<'_, HashMap<String, UavSession>> {
+    pub(crate) fn shard(&self, ue: &str) -> MutexGuard<'_, Shard> {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
         for b in ue.bytes() {
             h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
@@ -89,7 +95,7 @@ impl SessionStore {
     }
 
     /// Every shard, locked one after the other.
-    pub(crate) fn each(&self) -> impl Iterator<Item = MutexGuard<'_, HashMap<String, UavSession>>> {
+    pub(crate) fn each(&self) -> impl Iterator<Item = MutexGuard<'_, Shard>> {
         self.shards.iter().map(lock)
     }
 
@@ -193,7 +199,7 @@ impl SessionStore {
                 let h = hit(s);
                 if h {
                     self.forget(s, m);
-                    removed.push(ue.clone());
+                    removed.push(ue.to_string());
                 }
                 !h
             });
@@ -219,7 +225,7 @@ impl SessionStore {
     ) -> (usize, Vec<SessionView>) {
         let mut ids: Vec<String> = Vec::new();
         for shard in self.each() {
-            ids.extend(shard.keys().cloned());
+            ids.extend(shard.keys().map(|k| k.to_string()));
         }
         let total = ids.len();
         ids.sort_unstable();

@@ -353,7 +353,7 @@ impl Shared {
         // UEs are new.
         let (mut freed, mut new_ues, mut converted) = (0u64, 0usize, 0usize);
         for p in &plans {
-            match self.sessions.shard(&p.ue_id).get(&p.ue_id) {
+            match self.sessions.shard(&p.ue_id).get(p.ue_id.as_str()) {
                 Some(s) => {
                     freed += s.plan_bytes;
                     converted += s.plan.is_none() as usize;
@@ -395,7 +395,7 @@ impl Shared {
             let mut s = self.new_session(&ue, Some(Arc::new(p)));
             s.plan_bytes = bytes;
             let mut shard = self.sessions.shard(&ue);
-            match shard.remove(&ue) {
+            match shard.remove(ue.as_str()) {
                 Some(old) => {
                     self.sessions.release_plan_bytes(old.plan_bytes);
                     if old.plan.is_none() {
@@ -416,7 +416,7 @@ impl Shared {
                     self.metrics.flight_plans.inc();
                 }
             }
-            shard.insert(ue, s);
+            shard.insert(ue.into(), s);
         }
         self.metrics
             .session_memory_bytes
