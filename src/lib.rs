@@ -44,6 +44,7 @@ pub mod models;
 pub mod plot;
 pub mod policy;
 pub mod radio;
+pub mod rmr;
 pub mod rng;
 pub mod scenario;
 pub mod series;
