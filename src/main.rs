@@ -57,6 +57,8 @@ enum Command {
     Bench(Box<cli::demo::BenchArgs>),
     /// E2SM-KPM payloads as files: write a sample indication, decode one (cross-checks).
     E2sm(cli::e2sm::E2smArgs),
+    /// An RMR endpoint on its own (O-RAN SC's message router): listen, send, health check.
+    Rmr(cli::rmr::RmrArgs),
 }
 
 fn main() -> ExitCode {
@@ -72,7 +74,8 @@ fn main() -> ExitCode {
         | Command::Inspect(_)
         | Command::Serve(_)
         | Command::Realism(_)
-        | Command::E2sm(_) => false,
+        | Command::E2sm(_)
+        | Command::Rmr(_) => false,
     };
     let format = cli.log_format;
     init_logging(quiet, format);
@@ -88,6 +91,7 @@ fn main() -> ExitCode {
         Command::Demo(a) => cli::demo::demo(*a),
         Command::Bench(a) => cli::demo::bench(*a),
         Command::E2sm(a) => cli::e2sm::run(a),
+        Command::Rmr(a) => cli::rmr::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -10,5 +10,6 @@ pub mod paths;
 pub mod realism;
 pub mod reproduce;
 pub mod reproduce_report;
+pub mod rmr;
 pub mod serve;
 pub mod train;
