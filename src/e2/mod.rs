@@ -6,6 +6,8 @@
 pub mod cause;
 pub mod cgi;
 pub mod domain;
+pub mod e2ap;
+pub mod oransc;
 
 pub use cause::{Cause, CauseGroup, CauseValue};
 pub use cgi::{CellTable, Cgi, CgiError, GNB_ID_BITS, NCI_BITS, TEST_PLMN, cell_cgi};
