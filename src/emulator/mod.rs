@@ -25,6 +25,7 @@ pub mod fleet;
 pub mod judge;
 pub mod node;
 pub mod options;
+pub mod oransc;
 pub mod report;
 pub mod utm;
 
@@ -93,13 +94,77 @@ impl<'a> Loop<'a> {
 /// How long the emulator's E2T waits for the xApp to subscribe to a node.
 const SUBSCRIBE_WAIT: Duration = Duration::from_secs(30);
 
-/// Runs the emulation: serves SD-RAN's E2T and topology APIs on `e2t` ([`e2t`]), waits for the
+/// Where the emulator meets the xApp: SD-RAN's E2T and topology APIs ([`e2t`]), or O-RAN SC's
+/// e2term over RMR with its subscription and E2 managers ([`oransc`]).
+#[derive(Debug)]
+pub enum RicEndpoint {
+    /// SD-RAN.
+    E2t(e2t::E2tEndpoint),
+    /// O-RAN SC.
+    OranSc(oransc::OranScEndpoint),
+}
+
+impl From<e2t::E2tEndpoint> for RicEndpoint {
+    fn from(e: e2t::E2tEndpoint) -> Self {
+        RicEndpoint::E2t(e)
+    }
+}
+
+impl From<oransc::OranScEndpoint> for RicEndpoint {
+    fn from(e: oransc::OranScEndpoint) -> Self {
+        RicEndpoint::OranSc(e)
+    }
+}
+
+/// The serving front: either RIC's, behind the same node handles and events.
+enum Server {
+    E2t(e2t::E2tServer),
+    OranSc(oransc::OranScServer),
+}
+
+impl Server {
+    async fn node(
+        &mut self,
+        index: usize,
+        generation: u32,
+        served: Vec<usize>,
+        neighbours: Vec<usize>,
+        within: Duration,
+    ) -> Result<NodeHandle, String> {
+        match self {
+            Server::E2t(s) => s.node(index, generation, served, neighbours, within).await,
+            Server::OranSc(s) => s.node(index, generation, served, neighbours, within).await,
+        }
+    }
+
+    fn try_node(
+        &mut self,
+        index: usize,
+        generation: u32,
+        served: Vec<usize>,
+        neighbours: Vec<usize>,
+    ) -> Option<NodeHandle> {
+        match self {
+            Server::E2t(s) => s.try_node(index, generation, served, neighbours),
+            Server::OranSc(s) => s.try_node(index, generation, served, neighbours),
+        }
+    }
+
+    async fn shutdown(self, within: Duration) {
+        match self {
+            Server::E2t(s) => s.shutdown(within).await,
+            Server::OranSc(s) => s.shutdown(within).await,
+        }
+    }
+}
+
+/// Runs the emulation: serves the RIC's APIs on `ric` ([`e2t`] or [`oransc`]), waits for the
 /// xApp (whose HTTP endpoint is `o.xapp_http`) to subscribe to every node, posts the plans and
 /// flies; `progress` is called with (step, total steps) now and then.
 pub async fn run(
     scenario: &Scenario,
     o: EmulatorOptions,
-    e2t: e2t::E2tEndpoint,
+    ric: impl Into<RicEndpoint>,
     cancel: CancellationToken,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<EmulatorReport, EmulatorError> {
@@ -138,8 +203,17 @@ pub async fn run(
     let pace = o.speed == Speed::Max;
     let (ev_tx, mut ev_rx) = mpsc::unbounded_channel();
     let mut nodes: Vec<NodeHandle> = Vec::with_capacity(layout.len());
-    let mut server = e2t::E2tServer::start(e2t, &layout, CellTable::new(scenario), pace, ev_tx)
-        .map_err(EmulatorError::Tls)?;
+    let mut server = match ric.into() {
+        RicEndpoint::E2t(e) => Server::E2t(
+            e2t::E2tServer::start(e, &layout, CellTable::new(scenario), pace, ev_tx)
+                .map_err(EmulatorError::Tls)?,
+        ),
+        RicEndpoint::OranSc(e) => Server::OranSc(
+            oransc::OranScServer::start(e, &layout, CellTable::new(scenario), pace, ev_tx)
+                .await
+                .map_err(EmulatorError::Options)?,
+        ),
+    };
     for (i, (served, neigh)) in layout.iter().enumerate() {
         let h = server
             .node(i, 0, served.clone(), neigh.clone(), SUBSCRIBE_WAIT)
@@ -389,7 +463,7 @@ async fn send_unknown_ue(
 /// What a paced step needs to take the xApp back when it restarted mid-step.
 struct Relink<'a> {
     /// The emulator's E2T.
-    server: &'a mut e2t::E2tServer,
+    server: &'a mut Server,
     layout: &'a [(Vec<usize>, Vec<usize>)],
     /// The step's indications, by node.
     step_msgs: &'a [(usize, sm::Indication)],
@@ -401,7 +475,7 @@ struct Relink<'a> {
 /// on the old subscription are not counted) and sends it the node's indications of this step
 /// in `step_msgs` again (those sent before went to the old one).
 async fn resubscribe(
-    server: &mut e2t::E2tServer,
+    server: &mut Server,
     nodes: &mut [NodeHandle],
     layout: &[(Vec<usize>, Vec<usize>)],
     n: usize,
