@@ -20,12 +20,16 @@ use uav_handover::wire::metric_names as names;
 use uav_handover::xapp;
 
 use super::common::write_file;
-use super::emulate::{FlightArgs, bind_e2t, fly, summary, write_json};
+use super::emulate::{FlightArgs, bind_e2t, bind_oransc, fly, summary, write_json};
 use super::serve::{loopback, named_runtime, runtime, start};
 
 /// `demo` flags.
 #[derive(Args, Debug, Clone)]
 pub struct DemoArgs {
+    /// The RIC the loop runs through: `e2t` (SD-RAN's E2T northbound gRPC, the default) or
+    /// `oran-sc` (O-RAN SC: RMR with E2AP, the subscription and E2 managers' REST).
+    #[arg(long, value_parser = ["e2t", "oran-sc"], default_value = "e2t")]
+    pub ric: String,
     /// Policies to run the closed loop with, in turn (each in its own xApp, which keeps its
     /// radio map across the rounds). Default: map-planner, map-ddqn (where a model is shipped
     /// for the preset), ddqn, greedy, greedy-tuned. The oracle is flown offline only, as the
@@ -103,11 +107,35 @@ fn closed_loop(
         .flatten();
     let mut serve = loopback(&a.flight, policy, model);
     rt.block_on(async {
-        // The emulator serves E2T on one loopback port, bound anew each round.
-        let first = bind_e2t("127.0.0.1:0").await?;
-        let e2t_addr = first.local_addr()?.to_string();
-        let mut e2t = Some(first);
-        serve.e2t = Some(e2t_addr.clone());
+        // The emulator serves its RIC on loopback ports, bound anew each round.
+        let oran_sc = a.ric == "oran-sc";
+        let mut first: Option<emulator::RicEndpoint>;
+        let (mut e2t_addr, mut rmr_addr, mut rest_addr) =
+            (String::new(), String::new(), String::new());
+        let topology_dir = tempfile_dir()?;
+        if oran_sc {
+            let ep = bind_oransc("127.0.0.1:0", "127.0.0.1:0").await?;
+            rmr_addr = ep.rmr_addr().to_string();
+            rest_addr = ep.http_addr()?.to_string();
+            first = Some(ep.into());
+            let layout = emulator::node_cells(a.flight.e2_nodes, s.cells.len());
+            let topo = emulator::oransc::topology(&layout, &uav_handover::e2::CellTable::new(s));
+            let path = topology_dir.join("topology.json");
+            std::fs::write(&path, serde_json::to_vec_pretty(&topo)?)
+                .with_context(|| format!("writing {}", path.display()))?;
+            serve.oran_sc = Some(rest_addr.clone());
+            serve.rmr_e2term = Some(rmr_addr.clone());
+            serve.rmr_listen = Some("127.0.0.1:0".into());
+            serve.topology_file = Some(path);
+            serve.oran_sc_client_host = Some("127.0.0.1".into());
+            serve.oran_sc_notify_listen = Some("127.0.0.1:0".into());
+            serve.oran_sc_emulated = a.flight.speed == uav_handover::emulator::options::Speed::Max;
+        } else {
+            let ep = bind_e2t("127.0.0.1:0").await?;
+            e2t_addr = ep.local_addr()?.to_string();
+            first = Some(ep.into());
+            serve.e2t = Some(e2t_addr.clone());
+        }
         let (shared, listeners) = start(&serve).await?;
         let http = listeners.http.local_addr()?.to_string();
         let cancel = CancellationToken::new();
@@ -119,9 +147,10 @@ fn closed_loop(
         let mut flown = Vec::new();
         for r in 0..a.rounds {
             let o = round_options(&base, r);
-            let endpoint = match e2t.take() {
+            let endpoint: emulator::RicEndpoint = match first.take() {
                 Some(ep) => ep,
-                None => bind_e2t(&e2t_addr).await?,
+                None if oran_sc => bind_oransc(&rmr_addr, &rest_addr).await?.into(),
+                None => bind_e2t(&e2t_addr).await?.into(),
             };
             let mut artefacts = shared.artefacts().clone();
             if shared.policy.uses_map() {
@@ -145,6 +174,14 @@ fn closed_loop(
         let _ = server.await;
         anyhow::Ok(out)
     })
+}
+
+/// A fresh directory for the demo's generated files (the O-RAN SC topology), removed at exit
+/// of the process's temporary area by the OS.
+fn tempfile_dir() -> Result<std::path::PathBuf> {
+    let d = std::env::temp_dir().join(format!("uav-handover-demo-{}", std::process::id()));
+    std::fs::create_dir_all(&d).with_context(|| format!("creating {}", d.display()))?;
+    Ok(d)
 }
 
 /// `uav-handover demo`: the xApp and the emulator in one process on loopback, once per policy

@@ -140,7 +140,7 @@ impl FlightArgs {
 pub async fn fly(
     s: &Scenario,
     o: EmulatorOptions,
-    e2t: emulator::e2t::E2tEndpoint,
+    ric: impl Into<emulator::RicEndpoint>,
     quiet: bool,
 ) -> Result<EmulatorReport> {
     let bar = progress_bar(
@@ -154,7 +154,7 @@ pub async fn fly(
         b.set_length(total as u64);
         b.set_position(t as u64);
     };
-    let r = emulator::run(s, o, e2t, CancellationToken::new(), &progress).await;
+    let r = emulator::run(s, o, ric, CancellationToken::new(), &progress).await;
     bar.finish_and_clear();
     Ok(r?)
 }
@@ -171,6 +171,25 @@ pub async fn bind_e2t(addr: &str) -> Result<emulator::e2t::E2tEndpoint> {
                 tokio::time::sleep(std::time::Duration::from_millis(20)).await;
             }
             Err(e) => return Err(e).with_context(|| format!("--e2t-listen: cannot bind {addr}")),
+        }
+    }
+}
+
+/// Binds the emulator's O-RAN SC endpoints (e2term's RMR port `rmr`, the managers' REST port
+/// `http`), retrying for a second while a previous run's listeners are closing.
+pub async fn bind_oransc(rmr: &str, http: &str) -> Result<emulator::oransc::OranScEndpoint> {
+    let mut tries = 0;
+    loop {
+        match emulator::oransc::OranScEndpoint::bind(rmr, http).await {
+            Ok(ep) => return Ok(ep),
+            Err(e) if tries < 50 && e.kind() == std::io::ErrorKind::AddrInUse => {
+                tries += 1;
+                tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+            }
+            Err(e) => {
+                return Err(e)
+                    .with_context(|| format!("O-RAN SC endpoints: cannot bind {rmr}, {http}"));
+            }
         }
     }
 }

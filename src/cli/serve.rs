@@ -52,6 +52,31 @@ pub struct ServeArgs {
     /// Keep flight plans, sessions and counters in DIR across restarts (config `state_dir`).
     #[arg(long, value_name = "DIR")]
     pub state_dir: Option<PathBuf>,
+    /// O-RAN SC: its subscription manager and E2 manager at HOST:PORT (one emulator serves
+    /// both; config `oran_sc_submgr`, `oran_sc_e2mgr`); sets `ric = "oran-sc"`.
+    #[arg(long, value_name = "HOST:PORT")]
+    pub oran_sc: Option<String>,
+    /// O-RAN SC: e2term's RMR endpoint, where controls go (config `rmr_e2term`).
+    #[arg(long, value_name = "HOST:PORT")]
+    pub rmr_e2term: Option<String>,
+    /// O-RAN SC: the RMR data port (config `rmr_listen`, default 0.0.0.0:4560).
+    #[arg(long, value_name = "ADDR")]
+    pub rmr_listen: Option<String>,
+    /// The nodes' cells and neighbours (config `topology_file`; for O-RAN SC by inventory
+    /// name).
+    #[arg(long, value_name = "FILE")]
+    pub topology_file: Option<PathBuf>,
+    /// O-RAN SC: the host the subscription manager reaches this xApp by (config
+    /// `oran_sc_client_host`).
+    #[arg(long, value_name = "HOST")]
+    pub oran_sc_client_host: Option<String>,
+    /// O-RAN SC: where the subscription manager's notifications come (config
+    /// `oran_sc_notify_listen`, default 0.0.0.0:8090).
+    #[arg(long, value_name = "ADDR")]
+    pub oran_sc_notify_listen: Option<String>,
+    /// Emulator only (set by `demo`/`bench`): pace over RMR, audit subscriptions every 100 ms.
+    #[arg(skip)]
+    pub oran_sc_emulated: bool,
 }
 
 impl ServeArgs {
@@ -86,6 +111,30 @@ impl ServeArgs {
         if let Some(v) = &self.e2t {
             c.e2t_address = Some(v.clone());
             c.topo_address.get_or_insert_with(|| v.clone());
+        }
+        if let Some(v) = &self.oran_sc {
+            c.ric = uav_handover::xapp::config::Ric::OranSc;
+            c.oran_sc_submgr = Some(v.clone());
+            c.oran_sc_e2mgr = Some(v.clone());
+        }
+        if let Some(v) = &self.rmr_e2term {
+            c.rmr_e2term = Some(v.clone());
+        }
+        if let Some(v) = &self.rmr_listen {
+            c.rmr_listen = v.clone();
+        }
+        if let Some(v) = &self.topology_file {
+            c.topology_file = Some(v.clone());
+        }
+        if let Some(v) = &self.oran_sc_client_host {
+            c.oran_sc_client_host = Some(v.clone());
+        }
+        if let Some(v) = &self.oran_sc_notify_listen {
+            c.oran_sc_notify_listen = v.clone();
+        }
+        if self.oran_sc_emulated {
+            c.oran_sc_pacing = true;
+            c.oran_sc_audit_ms = 100;
         }
         let mut s = match &c.scenario {
             Some(p) => Scenario::load(p)?,
@@ -203,5 +252,6 @@ pub fn loopback(
         config: None,
         state_dir: None,
         e2t: None,
+        ..ServeArgs::default()
     }
 }

@@ -52,7 +52,7 @@ use node::{NodeEvent, NodeHandle, ToXapp};
 use report::Counters;
 
 /// The E2 nodes: which cells each serves and declares as neighbours, per `layout`.
-fn node_cells(layout: NodeLayout, n_cells: usize) -> Vec<(Vec<usize>, Vec<usize>)> {
+pub fn node_cells(layout: NodeLayout, n_cells: usize) -> Vec<(Vec<usize>, Vec<usize>)> {
     match layout {
         NodeLayout::PerCell => (0..n_cells)
             .map(|c| (vec![c], (0..n_cells).filter(|&k| k != c).collect()))

@@ -138,6 +138,11 @@ pub struct OranScServer {
 impl Drop for OranScServer {
     fn drop(&mut self) {
         self.stop.cancel();
+        // The RMR listener too (what `shutdown` awaits, here without waiting).
+        let rmr = self.hub.rmr.clone();
+        if let Ok(h) = tokio::runtime::Handle::try_current() {
+            h.spawn(async move { rmr.shutdown().await });
+        }
     }
 }
 
@@ -178,7 +183,10 @@ impl OranScServer {
         let app = axum::Router::new()
             .route(e2mgr::STATES_PATH, get(node_states))
             .route("/v1/nodeb/{name}", get(nodeb))
-            .route(submgr::SUBSCRIPTIONS_PATH, post(subscribe))
+            .route(
+                submgr::SUBSCRIPTIONS_PATH,
+                post(subscribe).get(list_subscriptions),
+            )
             .route("/ric/v1/subscriptions/{id}", delete(unsubscribe))
             .with_state(hub.clone());
         let s = stop.clone();
@@ -199,11 +207,13 @@ impl OranScServer {
         })
     }
 
-    /// Stops serving.
+    /// Stops serving: the REST port and e2term's RMR port close, and so do the xApp's RMR
+    /// connections.
     pub async fn shutdown(mut self, within: Duration) {
         self.early.clear();
         self.subscribed.close();
         self.stop.cancel();
+        self.hub.rmr.shutdown().await;
         if let Some(task) = self.task.take() {
             let _ = tokio::time::timeout(within, task).await;
         }
@@ -480,8 +490,12 @@ async fn control(hub: &Hub, got: Received) {
     };
     use e2ap::r#gen::e2_ap_ies::{CauseMisc, CauseRICrequest};
     let (Some(sub), Some(node)) = (sub, node) else {
-        answer(hub, &pending, refuse(e2ap::Cause::ricRequest(CauseRICrequest::request_id_unknown)))
-            .await;
+        answer(
+            hub,
+            &pending,
+            refuse(e2ap::Cause::ricRequest(CauseRICrequest::request_id_unknown)),
+        )
+        .await;
         return;
     };
     let ho = match crate::cpu::timed(crate::cpu::Stage::EmulatorControlDecode, || {
@@ -492,7 +506,9 @@ async fn control(hub: &Hub, got: Received) {
             answer(
                 hub,
                 &pending,
-                refuse(e2ap::Cause::ricRequest(CauseRICrequest::control_message_invalid)),
+                refuse(e2ap::Cause::ricRequest(
+                    CauseRICrequest::control_message_invalid,
+                )),
             )
             .await;
             return;
@@ -509,7 +525,12 @@ async fn control(hub: &Hub, got: Received) {
     };
     let Some(generation) = generation else {
         // A control on a subscription the node has dropped since: it reaches no node.
-        answer(hub, &pending, refuse(e2ap::Cause::misc(CauseMisc::unspecified))).await;
+        answer(
+            hub,
+            &pending,
+            refuse(e2ap::Cause::misc(CauseMisc::unspecified)),
+        )
+        .await;
         return;
     };
     lock(&hub.pending).insert(instance, pending);
@@ -670,6 +691,33 @@ async fn subscribe(State(hub): State<Arc<Hub>>, body: axum::body::Bytes) -> Resp
         }),
     )
         .into_response()
+}
+
+/// `GET /ric/v1/subscriptions`: every E2 subscription held (`SubscriptionData`: the E2 event
+/// instance id, the node, the xApp's RMR endpoint).
+async fn list_subscriptions(State(hub): State<Arc<Hub>>) -> Response {
+    let v: Vec<submgr::SubscriptionData> = lock(&hub.subs)
+        .iter()
+        .map(|(&i, s)| submgr::SubscriptionData {
+            subscription_id: i64::from(i),
+            meid: hub.names[s.node].clone(),
+            client_endpoint: vec![s.xapp_rmr.clone()],
+        })
+        .collect();
+    axum::Json(v).into_response()
+}
+
+/// The topology of the emulated nodes as the xApp's `topology_file` names them for O-RAN SC
+/// (by inventory name).
+pub fn topology(
+    layout: &[(Vec<usize>, Vec<usize>)],
+    table: &CellTable,
+) -> crate::e2::topology::Topology {
+    let mut t = super::e2t::topology(layout, table);
+    for (i, n) in t.nodes.iter_mut().enumerate() {
+        n.id = oransc::inventory_name(i);
+    }
+    t
 }
 
 async fn unsubscribe(State(hub): State<Arc<Hub>>, Path(id): Path<String>) -> Response {

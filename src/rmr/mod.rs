@@ -203,6 +203,8 @@ struct Inner {
     next_conn: AtomicU64,
     tx: mpsc::Sender<Received>,
     stats: RmrStats,
+    /// Ends the listeners and every connection's reader ([`Rmr::shutdown`]).
+    stop: tokio_util::sync::CancellationToken,
 }
 
 /// An RMR endpoint (cheap to clone).
@@ -268,6 +270,7 @@ impl Rmr {
             next_conn: AtomicU64::new(1),
             tx,
             stats: RmrStats::default(),
+            stop: tokio_util::sync::CancellationToken::new(),
             cfg,
         });
         let rmr = Rmr {
@@ -326,6 +329,17 @@ impl Rmr {
             .live = Some(t);
         self.inner.ready.store(true, Ordering::Release);
         self.inner.stats.tables.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// Stops listening and closes every connection (their readers end, the peers read EOF).
+    pub async fn shutdown(&self) {
+        self.inner.stop.cancel();
+        self.inner.out.lock().await.clear();
+        self.inner
+            .conns
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .clear();
     }
 
     /// The counters.
@@ -458,15 +472,32 @@ impl Rmr {
         out.insert(ep.to_string(), w.clone());
         // librmr reads every connection, its own outbound ones too: a peer may answer on it.
         let id = self.register(w.clone());
-        self.spawn_reader(r, id, Role::Data);
+        self.spawn_reader(r, id, Role::Data, Some((ep.to_string(), w.clone())));
         Ok(w)
     }
 
     /// A plain function between `connection` and `read` (which can call `connection`
     /// again), so that the futures' types are not recursive.
-    fn spawn_reader(&self, r: OwnedReadHalf, id: u64, role: Role) {
+    fn spawn_reader(
+        &self,
+        r: OwnedReadHalf,
+        id: u64,
+        role: Role,
+        outbound: Option<(String, Writer)>,
+    ) {
+        let me = self.clone();
         let fut: std::pin::Pin<Box<dyn std::future::Future<Output = ()> + Send>> =
-            Box::pin(self.clone().read(r, id, role));
+            Box::pin(async move {
+                me.clone().read(r, id, role).await;
+                // The peer closed an outbound connection: the next send connects again
+                // (a write to a closed socket can succeed once and lose the frame).
+                if let Some((ep, w)) = outbound {
+                    let mut out = me.inner.out.lock().await;
+                    if out.get(&ep).is_some_and(|held| Arc::ptr_eq(held, &w)) {
+                        out.remove(&ep);
+                    }
+                }
+            });
         tokio::spawn(fut);
     }
 
@@ -482,12 +513,16 @@ impl Rmr {
 
     async fn accept(self, l: TcpListener, role: Role) {
         loop {
-            match l.accept().await {
+            let accepted = tokio::select! {
+                _ = self.inner.stop.cancelled() => return,
+                a = l.accept() => a,
+            };
+            match accepted {
                 Ok((s, _)) => {
                     let _ = s.set_nodelay(true);
                     let (r, w) = s.into_split();
                     let id = self.register(Arc::new(tokio::sync::Mutex::new(w)));
-                    self.spawn_reader(r, id, role);
+                    self.spawn_reader(r, id, role, None);
                 }
                 Err(e) => {
                     tracing::warn!("RMR accept failed: {e}");
@@ -502,8 +537,13 @@ impl Rmr {
         let max = self.inner.cfg.max_message_bytes;
         let mut head = [0u8; frame::TP_HDR_LEN];
         let mut body = Vec::new();
+        let stop = self.inner.stop.clone();
         loop {
-            if r.read_exact(&mut head).await.is_err() {
+            let got = tokio::select! {
+                _ = stop.cancelled() => break,
+                g = r.read_exact(&mut head) => g,
+            };
+            if got.is_err() {
                 break;
             }
             let len = match frame::frame_len(&head, max) {

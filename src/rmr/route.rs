@@ -70,6 +70,14 @@ impl PartialEq for Group {
 }
 
 impl Group {
+    /// A group of `members` (`host:port`), the first one's turn first.
+    pub fn of(members: Vec<String>) -> Self {
+        Group {
+            members,
+            next: AtomicUsize::new(0),
+        }
+    }
+
     /// The members, `host:port`.
     pub fn members(&self) -> &[String] {
         &self.members

@@ -37,6 +37,17 @@ pub enum KpmReportForm {
     Named,
 }
 
+/// Which Near-RT RIC the xApp reaches its E2 nodes through.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Ric {
+    /// SD-RAN: onos-e2t's northbound gRPC API (`e2t_address`) and onos-topo.
+    E2t,
+    /// O-RAN SC: e2term over RMR (E2AP), the subscription manager's and the E2 manager's
+    /// REST APIs (`oran_sc_submgr`, `oran_sc_e2mgr`, `rmr_*`).
+    OranSc,
+}
+
 /// The `policy` value that serves the preset's default.
 pub const AUTO_POLICY: &str = "auto";
 
@@ -218,6 +229,43 @@ pub struct XappConfig {
     pub e2t_cert_file: Option<PathBuf>,
     /// The private key (PEM) of `e2t_cert_file`.
     pub e2t_key_file: Option<PathBuf>,
+    /// The RIC: `e2t` (SD-RAN, the default) or `oran-sc` (O-RAN SC: RMR, E2AP, its
+    /// subscription and E2 managers; `docs/oran-sc/`).
+    pub ric: Ric,
+    /// O-RAN SC's subscription manager, `HOST:PORT`
+    /// (`service-ricplt-submgr-http.ricplt:8088`).
+    pub oran_sc_submgr: Option<String>,
+    /// O-RAN SC's E2 manager, `HOST:PORT` (`service-ricplt-e2mgr-http.ricplt:3800`).
+    pub oran_sc_e2mgr: Option<String>,
+    /// The host the subscription manager reaches the xApp by (its `ClientEndpoint.Host`: the
+    /// xApp's `-http` service name; the manager routes RMR to it with `http` -> `rmr`).
+    pub oran_sc_client_host: Option<String>,
+    /// Where the xApp takes the subscription manager's notifications
+    /// (`/ric/v1/subscriptions/response`): a port of its own, without `api_token_file`'s
+    /// bearer token, which the manager cannot send.
+    pub oran_sc_notify_listen: String,
+    /// How often each node's subscription is looked up in the subscription manager
+    /// (`GET /ric/v1/subscriptions`), ms: one it no longer lists (a restarted manager, a node
+    /// that reconnected) is subscribed again.
+    pub oran_sc_audit_ms: u64,
+    /// Emulator only: send the pacing note after each indication's controls (a paced
+    /// `emulate`/`demo`/`bench`); never against a real RIC.
+    pub oran_sc_pacing: bool,
+    /// The RMR data port (`0.0.0.0:4560`).
+    pub rmr_listen: String,
+    /// This xApp's RMR name as peers reach it (`host:port`, librmr's `RMR_SRC_ID` and port);
+    /// unset: `rmr_listen`'s address.
+    pub rmr_source: Option<String>,
+    /// e2term's RMR endpoint for the RIC control requests (`HOST:PORT`), as a route
+    /// `rte|12040|<it>`, when no route table names one.
+    pub rmr_e2term: Option<String>,
+    /// A static RMR route table (librmr's `RMR_SEED_RT` format).
+    pub rmr_seed_route_table: Option<PathBuf>,
+    /// Where the routing manager pushes route tables (librmr's route port, `0.0.0.0:4561`);
+    /// unset: the seed table alone (`RMR_RTG_SVC=-1`).
+    pub rmr_route_listen: Option<String>,
+    /// Largest RMR message taken, bytes; a longer one ends its connection.
+    pub rmr_max_message_bytes: usize,
 }
 
 /// Largest accepted `max_report_age_ms`: an hour (a report older than that is no report).
@@ -273,6 +321,19 @@ impl Default for XappConfig {
             e2t_ca_file: None,
             e2t_cert_file: None,
             e2t_key_file: None,
+            ric: Ric::E2t,
+            oran_sc_submgr: None,
+            oran_sc_e2mgr: None,
+            oran_sc_client_host: None,
+            oran_sc_notify_listen: "0.0.0.0:8090".into(),
+            oran_sc_audit_ms: 5000,
+            oran_sc_pacing: false,
+            rmr_listen: "0.0.0.0:4560".into(),
+            rmr_source: None,
+            rmr_e2term: None,
+            rmr_seed_route_table: None,
+            rmr_route_listen: None,
+            rmr_max_message_bytes: 2 << 20,
         }
     }
 }
@@ -465,6 +526,46 @@ impl XappConfig {
                 "e2t_address: needs topo_address or topology_file (where the E2 nodes are listed)"
                     .into(),
             );
+        }
+        if self.ric == Ric::OranSc {
+            for (key, missing) in [
+                ("oran_sc_submgr", self.oran_sc_submgr.is_none()),
+                ("oran_sc_e2mgr", self.oran_sc_e2mgr.is_none()),
+                ("oran_sc_client_host", self.oran_sc_client_host.is_none()),
+                ("topology_file", self.topology_file.is_none()),
+                (
+                    "rmr_e2term",
+                    self.rmr_e2term.is_none() && self.rmr_seed_route_table.is_none(),
+                ),
+            ] {
+                if missing {
+                    p.push(format!(
+                        "{key}: needed with ric = \"oran-sc\" (topology_file: the nodes' cells \
+                         and neighbours, by inventory name; rmr_e2term or rmr_seed_route_table: \
+                         where controls go)"
+                    ));
+                }
+            }
+            if self.e2t_address.is_some() {
+                p.push(
+                    "e2t_address: ric = \"oran-sc\" reaches no E2T (unset it, or ric = \"e2t\")"
+                        .into(),
+                );
+            }
+            for (key, v) in [
+                ("rmr_listen", Some(&self.rmr_listen)),
+                ("oran_sc_notify_listen", Some(&self.oran_sc_notify_listen)),
+                ("rmr_route_listen", self.rmr_route_listen.as_ref()),
+            ] {
+                if let Some(v) = v {
+                    if v.parse::<std::net::SocketAddr>().is_err() {
+                        p.push(format!("{key}: {v:?} is not an IP:PORT address"));
+                    }
+                }
+            }
+            if self.rmr_max_message_bytes < 4096 {
+                p.push("rmr_max_message_bytes: must be >= 4096".into());
+            }
         }
         if self.e2t_cert_file.is_some() != self.e2t_key_file.is_some() {
             p.push("e2t_cert_file, e2t_key_file: give both or neither".into());

@@ -216,6 +216,7 @@ pub async fn run(
     let reflection_v1alpha = reflection().build_v1alpha()?;
     let security = security::Security::load(&shared.config)?;
     e2t::check(&shared)?;
+    ric::oransc::check(&shared)?;
     let keepalive = Duration::from_secs(shared.config.e2_keepalive_s);
     let mut builder = tonic::transport::Server::builder();
     if let Some(tls) = security.grpc_tls.clone() {
@@ -292,6 +293,8 @@ pub async fn run(
     tokio::spawn(expire_sessions(shared.clone(), shutdown.clone()));
     // The E2T client (SD-RAN), when configured: it ends with the token.
     let e2t_client = tokio::spawn(e2t::run(shared.clone(), shutdown.clone()));
+    // The O-RAN SC adapter (RMR, E2AP, subscription and E2 managers), when `ric = "oran-sc"`.
+    let oransc_client = tokio::spawn(ric::oransc::run(shared.clone(), shutdown.clone()));
     // Sessions and counters every `state_snapshot_ms`; the radio map, when it changed, every
     // `map_snapshot_ms`; both once more on shutdown.
     let snapshots = tokio::spawn(save_periodically(
@@ -344,6 +347,11 @@ pub async fn run(
     match tokio::time::timeout_at(deadline, e2t_client).await {
         Ok(Ok(Err(e))) => tracing::warn!("E2T client: {e}"),
         Ok(Err(e)) => tracing::warn!("E2T client task failed: {e}"),
+        _ => {}
+    }
+    match tokio::time::timeout_at(deadline, oransc_client).await {
+        Ok(Ok(Err(e))) => tracing::warn!("O-RAN SC adapter: {e}"),
+        Ok(Err(e)) => tracing::warn!("O-RAN SC adapter task failed: {e}"),
         _ => {}
     }
     // The last snapshot, after the streams have drained.

@@ -226,6 +226,20 @@ pub struct SubscriptionInstance {
     pub timeout_type: Option<String>,
 }
 
+/// One entry of `GET /ric/v1/subscriptions` (`SubscriptionList`).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SubscriptionData {
+    /// The E2 event instance id (an integer here, not the REST id).
+    #[serde(rename = "SubscriptionId")]
+    pub subscription_id: i64,
+    /// The node.
+    #[serde(rename = "Meid")]
+    pub meid: String,
+    /// The xApps' RMR endpoints.
+    #[serde(rename = "ClientEndpoint", default)]
+    pub client_endpoint: Vec<String>,
+}
+
 impl SubscriptionInstance {
     /// The E2 subscription exists (`E2EventInstanceId != 0`; the error fields do not decide).
     pub fn succeeded(&self) -> bool {

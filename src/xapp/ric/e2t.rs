@@ -116,6 +116,9 @@ pub(super) fn headers(node: &str, model: (&str, &str)) -> e2t::RequestHeaders {
 /// TLS files read, a topology file loads. An error names the key.
 pub fn check(shared: &Shared) -> Result<(), XappError> {
     let c = &shared.config;
+    if c.ric == crate::xapp::config::Ric::OranSc {
+        return Ok(());
+    }
     let Some(addr) = &c.e2t_address else {
         tracing::warn!(
             "e2t_address is not set: no E2 node will report (A1, REST, metrics and gRPC health \

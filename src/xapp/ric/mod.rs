@@ -12,6 +12,7 @@ pub mod budget;
 pub mod e2t;
 pub mod e2t_control;
 pub mod error;
+pub mod oransc;
 
 use std::time::Duration;
 

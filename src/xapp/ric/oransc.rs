@@ -1,0 +1,667 @@
+//! The xApp on O-RAN SC's Near-RT RIC (`ric = "oran-sc"`): E2 through RMR
+//! ([`crate::rmr`]) with E2AP PDUs ([`crate::e2::e2ap`]), subscriptions through the
+//! subscription manager's REST API, the nodes from the E2 manager (`docs/oran-sc/`).
+//!
+//! 1. The E2 manager lists the nodes (`GET /v1/nodeb/states`); each `CONNECTED` one that
+//!    `topology_file` names (by inventory name: O-RAN SC publishes no cell list a KPM v03.00
+//!    node is bound to declare) is followed by its own task.
+//! 2. The task asks the subscription manager for the node's E2SM-KPM report
+//!    (`POST /ric/v1/subscriptions`, the same event trigger and action definition as over
+//!    E2T) and waits for the notification on `oran_sc_notify_listen` with its E2 event
+//!    instance id.
+//! 3. RMR type 12050 with that `sub_id` is the node's RIC indication: its E2SM octets go
+//!    through the same decode and [`NodeWorker`] as E2T's. Each handover is a RIC control
+//!    request (12040, MEID the node, `ricInstanceID` the subscription's so that the answer is
+//!    routed back, `RICcallProcessID` the command's instance, which the node echoes in its
+//!    acknowledgement, 12041, or failure, 12042).
+//! 4. An answer from another node than the command's, or for an unknown instance, is counted
+//!    and dropped (the same binding as over E2T). On shutdown the subscription is deleted.
+//!
+//! Not done yet (issue 24): resubscription when the node drops out of the E2 manager's list,
+//! nodes that join later, the restart and chaos twins of the E2T tests.
+
+use std::collections::HashMap;
+use std::net::SocketAddr;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use http_body_util::{BodyExt, Full};
+use hyper::body::Bytes;
+use tokio::sync::mpsc;
+use tokio_util::sync::CancellationToken;
+
+use super::Backoff;
+use crate::cpu::{self, Stage};
+use crate::e2::InvalidReport;
+use crate::e2::e2ap::{self, Pdu, RequestId};
+use crate::e2::oransc::{self, e2mgr, submgr};
+use crate::e2::topology::{NodeTopology, Topology};
+use crate::e2::{self, Answer, Cause, CauseGroup, CauseValue, Outcome, sm};
+use crate::rmr::{self, Message, Received, Rmr, RmrConfig, route};
+use crate::xapp::XappError;
+use crate::xapp::config::{KpmReportForm, Ric};
+use crate::xapp::control::NodeWorker;
+use crate::xapp::metrics::{Metrics, ProtocolError};
+use crate::xapp::nodes::NodeInfo;
+use crate::xapp::state::Shared;
+
+/// The xApp's `ricRequestorID` in its control requests.
+pub const XAPP_REQUESTOR_ID: u16 = 1001;
+/// Longest wait between two attempts to reach a manager.
+const MAX_BACKOFF: Duration = Duration::from_secs(5);
+/// How long a subscription's notification may take.
+const NOTIFY_DEADLINE: Duration = Duration::from_secs(30);
+
+static NEXT_CONNECTION: AtomicU64 = AtomicU64::new(1 << 40);
+
+type Http = hyper_util::client::legacy::Client<
+    hyper_util::client::legacy::connect::HttpConnector,
+    Full<Bytes>,
+>;
+
+fn http_client() -> Http {
+    hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new()).build_http()
+}
+
+/// One request to `addr`; the status and the body.
+async fn request(
+    http: &Http,
+    method: hyper::Method,
+    addr: &str,
+    path: &str,
+    body: Vec<u8>,
+) -> Result<(u16, Vec<u8>), String> {
+    let req = hyper::Request::builder()
+        .method(method)
+        .uri(format!("http://{addr}{path}"))
+        .header("content-type", "application/json")
+        .body(Full::new(Bytes::from(body)))
+        .map_err(|e| e.to_string())?;
+    let resp = tokio::time::timeout(Duration::from_secs(10), http.request(req))
+        .await
+        .map_err(|_| format!("{addr}{path}: no answer within 10 s"))?
+        .map_err(|e| format!("{addr}{path}: {e}"))?;
+    let status = resp.status().as_u16();
+    let body = http_body_util::Limited::new(resp.into_body(), 8 << 20)
+        .collect()
+        .await
+        .map_err(|e| format!("{addr}{path}: {e}"))?
+        .to_bytes()
+        .to_vec();
+    Ok((status, body))
+}
+
+/// Notifications by the xApp's event instance id (the node's index + 1).
+type Waiters = Arc<Mutex<HashMap<u16, tokio::sync::oneshot::Sender<submgr::SubscriptionInstance>>>>;
+
+/// Per E2 event instance: the node task's inbox.
+type Inboxes = Arc<Mutex<HashMap<u16, mpsc::Sender<Received>>>>;
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// Checks the O-RAN SC keys before start-up (the RMR seed table parses, the topology reads).
+pub fn check(shared: &Shared) -> Result<(), XappError> {
+    let c = &shared.config;
+    if c.ric != Ric::OranSc {
+        return Ok(());
+    }
+    if let Some(f) = &c.topology_file {
+        Topology::from_file(f).map_err(|e| conf(format!("topology_file: {e}")))?;
+    }
+    if let Some(p) = &c.rmr_seed_route_table {
+        let text = std::fs::read_to_string(p)
+            .map_err(|e| conf(format!("rmr_seed_route_table {}: {e}", p.display())))?;
+        route::RouteTable::parse(&text, &[])
+            .map_err(|e| conf(format!("rmr_seed_route_table: {e}")))?;
+    }
+    Ok(())
+}
+
+/// Runs the O-RAN SC adapter until `cancel`.
+pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), XappError> {
+    let c = shared.config.clone();
+    if c.ric != Ric::OranSc {
+        return Ok(());
+    }
+    let cfg_err = |k: &str| conf(format!("{k}: needed with ric = \"oran-sc\""));
+    let listen: SocketAddr = c
+        .rmr_listen
+        .parse()
+        .map_err(|_| conf(format!("rmr_listen: {:?} is not IP:PORT", c.rmr_listen)))?;
+    let (rmr, mut rx) = Rmr::start(RmrConfig {
+        listen,
+        source: c.rmr_source.clone().unwrap_or_default(),
+        route_listen: c.rmr_route_listen.as_ref().and_then(|a| a.parse().ok()),
+        seed: c.rmr_seed_route_table.clone(),
+        max_message_bytes: c.rmr_max_message_bytes,
+        ..RmrConfig::default()
+    })
+    .await
+    .map_err(|e| conf(e.to_string()))?;
+    if let Some(e2term) = &c.rmr_e2term {
+        // Controls (and the emulator's pacing notes) to e2term, over what a table says.
+        let mut t = (*rmr.table()).clone();
+        for mtype in [rmr::mtype::RIC_CONTROL_REQ, oransc::PACING_MTYPE] {
+            if t.route(mtype, -1).is_none() {
+                t.insert(
+                    mtype,
+                    -1,
+                    route::Route::Groups(vec![route::Group::of(vec![e2term.clone()])]),
+                );
+            }
+        }
+        rmr.install(t);
+    }
+    let topology_file = c
+        .topology_file
+        .clone()
+        .ok_or_else(|| cfg_err("topology_file"))?;
+    let topology =
+        Topology::from_file(&topology_file).map_err(|e| conf(format!("topology_file: {e}")))?;
+    let e2mgr_addr = c
+        .oran_sc_e2mgr
+        .clone()
+        .ok_or_else(|| cfg_err("oran_sc_e2mgr"))?;
+    let notify_addr: SocketAddr = c.oran_sc_notify_listen.parse().map_err(|_| {
+        conf(format!(
+            "oran_sc_notify_listen: {:?} is not IP:PORT",
+            c.oran_sc_notify_listen
+        ))
+    })?;
+    // The notification endpoint.
+    let waiters: Waiters = Arc::new(Mutex::new(HashMap::new()));
+    let notify = tokio::net::TcpListener::bind(notify_addr)
+        .await
+        .map_err(|source| XappError::Listener {
+            which: "oran_sc_notify_listen",
+            source,
+        })?;
+    let notify_port = notify.local_addr().map(|a| a.port()).unwrap_or(0);
+    let app = axum::Router::new()
+        .route(submgr::NOTIFICATION_PATH, axum::routing::post(notification))
+        .with_state((waiters.clone(), shared.clone()));
+    let stop = cancel.clone();
+    tokio::spawn(async move {
+        let _ = axum::serve(notify, app)
+            .with_graceful_shutdown(stop.cancelled_owned())
+            .await;
+    });
+    // The RMR dispatcher: each message to the task of its subscription.
+    let inboxes: Inboxes = Arc::new(Mutex::new(HashMap::new()));
+    let ib = inboxes.clone();
+    let sh = shared.clone();
+    let stop = cancel.clone();
+    tokio::spawn(async move {
+        loop {
+            let got = tokio::select! {
+                _ = stop.cancelled() => return,
+                g = rx.recv() => match g { Some(g) => g, None => return },
+            };
+            let to = u16::try_from(got.msg.sub_id)
+                .ok()
+                .and_then(|i| lock(&ib).get(&i).cloned());
+            match to {
+                Some(tx) => {
+                    let _ = tx.send(got).await;
+                }
+                None => {
+                    Metrics::reason(&sh.metrics.invalid_ue_reports, InvalidReport::OtherNodesUe);
+                    tracing::debug!(
+                        mtype = got.msg.mtype,
+                        sub_id = got.msg.sub_id,
+                        "RMR message of no subscription of this xApp: dropped"
+                    );
+                }
+            }
+        }
+    });
+    // The nodes: the E2 manager's connected ones that the topology names.
+    let http = http_client();
+    let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
+    let listed: Vec<e2mgr::NbIdentity> = loop {
+        let r = tokio::select! {
+            _ = cancel.cancelled() => return Ok(()),
+            r = request(&http, hyper::Method::GET, &e2mgr_addr, e2mgr::STATES_PATH, Vec::new()) => r,
+        };
+        match r {
+            Ok((200, body)) => match serde_json::from_slice(&body) {
+                Ok(v) => break v,
+                Err(e) => tracing::warn!("E2 manager's node list unreadable: {e}"),
+            },
+            Ok((code, _)) => tracing::info!("E2 manager answered {code}; retrying"),
+            Err(e) => tracing::info!("E2 manager not reachable yet ({e}); retrying"),
+        }
+        tokio::select! {
+            _ = cancel.cancelled() => return Ok(()),
+            _ = tokio::time::sleep(backoff.next_wait()) => {}
+        }
+    };
+    let wanted: Vec<NodeTopology> = topology
+        .nodes
+        .into_iter()
+        .filter(|n| {
+            listed
+                .iter()
+                .any(|l| l.inventory_name == n.id && l.connected())
+        })
+        .take(c.max_e2_streams)
+        .collect();
+    shared.nodes.set_listed(wanted.len());
+    tracing::info!(
+        e2mgr = %e2mgr_addr,
+        nodes = wanted.len(),
+        rmr = %rmr.local_addr(),
+        "O-RAN SC: subscribing to every connected E2 node of the topology"
+    );
+    let mut tasks = Vec::new();
+    for (i, node) in wanted.into_iter().enumerate() {
+        let t = NodeTask {
+            shared: shared.clone(),
+            rmr: rmr.clone(),
+            http: http.clone(),
+            node,
+            xapp_event_instance_id: (i + 1) as u16,
+            waiters: waiters.clone(),
+            inboxes: inboxes.clone(),
+            notify_port,
+            cancel: cancel.clone(),
+        };
+        tasks.push(tokio::spawn(t.run()));
+    }
+    for t in tasks {
+        let _ = t.await;
+    }
+    Ok(())
+}
+
+/// The subscription manager's notification: handed to the node task that waits for it.
+async fn notification(
+    axum::extract::State((waiters, shared)): axum::extract::State<(Waiters, Arc<Shared>)>,
+    body: axum::body::Bytes,
+) -> axum::http::StatusCode {
+    let Ok(n) = serde_json::from_slice::<submgr::SubscriptionResponse>(&body) else {
+        Metrics::reason(
+            &shared.metrics.protocol_errors,
+            ProtocolError::UndecodableMessage,
+        );
+        return axum::http::StatusCode::BAD_REQUEST;
+    };
+    for i in n.instances.unwrap_or_default() {
+        if let Some(w) = lock(&waiters).remove(&i.xapp_event_instance_id) {
+            let _ = w.send(i);
+        }
+    }
+    // Exactly 200: anything else makes the manager send it again.
+    axum::http::StatusCode::OK
+}
+
+struct NodeTask {
+    shared: Arc<Shared>,
+    rmr: Rmr,
+    http: Http,
+    node: NodeTopology,
+    xapp_event_instance_id: u16,
+    waiters: Waiters,
+    inboxes: Inboxes,
+    notify_port: u16,
+    cancel: CancellationToken,
+}
+
+impl NodeTask {
+    async fn run(self) {
+        let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
+        while !self.cancel.is_cancelled() {
+            match self.subscribe_and_follow().await {
+                Ok(()) => return,
+                Err(e) => {
+                    if self.shared.peer_log() {
+                        tracing::info!(node = %self.node.id, "O-RAN SC subscription: {e}");
+                    }
+                }
+            }
+            tokio::select! {
+                _ = self.cancel.cancelled() => return,
+                _ = tokio::time::sleep(backoff.next_wait()) => {}
+            }
+        }
+    }
+
+    async fn subscribe_and_follow(&self) -> Result<(), String> {
+        let sh = &self.shared;
+        let c = &sh.config;
+        let node = &self.node;
+        let cells = |v: &[e2::topology::CgiText]| -> Vec<usize> {
+            v.iter().filter_map(|x| sh.cells.cell(x.0)).collect()
+        };
+        let served = cells(&node.cells);
+        let neighbours = cells(&node.neighbours);
+        if served.is_empty() {
+            return Err(format!(
+                "E2 node {} serves no cell of the scenario",
+                node.id
+            ));
+        }
+        let served_cgis: Vec<e2::Cgi> = node.cells.iter().map(|x| x.0).collect();
+        let measured: Vec<e2::Cgi> = served_cgis
+            .iter()
+            .copied()
+            .chain(node.neighbours.iter().map(|x| x.0))
+            .collect();
+        let (layout, measurements) = match c.kpm_report_form {
+            KpmReportForm::SubscriptionOrder => {
+                let l = sm::MeasurementLayout::for_cells(&served_cgis, &measured);
+                let names = l.names();
+                (Some(Arc::new(l)), names)
+            }
+            KpmReportForm::Named => (None, e2::KPM_MEASUREMENTS.map(String::from).to_vec()),
+        };
+        let (trigger, action) = sm::encode_kpm_subscription(&sm::KpmSubscription {
+            period_ms: c.report_period_ms,
+            measurements,
+        })
+        .map_err(|e| e.to_string())?;
+        let rmr_port = self.rmr.local_addr().port();
+        let params = submgr::SubscriptionParams::report(
+            submgr::ClientEndpoint {
+                host: c.oran_sc_client_host.clone().unwrap_or_default(),
+                http_port: Some(self.notify_port),
+                rmr_port: Some(rmr_port),
+            },
+            &node.id,
+            oransc::KPM_RAN_FUNCTION_ID,
+            self.xapp_event_instance_id,
+            trigger,
+            action,
+            2,
+        );
+        let (tx, rx) = tokio::sync::oneshot::channel();
+        lock(&self.waiters).insert(self.xapp_event_instance_id, tx);
+        let submgr_addr = c.oran_sc_submgr.clone().unwrap_or_default();
+        let body = serde_json::to_vec(&params).map_err(|e| e.to_string())?;
+        let (code, answer) = request(
+            &self.http,
+            hyper::Method::POST,
+            &submgr_addr,
+            submgr::SUBSCRIPTIONS_PATH,
+            body,
+        )
+        .await?;
+        if code != 201 {
+            return Err(format!(
+                "the subscription manager answered {code}: {}",
+                String::from_utf8_lossy(&answer).escape_debug()
+            ));
+        }
+        let created: submgr::SubscriptionResponse =
+            serde_json::from_slice(&answer).map_err(|e| format!("its 201 body: {e}"))?;
+        let instance = tokio::select! {
+            _ = self.cancel.cancelled() => {
+                self.delete(&submgr_addr, &created.subscription_id).await;
+                return Ok(());
+            }
+            r = tokio::time::timeout(NOTIFY_DEADLINE, rx) => match r {
+                Ok(Ok(i)) if i.succeeded() => i.e2_event_instance_id,
+                Ok(Ok(i)) => {
+                    return Err(format!(
+                        "E2 subscription failed: {} ({})",
+                        i.error_cause.unwrap_or_default(),
+                        i.error_source.unwrap_or_default()
+                    ))
+                }
+                _ => {
+                    return Err(format!(
+                        "no notification within {} s",
+                        NOTIFY_DEADLINE.as_secs()
+                    ))
+                }
+            },
+        };
+        let (itx, mut inbox) = mpsc::channel::<Received>(1024);
+        lock(&self.inboxes).insert(instance, itx);
+        let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
+        let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)
+            .map_err(|e| e.to_string())?;
+        let info = NodeInfo {
+            connection,
+            global_e2_node_id: node.id.clone(),
+            served,
+            neighbours,
+            indications: 0,
+        };
+        if sh.node_connected(info).is_err() {
+            lock(&self.inboxes).remove(&instance);
+            return Err(format!("E2 node {} already followed", node.id));
+        }
+        tracing::debug!(node = %node.id, instance, "O-RAN SC subscription open");
+        // Commands in flight, by their instance: the UE and when they were sent.
+        let mut pending: HashMap<u32, (e2::UeId, Instant)> = HashMap::new();
+        let timeout = Duration::from_millis(c.control_timeout_ms);
+        let mut audit = tokio::time::interval(Duration::from_millis(c.oran_sc_audit_ms.max(10)));
+        audit.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        audit.tick().await;
+        let end = loop {
+            let got = tokio::select! {
+                _ = self.cancel.cancelled() => break Ok(()),
+                _ = audit.tick() => {
+                    if self.listed(&submgr_addr, instance).await == Some(false) {
+                        break Err(format!(
+                            "the subscription manager no longer lists E2 subscription {instance}; \
+                             subscribing again"
+                        ));
+                    }
+                    continue;
+                }
+                g = inbox.recv() => match g { Some(g) => g, None => break Ok(()) },
+            };
+            if got.msg.meid != node.id {
+                Metrics::reason(&sh.metrics.invalid_ue_reports, InvalidReport::OtherNodesUe);
+                continue;
+            }
+            match got.msg.mtype {
+                rmr::mtype::RIC_INDICATION => {
+                    let ind = match e2ap::decode(&got.msg.payload) {
+                        Ok(Pdu::Indication(i)) => i,
+                        _ => {
+                            Metrics::reason(
+                                &sh.metrics.protocol_errors,
+                                ProtocolError::UndecodableIndication,
+                            );
+                            continue;
+                        }
+                    };
+                    let decoded = cpu::timed(Stage::XappDecode, || {
+                        let t = sm::decode_indication_time(&ind.header)?;
+                        sm::decode_indication_message_in(t, &ind.message, layout.as_deref())
+                    });
+                    let decoded = match decoded {
+                        Ok(d) => d,
+                        Err(_) => {
+                            Metrics::reason(
+                                &sh.metrics.protocol_errors,
+                                ProtocolError::UndecodableIndication,
+                            );
+                            continue;
+                        }
+                    };
+                    let commands = cpu::timed(Stage::XappDecide, || {
+                        let resolved = worker.resolve(&decoded);
+                        worker.on_indication(&resolved)
+                    });
+                    let now = Instant::now();
+                    pending.retain(|_, (_, at)| now.duration_since(*at) < timeout * 2);
+                    for cmd in commands {
+                        let encoded = cpu::timed(Stage::XappControlEncode, || {
+                            sm::encode_handover(&sm::Handover {
+                                ue: cmd.ue,
+                                target: sh.cells.cgi(cmd.target),
+                            })
+                            .map(|(header, message)| {
+                                e2ap::encode(&Pdu::ControlRequest(e2ap::ControlRequest {
+                                    request: RequestId {
+                                        requestor: XAPP_REQUESTOR_ID,
+                                        instance,
+                                    },
+                                    ran_function: oransc::RC_RAN_FUNCTION_ID,
+                                    call_process_id: Some(cmd.instance.to_be_bytes().to_vec()),
+                                    header,
+                                    message,
+                                    ack_request: Some(true),
+                                }))
+                            })
+                        });
+                        let payload = match encoded {
+                            Ok(p) => p,
+                            Err(e) => {
+                                tracing::warn!(ue = cmd.ue, "handover not encoded: {e}");
+                                worker.on_answer(&crate::xapp::control::undelivered(
+                                    &cmd,
+                                    CauseValue::ControlMessageInvalid,
+                                ));
+                                continue;
+                            }
+                        };
+                        let mut m = Message::new(rmr::mtype::RIC_CONTROL_REQ, payload);
+                        m.meid.clone_from(&node.id);
+                        if let Err(e) = self.rmr.send(m).await {
+                            tracing::debug!(node = %node.id, "control not sent: {e}");
+                            continue;
+                        }
+                        pending.insert(cmd.instance, (cmd.ue, now));
+                    }
+                    if c.oran_sc_pacing {
+                        let note = oransc::PacingNote {
+                            meid: node.id.clone(),
+                            instance,
+                        };
+                        let mut m = Message::new(
+                            oransc::PACING_MTYPE,
+                            serde_json::to_vec(&note).unwrap_or_default(),
+                        );
+                        m.meid.clone_from(&node.id);
+                        if let Err(e) = self.rmr.send(m).await {
+                            break Err(format!("pacing note: {e}"));
+                        }
+                    }
+                }
+                rmr::mtype::RIC_CONTROL_ACK | rmr::mtype::RIC_CONTROL_FAILURE => {
+                    let (cpid, outcome) = match e2ap::decode(&got.msg.payload) {
+                        Ok(Pdu::ControlAck(a)) if a.request.instance == instance => {
+                            (a.call_process_id, Outcome::Acked)
+                        }
+                        Ok(Pdu::ControlFailure(f)) if f.request.instance == instance => (
+                            f.call_process_id,
+                            Outcome::Failed {
+                                cause: cause_of(&f.cause),
+                            },
+                        ),
+                        _ => {
+                            Metrics::reason(
+                                &sh.metrics.protocol_errors,
+                                ProtocolError::UndecodableMessage,
+                            );
+                            continue;
+                        }
+                    };
+                    let Some(cmd) = cpid
+                        .as_deref()
+                        .and_then(|b| <[u8; 4]>::try_from(b).ok())
+                        .map(u32::from_be_bytes)
+                    else {
+                        continue;
+                    };
+                    if let Some((ue, _)) = pending.remove(&cmd) {
+                        worker.on_answer(&Answer {
+                            ue,
+                            instance: cmd,
+                            outcome,
+                        });
+                    }
+                }
+                other => tracing::debug!(node = %node.id, "RMR type {other} ignored"),
+            }
+        };
+        lock(&self.inboxes).remove(&instance);
+        sh.node_disconnected(connection);
+        if self.cancel.is_cancelled() {
+            self.delete(&submgr_addr, &created.subscription_id).await;
+        }
+        end
+    }
+
+    /// Whether the subscription manager lists E2 subscription `instance` for this node (`None`:
+    /// it could not be asked).
+    async fn listed(&self, submgr_addr: &str, instance: u16) -> Option<bool> {
+        let r = request(
+            &self.http,
+            hyper::Method::GET,
+            submgr_addr,
+            submgr::SUBSCRIPTIONS_PATH,
+            Vec::new(),
+        )
+        .await;
+        let Ok((200, body)) = r else {
+            return None;
+        };
+        let list: Vec<submgr::SubscriptionData> = serde_json::from_slice(&body).ok()?;
+        Some(
+            list.iter()
+                .any(|d| d.subscription_id == i64::from(instance) && d.meid == self.node.id),
+        )
+    }
+
+    /// Deletes the subscription (best effort, on shutdown).
+    async fn delete(&self, submgr_addr: &str, id: &str) {
+        let path = format!("{}/{id}", submgr::SUBSCRIPTIONS_PATH);
+        let r = tokio::time::timeout(
+            Duration::from_secs(1),
+            request(
+                &self.http,
+                hyper::Method::DELETE,
+                submgr_addr,
+                &path,
+                Vec::new(),
+            ),
+        )
+        .await;
+        if !matches!(r, Ok(Ok((204, _)))) {
+            tracing::debug!(node = %self.node.id, "subscription {id} not deleted: {r:?}");
+        }
+    }
+}
+
+/// The domain's cause of an E2AP cause (E2AP §9.2.1), into the closed set.
+pub fn cause_of(c: &e2ap::Cause) -> Cause {
+    use e2ap::r#gen::e2_ap_ies::{CauseMisc, CauseRICrequest};
+    match c {
+        e2ap::Cause::ricRequest(v) => Cause::new(
+            CauseGroup::RicRequest,
+            match v {
+                CauseRICrequest::control_message_invalid => CauseValue::ControlMessageInvalid,
+                CauseRICrequest::control_failed_to_execute => CauseValue::ControlFailedToExecute,
+                CauseRICrequest::request_id_unknown => CauseValue::RequestIdUnknown,
+                CauseRICrequest::ran_function_id_invalid => CauseValue::RanFunctionIdInvalid,
+                CauseRICrequest::control_timer_expired => CauseValue::ControlTimerExpired,
+                _ => CauseValue::Unspecified,
+            },
+        ),
+        e2ap::Cause::misc(v) => Cause::new(
+            CauseGroup::Misc,
+            match v {
+                CauseMisc::control_processing_overload => CauseValue::ControlProcessingOverload,
+                _ => CauseValue::Unspecified,
+            },
+        ),
+        e2ap::Cause::ricService(_) => Cause::new(CauseGroup::RicService, CauseValue::Unspecified),
+        e2ap::Cause::e2Node(_) => Cause::new(CauseGroup::E2Node, CauseValue::Unspecified),
+        e2ap::Cause::transport(_) => Cause::new(CauseGroup::Transport, CauseValue::Unspecified),
+        e2ap::Cause::protocol(_) => Cause::new(CauseGroup::Protocol, CauseValue::Unspecified),
+    }
+}
+
+/// A start-up error naming its key.
+fn conf(msg: String) -> XappError {
+    XappError::Config(crate::xapp::config::ConfigError::Invalid(vec![msg]))
+}
