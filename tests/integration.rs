@@ -16,6 +16,7 @@ mod evaluate;
 mod hardening;
 mod learning;
 mod map;
+mod oransc;
 mod restart;
 mod robustness;
 mod tls;

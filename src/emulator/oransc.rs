@@ -397,6 +397,10 @@ async fn forward(
             }
         }
     }
+    // The loop dropped the node (an E2 node lost, `--drop-node`): as O-RAN SC's subscription
+    // manager deletes the subscriptions of a node that went, so does this one; the xApp finds
+    // it no longer listed and subscribes again.
+    lock(&hub.subs).retain(|_, x| x.serial != s.serial);
 }
 
 async fn answer(hub: &Hub, p: &Pending, pdu: Pdu) {
@@ -587,7 +591,11 @@ async fn nodeb(State(hub): State<Arc<Hub>>, Path(name): Path<String>) -> Respons
 }
 
 fn bad(why: String) -> Response {
-    (StatusCode::BAD_REQUEST, why).into_response()
+    (
+        StatusCode::BAD_REQUEST,
+        axum::Json(serde_json::json!({ "error": why })),
+    )
+        .into_response()
 }
 
 async fn subscribe(State(hub): State<Arc<Hub>>, body: axum::body::Bytes) -> Response {

@@ -1,0 +1,133 @@
+//! The xApp on O-RAN SC's RIC: the emulator plays e2term (RMR, E2AP), the subscription manager
+//! and the E2 manager (`emulator::oransc`); the xApp subscribes through the manager's REST API
+//! and the closed loop over RMR is still the offline evaluator's episode, through node drops
+//! too (the twins of `e2t.rs`' first two tests).
+
+use crate::common;
+
+use uav_handover::e2::CellTable;
+use uav_handover::emulator::{self, EmulatorOptions, oransc::OranScEndpoint};
+use uav_handover::policy::{Artefacts, PolicyKind};
+use uav_handover::scenario::Scenario;
+use uav_handover::xapp::config::Ric;
+
+/// An xApp pointed at a bound emulator of O-RAN SC (its topology file written to `dir`), and
+/// the options flying against it.
+async fn over_oran_sc(
+    policy: &str,
+    paths: Vec<usize>,
+    steps: usize,
+    dir: &tempfile::TempDir,
+) -> (common::Running, OranScEndpoint, EmulatorOptions) {
+    let ep = OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0")
+        .await
+        .unwrap();
+    let s = Scenario::default_scenario();
+    let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
+    let topo = emulator::oransc::topology(&layout, &CellTable::new(&s));
+    let path = dir.path().join("topology.json");
+    std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
+    let rest = ep.http_addr().unwrap().to_string();
+    let config = uav_handover::xapp::XappConfig {
+        ric: Ric::OranSc,
+        oran_sc_submgr: Some(rest.clone()),
+        oran_sc_e2mgr: Some(rest),
+        oran_sc_client_host: Some("127.0.0.1".into()),
+        oran_sc_notify_listen: "127.0.0.1:0".into(),
+        oran_sc_pacing: true,
+        oran_sc_audit_ms: 50,
+        rmr_listen: "127.0.0.1:0".into(),
+        rmr_e2term: Some(ep.rmr_addr().to_string()),
+        topology_file: Some(path),
+        ..common::policy(policy)
+    };
+    let x = common::start(config, None).await;
+    let o = common::e2t_fleet(&x, paths, steps);
+    (x, ep, o)
+}
+
+async fn fly(o: EmulatorOptions, ep: OranScEndpoint) -> emulator::EmulatorReport {
+    emulator::run(
+        &Scenario::default_scenario(),
+        o,
+        ep,
+        tokio_util::sync::CancellationToken::new(),
+        &|_, _| {},
+    )
+    .await
+    .unwrap()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_closed_loop_over_rmr_with_e2ap_is_the_offline_episode() {
+    let dir = tempfile::tempdir().unwrap();
+    let (x, ep, o) = over_oran_sc("greedy", vec![4, 0, 7], 1200, &dir).await;
+    let s = Scenario::default_scenario();
+    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let r = fly(o, ep).await;
+    assert!(r.handovers_applied > 0, "greedy hands over on path 4");
+    assert!(
+        r.ground_truth_match,
+        "acknowledged {} applied {}",
+        r.xapp_acknowledged, r.handovers_applied
+    );
+    assert_eq!(emulator::report::agreeing(&r.uavs, &offline), 3);
+    assert_eq!(x.metric("uav_handover_unknown_ue_reports_total"), 0.0);
+    assert_eq!(x.metric("uav_handover_connected_e2_nodes"), 5.0);
+    assert_eq!(x.shared.session_count(), 3);
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn dropped_nodes_are_subscribed_again_through_the_manager_and_lose_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let (x, ep, mut o) = over_oran_sc("greedy", (0..6).collect(), 600, &dir).await;
+    o.faults.drop_every = Some(40);
+    let s = Scenario::default_scenario();
+    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let r = fly(o, ep).await;
+    assert!(r.ground_truth_match);
+    assert_eq!(
+        emulator::report::agreeing(&r.uavs, &offline),
+        6,
+        "every UAV's episode equals the offline evaluator's despite the drops"
+    );
+    x.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_emulated_subscription_manager_refuses_a_bad_request_naming_the_field() {
+    let ep = OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0")
+        .await
+        .unwrap();
+    let rest = ep.http_addr().unwrap().to_string();
+    let s = Scenario::default_scenario();
+    let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
+    let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
+    let server = emulator::oransc::OranScServer::start(ep, &layout, CellTable::new(&s), false, tx)
+        .await
+        .unwrap();
+    let (code, body) =
+        common::request(&rest, hyper::Method::GET, "/v1/nodeb/states", Vec::new()).await;
+    assert_eq!(code, 200);
+    assert_eq!(body.as_array().map(Vec::len), Some(5));
+    let bad = br#"{"ClientEndpoint": {"Host": "x", "HTTPPort": 1, "RMRPort": 2}, "Meid": "gnb_001_001_00000001",
+        "RANFunctionID": "two", "SubscriptionDetails": []}"#;
+    let r = common::try_request(
+        &rest,
+        hyper::Method::POST,
+        "/ric/v1/subscriptions",
+        bad.to_vec(),
+    )
+    .await;
+    let (code, body) = r.unwrap_or((0, serde_json::Value::Null));
+    assert_eq!(code, 400, "RANFunctionID is not an integer");
+    assert!(
+        body["error"]
+            .as_str()
+            .unwrap_or("")
+            .contains("RANFunctionID"),
+        "{body}"
+    );
+    server.shutdown(std::time::Duration::from_secs(1)).await;
+}
