@@ -117,19 +117,8 @@ fn closed_loop(
             let ep = bind_oransc("127.0.0.1:0", "127.0.0.1:0").await?;
             rmr_addr = ep.rmr_addr().to_string();
             rest_addr = ep.http_addr()?.to_string();
+            point_at_oran_sc(&mut serve, &ep, s, &a.flight, &topology_dir)?;
             first = Some(ep.into());
-            let layout = emulator::node_cells(a.flight.e2_nodes, s.cells.len());
-            let topo = emulator::oransc::topology(&layout, &uav_handover::e2::CellTable::new(s));
-            let path = topology_dir.join("topology.json");
-            std::fs::write(&path, serde_json::to_vec_pretty(&topo)?)
-                .with_context(|| format!("writing {}", path.display()))?;
-            serve.oran_sc = Some(rest_addr.clone());
-            serve.rmr_e2term = Some(rmr_addr.clone());
-            serve.rmr_listen = Some("127.0.0.1:0".into());
-            serve.topology_file = Some(path);
-            serve.oran_sc_client_host = Some("127.0.0.1".into());
-            serve.oran_sc_notify_listen = Some("127.0.0.1:0".into());
-            serve.oran_sc_emulated = a.flight.speed == uav_handover::emulator::options::Speed::Max;
         } else {
             let ep = bind_e2t("127.0.0.1:0").await?;
             e2t_addr = ep.local_addr()?.to_string();
@@ -174,6 +163,31 @@ fn closed_loop(
         let _ = server.await;
         anyhow::Ok(out)
     })
+}
+
+/// Points the loopback xApp at the emulator's O-RAN SC endpoints `ep`: its subscription and E2
+/// managers, e2term's RMR port, and a topology file (written in `dir`) naming the emulated
+/// nodes by inventory name; paced (and audited every 100 ms) at `--speed max`.
+fn point_at_oran_sc(
+    serve: &mut super::serve::ServeArgs,
+    ep: &emulator::oransc::OranScEndpoint,
+    s: &Scenario,
+    flight: &FlightArgs,
+    dir: &std::path::Path,
+) -> Result<()> {
+    let layout = emulator::node_cells(flight.e2_nodes, s.cells.len());
+    let topo = emulator::oransc::topology(&layout, &uav_handover::e2::CellTable::new(s));
+    let path = dir.join("topology.json");
+    std::fs::write(&path, serde_json::to_vec_pretty(&topo)?)
+        .with_context(|| format!("writing {}", path.display()))?;
+    serve.oran_sc = Some(ep.http_addr()?.to_string());
+    serve.rmr_e2term = Some(ep.rmr_addr().to_string());
+    serve.rmr_listen = Some("127.0.0.1:0".into());
+    serve.topology_file = Some(path);
+    serve.oran_sc_client_host = Some("127.0.0.1".into());
+    serve.oran_sc_notify_listen = Some("127.0.0.1:0".into());
+    serve.oran_sc_emulated = flight.speed == uav_handover::emulator::options::Speed::Max;
+    Ok(())
 }
 
 /// A fresh directory for the demo's generated files (the O-RAN SC topology), removed at exit
@@ -338,6 +352,9 @@ fn mean(ks: &[&Kpis], f: impl Fn(&Kpis) -> f64) -> f64 {
 /// `bench` flags.
 #[derive(Args, Debug, Clone)]
 pub struct BenchArgs {
+    /// The RIC the load runs through: `e2t` (SD-RAN, the default) or `oran-sc` (RMR, E2AP).
+    #[arg(long, value_parser = ["e2t", "oran-sc"], default_value = "e2t")]
+    pub ric: String,
     /// Policy the xApp runs.
     #[arg(long, default_value = "ddqn")]
     pub policy: String,
@@ -371,8 +388,16 @@ pub fn bench(a: BenchArgs) -> Result<()> {
     uav_handover::cpu::split_by_threads(XAPP_THREADS, EMULATOR_THREADS);
     let xrt = named_runtime(XAPP_THREADS)?;
     let ert = named_runtime(EMULATOR_THREADS)?;
-    let e2t = ert.block_on(bind_e2t("127.0.0.1:0"))?;
-    serve.e2t = Some(e2t.local_addr()?.to_string());
+    let topology_dir = tempfile_dir()?;
+    let ric: emulator::RicEndpoint = if a.ric == "oran-sc" {
+        let ep = ert.block_on(bind_oransc("127.0.0.1:0", "127.0.0.1:0"))?;
+        point_at_oran_sc(&mut serve, &ep, &s, &a.flight, &topology_dir)?;
+        ep.into()
+    } else {
+        let e2t = ert.block_on(bind_e2t("127.0.0.1:0"))?;
+        serve.e2t = Some(e2t.local_addr()?.to_string());
+        e2t.into()
+    };
     let (shared, listeners) = xrt.block_on(start(&serve))?;
     let http = listeners.http.local_addr()?.to_string();
     let cancel = CancellationToken::new();
@@ -391,14 +416,14 @@ pub fn bench(a: BenchArgs) -> Result<()> {
     let (scenario, quiet) = (s.clone(), a.flight.quiet);
     // Spawned, not driven by `block_on`: on the emulator's workers, not this thread.
     let r = ert.block_on(async move {
-        tokio::spawn(async move { fly(&scenario, o, e2t, quiet).await }).await
+        tokio::spawn(async move { fly(&scenario, o, ric, quiet).await }).await
     });
     cancel.cancel();
     let _ = xrt.block_on(server);
     let r = r.context("the emulator's flight task")??;
     println!(
-        "bench: policy {}, {} UAVs, {} steps, {:?} speed, {:?} E2 nodes",
-        a.policy, a.flight.uavs, r.steps, a.flight.speed, a.flight.e2_nodes
+        "bench: policy {}, {} UAVs, {} steps, {:?} speed, {:?} E2 nodes, RIC {}",
+        a.policy, a.flight.uavs, r.steps, a.flight.speed, a.flight.e2_nodes, a.ric
     );
     print!(
         "{}",
