@@ -66,8 +66,27 @@ fn rmr_service_ports(descriptor: &serde_json::Value) -> Vec<(String, u64)> {
 }
 
 #[test]
-fn the_onboarders_rmr_service_renders_with_ports_the_xapp_does_not_use() {
+fn the_onboarders_rmr_service_renders_with_the_xapps_rmr_ports() {
     let d = json("xapp-descriptor.json");
+    // The data port is the xApp's default rmr_listen, and declares what it sends and takes.
+    let ports = d["messaging"]["ports"].as_array().unwrap();
+    let data = ports.iter().find(|p| p["name"] == "rmrdata").unwrap();
+    let default = uav_handover::xapp::XappConfig::default();
+    assert!(default.rmr_listen.ends_with(&format!(":{}", data["port"])));
+    assert_eq!(data["txMessages"][0], "RIC_CONTROL_REQ");
+    assert!(
+        data["rxMessages"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|m| m == "RIC_INDICATION")
+    );
+    let notify = ports.iter().find(|p| p["name"] == "httpnotify").unwrap();
+    assert!(
+        default
+            .oran_sc_notify_listen
+            .ends_with(&format!(":{}", notify["port"]))
+    );
     // Without an rmr* port the template renders `ports:` empty, which Kubernetes refuses.
     let rmr = rmr_service_ports(&d);
     assert!(!rmr.is_empty(), "the rmr Service would have no ports");
