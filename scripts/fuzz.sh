@@ -34,7 +34,12 @@ fx=tests/fixtures/e2sm/rust
 seed_e2sm "$fx/kpm_indication_header.per" "$fx/kpm_indication_message.per" seed-indication
 seed_e2sm "$fx/rc_control_header.per" "$fx/rc_control_message.per" seed-control
 seed_e2sm "$fx/kpm_event_trigger.per" "$fx/kpm_action_definition.per" seed-subscription
-for t in e2sm_indication flight_plan telemetry config_toml; do
+# Seeds for the E2AP target: both sides' fixture PDUs.
+mkdir -p fuzz/corpus/e2ap_pdu
+for f in tests/fixtures/e2ap/rust/*.per tests/fixtures/e2ap/py/*.per; do
+  cp "$f" "fuzz/corpus/e2ap_pdu/seed-$(basename "$(dirname "$f")")-$(basename "$f")"
+done
+for t in e2sm_indication rmr_frame e2ap_pdu flight_plan telemetry config_toml; do
   echo "== fuzz target $t (${SECONDS_PER_TARGET} s)"
   mkdir -p "fuzz/corpus/$t"
   log=$(mktemp)
