@@ -24,6 +24,20 @@ pub struct EmulateArgs {
     /// The xApp's HTTP (A1-EI, metrics) endpoint.
     #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:8080")]
     pub http: String,
+    /// The RIC to play: `e2t` (SD-RAN, on --e2t-listen) or `oran-sc` (e2term's RMR on
+    /// --rmr-listen, the subscription and E2 managers on --oran-sc-listen).
+    #[arg(long, value_parser = ["e2t", "oran-sc"], default_value = "e2t")]
+    pub ric: String,
+    /// O-RAN SC: where the subscription manager and the E2 manager serve (`serve --oran-sc`).
+    #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:3800")]
+    pub oran_sc_listen: String,
+    /// O-RAN SC: e2term's RMR data port (`serve --rmr-e2term`).
+    #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:38000")]
+    pub rmr_listen: String,
+    /// O-RAN SC: write the emulated nodes' topology (by inventory name) here, for the xApp's
+    /// `--topology-file`, and exit.
+    #[arg(long, value_name = "FILE")]
+    pub topology_out: Option<PathBuf>,
     /// What to fly, and how.
     #[command(flatten)]
     pub flight: FlightArgs,
@@ -247,10 +261,27 @@ pub fn write_json(path: &std::path::Path, r: &EmulatorReport) -> Result<()> {
 /// `uav-handover emulate`.
 pub fn run(a: EmulateArgs) -> Result<()> {
     let s = a.flight.scenario()?;
+    if let Some(p) = &a.topology_out {
+        let layout = emulator::node_cells(a.flight.e2_nodes, s.cells.len());
+        let topo = emulator::oransc::topology(&layout, &uav_handover::e2::CellTable::new(&s));
+        std::fs::write(p, serde_json::to_vec_pretty(&topo)?)
+            .with_context(|| format!("--topology-out: cannot write {}", p.display()))?;
+        println!(
+            "wrote the O-RAN SC topology of {} nodes to {}",
+            topo.nodes.len(),
+            p.display()
+        );
+        return Ok(());
+    }
     let o = a.flight.options(&s, a.http.clone())?;
     let r = super::serve::runtime()?.block_on(async {
-        let e2t = bind_e2t(&a.e2t_listen).await?;
-        fly(&s, o, e2t, a.flight.quiet).await
+        if a.ric == "oran-sc" {
+            let ep = bind_oransc(&a.rmr_listen, &a.oran_sc_listen).await?;
+            fly(&s, o, ep, a.flight.quiet).await
+        } else {
+            let e2t = bind_e2t(&a.e2t_listen).await?;
+            fly(&s, o, e2t, a.flight.quiet).await
+        }
     })?;
     print!("{}", summary(&r));
     if let Some(p) = &a.json {
