@@ -19,6 +19,17 @@ async fn over_oran_sc(
     steps: usize,
     dir: &tempfile::TempDir,
 ) -> (common::Running, OranScEndpoint, EmulatorOptions) {
+    over_oran_sc_on(policy, paths, steps, dir, "127.0.0.1:0").await
+}
+
+/// [`over_oran_sc`], the xApp's RMR data port on `rmr_listen`.
+async fn over_oran_sc_on(
+    policy: &str,
+    paths: Vec<usize>,
+    steps: usize,
+    dir: &tempfile::TempDir,
+    rmr_listen: &str,
+) -> (common::Running, OranScEndpoint, EmulatorOptions) {
     let ep = OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0")
         .await
         .unwrap();
@@ -36,7 +47,7 @@ async fn over_oran_sc(
         oran_sc_notify_listen: "127.0.0.1:0".into(),
         oran_sc_pacing: true,
         oran_sc_audit_ms: 50,
-        rmr_listen: "127.0.0.1:0".into(),
+        rmr_listen: rmr_listen.into(),
         rmr_e2term: Some(ep.rmr_addr().to_string()),
         topology_file: Some(path),
         ..common::policy(policy)
@@ -130,4 +141,51 @@ async fn the_emulated_subscription_manager_refuses_a_bad_request_naming_the_fiel
         "{body}"
     );
     server.shutdown(std::time::Duration::from_secs(1)).await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn hostile_rmr_frames_mid_flight_end_their_connection_or_are_counted_and_lose_nothing() {
+    use tokio::io::AsyncWriteExt;
+    use uav_handover::rmr::{Message, mtype};
+    // A free port for the xApp's RMR (bound, then let go).
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let rmr = format!("127.0.0.1:{port}");
+    let dir = tempfile::tempdir().unwrap();
+    let (x, ep, o) = over_oran_sc_on("greedy", vec![4, 0, 7], 600, &dir, &rmr).await;
+    let s = Scenario::default_scenario();
+    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let flight = tokio::spawn(fly(o, ep));
+    // Once the xApp follows every node (mid-flight: the plans are posted after that).
+    for _ in 0..500 {
+        if x.metric("uav_handover_connected_e2_nodes") == 5.0 {
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(5)).await;
+    }
+    // A length that cannot be a frame: that connection ends.
+    if let Ok(mut c) = tokio::net::TcpStream::connect(&rmr).await {
+        let _ = c.write_all(&[0xff; 60]).await;
+    }
+    // Well-framed RMR, not E2AP, for every node on subscription 1; and an answer of garbage.
+    let mut c = tokio::net::TcpStream::connect(&rmr).await.unwrap();
+    for i in 0..5 {
+        for t in [mtype::RIC_INDICATION, mtype::RIC_CONTROL_ACK] {
+            let mut m = Message::new(t, b"not E2AP".to_vec());
+            m.meid = uav_handover::e2::oransc::inventory_name(i);
+            m.sub_id = 1;
+            c.write_all(&m.encode().unwrap()).await.unwrap();
+        }
+    }
+    let r = flight.await.unwrap();
+    assert!(r.ground_truth_match);
+    assert_eq!(emulator::report::agreeing(&r.uavs, &offline), 3);
+    assert!(
+        x.metric("uav_handover_protocol_errors_total{reason=\"undecodable-indication\"}") >= 1.0,
+        "the garbage indication was counted"
+    );
+    x.stop().await;
 }

@@ -92,8 +92,16 @@ async fn request(
     Ok((status, body))
 }
 
-/// Notifications by the xApp's event instance id (the node's index + 1).
-type Waiters = Arc<Mutex<HashMap<u16, tokio::sync::oneshot::Sender<submgr::SubscriptionInstance>>>>;
+/// A node task waiting for its notification: where to say the outcome, and the inbox to
+/// register under the E2 event instance before the notification is answered (the manager's
+/// e2term may send the first indication as soon as it has its `200`).
+type Waiter = (
+    tokio::sync::oneshot::Sender<submgr::SubscriptionInstance>,
+    mpsc::Sender<Received>,
+);
+
+/// Notifications awaited, by the xApp's event instance id (the node's index + 1).
+type Waiters = Arc<Mutex<HashMap<u16, Waiter>>>;
 
 /// Per E2 event instance: the node task's inbox.
 type Inboxes = Arc<Mutex<HashMap<u16, mpsc::Sender<Received>>>>;
@@ -180,9 +188,10 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             source,
         })?;
     let notify_port = notify.local_addr().map(|a| a.port()).unwrap_or(0);
+    let inboxes: Inboxes = Arc::new(Mutex::new(HashMap::new()));
     let app = axum::Router::new()
         .route(submgr::NOTIFICATION_PATH, axum::routing::post(notification))
-        .with_state((waiters.clone(), shared.clone()));
+        .with_state((waiters.clone(), inboxes.clone(), shared.clone()));
     let stop = cancel.clone();
     tokio::spawn(async move {
         let _ = axum::serve(notify, app)
@@ -190,7 +199,6 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             .await;
     });
     // The RMR dispatcher: each message to the task of its subscription.
-    let inboxes: Inboxes = Arc::new(Mutex::new(HashMap::new()));
     let ib = inboxes.clone();
     let sh = shared.clone();
     let stop = cancel.clone();
@@ -279,7 +287,11 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
 
 /// The subscription manager's notification: handed to the node task that waits for it.
 async fn notification(
-    axum::extract::State((waiters, shared)): axum::extract::State<(Waiters, Arc<Shared>)>,
+    axum::extract::State((waiters, inboxes, shared)): axum::extract::State<(
+        Waiters,
+        Inboxes,
+        Arc<Shared>,
+    )>,
     body: axum::body::Bytes,
 ) -> axum::http::StatusCode {
     let Ok(n) = serde_json::from_slice::<submgr::SubscriptionResponse>(&body) else {
@@ -290,8 +302,13 @@ async fn notification(
         return axum::http::StatusCode::BAD_REQUEST;
     };
     for i in n.instances.unwrap_or_default() {
-        if let Some(w) = lock(&waiters).remove(&i.xapp_event_instance_id) {
-            let _ = w.send(i);
+        let w = lock(&waiters).remove(&i.xapp_event_instance_id);
+        if let Some((said, inbox)) = w {
+            // The inbox first: the node's indications may follow the 200 at once.
+            if i.succeeded() {
+                lock(&inboxes).insert(i.e2_event_instance_id, inbox);
+            }
+            let _ = said.send(i);
         }
     }
     // Exactly 200: anything else makes the manager send it again.
@@ -378,7 +395,8 @@ impl NodeTask {
             2,
         );
         let (tx, rx) = tokio::sync::oneshot::channel();
-        lock(&self.waiters).insert(self.xapp_event_instance_id, tx);
+        let (itx, mut inbox) = mpsc::channel::<Received>(1024);
+        lock(&self.waiters).insert(self.xapp_event_instance_id, (tx, itx));
         let submgr_addr = c.oran_sc_submgr.clone().unwrap_or_default();
         let body = serde_json::to_vec(&params).map_err(|e| e.to_string())?;
         let (code, answer) = request(
@@ -419,8 +437,6 @@ impl NodeTask {
                 }
             },
         };
-        let (itx, mut inbox) = mpsc::channel::<Received>(1024);
-        lock(&self.inboxes).insert(instance, itx);
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
         let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)
             .map_err(|e| e.to_string())?;
