@@ -331,13 +331,19 @@ impl NodeTask {
     async fn run(self) {
         let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
         while !self.cancel.is_cancelled() {
-            match self.subscribe_and_follow().await {
+            let followed = std::sync::atomic::AtomicBool::new(false);
+            match self.subscribe_and_follow(&followed).await {
                 Ok(()) => return,
                 Err(e) => {
                     if self.shared.peer_log() {
                         tracing::info!(node = %self.node.id, "O-RAN SC subscription: {e}");
                     }
                 }
+            }
+            // A subscription that was followed and then ended (a node that went) is opened
+            // again from the shortest wait; failed attempts wait longer each time.
+            if followed.load(Ordering::Relaxed) {
+                backoff.reset();
             }
             tokio::select! {
                 _ = self.cancel.cancelled() => return,
@@ -346,7 +352,12 @@ impl NodeTask {
         }
     }
 
-    async fn subscribe_and_follow(&self) -> Result<(), String> {
+    /// Subscribes and follows the node until the subscription ends; `followed` is set once
+    /// the subscription is open.
+    async fn subscribe_and_follow(
+        &self,
+        followed: &std::sync::atomic::AtomicBool,
+    ) -> Result<(), String> {
         let sh = &self.shared;
         let c = &sh.config;
         let node = &self.node;
@@ -452,6 +463,7 @@ impl NodeTask {
             return Err(format!("E2 node {} already followed", node.id));
         }
         tracing::debug!(node = %node.id, instance, "O-RAN SC subscription open");
+        followed.store(true, Ordering::Relaxed);
         // Commands in flight, by their instance: the UE and when they were sent.
         let mut pending: HashMap<u32, (e2::UeId, Instant)> = HashMap::new();
         let timeout = Duration::from_millis(c.control_timeout_ms);
