@@ -232,6 +232,43 @@ macro_rules! list_of {
     };
 }
 
+impl Ies {
+    /// The IEs every message here starts with: RIC request id, RAN function id, and the call
+    /// process id when there is one (all `reject`, E2AP §9.1.1.7-9.1.1.11).
+    fn head(request: RequestId, ran_function: u16, call_process_id: &Option<Vec<u8>>) -> Self {
+        let mut ies = Ies::new();
+        ies.push(
+            ID_RIC_REQUEST_ID,
+            Criticality::reject,
+            &ric_request_id(request),
+        );
+        ies.push(
+            ID_RAN_FUNCTION_ID,
+            Criticality::reject,
+            &RANfunctionID(ran_function),
+        );
+        if let Some(p) = call_process_id {
+            ies.push(
+                ID_RIC_CALL_PROCESS_ID,
+                Criticality::reject,
+                &RICcallProcessID(p.clone().into()),
+            );
+        }
+        ies
+    }
+
+    /// The same three, read back from message `pdu`.
+    fn read_head(&self, pdu: &'static str) -> Result<(RequestId, u16, Option<Vec<u8>>), E2apError> {
+        Ok((
+            request_id(self.need(pdu, "RICrequestID", ID_RIC_REQUEST_ID)?),
+            self.need::<RANfunctionID>(pdu, "RANfunctionID", ID_RAN_FUNCTION_ID)?
+                .0,
+            self.get::<RICcallProcessID>("RICcallProcessID", ID_RIC_CALL_PROCESS_ID)?
+                .map(|p| p.0.to_vec()),
+        ))
+    }
+}
+
 fn request_id(r: RICrequestID) -> RequestId {
     RequestId {
         requestor: r.ric_requestor_id,
@@ -248,9 +285,8 @@ pub fn encode(pdu: &Pdu) -> Vec<u8> {
     use Criticality::{ignore, reject};
     let e2ap = match pdu {
         Pdu::Indication(i) => {
-            let mut ies = Ies::new();
-            ies.push(ID_RIC_REQUEST_ID, reject, &ric_request_id(i.request));
-            ies.push(ID_RAN_FUNCTION_ID, reject, &RANfunctionID(i.ran_function));
+            // The call process id comes last here (RICindication-IEs' order).
+            let mut ies = Ies::head(i.request, i.ran_function, &None);
             ies.push(ID_RIC_ACTION_ID, reject, &RICactionID(i.action));
             if let Some(sn) = i.sn {
                 ies.push(ID_RIC_INDICATION_SN, reject, &RICindicationSN(sn));
@@ -290,16 +326,7 @@ pub fn encode(pdu: &Pdu) -> Vec<u8> {
             ))
         }
         Pdu::ControlRequest(r) => {
-            let mut ies = Ies::new();
-            ies.push(ID_RIC_REQUEST_ID, reject, &ric_request_id(r.request));
-            ies.push(ID_RAN_FUNCTION_ID, reject, &RANfunctionID(r.ran_function));
-            if let Some(p) = &r.call_process_id {
-                ies.push(
-                    ID_RIC_CALL_PROCESS_ID,
-                    reject,
-                    &RICcallProcessID(p.clone().into()),
-                );
-            }
+            let mut ies = Ies::head(r.request, r.ran_function, &r.call_process_id);
             ies.push(
                 ID_RIC_CONTROL_HEADER,
                 reject,
@@ -330,16 +357,7 @@ pub fn encode(pdu: &Pdu) -> Vec<u8> {
             ))
         }
         Pdu::ControlAck(a) => {
-            let mut ies = Ies::new();
-            ies.push(ID_RIC_REQUEST_ID, reject, &ric_request_id(a.request));
-            ies.push(ID_RAN_FUNCTION_ID, reject, &RANfunctionID(a.ran_function));
-            if let Some(p) = &a.call_process_id {
-                ies.push(
-                    ID_RIC_CALL_PROCESS_ID,
-                    reject,
-                    &RICcallProcessID(p.clone().into()),
-                );
-            }
+            let mut ies = Ies::head(a.request, a.ran_function, &a.call_process_id);
             if let Some(o) = &a.outcome {
                 ies.push(
                     ID_RIC_CONTROL_OUTCOME,
@@ -359,16 +377,7 @@ pub fn encode(pdu: &Pdu) -> Vec<u8> {
             ))
         }
         Pdu::ControlFailure(f) => {
-            let mut ies = Ies::new();
-            ies.push(ID_RIC_REQUEST_ID, reject, &ric_request_id(f.request));
-            ies.push(ID_RAN_FUNCTION_ID, reject, &RANfunctionID(f.ran_function));
-            if let Some(p) = &f.call_process_id {
-                ies.push(
-                    ID_RIC_CALL_PROCESS_ID,
-                    reject,
-                    &RICcallProcessID(p.clone().into()),
-                );
-            }
+            let mut ies = Ies::head(f.request, f.ran_function, &f.call_process_id);
             ies.push(ID_CAUSE, ignore, &f.cause);
             if let Some(o) = &f.outcome {
                 ies.push(
@@ -441,14 +450,11 @@ pub fn decode(bytes: &[u8]) -> Result<Pdu, E2apError> {
             let msg: c::RICcontrolRequest =
                 rasn::aper::decode(m.value.as_bytes()).map_err(malformed(P))?;
             let ies = ies_of!(c::RICcontrolRequestProtocolIEs, &msg.protocol_ies);
+            let (request, ran_function, call_process_id) = ies.read_head(P)?;
             Ok(Pdu::ControlRequest(ControlRequest {
-                request: request_id(ies.need(P, "RICrequestID", ID_RIC_REQUEST_ID)?),
-                ran_function: ies
-                    .need::<RANfunctionID>(P, "RANfunctionID", ID_RAN_FUNCTION_ID)?
-                    .0,
-                call_process_id: ies
-                    .get::<RICcallProcessID>("RICcallProcessID", ID_RIC_CALL_PROCESS_ID)?
-                    .map(|p| p.0.to_vec()),
+                request,
+                ran_function,
+                call_process_id,
                 header: ies
                     .need::<RICcontrolHeader>(P, "RICcontrolHeader", ID_RIC_CONTROL_HEADER)?
                     .0
@@ -470,14 +476,11 @@ pub fn decode(bytes: &[u8]) -> Result<Pdu, E2apError> {
             let msg: c::RICcontrolAcknowledge =
                 rasn::aper::decode(m.value.as_bytes()).map_err(malformed(P))?;
             let ies = ies_of!(c::RICcontrolAcknowledgeProtocolIEs, &msg.protocol_ies);
+            let (request, ran_function, call_process_id) = ies.read_head(P)?;
             Ok(Pdu::ControlAck(ControlAck {
-                request: request_id(ies.need(P, "RICrequestID", ID_RIC_REQUEST_ID)?),
-                ran_function: ies
-                    .need::<RANfunctionID>(P, "RANfunctionID", ID_RAN_FUNCTION_ID)?
-                    .0,
-                call_process_id: ies
-                    .get::<RICcallProcessID>("RICcallProcessID", ID_RIC_CALL_PROCESS_ID)?
-                    .map(|p| p.0.to_vec()),
+                request,
+                ran_function,
+                call_process_id,
                 outcome: ies
                     .get::<RICcontrolOutcome>("RICcontrolOutcome", ID_RIC_CONTROL_OUTCOME)?
                     .map(|o| o.0.to_vec()),
@@ -488,14 +491,11 @@ pub fn decode(bytes: &[u8]) -> Result<Pdu, E2apError> {
             let msg: c::RICcontrolFailure =
                 rasn::aper::decode(m.value.as_bytes()).map_err(malformed(P))?;
             let ies = ies_of!(c::RICcontrolFailureProtocolIEs, &msg.protocol_ies);
+            let (request, ran_function, call_process_id) = ies.read_head(P)?;
             Ok(Pdu::ControlFailure(ControlFailure {
-                request: request_id(ies.need(P, "RICrequestID", ID_RIC_REQUEST_ID)?),
-                ran_function: ies
-                    .need::<RANfunctionID>(P, "RANfunctionID", ID_RAN_FUNCTION_ID)?
-                    .0,
-                call_process_id: ies
-                    .get::<RICcallProcessID>("RICcallProcessID", ID_RIC_CALL_PROCESS_ID)?
-                    .map(|p| p.0.to_vec()),
+                request,
+                ran_function,
+                call_process_id,
                 cause: ies.need(P, "Cause", ID_CAUSE)?,
                 outcome: ies
                     .get::<RICcontrolOutcome>("RICcontrolOutcome", ID_RIC_CONTROL_OUTCOME)?

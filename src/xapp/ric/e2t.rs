@@ -30,7 +30,7 @@ use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, Answer, pacing, sm};
 use crate::xapp::XappError;
-use crate::xapp::config::{DECODE_AMPLIFICATION, KpmReportForm};
+use crate::xapp::config::DECODE_AMPLIFICATION;
 use crate::xapp::control::NodeWorker;
 use crate::xapp::metrics::{ConnectionRefused, Metrics, ProtocolError, Shed};
 use crate::xapp::nodes::NodeInfo;
@@ -477,11 +477,13 @@ impl Subscription<'_> {
     async fn open(&self) -> Result<Option<Open>, SubscriptionError> {
         let sh = &self.shared;
         let node = self.node;
-        let cells = |v: &[e2::topology::CgiText]| -> Vec<usize> {
-            v.iter().filter_map(|c| sh.cells.cell(c.0)).collect()
-        };
-        let served = cells(&node.cells);
-        let neighbours = cells(&node.neighbours);
+        let super::KpmPlan {
+            served,
+            neighbours,
+            layout,
+            trigger,
+            action,
+        } = super::KpmPlan::for_node(sh, node).map_err(SubscriptionError::Encode)?;
         if served.is_empty() {
             return Err(SubscriptionError::NoScenarioCell(node.id.clone()));
         }
@@ -491,29 +493,6 @@ impl Subscription<'_> {
         let bounded = Bounded::new(self.ch.clone(), sh.e2_receive.clone());
         let mut subs = e2t::subscription_service_client::SubscriptionServiceClient::new(bounded)
             .max_decoding_message_size(max);
-        // One measurement per cell and quantity, the node's cells and its neighbours: the
-        // node then reports each UE in this order without names (`sm::MeasurementLayout`).
-        let node_cgis =
-            |v: &[e2::topology::CgiText]| -> Vec<e2::Cgi> { v.iter().map(|c| c.0).collect() };
-        let served_cgis = node_cgis(&node.cells);
-        let measured: Vec<e2::Cgi> = served_cgis
-            .iter()
-            .copied()
-            .chain(node_cgis(&node.neighbours))
-            .collect();
-        let (layout, measurements) = match sh.config.kpm_report_form {
-            KpmReportForm::SubscriptionOrder => {
-                let l = sm::MeasurementLayout::for_cells(&served_cgis, &measured);
-                let names = l.names();
-                (Some(Arc::new(l)), names)
-            }
-            KpmReportForm::Named => (None, e2::KPM_MEASUREMENTS.map(String::from).to_vec()),
-        };
-        let (trigger, action) = sm::encode_kpm_subscription(&sm::KpmSubscription {
-            period_ms: sh.config.report_period_ms,
-            measurements,
-        })
-        .map_err(SubscriptionError::Encode)?;
         let req = e2t::SubscribeRequest {
             headers: Some(headers(&node.id, sm::KPM_SM)),
             transaction_id: format!("{APP_ID}-kpm"),

@@ -14,7 +14,64 @@ pub mod e2t_control;
 pub mod error;
 pub mod oransc;
 
+use std::sync::Arc;
 use std::time::Duration;
+
+use crate::e2::topology::NodeTopology;
+use crate::e2::{self, sm};
+use crate::policy::CellId;
+use crate::xapp::config::KpmReportForm;
+use crate::xapp::state::Shared;
+
+/// What both adapters subscribe a node with: its scenario cells, the E2SM-KPM event trigger
+/// and action definition (one measurement per cell and quantity of the node's cells and
+/// neighbours, reported in that order without names, or the four base names with
+/// `kpm_report_form = "named"`), and the layout its nameless UE reports are read in.
+pub struct KpmPlan {
+    /// Cells the node serves, scenario indices (empty: none of the scenario's).
+    pub served: Vec<CellId>,
+    /// Its declared neighbours, scenario indices.
+    pub neighbours: Vec<CellId>,
+    /// The measurement layout, when the subscription names one measurement per cell.
+    pub layout: Option<Arc<sm::MeasurementLayout>>,
+    /// E2SM-KPM event trigger definition, APER.
+    pub trigger: Vec<u8>,
+    /// E2SM-KPM action definition, APER.
+    pub action: Vec<u8>,
+}
+
+impl KpmPlan {
+    /// The plan for `node` under `shared`'s scenario and configuration.
+    pub fn for_node(shared: &Shared, node: &NodeTopology) -> Result<Self, sm::SmError> {
+        let cgis =
+            |v: &[e2::topology::CgiText]| -> Vec<e2::Cgi> { v.iter().map(|c| c.0).collect() };
+        let cells = |v: &[e2::Cgi]| -> Vec<CellId> {
+            v.iter().filter_map(|&c| shared.cells.cell(c)).collect()
+        };
+        let served_cgis = cgis(&node.cells);
+        let neighbour_cgis = cgis(&node.neighbours);
+        let measured: Vec<e2::Cgi> = served_cgis.iter().chain(&neighbour_cgis).copied().collect();
+        let (layout, measurements) = match shared.config.kpm_report_form {
+            KpmReportForm::SubscriptionOrder => {
+                let l = sm::MeasurementLayout::for_cells(&served_cgis, &measured);
+                let names = l.names();
+                (Some(Arc::new(l)), names)
+            }
+            KpmReportForm::Named => (None, e2::KPM_MEASUREMENTS.map(String::from).to_vec()),
+        };
+        let (trigger, action) = sm::encode_kpm_subscription(&sm::KpmSubscription {
+            period_ms: shared.config.report_period_ms,
+            measurements,
+        })?;
+        Ok(KpmPlan {
+            served: cells(&served_cgis),
+            neighbours: cells(&neighbour_cgis),
+            layout,
+            trigger,
+            action,
+        })
+    }
+}
 
 /// Exponential backoff between attempts: from `first`, doubling per failed attempt, at most
 /// `max`; [`Backoff::reset`] after an attempt that worked.

@@ -40,7 +40,7 @@ use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, Answer, Cause, CauseGroup, CauseValue, Outcome, sm};
 use crate::rmr::{self, Message, Received, Rmr, RmrConfig, route};
 use crate::xapp::XappError;
-use crate::xapp::config::{KpmReportForm, Ric};
+use crate::xapp::config::Ric;
 use crate::xapp::control::NodeWorker;
 use crate::xapp::metrics::{Metrics, ProtocolError};
 use crate::xapp::nodes::NodeInfo;
@@ -361,36 +361,19 @@ impl NodeTask {
         let sh = &self.shared;
         let c = &sh.config;
         let node = &self.node;
-        let cells = |v: &[e2::topology::CgiText]| -> Vec<usize> {
-            v.iter().filter_map(|x| sh.cells.cell(x.0)).collect()
-        };
-        let served = cells(&node.cells);
-        let neighbours = cells(&node.neighbours);
+        let super::KpmPlan {
+            served,
+            neighbours,
+            layout,
+            trigger,
+            action,
+        } = super::KpmPlan::for_node(sh, node).map_err(|e| e.to_string())?;
         if served.is_empty() {
             return Err(format!(
                 "E2 node {} serves no cell of the scenario",
                 node.id
             ));
         }
-        let served_cgis: Vec<e2::Cgi> = node.cells.iter().map(|x| x.0).collect();
-        let measured: Vec<e2::Cgi> = served_cgis
-            .iter()
-            .copied()
-            .chain(node.neighbours.iter().map(|x| x.0))
-            .collect();
-        let (layout, measurements) = match c.kpm_report_form {
-            KpmReportForm::SubscriptionOrder => {
-                let l = sm::MeasurementLayout::for_cells(&served_cgis, &measured);
-                let names = l.names();
-                (Some(Arc::new(l)), names)
-            }
-            KpmReportForm::Named => (None, e2::KPM_MEASUREMENTS.map(String::from).to_vec()),
-        };
-        let (trigger, action) = sm::encode_kpm_subscription(&sm::KpmSubscription {
-            period_ms: c.report_period_ms,
-            measurements,
-        })
-        .map_err(|e| e.to_string())?;
         let rmr_port = self.rmr.local_addr().port();
         let params = submgr::SubscriptionParams::report(
             submgr::ClientEndpoint {
