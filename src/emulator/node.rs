@@ -73,3 +73,65 @@ impl NodeHandle {
         self.tx.send(m).await.is_ok()
     }
 }
+
+/// The xApp's subscriptions as a front receives them, handed to the flight loop by node:
+/// those to a node the loop is not waiting for yet are kept (the newest per node). Shared by
+/// the E2T and O-RAN SC fronts.
+pub(crate) struct Arrivals<S> {
+    rx: mpsc::UnboundedReceiver<S>,
+    early: std::collections::HashMap<usize, S>,
+    node_of: fn(&S) -> usize,
+}
+
+impl<S> Arrivals<S> {
+    /// Subscriptions from `rx`, each for node `node_of(s)`.
+    pub(crate) fn new(rx: mpsc::UnboundedReceiver<S>, node_of: fn(&S) -> usize) -> Self {
+        Arrivals {
+            rx,
+            early: std::collections::HashMap::new(),
+            node_of,
+        }
+    }
+
+    /// The next subscription to node `index`, waited for up to `within`; `late` says what
+    /// did not come in time, `stopped` that the front stopped.
+    pub(crate) async fn take(
+        &mut self,
+        index: usize,
+        within: std::time::Duration,
+        late: impl FnOnce() -> String,
+        stopped: &str,
+    ) -> Result<S, String> {
+        let deadline = tokio::time::Instant::now() + within;
+        loop {
+            if let Some(s) = self.early.remove(&index) {
+                return Ok(s);
+            }
+            let s = match tokio::time::timeout_at(deadline, self.rx.recv()).await {
+                Err(_) => return Err(late()),
+                Ok(None) => return Err(stopped.to_string()),
+                Ok(Some(s)) => s,
+            };
+            let n = (self.node_of)(&s);
+            if n == index {
+                return Ok(s);
+            }
+            self.early.insert(n, s);
+        }
+    }
+
+    /// A subscription to node `index` that has arrived (the newest), without waiting.
+    pub(crate) fn try_take(&mut self, index: usize) -> Option<S> {
+        while let Ok(s) = self.rx.try_recv() {
+            self.early.insert((self.node_of)(&s), s);
+        }
+        self.early.remove(&index)
+    }
+
+    /// Drops what waits and takes no more.
+    pub(crate) fn close(&mut self) {
+        self.early.clear();
+        self.rx.close();
+        while self.rx.try_recv().is_ok() {}
+    }
+}

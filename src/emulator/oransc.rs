@@ -25,7 +25,7 @@ use axum::routing::{delete, get, post};
 use tokio::sync::mpsc;
 use tokio_util::sync::CancellationToken;
 
-use super::node::{ControlRequest, NodeEvent, NodeHandle, ToXapp};
+use super::node::{Arrivals, ControlRequest, NodeEvent, NodeHandle, ToXapp};
 use crate::e2::e2ap::{self, Pdu, RequestId};
 use crate::e2::oransc::{self, e2mgr, submgr};
 use crate::e2::{CellTable, Outcome, sm};
@@ -129,8 +129,8 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 /// The serving platform: hands out node handles as the xApp subscribes.
 pub struct OranScServer {
     hub: Arc<Hub>,
-    subscribed: mpsc::UnboundedReceiver<Subscribed>,
-    early: HashMap<usize, Subscribed>,
+    /// The xApp's subscriptions, by node.
+    arrivals: Arrivals<Subscribed>,
     stop: CancellationToken,
     task: Option<tokio::task::JoinHandle<()>>,
 }
@@ -200,8 +200,7 @@ impl OranScServer {
         });
         Ok(OranScServer {
             hub,
-            subscribed: rx,
-            early: HashMap::new(),
+            arrivals: Arrivals::new(rx, |s| s.node),
             stop,
             task: Some(task),
         })
@@ -210,8 +209,7 @@ impl OranScServer {
     /// Stops serving: the REST port and e2term's RMR port close, and so do the xApp's RMR
     /// connections.
     pub async fn shutdown(mut self, within: Duration) {
-        self.early.clear();
-        self.subscribed.close();
+        self.arrivals.close();
         self.stop.cancel();
         self.hub.rmr.shutdown().await;
         if let Some(task) = self.task.take() {
@@ -228,27 +226,23 @@ impl OranScServer {
         neighbours: Vec<usize>,
         within: Duration,
     ) -> Result<NodeHandle, String> {
-        let deadline = tokio::time::Instant::now() + within;
-        let s = loop {
-            if let Some(s) = self.early.remove(&index) {
-                break s;
-            }
-            let s = tokio::time::timeout_at(deadline, self.subscribed.recv())
-                .await
-                .map_err(|_| {
-                    format!(
-                        "the xApp did not subscribe to E2 node {} through the subscription \
-                         manager within {} s",
-                        oransc::inventory_name(index),
-                        within.as_secs()
-                    )
-                })?
-                .ok_or("the emulator's subscription manager stopped")?;
-            if s.node == index {
-                break s;
-            }
-            self.early.insert(s.node, s);
+        let late = || {
+            format!(
+                "the xApp did not subscribe to E2 node {} through the subscription manager \
+                 within {} s",
+                oransc::inventory_name(index),
+                within.as_secs()
+            )
         };
+        let s = self
+            .arrivals
+            .take(
+                index,
+                within,
+                late,
+                "the emulator's subscription manager stopped",
+            )
+            .await?;
         Ok(self.attach(index, generation, served, neighbours, s))
     }
 
@@ -260,10 +254,7 @@ impl OranScServer {
         served: Vec<usize>,
         neighbours: Vec<usize>,
     ) -> Option<NodeHandle> {
-        while let Ok(s) = self.subscribed.try_recv() {
-            self.early.insert(s.node, s);
-        }
-        let s = self.early.remove(&index)?;
+        let s = self.arrivals.try_take(index)?;
         Some(self.attach(index, generation, served, neighbours, s))
     }
 

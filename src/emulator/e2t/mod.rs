@@ -22,7 +22,7 @@ use tokio::sync::{Notify, mpsc, oneshot};
 use tokio_util::sync::CancellationToken;
 use tonic::Status;
 
-use super::node::{NodeEvent, NodeHandle, ToXapp};
+use super::node::{Arrivals, NodeEvent, NodeHandle, ToXapp};
 use crate::e2::onos::e2t;
 use crate::e2::topology::{CgiText, NodeTopology, Topology};
 use crate::e2::{self, Cause, CauseValue, CellTable, Outcome, sm};
@@ -120,9 +120,8 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 /// The serving E2T: hands out node handles as the xApp subscribes.
 pub struct E2tServer {
     hub: Arc<Hub>,
-    subscribed: mpsc::UnboundedReceiver<Subscribed>,
-    /// Subscriptions to nodes not asked for yet (the newest per node).
-    early: HashMap<usize, Subscribed>,
+    /// The xApp's subscriptions, by node.
+    arrivals: Arrivals<Subscribed>,
     stop: CancellationToken,
     /// The serving task (it ends once `stop` fires and the streams have ended).
     task: Option<tokio::task::JoinHandle<()>>,
@@ -221,8 +220,7 @@ impl E2tServer {
         E2tServer {
             task: Some(task),
             hub,
-            subscribed: rx,
-            early: HashMap::new(),
+            arrivals: Arrivals::new(rx, |s| s.node),
             stop,
         }
     }
@@ -232,9 +230,7 @@ impl E2tServer {
     /// `within` (then the process may exit without the xApp reading a transport error).
     pub async fn shutdown(mut self, within: Duration) {
         // Subscriptions not taken yet end here (their streams' senders are dropped).
-        self.early.clear();
-        self.subscribed.close();
-        while self.subscribed.try_recv().is_ok() {}
+        self.arrivals.close();
         self.stop.cancel();
         if let Some(task) = self.task.take() {
             let _ = tokio::time::timeout(within, task).await;
@@ -251,26 +247,17 @@ impl E2tServer {
         neighbours: Vec<usize>,
         within: Duration,
     ) -> Result<NodeHandle, String> {
-        let deadline = tokio::time::Instant::now() + within;
-        let s = loop {
-            if let Some(s) = self.early.remove(&index) {
-                break s;
-            }
-            let s = tokio::time::timeout_at(deadline, self.subscribed.recv())
-                .await
-                .map_err(|_| {
-                    format!(
-                        "the xApp did not subscribe to E2 node {} within {} s",
-                        node_id(index),
-                        within.as_secs()
-                    )
-                })?
-                .ok_or("the E2T server stopped")?;
-            if s.node == index {
-                break s;
-            }
-            self.early.insert(s.node, s);
+        let late = || {
+            format!(
+                "the xApp did not subscribe to E2 node {} within {} s",
+                node_id(index),
+                within.as_secs()
+            )
         };
+        let s = self
+            .arrivals
+            .take(index, within, late, "the E2T server stopped")
+            .await?;
         Ok(self.attach(index, generation, served, neighbours, s))
     }
 
@@ -283,10 +270,7 @@ impl E2tServer {
         served: Vec<usize>,
         neighbours: Vec<usize>,
     ) -> Option<NodeHandle> {
-        while let Ok(s) = self.subscribed.try_recv() {
-            self.early.insert(s.node, s);
-        }
-        let s = self.early.remove(&index)?;
+        let s = self.arrivals.try_take(index)?;
         Some(self.attach(index, generation, served, neighbours, s))
     }
 
