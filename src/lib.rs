@@ -32,6 +32,7 @@
 
 #![warn(missing_docs)]
 
+pub mod budget;
 pub mod cpu;
 pub mod e2;
 pub mod emulator;

@@ -10,6 +10,14 @@
 //! framework does). Every connection is read in its own task: a frame whose length cannot be
 //! trusted ends that connection only; a sound frame with a bad header is dropped and counted.
 //!
+//! What peers can make an endpoint hold is bounded in bytes, not in messages
+//! ([`RmrConfig::budget`]): a frame's bytes are held from its length word until the
+//! application drops it ([`Received::held`]); a frame that finds no room is read past and shed
+//! (its connection goes on), one that stays partial past the budget's deadline ends its
+//! connection, and at most [`RmrConfig::max_connections`] peers connect. The queue to the
+//! application never blocks a reader: a slow consumer sheds, it does not stall the
+//! connections its answers would come on.
+//!
 //! - [`frame`]: one message's bytes.
 //! - [`route`]: the route table and its record format.
 
@@ -19,7 +27,7 @@ pub mod route;
 use std::collections::HashMap;
 use std::net::SocketAddr;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, RwLock};
 use std::time::{Duration, SystemTime};
 
@@ -29,6 +37,7 @@ use tokio::net::tcp::{OwnedReadHalf, OwnedWriteHalf};
 use tokio::net::{TcpListener, TcpStream};
 use tokio::sync::mpsc;
 
+pub use crate::budget::{HeldMessage, ReceiveBudget};
 pub use frame::{FrameError, Message};
 pub use route::{RouteError, RouteTable};
 
@@ -135,8 +144,14 @@ pub struct RmrConfig {
     /// The largest frame accepted, bytes (`rmr.max_message_bytes`); a longer one ends its
     /// connection.
     pub max_message_bytes: usize,
-    /// Received messages queued for the application before readers wait.
-    pub queue: usize,
+    /// The bytes of frames arriving and waiting for the application, over every connection
+    /// (each frame counted with [`MESSAGE_OVERHEAD`]), and how long one may stay partial. The
+    /// xApp shares its `e2_receive_buffer_bytes` budget here.
+    pub budget: Arc<ReceiveBudget>,
+    /// Inbound connections open at once; one more is closed at accept.
+    pub max_connections: usize,
+    /// Told of what the endpoint refused, as it happens (the xApp counts it in its metrics).
+    pub observer: Option<Observer>,
     /// Connect timeout to an endpoint.
     pub connect_timeout: Duration,
     /// Answer health checks (type 100) here rather than handing them on.
@@ -152,10 +167,45 @@ impl Default for RmrConfig {
             seed: None,
             seed_reload: Duration::from_secs(60),
             max_message_bytes: 16 << 20,
-            queue: 4096,
+            budget: Arc::new(ReceiveBudget::new(64 << 20, Duration::from_secs(10))),
+            max_connections: 256,
+            observer: None,
             connect_timeout: Duration::from_secs(2),
             answer_health_checks: true,
         }
+    }
+}
+
+/// Bytes each held frame counts beyond its length: the message's own allocations (its
+/// strings, its queue slot).
+pub const MESSAGE_OVERHEAD: usize = 512;
+
+/// What an endpoint refused, for its [`Observer`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RmrEvent {
+    /// A length that cannot delimit a frame ended its connection.
+    StreamEnded,
+    /// A sound frame with a bad header was dropped.
+    BadFrame,
+    /// A frame found no room in the budget: it was read past and dropped (its type when its
+    /// header came; `None` when the connection ended first).
+    Shed {
+        /// The frame's message type.
+        mtype: Option<i32>,
+    },
+    /// A frame stayed partial past the budget's deadline: its connection ended.
+    Deadline,
+    /// An inbound connection over [`RmrConfig::max_connections`] was closed.
+    ConnectionRefused,
+}
+
+/// Where an endpoint reports its [`RmrEvent`]s.
+#[derive(Clone)]
+pub struct Observer(pub Arc<dyn Fn(RmrEvent) + Send + Sync>);
+
+impl std::fmt::Debug for Observer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Observer(..)")
     }
 }
 
@@ -166,6 +216,9 @@ pub struct Received {
     pub msg: Message,
     /// The connection it came on (for [`Rmr::rts`]'s fallback).
     pub via: u64,
+    /// Its place in [`RmrConfig::budget`], given back when the message is dropped (or
+    /// earlier, by dropping this).
+    pub held: Option<HeldMessage>,
 }
 
 /// Counters of one endpoint.
@@ -185,6 +238,12 @@ pub struct RmrStats {
     pub no_route: AtomicU64,
     /// Route tables (and MEID maps) installed.
     pub tables: AtomicU64,
+    /// Frames shed for want of room in the budget.
+    pub shed: AtomicU64,
+    /// Connections ended by a frame partial past the deadline.
+    pub deadlines: AtomicU64,
+    /// Inbound connections closed at `max_connections`.
+    pub refused_connections: AtomicU64,
 }
 
 type Writer = Arc<tokio::sync::Mutex<OwnedWriteHalf>>;
@@ -201,7 +260,9 @@ struct Inner {
     /// Every open connection's writer by id (the fallback of return-to-sender).
     conns: Mutex<HashMap<u64, Writer>>,
     next_conn: AtomicU64,
-    tx: mpsc::Sender<Received>,
+    /// Inbound connections open.
+    inbound: AtomicUsize,
+    tx: mpsc::UnboundedSender<Received>,
     stats: RmrStats,
     /// Ends the listeners and every connection's reader ([`Rmr::shutdown`]).
     stop: tokio_util::sync::CancellationToken,
@@ -224,7 +285,9 @@ enum Role {
 impl Rmr {
     /// Binds the data port (and the route port when configured), loads the seed table, and
     /// starts reading; received messages arrive on the returned channel.
-    pub async fn start(cfg: RmrConfig) -> Result<(Rmr, mpsc::Receiver<Received>), RmrError> {
+    pub async fn start(
+        cfg: RmrConfig,
+    ) -> Result<(Rmr, mpsc::UnboundedReceiver<Received>), RmrError> {
         let listener = TcpListener::bind(cfg.listen)
             .await
             .map_err(|source| RmrError::Bind {
@@ -258,7 +321,7 @@ impl Rmr {
         let srcip = local.to_string();
         let me: Vec<&str> = vec![source.as_str(), srcip.as_str()];
         let builder = route::Builder::new(&me);
-        let (tx, rx) = mpsc::channel(cfg.queue.max(1));
+        let (tx, rx) = mpsc::unbounded_channel();
         let inner = Arc::new(Inner {
             source: source.clone(),
             srcip: srcip.clone(),
@@ -268,6 +331,7 @@ impl Rmr {
             out: tokio::sync::Mutex::new(HashMap::new()),
             conns: Mutex::new(HashMap::new()),
             next_conn: AtomicU64::new(1),
+            inbound: AtomicUsize::new(0),
             tx,
             stats: RmrStats::default(),
             stop: tokio_util::sync::CancellationToken::new(),
@@ -491,6 +555,9 @@ impl Rmr {
                 me.clone().read(r, id, role).await;
                 // The peer closed an outbound connection: the next send connects again
                 // (a write to a closed socket can succeed once and lose the frame).
+                if outbound.is_none() {
+                    me.inner.inbound.fetch_sub(1, Ordering::AcqRel);
+                }
                 if let Some((ep, w)) = outbound {
                     let mut out = me.inner.out.lock().await;
                     if out.get(&ep).is_some_and(|held| Arc::ptr_eq(held, &w)) {
@@ -518,7 +585,22 @@ impl Rmr {
                 a = l.accept() => a,
             };
             match accepted {
-                Ok((s, _)) => {
+                Ok((s, peer)) => {
+                    let open = self.inner.inbound.fetch_add(1, Ordering::AcqRel);
+                    if open >= self.inner.cfg.max_connections {
+                        self.inner.inbound.fetch_sub(1, Ordering::AcqRel);
+                        self.inner
+                            .stats
+                            .refused_connections
+                            .fetch_add(1, Ordering::Relaxed);
+                        self.event(RmrEvent::ConnectionRefused);
+                        tracing::warn!(
+                            %peer,
+                            "RMR connection closed: {open} open (max_connections)"
+                        );
+                        drop(s);
+                        continue;
+                    }
                     let _ = s.set_nodelay(true);
                     let (r, w) = s.into_split();
                     let id = self.register(Arc::new(tokio::sync::Mutex::new(w)));
@@ -535,6 +617,7 @@ impl Rmr {
     /// Reads frames until the connection ends or sends a length that cannot be trusted.
     async fn read(self, mut r: OwnedReadHalf, id: u64, role: Role) {
         let max = self.inner.cfg.max_message_bytes;
+        let budget = self.inner.cfg.budget.clone();
         let mut head = [0u8; frame::TP_HDR_LEN];
         let mut body = Vec::new();
         let stop = self.inner.stop.clone();
@@ -553,24 +636,65 @@ impl Rmr {
                         .stats
                         .streams_ended
                         .fetch_add(1, Ordering::Relaxed);
+                    self.event(RmrEvent::StreamEnded);
                     tracing::warn!("RMR connection {id} ended: {e}");
                     break;
                 }
             };
-            body.resize(len - frame::TP_HDR_LEN, 0);
-            if r.read_exact(&mut body).await.is_err() {
-                break;
+            let rest = len - frame::TP_HDR_LEN;
+            let deadline = budget.deadline();
+            // The frame's bytes are held from here until the application drops the message.
+            let Some(held) = budget.hold_message(len + MESSAGE_OVERHEAD) else {
+                match tokio::time::timeout(deadline, skip(&mut r, rest)).await {
+                    Ok(Ok(mtype)) => {
+                        self.inner.stats.shed.fetch_add(1, Ordering::Relaxed);
+                        self.event(RmrEvent::Shed { mtype });
+                        tracing::debug!(
+                            "RMR frame of {len} bytes shed on connection {id}: the receive \
+                             budget ({} bytes) is full",
+                            budget.cap()
+                        );
+                        continue;
+                    }
+                    Ok(Err(_)) => {
+                        self.event(RmrEvent::Shed { mtype: None });
+                        break;
+                    }
+                    Err(_) => {
+                        self.ended_by_deadline(id, len);
+                        break;
+                    }
+                }
+            };
+            body.clear();
+            body.resize(rest, 0);
+            match tokio::time::timeout(deadline, r.read_exact(&mut body)).await {
+                Ok(Ok(_)) => {}
+                Ok(Err(_)) => break,
+                Err(_) => {
+                    self.ended_by_deadline(id, len);
+                    break;
+                }
             }
             let msg = match Message::decode_body(&body) {
                 Ok(m) => m,
                 Err(e) => {
                     self.inner.stats.bad_frames.fetch_add(1, Ordering::Relaxed);
+                    self.event(RmrEvent::BadFrame);
                     tracing::warn!("RMR frame dropped on connection {id}: {e}");
                     continue;
                 }
             };
+            // A large frame's buffer is not kept for the next, small one.
+            if body.capacity() > 64 << 10 {
+                body = Vec::new();
+            }
             self.inner.stats.received.fetch_add(1, Ordering::Relaxed);
-            let got = Received { msg, via: id };
+            let got = Received {
+                msg,
+                via: id,
+                held: Some(held),
+            };
             if role == Role::Route {
                 self.route_message(got).await;
                 continue;
@@ -589,7 +713,7 @@ impl Rmr {
                 }
                 continue;
             }
-            if self.inner.tx.send(got).await.is_err() {
+            if self.inner.tx.send(got).is_err() {
                 break;
             }
         }
@@ -598,6 +722,21 @@ impl Rmr {
             .lock()
             .unwrap_or_else(|p| p.into_inner())
             .remove(&id);
+    }
+
+    fn event(&self, e: RmrEvent) {
+        if let Some(o) = &self.inner.cfg.observer {
+            (o.0)(e);
+        }
+    }
+
+    fn ended_by_deadline(&self, id: u64, len: usize) {
+        self.inner.stats.deadlines.fetch_add(1, Ordering::Relaxed);
+        self.event(RmrEvent::Deadline);
+        tracing::warn!(
+            "RMR connection {id} ended: a {len}-byte frame stayed partial past {} ms",
+            self.inner.cfg.budget.deadline().as_millis()
+        );
     }
 
     /// A routing manager's table message: its records applied in order; each block that
@@ -668,6 +807,24 @@ impl Rmr {
     }
 }
 
+/// Reads past `n` bytes holding at most 8 KiB; the message type, from the RMR header's first
+/// word, when the frame has one.
+async fn skip(r: &mut OwnedReadHalf, mut n: usize) -> std::io::Result<Option<i32>> {
+    let mut buf = [0u8; 8192];
+    let mut mtype = None;
+    let mut first = true;
+    while n > 0 {
+        let k = n.min(buf.len());
+        r.read_exact(&mut buf[..k]).await?;
+        if first && k >= 4 {
+            mtype = Some(i32::from_be_bytes([buf[0], buf[1], buf[2], buf[3]]));
+        }
+        first = false;
+        n -= k;
+    }
+    Ok(mtype)
+}
+
 fn mtime(p: &std::path::Path) -> Option<SystemTime> {
     std::fs::metadata(p).and_then(|m| m.modified()).ok()
 }
@@ -695,7 +852,7 @@ mod tests {
         }
     }
 
-    async fn recv(rx: &mut mpsc::Receiver<Received>) -> Received {
+    async fn recv(rx: &mut mpsc::UnboundedReceiver<Received>) -> Received {
         tokio::time::timeout(Duration::from_secs(5), rx.recv())
             .await
             .expect("in time")
@@ -789,6 +946,105 @@ mod tests {
         assert_eq!(x.stats().streams_ended.load(Ordering::Relaxed), 1);
         let mut s2 = TcpStream::connect(x.local_addr()).await.expect("connect");
         s2.write_all(&good).await.expect("sent");
+        assert_eq!(recv(&mut rx).await.msg.payload, b"good");
+    }
+
+    #[tokio::test]
+    async fn a_frame_without_room_is_read_past_and_shed_and_its_connection_goes_on() {
+        let small = Message::new(mtype::RIC_INDICATION, b"small".to_vec())
+            .encode()
+            .expect("fits");
+        // Room for one small frame (its length + MESSAGE_OVERHEAD), not for two.
+        let cap = (small.len() + MESSAGE_OVERHEAD) * 3 / 2;
+        let (x, mut rx) = Rmr::start(RmrConfig {
+            budget: Arc::new(ReceiveBudget::new(cap, Duration::from_secs(5))),
+            ..local()
+        })
+        .await
+        .expect("x");
+        let big = Message::new(mtype::RIC_INDICATION, vec![7; 64 << 10])
+            .encode()
+            .expect("fits");
+        let mut s = TcpStream::connect(x.local_addr()).await.expect("connect");
+        s.write_all(&big).await.expect("sent");
+        s.write_all(&small).await.expect("sent");
+        let held = recv(&mut rx).await;
+        assert_eq!(held.msg.payload, b"small", "the big frame was read past");
+        assert_eq!(x.stats().shed.load(Ordering::Relaxed), 1);
+        // While the application holds it, another small frame finds no room either.
+        s.write_all(&small).await.expect("sent");
+        let mut second = Message::new(mtype::RIC_CONTROL_ACK, b"after".to_vec());
+        second.sub_id = 2;
+        tokio::time::sleep(Duration::from_millis(200)).await;
+        assert_eq!(x.stats().shed.load(Ordering::Relaxed), 2);
+        // Dropped, its bytes are given back: the connection delivers again.
+        drop(held);
+        s.write_all(&second.encode().expect("fits"))
+            .await
+            .expect("sent");
+        assert_eq!(recv(&mut rx).await.msg.payload, b"after");
+        assert_eq!(x.stats().streams_ended.load(Ordering::Relaxed), 0);
+    }
+
+    #[tokio::test]
+    async fn a_frame_partial_past_the_deadline_ends_its_connection() {
+        let (x, _rx) = Rmr::start(RmrConfig {
+            budget: Arc::new(ReceiveBudget::new(1 << 20, Duration::from_millis(200))),
+            ..local()
+        })
+        .await
+        .expect("x");
+        let whole = Message::new(mtype::RIC_INDICATION, vec![1; 1000])
+            .encode()
+            .expect("fits");
+        let mut s = TcpStream::connect(x.local_addr()).await.expect("connect");
+        s.write_all(&whole[..whole.len() / 2]).await.expect("sent");
+        let mut end = [0u8; 1];
+        let n = tokio::time::timeout(Duration::from_secs(5), s.read(&mut end))
+            .await
+            .expect("closed in time")
+            .unwrap_or(0);
+        assert_eq!(n, 0, "the connection was closed");
+        assert_eq!(x.stats().deadlines.load(Ordering::Relaxed), 1);
+    }
+
+    #[tokio::test]
+    async fn connections_past_the_limit_are_closed_and_counted() {
+        let (x, mut rx) = Rmr::start(RmrConfig {
+            max_connections: 2,
+            ..local()
+        })
+        .await
+        .expect("x");
+        let good = Message::new(mtype::RIC_INDICATION, b"good".to_vec())
+            .encode()
+            .expect("fits");
+        let mut a = TcpStream::connect(x.local_addr()).await.expect("a");
+        let mut b = TcpStream::connect(x.local_addr()).await.expect("b");
+        for s in [&mut a, &mut b] {
+            s.write_all(&good).await.expect("sent");
+            assert_eq!(recv(&mut rx).await.msg.payload, b"good");
+        }
+        let mut c = TcpStream::connect(x.local_addr()).await.expect("c");
+        let mut end = [0u8; 1];
+        let n = tokio::time::timeout(Duration::from_secs(5), c.read(&mut end))
+            .await
+            .expect("closed in time")
+            .unwrap_or(0);
+        assert_eq!(n, 0, "the third connection was closed");
+        assert_eq!(x.stats().refused_connections.load(Ordering::Relaxed), 1);
+        // One closed frees its place.
+        drop(a);
+        let mut d = None;
+        for _ in 0..50 {
+            tokio::time::sleep(Duration::from_millis(20)).await;
+            if x.inner.inbound.load(Ordering::Acquire) < 2 {
+                d = Some(TcpStream::connect(x.local_addr()).await.expect("d"));
+                break;
+            }
+        }
+        let mut d = d.expect("the closed connection's place came free");
+        d.write_all(&good).await.expect("sent");
         assert_eq!(recv(&mut rx).await.msg.payload, b"good");
     }
 

@@ -15,7 +15,6 @@
 use std::future::Future;
 use std::pin::Pin;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::task::{Context, Poll};
 use std::time::Duration;
 
@@ -26,57 +25,7 @@ use tonic::body::Body;
 use tonic::codegen::Service;
 use tonic::transport::Channel;
 
-/// The bytes of partial E2T messages the xApp holds, and their bound.
-#[derive(Debug)]
-pub struct ReceiveBudget {
-    held: AtomicUsize,
-    cap: usize,
-    deadline: Duration,
-}
-
-impl ReceiveBudget {
-    /// A budget of `cap` bytes; a message may stay partial for `deadline`.
-    pub fn new(cap: usize, deadline: Duration) -> Self {
-        ReceiveBudget {
-            held: AtomicUsize::new(0),
-            cap,
-            deadline,
-        }
-    }
-
-    /// Bytes of partial messages and of messages waiting to be decoded held now.
-    pub fn held(&self) -> usize {
-        self.held.load(Ordering::Acquire)
-    }
-
-    /// Holds a received message of `len` bytes until it is decoded (the guard's drop), if the
-    /// budget has room: one complete message per stream can wait for its decode, and 256
-    /// streams of 1 MiB messages would hold 256 MiB outside any bound.
-    pub fn hold_message(self: &Arc<Self>, len: usize) -> Option<HeldMessage> {
-        let total = self.held.fetch_add(len, Ordering::AcqRel) + len;
-        if total > self.cap {
-            self.held.fetch_sub(len, Ordering::AcqRel);
-            return None;
-        }
-        Some(HeldMessage {
-            budget: self.clone(),
-            len,
-        })
-    }
-}
-
-/// A received message's place in the [`ReceiveBudget`], given back on drop.
-#[derive(Debug)]
-pub struct HeldMessage {
-    budget: Arc<ReceiveBudget>,
-    len: usize,
-}
-
-impl Drop for HeldMessage {
-    fn drop(&mut self) {
-        self.budget.held.fetch_sub(self.len, Ordering::AcqRel);
-    }
-}
+pub use crate::budget::{HeldMessage, ReceiveBudget};
 
 /// Why a stream was ended while a message arrived.
 #[derive(Debug, Clone, thiserror::Error)]
@@ -221,18 +170,15 @@ impl BoundedBody {
     fn hold(&mut self, now: usize) -> Result<(), ReceiveRefused> {
         if now > self.held {
             let more = now - self.held;
-            let total = self.budget.held.fetch_add(more, Ordering::AcqRel) + more;
-            if total > self.budget.cap {
-                self.budget.held.fetch_sub(now, Ordering::AcqRel);
+            if !self.budget.try_add(more) {
+                self.budget.release(self.held);
                 self.held = 0;
                 return Err(ReceiveRefused::Budget {
-                    cap: self.budget.cap,
+                    cap: self.budget.cap(),
                 });
             }
         } else {
-            self.budget
-                .held
-                .fetch_sub(self.held - now, Ordering::AcqRel);
+            self.budget.release(self.held - now);
         }
         self.held = now;
         Ok(())
@@ -247,7 +193,7 @@ impl BoundedBody {
             self.due = None;
         } else if !was_partial || completed > 0 {
             // A new message started: its own deadline.
-            self.due = Some(Box::pin(tokio::time::sleep(self.budget.deadline)));
+            self.due = Some(Box::pin(tokio::time::sleep(self.budget.deadline())));
         }
         Ok(())
     }
@@ -255,7 +201,7 @@ impl BoundedBody {
 
 impl Drop for BoundedBody {
     fn drop(&mut self) {
-        self.budget.held.fetch_sub(self.held, Ordering::AcqRel);
+        self.budget.release(self.held);
     }
 }
 
@@ -281,7 +227,7 @@ impl http_body::Body for BoundedBody {
                 Some(Poll::Ready(())) => {
                     this.due = None;
                     let _ = this.hold(0);
-                    let e = ReceiveRefused::Deadline(this.budget.deadline);
+                    let e = ReceiveRefused::Deadline(this.budget.deadline());
                     Poll::Ready(Some(Err(e.status())))
                 }
                 _ => Poll::Pending,
