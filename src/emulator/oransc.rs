@@ -423,7 +423,11 @@ fn e2ap_cause(cause: crate::e2::Cause) -> e2ap::Cause {
 }
 
 /// e2term's RMR side: control requests (12040) and pacing notes, in the order they came.
-async fn receive(hub: Arc<Hub>, mut rx: mpsc::Receiver<Received>, stop: CancellationToken) {
+async fn receive(
+    hub: Arc<Hub>,
+    mut rx: mpsc::UnboundedReceiver<Received>,
+    stop: CancellationToken,
+) {
     loop {
         let got = tokio::select! {
             _ = stop.cancelled() => return,
@@ -632,7 +636,19 @@ async fn subscribe(State(hub): State<Arc<Hub>>, body: axum::body::Bytes) -> Resp
     };
     let rest_id = format!("emu{serial:024}");
     let ended = CancellationToken::new();
-    lock(&hub.subs).insert(
+    let mut subs = lock(&hub.subs);
+    // The same xApp endpoint subscribing to a node it holds a subscription to has restarted
+    // (a process killed never deletes its own): the new subscription replaces the old, whose
+    // end the flight loop sees as the node's subscription closing. (The real manager merges
+    // identical requests instead; that is not modelled.)
+    subs.retain(|_, old| {
+        let replaced = old.node == node && old.xapp_rmr == xapp_rmr;
+        if replaced {
+            old.ended.cancel();
+        }
+        !replaced
+    });
+    subs.insert(
         instance,
         Sub {
             node,
@@ -642,6 +658,7 @@ async fn subscribe(State(hub): State<Arc<Hub>>, body: axum::body::Bytes) -> Resp
             ended: ended.clone(),
         },
     );
+    drop(subs);
     let subscribed = Subscribed {
         node,
         serial,

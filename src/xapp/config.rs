@@ -264,8 +264,14 @@ pub struct XappConfig {
     /// Where the routing manager pushes route tables (librmr's route port, `0.0.0.0:4561`);
     /// unset: the seed table alone (`RMR_RTG_SVC=-1`).
     pub rmr_route_listen: Option<String>,
-    /// Largest RMR message taken, bytes; a longer one ends its connection.
+    /// Largest RMR message taken, bytes; a longer one ends its connection. The frames
+    /// arriving and waiting for their decode share `e2_receive_buffer_bytes` (a frame that
+    /// finds no room is shed, its connection goes on), and an indication's E2SM message is
+    /// held to `max_e2_message_bytes` as over E2T.
     pub rmr_max_message_bytes: usize,
+    /// RMR connections peers may hold open at once on `rmr_listen` (e2term, the routing
+    /// manager's probes); one more is closed at accept, counted.
+    pub rmr_max_connections: usize,
 }
 
 /// Largest accepted `max_report_age_ms`: an hour (a report older than that is no report).
@@ -334,6 +340,7 @@ impl Default for XappConfig {
             rmr_seed_route_table: None,
             rmr_route_listen: None,
             rmr_max_message_bytes: 2 << 20,
+            rmr_max_connections: 64,
         }
     }
 }
@@ -565,6 +572,18 @@ impl XappConfig {
             }
             if self.rmr_max_message_bytes < 4096 {
                 p.push("rmr_max_message_bytes: must be >= 4096".into());
+            }
+            if self.rmr_max_message_bytes + crate::rmr::MESSAGE_OVERHEAD
+                > self.e2_receive_buffer_bytes
+            {
+                p.push(format!(
+                    "rmr_max_message_bytes: {} does not fit e2_receive_buffer_bytes ({}), which \
+                     holds the RMR frames arriving; lower it or raise e2_receive_buffer_bytes",
+                    self.rmr_max_message_bytes, self.e2_receive_buffer_bytes
+                ));
+            }
+            if self.rmr_max_connections == 0 {
+                p.push("rmr_max_connections: must be > 0".into());
             }
         }
         if self.e2t_cert_file.is_some() != self.e2t_key_file.is_some() {

@@ -85,7 +85,8 @@ label_values! {
         FailureForUnknownControl => "failure-for-unknown-control",
         /// An answer naming a command sent to another node.
         AnswerFromAnotherNode => "answer-from-another-node",
-        /// A stream ended: its partial message would pass `e2_receive_buffer_bytes`.
+        /// A stream ended: its partial message would pass `e2_receive_buffer_bytes` (over
+        /// RMR: a message other than an indication found no room and was dropped).
         ReceiveBudget => "receive-budget",
         /// A stream ended: its message stayed partial past `e2_message_deadline_ms`.
         MessageDeadline => "message-deadline",
@@ -111,6 +112,8 @@ label_values! {
         MaxHttpConnections => "max-http-connections",
         /// `max_e2_streams`.
         MaxE2Streams => "max-e2-streams",
+        /// `rmr_max_connections`.
+        MaxRmrConnections => "max-rmr-connections",
         /// Closed: the client stopped reading.
         HttpWriteTimeout => "http-write-timeout",
         /// `max_http_connections_per_peer`: one address holds its share.

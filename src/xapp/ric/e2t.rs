@@ -21,18 +21,17 @@ use tokio::sync::mpsc;
 use tokio_util::sync::CancellationToken;
 use tonic::transport::{Channel, Endpoint};
 
-use super::Backoff;
 use super::budget::{Bounded, ReceiveRefused};
 use super::e2t_control;
 pub use super::error::{E2tSetupError, SubscriptionError};
+use super::{Backoff, Intake};
 use crate::cpu::{self, Stage};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, Answer, pacing, sm};
 use crate::xapp::XappError;
-use crate::xapp::config::DECODE_AMPLIFICATION;
 use crate::xapp::control::NodeWorker;
-use crate::xapp::metrics::{ConnectionRefused, Metrics, ProtocolError, Shed};
+use crate::xapp::metrics::{ConnectionRefused, Metrics, ProtocolError};
 use crate::xapp::nodes::NodeInfo;
 use crate::xapp::state::Shared;
 
@@ -47,9 +46,6 @@ const LIST_DEADLINE: Duration = Duration::from_secs(10);
 const PACING_DEADLINE: Duration = Duration::from_secs(40);
 /// How long a Subscribe may go unanswered before it is tried again.
 const SUBSCRIBE_DEADLINE: Duration = Duration::from_secs(10);
-/// Largest indication decoded on the async worker that received it, bytes; larger ones are
-/// decoded on the blocking pool (the worst in place, a hostile 512 KiB, blocks ~0.13 s).
-const DECODE_IN_PLACE_BYTES: usize = 512 << 10;
 /// Largest control or pacing answer read, bytes.
 const ANSWER_BYTES: usize = 64 << 10;
 /// How long E2T may be unreachable before the xApp says so at info.
@@ -611,97 +607,34 @@ impl Subscription<'_> {
                 continue;
             };
             indications += 1;
-            let undecodable = |e: sm::SmError| {
-                Metrics::reason(
-                    &sh.metrics.protocol_errors,
-                    ProtocolError::UndecodableIndication,
-                );
-                end(
-                    indications,
-                    EndReason::Error(SubscriptionError::Indication(e)),
-                )
+            let arrived = super::Arrived {
+                connection: open.connection,
+                header: &ind.header,
+                message: ind.payload,
+                layout: open.layout.as_ref(),
+                paced: open.pace.is_some(),
+                held: None,
             };
-            // The header once: its collection time decides shedding, and dates the reports.
-            let collected_ms = match sm::decode_indication_time(&ind.header) {
-                Ok(t) => t,
-                Err(e) => return undecodable(e),
-            };
-            // Unpaced (a real E2T), an indication collected longer ago than
-            // `max_report_age_ms` is shed before its message is decoded (the costly part): an
-            // xApp that fell behind catches up on fresh reports. Paced, the emulator's clock is
-            // simulated.
-            let max_age = sh.config.max_report_age_ms as i64;
-            if open.pace.is_none() && max_age > 0 && unix_ms() - collected_ms > max_age {
-                sh.metrics.indications_received.inc();
-                sh.nodes.indication(open.connection);
-                Metrics::reason(&sh.metrics.indications_shed, Shed::Stale);
-                continue;
-            }
-            // APER decoding is the costly part (milliseconds for hundreds of UEs, 0.25 s for a
-            // hostile message at the size limit), within the decoding memory budget
-            // (`e2_decode_memory_bytes`, the message's size times DECODE_AMPLIFICATION
-            // reserved before it starts); large messages off the async workers, which answer
-            // the health probes.
-            // Waiting for its decode, the message holds its bytes in the receive budget; with
-            // no room (more nodes send than the xApp decodes) it is shed.
-            let Some(held) = sh.e2_receive.hold_message(ind.payload.len()) else {
-                sh.metrics.indications_received.inc();
-                sh.nodes.indication(open.connection);
-                Metrics::reason(&sh.metrics.indications_shed, Shed::ReceiveBudget);
-                continue;
-            };
-            let need = ind
-                .payload
-                .len()
-                .saturating_mul(DECODE_AMPLIFICATION)
-                .clamp(1, sh.config.e2_decode_memory_bytes.min(u32::MAX as usize))
-                as u32;
-            let permit = tokio::select! {
-                _ = self.cancel.cancelled() => {
+            let decoded = match super::intake(sh, arrived, &self.cancel).await {
+                Intake::Decoded(d) => d,
+                Intake::Shed => continue,
+                Intake::Undecodable(e) => {
+                    return end(
+                        indications,
+                        EndReason::Error(SubscriptionError::Indication(e)),
+                    );
+                }
+                Intake::Cancelled => {
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }
-                p = sh.decode_budget.clone().acquire_many_owned(need) => p,
             };
-            let payload = ind.payload;
-            // Small messages (the emulator's 500 UEs are 267 kB: ~5 ms) decode in place: the
-            // hop to the blocking pool cost 15 % of the decisions and doubled p99 in `bench`.
-            // Larger ones (up to 21 ms, or 0.25 s for a hostile 1 MiB) go to the pool.
-            let decoded = if payload.len() <= DECODE_IN_PLACE_BYTES {
-                let _reserved = (permit, held);
-                Ok(cpu::timed(Stage::XappDecode, || {
-                    sm::decode_indication_message_in(collected_ms, &payload, open.layout.as_deref())
-                }))
-            } else {
-                let layout = open.layout.clone();
-                tokio::task::spawn_blocking(move || {
-                    let _reserved = (permit, held);
-                    cpu::timed(Stage::XappDecode, || {
-                        sm::decode_indication_message_in(collected_ms, &payload, layout.as_deref())
-                    })
-                })
-                .await
-            };
-            let decoded = match decoded {
-                Ok(Ok(d)) => d,
-                Ok(Err(e)) => return undecodable(e),
-                // The decoder panicked on this message: a protocol error like any other.
-                Err(_) => {
-                    return undecodable(sm::SmError::Unsupported {
-                        what: "indication",
-                        detail: "the APER decoder failed on it".into(),
-                    });
-                }
-            };
+            let collected_ms = decoded.collection_time_ms;
             let commands = cpu::timed(Stage::XappDecide, || {
                 let resolved = open.worker.resolve(&decoded);
                 open.worker.on_indication(&resolved)
             });
-            if open.pace.is_none() {
-                // The age of the data behind these decisions (clocks NTP-synchronised).
-                let age_ms = (unix_ms() - collected_ms).max(0);
-                sh.metrics.report_age_seconds.observe(age_ms as f64 / 1e3);
-            }
+            super::observe_report_age(sh, collected_ms, open.pace.is_some());
             controls += commands.len() as u64;
             for c in commands {
                 tokio::spawn(e2t_control::send(
@@ -730,13 +663,6 @@ impl Subscription<'_> {
             }
         }
     }
-}
-
-/// The xApp's clock, Unix ms (what KPM collection times are compared with).
-fn unix_ms() -> i64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_millis() as i64)
 }
 
 /// Ends the subscription at E2T on shutdown (best effort, 1 s), so that it does not outlive the

@@ -6,7 +6,9 @@
 //! - [`e2t_control`]: the E2SM-RC handover as an E2T `Control` call, and its answer.
 //! - [`error`]: why the client cannot start, why a subscription ended.
 //!
-//! [`Backoff`] is the retry schedule they share.
+//! What they share: [`KpmPlan`] (what a node is subscribed with), [`intake`] (one indication
+//! from its bytes to the worker's input, within the xApp's budgets) and [`Backoff`] (the
+//! retry schedule).
 
 pub mod budget;
 pub mod e2t;
@@ -17,11 +19,154 @@ pub mod oransc;
 use std::sync::Arc;
 use std::time::Duration;
 
+use tokio_util::sync::CancellationToken;
+
+use crate::budget::HeldMessage;
+use crate::cpu::{self, Stage};
 use crate::e2::topology::NodeTopology;
 use crate::e2::{self, sm};
 use crate::policy::CellId;
-use crate::xapp::config::KpmReportForm;
+use crate::xapp::config::{DECODE_AMPLIFICATION, KpmReportForm};
+use crate::xapp::metrics::{Metrics, ProtocolError, Shed};
 use crate::xapp::state::Shared;
+
+/// Indications up to this size decode on the async worker that received them (the emulator's
+/// 500 UEs are 267 kB: ~5 ms); larger ones (up to 21 ms, or 0.25 s for a hostile 1 MiB) go to
+/// the blocking pool. The hop cost 15 % of the decisions and doubled p99 in `bench`.
+const DECODE_IN_PLACE_BYTES: usize = 512 << 10;
+
+/// One RIC indication as its adapter received it.
+pub(crate) struct Arrived<'a> {
+    /// The node's connection (its [`crate::xapp::nodes`] entry).
+    pub connection: u64,
+    /// E2SM-KPM indication header, APER.
+    pub header: &'a [u8],
+    /// E2SM-KPM indication message, APER.
+    pub message: Vec<u8>,
+    /// The subscription's measurement layout.
+    pub layout: Option<&'a Arc<sm::MeasurementLayout>>,
+    /// Paced by the emulator: its clock is simulated, nothing is shed by age.
+    pub paced: bool,
+    /// The message's place in the receive budget when its transport holds it already (RMR,
+    /// from its length word); `None`: taken here (E2T, whose stream held it while partial).
+    pub held: Option<HeldMessage>,
+}
+
+/// What became of an indication before the decisions.
+pub(crate) enum Intake {
+    /// Decoded: the worker's input.
+    Decoded(sm::Indication),
+    /// Counted as received and shed (`indications_shed_total`): collected longer ago than
+    /// `max_report_age_ms`, or no room in `e2_receive_buffer_bytes` to wait for its decode.
+    Shed,
+    /// Its E2SM-KPM payload does not decode, or is over `max_e2_message_bytes` (counted as
+    /// `undecodable-indication`).
+    Undecodable(sm::SmError),
+    /// The xApp is stopping.
+    Cancelled,
+}
+
+/// Takes one indication from its bytes to the worker's input, the same over either RIC:
+///
+/// 1. its header once: the collection time decides shedding, and dates the reports;
+/// 2. unpaced (a real RIC), collected longer ago than `max_report_age_ms`: shed before its
+///    message is decoded (the costly part), so that an xApp that fell behind catches up on
+///    fresh reports;
+/// 3. waiting for its decode it holds its bytes in the receive budget; with no room (more
+///    nodes send than the xApp decodes) it is shed;
+/// 4. APER decoding (milliseconds for hundreds of UEs, 0.25 s for a hostile message at the
+///    size limit) within `e2_decode_memory_bytes`: the message's size times
+///    [`DECODE_AMPLIFICATION`] reserved before it starts; large messages off the async
+///    workers, which answer the health probes.
+pub(crate) async fn intake(sh: &Shared, a: Arrived<'_>, cancel: &CancellationToken) -> Intake {
+    let undecodable = |e: sm::SmError| {
+        Metrics::reason(
+            &sh.metrics.protocol_errors,
+            ProtocolError::UndecodableIndication,
+        );
+        Intake::Undecodable(e)
+    };
+    let shed = |why: Shed| {
+        sh.metrics.indications_received.inc();
+        sh.nodes.indication(a.connection);
+        Metrics::reason(&sh.metrics.indications_shed, why);
+        Intake::Shed
+    };
+    let collected_ms = match sm::decode_indication_time(a.header) {
+        Ok(t) => t,
+        Err(e) => return undecodable(e),
+    };
+    let max_age = sh.config.max_report_age_ms as i64;
+    if !a.paced && max_age > 0 && unix_ms() - collected_ms > max_age {
+        return shed(Shed::Stale);
+    }
+    if a.message.len() > sh.config.max_e2_message_bytes {
+        return undecodable(sm::SmError::Unsupported {
+            what: "indication",
+            detail: format!(
+                "its E2SM-KPM message is {} bytes, over max_e2_message_bytes ({})",
+                a.message.len(),
+                sh.config.max_e2_message_bytes
+            ),
+        });
+    }
+    let held = match a.held {
+        Some(h) => h,
+        None => match sh.e2_receive.hold_message(a.message.len()) {
+            Some(h) => h,
+            None => return shed(Shed::ReceiveBudget),
+        },
+    };
+    let need = a
+        .message
+        .len()
+        .saturating_mul(DECODE_AMPLIFICATION)
+        .clamp(1, sh.config.e2_decode_memory_bytes.min(u32::MAX as usize)) as u32;
+    let permit = tokio::select! {
+        _ = cancel.cancelled() => return Intake::Cancelled,
+        p = sh.decode_budget.clone().acquire_many_owned(need) => p,
+    };
+    let message = a.message;
+    let decoded = if message.len() <= DECODE_IN_PLACE_BYTES {
+        let _reserved = (permit, held);
+        Ok(cpu::timed(Stage::XappDecode, || {
+            sm::decode_indication_message_in(collected_ms, &message, a.layout.map(|l| &**l))
+        }))
+    } else {
+        let layout = a.layout.cloned();
+        tokio::task::spawn_blocking(move || {
+            let _reserved = (permit, held);
+            cpu::timed(Stage::XappDecode, || {
+                sm::decode_indication_message_in(collected_ms, &message, layout.as_deref())
+            })
+        })
+        .await
+    };
+    match decoded {
+        Ok(Ok(d)) => Intake::Decoded(d),
+        Ok(Err(e)) => undecodable(e),
+        // The decoder panicked on this message: a protocol error like any other.
+        Err(_) => undecodable(sm::SmError::Unsupported {
+            what: "indication",
+            detail: "the APER decoder failed on it".into(),
+        }),
+    }
+}
+
+/// Observes the age of the data behind a decision (unpaced; clocks NTP-synchronised).
+pub(crate) fn observe_report_age(sh: &Shared, collected_ms: i64, paced: bool) {
+    if !paced {
+        let age_ms = (unix_ms() - collected_ms).max(0);
+        sh.metrics.report_age_seconds.observe(age_ms as f64 / 1e3);
+    }
+}
+
+/// The xApp's clock, Unix ms (what KPM collection times are compared with).
+pub(crate) fn unix_ms() -> i64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as i64)
+}
 
 /// What both adapters subscribe a node with: its scenario cells, the E2SM-KPM event trigger
 /// and action definition (one measurement per cell and quantity of the node's cells and

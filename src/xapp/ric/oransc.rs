@@ -17,8 +17,16 @@
 //! 4. An answer from another node than the command's, or for an unknown instance, is counted
 //!    and dropped (the same binding as over E2T). On shutdown the subscription is deleted.
 //!
-//! Not done yet (issue 24): resubscription when the node drops out of the E2 manager's list,
-//! nodes that join later, the restart and chaos twins of the E2T tests.
+//! What RMR peers can make the xApp hold is bounded as over E2T: every frame's bytes, from its
+//! length word until its decode ends, in `e2_receive_buffer_bytes` (a frame that finds no room
+//! is shed, counted, and its connection goes on); a frame partial past
+//! `e2_message_deadline_ms` ends its connection; decodes within `e2_decode_memory_bytes`
+//! ([`super::intake`], shared with E2T). Nothing between the RMR readers and the node tasks
+//! blocks: a node task waiting on its decode budget never stalls the connection that carries
+//! another node's indications or its own answers.
+//!
+//! The E2 manager is asked again every `topology_refresh_ms`: a node that connects later is
+//! followed from then on.
 
 use std::collections::HashMap;
 use std::net::SocketAddr;
@@ -42,7 +50,7 @@ use crate::rmr::{self, Message, Received, Rmr, RmrConfig, route};
 use crate::xapp::XappError;
 use crate::xapp::config::Ric;
 use crate::xapp::control::NodeWorker;
-use crate::xapp::metrics::{Metrics, ProtocolError};
+use crate::xapp::metrics::{ConnectionRefused, Metrics, ProtocolError, Shed};
 use crate::xapp::nodes::NodeInfo;
 use crate::xapp::state::Shared;
 
@@ -50,6 +58,8 @@ use crate::xapp::state::Shared;
 pub const XAPP_REQUESTOR_ID: u16 = 1001;
 /// Longest wait between two attempts to reach a manager.
 const MAX_BACKOFF: Duration = Duration::from_secs(5);
+/// Largest subscription notification read, bytes (one carries an instance or a few).
+const NOTIFICATION_BYTES: usize = 64 << 10;
 /// How long a subscription's notification may take.
 const NOTIFY_DEADLINE: Duration = Duration::from_secs(30);
 
@@ -97,14 +107,15 @@ async fn request(
 /// e2term may send the first indication as soon as it has its `200`).
 type Waiter = (
     tokio::sync::oneshot::Sender<submgr::SubscriptionInstance>,
-    mpsc::Sender<Received>,
+    mpsc::UnboundedSender<Received>,
 );
 
 /// Notifications awaited, by the xApp's event instance id (the node's index + 1).
 type Waiters = Arc<Mutex<HashMap<u16, Waiter>>>;
 
-/// Per E2 event instance: the node task's inbox.
-type Inboxes = Arc<Mutex<HashMap<u16, mpsc::Sender<Received>>>>;
+/// Per E2 event instance: the node task's inbox (unbounded in messages: each holds its bytes
+/// in the receive budget).
+type Inboxes = Arc<Mutex<HashMap<u16, mpsc::UnboundedSender<Received>>>>;
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|p| p.into_inner())
@@ -145,6 +156,9 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
         route_listen: c.rmr_route_listen.as_ref().and_then(|a| a.parse().ok()),
         seed: c.rmr_seed_route_table.clone(),
         max_message_bytes: c.rmr_max_message_bytes,
+        budget: shared.e2_receive.clone(),
+        max_connections: c.rmr_max_connections,
+        observer: Some(observer(&shared)),
         ..RmrConfig::default()
     })
     .await
@@ -189,14 +203,18 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
         })?;
     let notify_port = notify.local_addr().map(|a| a.port()).unwrap_or(0);
     let inboxes: Inboxes = Arc::new(Mutex::new(HashMap::new()));
+    // Served with the A1 port's limits (connections, header and write timeouts); a
+    // notification is a few hundred bytes, so a body over NOTIFICATION_BYTES is refused (413).
     let app = axum::Router::new()
         .route(submgr::NOTIFICATION_PATH, axum::routing::post(notification))
+        .layer(axum::extract::DefaultBodyLimit::max(NOTIFICATION_BYTES))
         .with_state((waiters.clone(), inboxes.clone(), shared.clone()));
     let stop = cancel.clone();
+    let sh = shared.clone();
     tokio::spawn(async move {
-        let _ = axum::serve(notify, app)
-            .with_graceful_shutdown(stop.cancelled_owned())
-            .await;
+        if let Err(e) = crate::xapp::http::serve(notify, app, sh, None, stop).await {
+            tracing::warn!("oran_sc_notify_listen ended: {e}");
+        }
     });
     // The RMR dispatcher: each message to the task of its subscription.
     let ib = inboxes.clone();
@@ -213,7 +231,7 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
                 .and_then(|i| lock(&ib).get(&i).cloned());
             match to {
                 Some(tx) => {
-                    let _ = tx.send(got).await;
+                    let _ = tx.send(got);
                 }
                 None => {
                     Metrics::reason(&sh.metrics.invalid_ue_reports, InvalidReport::OtherNodesUe);
@@ -226,63 +244,108 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             }
         }
     });
-    // The nodes: the E2 manager's connected ones that the topology names.
+    // The nodes: the E2 manager's connected ones that the topology names, followed as they
+    // appear (asked again every `topology_refresh_ms`).
     let http = http_client();
+    let refresh = Duration::from_millis(c.topology_refresh_ms.max(10));
+    // Each followed node's task, and what ends it when the node leaves the list.
+    let mut followed: HashMap<String, (tokio::task::JoinHandle<()>, CancellationToken)> =
+        HashMap::new();
     let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
-    let listed: Vec<e2mgr::NbIdentity> = loop {
+    loop {
         let r = tokio::select! {
-            _ = cancel.cancelled() => return Ok(()),
+            _ = cancel.cancelled() => break,
             r = request(&http, hyper::Method::GET, &e2mgr_addr, e2mgr::STATES_PATH, Vec::new()) => r,
         };
-        match r {
+        let listed: Option<Vec<e2mgr::NbIdentity>> = match r {
             Ok((200, body)) => match serde_json::from_slice(&body) {
-                Ok(v) => break v,
-                Err(e) => tracing::warn!("E2 manager's node list unreadable: {e}"),
+                Ok(v) => Some(v),
+                Err(e) => {
+                    tracing::warn!("E2 manager's node list unreadable: {e}");
+                    None
+                }
             },
-            Ok((code, _)) => tracing::info!("E2 manager answered {code}; retrying"),
-            Err(e) => tracing::info!("E2 manager not reachable yet ({e}); retrying"),
-        }
+            Ok((code, _)) => {
+                tracing::info!("E2 manager answered {code}; retrying");
+                None
+            }
+            Err(e) => {
+                tracing::info!("E2 manager not reachable ({e}); retrying");
+                None
+            }
+        };
+        let wait = match listed {
+            Some(listed) => {
+                backoff.reset();
+                let wanted = to_follow(&topology.nodes, &listed, c.max_e2_streams);
+                // A node no longer connected is let go: its subscription deleted, its
+                // sessions' node forgotten (subscribed again if it comes back).
+                followed.retain(|id, (_, stop)| {
+                    let keep = wanted.iter().any(|(_, n)| &n.id == id);
+                    if !keep {
+                        tracing::info!(node = %id, "O-RAN SC: the E2 manager no longer lists the node as connected; let go");
+                        stop.cancel();
+                    }
+                    keep
+                });
+                shared.nodes.set_listed(wanted.len());
+                for (index, node) in wanted {
+                    if followed.contains_key(&node.id) || followed.len() >= c.max_e2_streams {
+                        continue;
+                    }
+                    tracing::info!(
+                        e2mgr = %e2mgr_addr,
+                        node = %node.id,
+                        rmr = %rmr.local_addr(),
+                        "O-RAN SC: following a connected E2 node of the topology"
+                    );
+                    let stop = cancel.child_token();
+                    let t = NodeTask {
+                        shared: shared.clone(),
+                        rmr: rmr.clone(),
+                        http: http.clone(),
+                        node: node.clone(),
+                        // Stable across listings: the node's place in the topology.
+                        xapp_event_instance_id: (index + 1) as u16,
+                        waiters: waiters.clone(),
+                        inboxes: inboxes.clone(),
+                        notify_port,
+                        cancel: stop.clone(),
+                    };
+                    followed.insert(node.id.clone(), (tokio::spawn(t.run()), stop));
+                }
+                refresh
+            }
+            None => backoff.next_wait(),
+        };
         tokio::select! {
-            _ = cancel.cancelled() => return Ok(()),
-            _ = tokio::time::sleep(backoff.next_wait()) => {}
+            _ = cancel.cancelled() => break,
+            _ = tokio::time::sleep(wait) => {}
         }
-    };
-    let wanted: Vec<NodeTopology> = topology
-        .nodes
-        .into_iter()
-        .filter(|n| {
+    }
+    for (_, (t, _)) in followed {
+        let _ = t.await;
+    }
+    Ok(())
+}
+
+/// The topology's nodes the E2 manager lists as connected, with their place in the topology,
+/// at most `max` of them (the first in the topology's order).
+fn to_follow<'a>(
+    topology: &'a [NodeTopology],
+    listed: &[e2mgr::NbIdentity],
+    max: usize,
+) -> Vec<(usize, &'a NodeTopology)> {
+    topology
+        .iter()
+        .enumerate()
+        .filter(|(_, n)| {
             listed
                 .iter()
                 .any(|l| l.inventory_name == n.id && l.connected())
         })
-        .take(c.max_e2_streams)
-        .collect();
-    shared.nodes.set_listed(wanted.len());
-    tracing::info!(
-        e2mgr = %e2mgr_addr,
-        nodes = wanted.len(),
-        rmr = %rmr.local_addr(),
-        "O-RAN SC: subscribing to every connected E2 node of the topology"
-    );
-    let mut tasks = Vec::new();
-    for (i, node) in wanted.into_iter().enumerate() {
-        let t = NodeTask {
-            shared: shared.clone(),
-            rmr: rmr.clone(),
-            http: http.clone(),
-            node,
-            xapp_event_instance_id: (i + 1) as u16,
-            waiters: waiters.clone(),
-            inboxes: inboxes.clone(),
-            notify_port,
-            cancel: cancel.clone(),
-        };
-        tasks.push(tokio::spawn(t.run()));
-    }
-    for t in tasks {
-        let _ = t.await;
-    }
-    Ok(())
+        .take(max)
+        .collect()
 }
 
 /// The subscription manager's notification: handed to the node task that waits for it.
@@ -389,7 +452,7 @@ impl NodeTask {
             2,
         );
         let (tx, rx) = tokio::sync::oneshot::channel();
-        let (itx, mut inbox) = mpsc::channel::<Received>(1024);
+        let (itx, mut inbox) = mpsc::unbounded_channel::<Received>();
         lock(&self.waiters).insert(self.xapp_event_instance_id, (tx, itx));
         let submgr_addr = c.oran_sc_submgr.clone().unwrap_or_default();
         let body = serde_json::to_vec(&params).map_err(|e| e.to_string())?;
@@ -473,7 +536,8 @@ impl NodeTask {
             }
             match got.msg.mtype {
                 rmr::mtype::RIC_INDICATION => {
-                    let ind = match e2ap::decode(&got.msg.payload) {
+                    let Received { msg, held, .. } = got;
+                    let ind = match e2ap::decode(&msg.payload) {
                         Ok(Pdu::Indication(i)) => i,
                         _ => {
                             Metrics::reason(
@@ -483,24 +547,28 @@ impl NodeTask {
                             continue;
                         }
                     };
-                    let decoded = cpu::timed(Stage::XappDecode, || {
-                        let t = sm::decode_indication_time(&ind.header)?;
-                        sm::decode_indication_message_in(t, &ind.message, layout.as_deref())
-                    });
-                    let decoded = match decoded {
-                        Ok(d) => d,
-                        Err(_) => {
-                            Metrics::reason(
-                                &sh.metrics.protocol_errors,
-                                ProtocolError::UndecodableIndication,
-                            );
-                            continue;
-                        }
+                    // The frame's own bytes go; its budget share covers the E2SM octets.
+                    drop(msg);
+                    let arrived = super::Arrived {
+                        connection,
+                        header: &ind.header,
+                        message: ind.message,
+                        layout: layout.as_ref(),
+                        paced: c.oran_sc_pacing,
+                        held,
+                    };
+                    // One bad indication is counted; the subscription goes on (RMR has no
+                    // stream of this node's to end).
+                    let decoded = match super::intake(sh, arrived, &self.cancel).await {
+                        super::Intake::Decoded(d) => d,
+                        super::Intake::Shed | super::Intake::Undecodable(_) => continue,
+                        super::Intake::Cancelled => break Ok(()),
                     };
                     let commands = cpu::timed(Stage::XappDecide, || {
                         let resolved = worker.resolve(&decoded);
                         worker.on_indication(&resolved)
                     });
+                    super::observe_report_age(sh, decoded.collection_time_ms, c.oran_sc_pacing);
                     let now = Instant::now();
                     pending.retain(|_, (_, at)| now.duration_since(*at) < timeout * 2);
                     for cmd in commands {
@@ -670,6 +738,34 @@ pub fn cause_of(c: &e2ap::Cause) -> Cause {
         e2ap::Cause::transport(_) => Cause::new(CauseGroup::Transport, CauseValue::Unspecified),
         e2ap::Cause::protocol(_) => Cause::new(CauseGroup::Protocol, CauseValue::Unspecified),
     }
+}
+
+/// The RMR endpoint's refusals, in the xApp's metrics.
+fn observer(shared: &Arc<Shared>) -> rmr::Observer {
+    let sh = shared.clone();
+    rmr::Observer(Arc::new(move |e| {
+        let m = &sh.metrics;
+        match e {
+            rmr::RmrEvent::StreamEnded | rmr::RmrEvent::BadFrame => {
+                Metrics::reason(&m.protocol_errors, ProtocolError::UndecodableMessage);
+            }
+            rmr::RmrEvent::Shed {
+                mtype: Some(rmr::mtype::RIC_INDICATION),
+            } => {
+                m.indications_received.inc();
+                Metrics::reason(&m.indications_shed, Shed::ReceiveBudget);
+            }
+            rmr::RmrEvent::Shed { .. } => {
+                Metrics::reason(&m.protocol_errors, ProtocolError::ReceiveBudget);
+            }
+            rmr::RmrEvent::Deadline => {
+                Metrics::reason(&m.protocol_errors, ProtocolError::MessageDeadline);
+            }
+            rmr::RmrEvent::ConnectionRefused => {
+                Metrics::reason(&m.connections_refused, ConnectionRefused::MaxRmrConnections);
+            }
+        }
+    }))
 }
 
 /// A start-up error naming its key.
