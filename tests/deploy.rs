@@ -244,3 +244,61 @@ fn the_manifests_secrets_are_readable_by_the_user_the_pod_runs_as() {
         }
     }
 }
+
+#[test]
+fn the_oran_sc_manifest_configures_what_the_platform_derives_and_the_xapp_accepts() {
+    let text = std::fs::read_to_string("deploy/oran-sc/uav-handover.yaml").unwrap();
+    // A `key: |` block of the ConfigMap, up to the next key or document.
+    let block = |key: &str| -> String {
+        text.split(&format!("{key}: |"))
+            .nth(1)
+            .and_then(|rest| rest.split("\n---").next())
+            .map(|b| {
+                b.lines()
+                    .take_while(|l| l.is_empty() || l.starts_with("    "))
+                    .map(str::trim)
+                    .collect()
+            })
+            .unwrap_or_else(|| panic!("the ConfigMap carries {key}"))
+    };
+    let config = block("config-file.json");
+    let v: serde_json::Value = serde_json::from_str(&config).expect("config-file.json is JSON");
+    let validator = jsonschema::draft7::new(&json("deploy/controls-schema.json")).unwrap();
+    assert!(validator.is_valid(&v["controls"]), "{}", v["controls"]);
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("config-file.json");
+    std::fs::write(&f, &config).unwrap();
+    let c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
+    assert!(c.validate().is_empty(), "{:?}", c.validate());
+    assert_eq!(c.ric, uav_handover::xapp::config::Ric::OranSc);
+    // Its topology parses.
+    let t = dir.path().join("topology.json");
+    std::fs::write(&t, block("topology.json")).unwrap();
+    uav_handover::e2::topology::Topology::from_file(&t).expect("topology.json is a topology");
+    // The subscription manager notifies `ClientEndpoint.Host` at the notification port, and
+    // sends indications to that host with `http` replaced by `rmr`, at the RMR port: both
+    // Services must exist under those names with those ports.
+    let host = c.oran_sc_client_host.clone().unwrap();
+    let (http_service, namespace) = host.split_once('.').unwrap();
+    assert!(text.contains(&format!("namespace: {namespace}")));
+    let rmr_service = http_service.replace("http", "rmr");
+    let service = |name: &str| -> String {
+        text.split("\n---")
+            .find(|d| d.contains("kind: Service") && d.contains(&format!("name: {name}\n")))
+            .unwrap_or_else(|| panic!("no Service {name}"))
+            .to_string()
+    };
+    let port = |addr: &str| addr.rsplit(':').next().unwrap().to_string();
+    let notify = port(&c.oran_sc_notify_listen);
+    assert!(service(http_service).contains(&format!("port: {notify},")));
+    assert!(service(&rmr_service).contains(&format!("port: {},", port(&c.rmr_listen))));
+    let route = c
+        .rmr_route_listen
+        .clone()
+        .expect("the routing manager's port");
+    assert!(service(&rmr_service).contains(&format!("port: {},", port(&route))));
+    assert_eq!(
+        c.rmr_source.as_deref(),
+        Some(format!("{rmr_service}.{namespace}:{}", port(&c.rmr_listen)).as_str())
+    );
+}

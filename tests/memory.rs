@@ -333,3 +333,234 @@ fn the_worst_allowed_e2t_input_stays_within_its_budgets() {
         x.stop().await;
     });
 }
+
+#[test]
+fn the_worst_allowed_rmr_input_stays_within_its_budgets() {
+    use tokio::io::AsyncWriteExt;
+    use uav_handover::e2::e2ap::{self, Pdu, RequestId};
+    use uav_handover::e2::{CellTable, oransc, sm};
+    use uav_handover::emulator::{self, oransc::OranScEndpoint, oransc::OranScServer};
+    use uav_handover::rmr::{Message, mtype};
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .unwrap();
+    rt.block_on(async {
+        // The emulator's subscription and E2 managers (unpaced, no flight): the xApp follows
+        // its five nodes, then hostile peers flood its RMR port.
+        let ep = OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0")
+            .await
+            .unwrap();
+        let rest = ep.http_addr().unwrap().to_string();
+        let e2term = ep.rmr_addr().to_string();
+        let s = Scenario::default_scenario();
+        let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
+        let dir = tempfile::tempdir().unwrap();
+        let topo = emulator::oransc::topology(&layout, &CellTable::new(&s));
+        let path = dir.path().join("topology.json");
+        std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
+        let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
+        let server = OranScServer::start(ep, &layout, CellTable::new(&s), false, tx)
+            .await
+            .unwrap();
+        let rmr = std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .to_string();
+        let config = XappConfig {
+            policy: "a3".into(),
+            ric: uav_handover::xapp::config::Ric::OranSc,
+            oran_sc_submgr: Some(rest.clone()),
+            oran_sc_e2mgr: Some(rest.clone()),
+            oran_sc_client_host: Some("127.0.0.1".into()),
+            oran_sc_notify_listen: "127.0.0.1:0".into(),
+            rmr_listen: rmr.clone(),
+            rmr_e2term: Some(e2term),
+            topology_file: Some(path),
+            // A hostile peer dates its indications now: shedding by age is not what is tested.
+            max_report_age_ms: 0,
+            e2_message_deadline_ms: 1000,
+            ..XappConfig::default()
+        };
+        let max_frame = config.rmr_max_message_bytes;
+        let max_e2sm = config.max_e2_message_bytes;
+        let max_conns = config.rmr_max_connections;
+        let x = common::start(config, None).await;
+        let t = std::time::Instant::now();
+        while x.shared.nodes().len() < 5 {
+            assert!(
+                t.elapsed() < std::time::Duration::from_secs(20),
+                "nodes not followed"
+            );
+            tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+        }
+        // The E2 event instance of each node's subscription, from the manager's list.
+        let (_, subs) =
+            common::request(&rest, hyper::Method::GET, "/ric/v1/subscriptions", vec![]).await;
+        let subs: Vec<(i32, String)> = subs
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| {
+                (
+                    d["SubscriptionId"].as_i64().unwrap() as i32,
+                    d["Meid"].as_str().unwrap().to_string(),
+                )
+            })
+            .collect();
+        assert_eq!(subs.len(), 5, "{subs:?}");
+        // The densest E2SM-KPM message under the limit, in a valid E2AP indication.
+        let now_ms = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .unwrap()
+            .as_millis() as i64;
+        let small = sm::Indication {
+            collection_time_ms: now_ms,
+            ues: vec![sm::UeReport {
+                ue: 1,
+                serving: uav_handover::e2::cell_cgi(0),
+                cells: vec![sm::CellMeasurement {
+                    cgi: uav_handover::e2::cell_cgi(0),
+                    rsrp_dbm: -90.0,
+                    sinr_db: 3.0,
+                }],
+            }],
+        };
+        let (header, _) = sm::encode_indication(&small, "n").unwrap();
+        let mut items = 65_535;
+        let flood = loop {
+            let m = sm::novalue_flood(31, items).unwrap();
+            if m.len() + 4096 > max_e2sm {
+                items = items * 9 / 10;
+                continue;
+            }
+            break m;
+        };
+        let frames: std::sync::Arc<Vec<Vec<u8>>> = subs
+            .iter()
+            .map(|(instance, meid)| {
+                let pdu = e2ap::encode(&Pdu::Indication(e2ap::Indication {
+                    request: RequestId {
+                        requestor: 1,
+                        instance: *instance as u16,
+                    },
+                    ran_function: oransc::KPM_RAN_FUNCTION_ID,
+                    action: 1,
+                    sn: None,
+                    report: true,
+                    header: header.clone(),
+                    message: flood.clone(),
+                    call_process_id: None,
+                }));
+                let mut m = Message::new(mtype::RIC_INDICATION, pdu);
+                m.sub_id = *instance;
+                m.meid.clone_from(meid);
+                m.encode().unwrap()
+            })
+            .collect::<Vec<_>>()
+            .into();
+        drop(flood);
+        let before = Heap::held();
+        Heap::reset_peak();
+        // 1. Slow peers: each declares a frame at the size limit, sends half and stalls. Each
+        //    holds its frame's bytes until the deadline ends its connection (or finds no room
+        //    and is read past).
+        let mut slow = Vec::new();
+        for _ in 0..20 {
+            let mut c = tokio::net::TcpStream::connect(&rmr).await.unwrap();
+            let mut head = vec![0u8; 50];
+            head[..4].copy_from_slice(&(max_frame as u32).to_le_bytes());
+            head[4..8].copy_from_slice(&(max_frame as u32).to_be_bytes());
+            head[8] = b'$';
+            let _ = c.write_all(&head).await;
+            let _ = c.write_all(&vec![0u8; max_frame / 2]).await;
+            slow.push(c);
+        }
+        // 2. Fast peers: 40 connections, each two floods to every subscription, at once.
+        let mut fast = Vec::new();
+        for k in 0..40 {
+            let frames = frames.clone();
+            let rmr = rmr.clone();
+            fast.push(tokio::spawn(async move {
+                let Ok(mut c) = tokio::net::TcpStream::connect(&rmr).await else {
+                    return 0;
+                };
+                let mut sent = 0;
+                for _ in 0..2 {
+                    let f = &frames[k % frames.len()];
+                    if c.write_all(f).await.is_ok() {
+                        sent += 1;
+                    }
+                }
+                let _ = c.shutdown().await;
+                sent
+            }));
+        }
+        let mut sent = 0;
+        for f in fast {
+            sent += f.await.unwrap_or(0);
+        }
+        // 3. More connections than allowed: the extra ones are closed at accept.
+        let mut extra = Vec::new();
+        for _ in 0..max_conns + 5 {
+            if let Ok(c) = tokio::net::TcpStream::connect(&rmr).await {
+                extra.push(c);
+            }
+        }
+        let probe = std::time::Instant::now();
+        let (code, _) =
+            common::request(&x.http, hyper::Method::GET, "/ric/v1/health/alive", vec![]).await;
+        assert_eq!(code, 200);
+        let probe = probe.elapsed();
+        let m = |name: &str| x.metric(name);
+        // Received (decided on, or shed) or refused as undecodable.
+        let decided = || {
+            m("uav_handover_indications_received_total")
+                + m("uav_handover_protocol_errors_total{reason=\"undecodable-indication\"}")
+        };
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+        // Every flood received ends as decoded-and-refused (no UE of the scenario: nothing to
+        // decide), shed or undecodable; the slow peers by their deadline.
+        while (decided() < sent as f64
+            || m("uav_handover_protocol_errors_total{reason=\"message-deadline\"}") < 1.0)
+            && std::time::Instant::now() < deadline
+        {
+            tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+        }
+        let shed = m("uav_handover_indications_shed_total{reason=\"receive-budget\"}");
+        let deadlines = m("uav_handover_protocol_errors_total{reason=\"message-deadline\"}");
+        let refused = m("uav_handover_connections_refused_total{reason=\"max-rmr-connections\"}");
+        let peak = Heap::peak().saturating_sub(before);
+        eprintln!(
+            "RMR: {sent} floods of {} bytes sent over 40 connections, 20 slow peers, {} extra \
+             connections: heap peak +{} MB (the test's own frames included), {} received, \
+             {shed} shed, {deadlines} connections ended at the deadline, {refused} refused at \
+             accept, health probe {probe:?}",
+            frames[0].len(),
+            extra.len(),
+            peak >> 20,
+            decided(),
+        );
+        assert!(decided() >= sent as f64, "{} of {sent} received", decided());
+        assert!(shed >= 1.0, "nothing shed: the budget was not reached");
+        assert!(deadlines >= 1.0, "no slow peer was ended at the deadline");
+        assert!(
+            refused >= 1.0,
+            "no connection refused at rmr_max_connections"
+        );
+        // The budgets: 32 MiB received (frames waiting and partial), 160 MiB decoding; the
+        // test holds its five frames and one half-frame buffer at a time.
+        let ours = 6 * frames[0].len() as u64;
+        let bound = (32 + 160 + 64) << 20;
+        assert!(
+            peak as u64 <= bound + ours,
+            "peak +{peak} bytes, bound {bound} + the test's {ours}"
+        );
+        drop((slow, extra));
+        x.stop().await;
+        server.shutdown(std::time::Duration::from_secs(1)).await;
+    });
+}

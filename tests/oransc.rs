@@ -189,3 +189,145 @@ async fn hostile_rmr_frames_mid_flight_end_their_connection_or_are_counted_and_l
     );
     x.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_node_that_joins_the_e2_manager_later_is_followed_and_one_that_leaves_let_go() {
+    use std::sync::{Arc, Mutex};
+    use uav_handover::e2::oransc::{e2mgr, inventory_name};
+    // The emulator's subscription manager, and an E2 manager the test controls: it lists the
+    // first `n` nodes as connected, the others as disconnected.
+    let ep = OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0")
+        .await
+        .unwrap();
+    let rest = ep.http_addr().unwrap().to_string();
+    let e2term = ep.rmr_addr().to_string();
+    let s = Scenario::default_scenario();
+    let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
+    let dir = tempfile::tempdir().unwrap();
+    let topo = emulator::oransc::topology(&layout, &CellTable::new(&s));
+    let path = dir.path().join("topology.json");
+    std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
+    let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
+    let server = emulator::oransc::OranScServer::start(ep, &layout, CellTable::new(&s), false, tx)
+        .await
+        .unwrap();
+    let connected = Arc::new(Mutex::new(1usize));
+    let n = connected.clone();
+    let app = axum::Router::new().route(
+        e2mgr::STATES_PATH,
+        axum::routing::get(move || {
+            let n = *n.lock().unwrap();
+            async move {
+                axum::Json(
+                    (0..5)
+                        .map(|i| e2mgr::NbIdentity {
+                            inventory_name: inventory_name(i),
+                            global_nb_id: None,
+                            connection_status: Some(
+                                if i < n { "CONNECTED" } else { "DISCONNECTED" }.into(),
+                            ),
+                        })
+                        .collect::<Vec<_>>(),
+                )
+            }
+        }),
+    );
+    let l = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let e2mgr_addr = l.local_addr().unwrap().to_string();
+    tokio::spawn(async move { axum::serve(l, app).await });
+    let x = common::start(
+        uav_handover::xapp::XappConfig {
+            ric: Ric::OranSc,
+            oran_sc_submgr: Some(rest.clone()),
+            oran_sc_e2mgr: Some(e2mgr_addr),
+            oran_sc_client_host: Some("127.0.0.1".into()),
+            oran_sc_notify_listen: "127.0.0.1:0".into(),
+            rmr_listen: "127.0.0.1:0".into(),
+            rmr_e2term: Some(e2term),
+            topology_file: Some(path),
+            topology_refresh_ms: 200,
+            ..common::policy("a3")
+        },
+        None,
+    )
+    .await;
+    let wait_nodes = |n: usize| {
+        let sh = x.shared.clone();
+        async move {
+            let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+            while sh.nodes().len() != n && std::time::Instant::now() < deadline {
+                tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+            }
+            sh.nodes().len()
+        }
+    };
+    let subscribed = |meid: String| {
+        let rest = rest.clone();
+        async move {
+            let (_, v) =
+                common::request(&rest, hyper::Method::GET, "/ric/v1/subscriptions", vec![]).await;
+            v.as_array()
+                .unwrap()
+                .iter()
+                .filter(|d| d["Meid"] == meid.as_str())
+                .count()
+        }
+    };
+    assert_eq!(wait_nodes(1).await, 1);
+    // A second node connects to the RIC: followed from the next listing.
+    *connected.lock().unwrap() = 2;
+    assert_eq!(wait_nodes(2).await, 2);
+    assert_eq!(subscribed(inventory_name(1)).await, 1);
+    // It disconnects: let go, its subscription deleted, and not subscribed again.
+    *connected.lock().unwrap() = 1;
+    assert_eq!(wait_nodes(1).await, 1);
+    tokio::time::sleep(std::time::Duration::from_millis(600)).await;
+    assert_eq!(subscribed(inventory_name(1)).await, 0);
+    assert_eq!(subscribed(inventory_name(0)).await, 1);
+    x.stop().await;
+    server.shutdown(std::time::Duration::from_secs(1)).await;
+}
+
+/// The twin of `hardening::chaos_100_subscription_drops_over_e2t_lose_nothing`: every 15 steps
+/// the emulated subscription manager forgets one node's subscription and e2term stops
+/// delivering it; the xApp's audit finds it gone and subscribes again through the manager.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn chaos_100_subscription_drops_over_oran_sc_lose_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let (x, ep, mut o) = over_oran_sc("greedy", (0..10).collect(), 1500, &dir).await;
+    o.faults.drop_every = Some(15);
+    let s = Scenario::default_scenario();
+    let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
+    let started = std::time::Instant::now();
+    let r = fly(o, ep).await;
+    assert!(
+        r.handovers_applied > 50,
+        "greedy hands over: {}",
+        r.handovers_applied
+    );
+    assert!(
+        r.ground_truth_match,
+        "acknowledged {} applied {}",
+        r.xapp_acknowledged, r.handovers_applied
+    );
+    assert_eq!(
+        emulator::report::agreeing(&r.uavs, &offline),
+        10,
+        "every UAV's episode equals the offline evaluator's despite 99 drops"
+    );
+    // Each drop is found by the next audit (50 ms here) and subscribed again at the shortest
+    // backoff: seconds in all, not the minutes a doubling backoff would take.
+    assert!(
+        started.elapsed() < std::time::Duration::from_secs(120),
+        "{:?}",
+        started.elapsed()
+    );
+    assert_eq!(x.metric("uav_handover_protocol_errors_total"), 0.0);
+    assert_eq!(x.shared.session_count(), 10);
+    eprintln!(
+        "chaos over O-RAN SC: {} handovers through 99 subscription drops in {:?}",
+        r.handovers_applied,
+        started.elapsed()
+    );
+    x.stop().await;
+}

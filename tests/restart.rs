@@ -24,6 +24,26 @@ fn free() -> String {
 
 /// `serve --state-dir state` over E2T at `e2t`, not yet ready.
 fn spawn(state: &std::path::Path, grpc: &str, http: &str, e2t: &str) -> Child {
+    spawn_on(state, grpc, http, &Ric::e2t(e2t))
+}
+
+/// How `serve` reaches its RIC: its flags, and the environment (keys without a flag).
+struct Ric {
+    args: Vec<String>,
+    env: Vec<(&'static str, &'static str)>,
+}
+
+impl Ric {
+    fn e2t(e2t: &str) -> Self {
+        Ric {
+            args: vec!["--e2t".into(), e2t.into()],
+            env: vec![],
+        }
+    }
+}
+
+/// `serve --state-dir state` reaching its RIC with `ric`, not yet ready.
+fn spawn_on(state: &std::path::Path, grpc: &str, http: &str, ric: &Ric) -> Child {
     let mut c = Command::new(env!("CARGO_BIN_EXE_uav-handover"));
     c.args([
         "serve",
@@ -33,9 +53,9 @@ fn spawn(state: &std::path::Path, grpc: &str, http: &str, e2t: &str) -> Child {
         grpc,
         "--http-listen",
         http,
-        "--e2t",
-        e2t,
     ])
+    .args(&ric.args)
+    .envs(ric.env.iter().copied())
     .arg("--state-dir")
     .arg(state);
     c.stdout(Stdio::null())
@@ -154,10 +174,7 @@ fn sigkill_and_restart_lose_no_plan_no_session_and_no_counter() {
 
 #[test]
 fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
-    use std::sync::Mutex;
     use uav_handover::emulator::e2t::E2tEndpoint;
-    let dir = tempfile::tempdir().unwrap();
-    let (grpc, http) = (free(), free());
     let rt = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
@@ -165,7 +182,59 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
         .unwrap();
     let ep = rt.block_on(E2tEndpoint::bind("127.0.0.1:0")).unwrap();
     let e2t = ep.local_addr().unwrap().to_string();
-    let first = spawn(dir.path(), &grpc, &http, &e2t);
+    kill_mid_flight(&rt, ep.into(), &Ric::e2t(&e2t));
+}
+
+#[test]
+fn sigkill_mid_flight_over_oran_sc_loses_no_plan_no_session_and_no_count() {
+    use uav_handover::e2::CellTable;
+    use uav_handover::emulator::oransc::OranScEndpoint;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .unwrap();
+    let ep = rt
+        .block_on(OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0"))
+        .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let s = Scenario::default_scenario();
+    let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
+    let topology = dir.path().join("topology.json");
+    let t = emulator::oransc::topology(&layout, &CellTable::new(&s));
+    std::fs::write(&topology, serde_json::to_vec(&t).unwrap()).unwrap();
+    // The restarted xApp listens where the first did (RMR and notifications).
+    let args: Vec<String> = [
+        "--oran-sc",
+        &ep.http_addr().unwrap().to_string(),
+        "--rmr-e2term",
+        &ep.rmr_addr().to_string(),
+        "--rmr-listen",
+        &free(),
+        "--oran-sc-notify-listen",
+        &free(),
+        "--oran-sc-client-host",
+        "127.0.0.1",
+        "--topology-file",
+        &topology.to_string_lossy(),
+    ]
+    .map(String::from)
+    .to_vec();
+    // Paced by the emulator, as `demo --ric oran-sc` sets it.
+    let env = vec![
+        ("UAV_HANDOVER_ORAN_SC_PACING", "true"),
+        ("UAV_HANDOVER_ORAN_SC_AUDIT_MS", "100"),
+    ];
+    kill_mid_flight(&rt, ep.into(), &Ric { args, env });
+}
+
+/// `serve` (with `ric`, its RIC's flags) is killed with SIGKILL mid-flight and started again
+/// on the same state directory: no plan, no session and no count lost.
+fn kill_mid_flight(rt: &tokio::runtime::Runtime, ep: emulator::RicEndpoint, ric: &Ric) {
+    use std::sync::Mutex;
+    let dir = tempfile::tempdir().unwrap();
+    let (grpc, http) = (free(), free());
+    let first = spawn_on(dir.path(), &grpc, &http, ric);
     ready(&http);
     let child = Mutex::new(first);
     // The emulator reports progress every 50 steps; once past step 300 a killer thread sends
@@ -196,7 +265,7 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
         c.kill().unwrap();
         killed.store(true, SeqCst);
         c.wait().unwrap();
-        *c = spawn(dir.path(), &grpc, &http, &e2t);
+        *c = spawn_on(dir.path(), &grpc, &http, ric);
     };
     let o = common::fleet(&http, vec![4, 8], 600);
     let s = Scenario::default_scenario();
