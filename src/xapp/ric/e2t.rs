@@ -615,7 +615,7 @@ impl Subscription<'_> {
                 paced: open.pace.is_some(),
                 held: None,
             };
-            let decoded = match super::intake(sh, arrived, &self.cancel).await {
+            let decoded = match super::intake(sh, arrived, self.cancel).await {
                 Intake::Decoded(d) => d,
                 Intake::Shed => continue,
                 Intake::Undecodable(e) => {
