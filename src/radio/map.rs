@@ -492,6 +492,69 @@ impl RadioMap {
         }
     }
 
+    /// Adds `other`'s reports to this map: every square's counts and fixed-point sums added,
+    /// squares this map lacks inserted (in key order, so the result does not depend on how
+    /// either map was filled). Integer sums make the merge exact: maps built by several xApp
+    /// replicas from disjoint shares of the reports, merged, equal bit for bit the one map a
+    /// single replica builds from all of them, as long as neither the cap (`max_squares`)
+    /// evicted nor a sum saturated (2^63 in 2^-10 dB: never in practice). Refused, leaving this
+    /// map unchanged, for a map of another network, cell count or square/band size.
+    pub fn merge(&mut self, other: &RadioMap) -> Result<(), MapError> {
+        if other.network_hash != self.network_hash {
+            return Err(MapError::Network {
+                found: other.network_hash.clone(),
+                expected: self.network_hash.clone(),
+            });
+        }
+        if other.n_cells != self.n_cells
+            || other.config.square_m != self.config.square_m
+            || other.config.band_m != self.config.band_m
+        {
+            return Err(MapError::Invalid(format!(
+                "cannot merge a map of {} cells in {} m squares and {} m bands into one of {} \
+                 cells in {} m squares and {} m bands",
+                other.n_cells,
+                other.config.square_m,
+                other.config.band_m,
+                self.n_cells,
+                self.config.square_m,
+                self.config.band_m
+            )));
+        }
+        let n = self.n_cells;
+        let mut order: Vec<usize> = (0..other.keys.len()).collect();
+        order.sort_by_key(|&s| other.keys[s]);
+        for s in order {
+            let key = other.keys[s];
+            self.clock += 1;
+            let slot = match self.index.get(&key) {
+                Some(&d) => d as usize,
+                None => {
+                    if self.keys.len() >= self.config.max_squares {
+                        self.evict();
+                    }
+                    let d = self.keys.len();
+                    self.index.insert(key, d as u32);
+                    self.keys.push(key);
+                    self.stamps.push(0);
+                    self.stats
+                        .extend(std::iter::repeat_n(CellStat::default(), n));
+                    d
+                }
+            };
+            self.stamps[slot] = self.clock;
+            let from = &other.stats[s * n..(s + 1) * n];
+            for (to, add) in self.stats[slot * n..(slot + 1) * n].iter_mut().zip(from) {
+                to.count = to.count.saturating_add(add.count);
+                to.sum = to.sum.saturating_add(add.sum);
+                to.sumsq = to.sumsq.saturating_add(add.sumsq);
+            }
+        }
+        self.reports += other.reports;
+        self.evicted += other.evicted;
+        Ok(())
+    }
+
     /// The map as versioned JSON, squares in key order (the same map writes the same bytes).
     pub fn to_json(&self) -> String {
         let mut order: Vec<usize> = (0..self.keys.len()).collect();
@@ -690,6 +753,50 @@ mod tests {
         assert!(!m.add(&Position::new(f64::INFINITY, 0.0, 20.0), &[0.0, 0.0]));
         assert!(!m.add(&Position::new(1e300, 0.0, 20.0), &[0.0, 0.0]));
         assert_eq!(m.squares(), 0);
+    }
+
+    #[test]
+    fn maps_of_shares_of_the_reports_merged_equal_the_map_of_them_all_bit_for_bit() {
+        // Reports on a few squares (many shared), split among three "replicas" in a scrambled
+        // order: merged in any order, the maps write the bytes of the single map.
+        let mut all = map(3);
+        let mut shares = [map(3), map(3), map(3)];
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        for _ in 0..2000 {
+            let r = next();
+            let p = Position::new(
+                (r % 7) as f64,
+                ((r >> 8) % 5) as f64,
+                20.0 + ((r >> 16) % 3) as f64 * 5.0,
+            );
+            let v = |k: u64| ((r >> (24 + 8 * k)) % 4000) as f64 / 37.0 - 50.0;
+            let m = [v(0), if r % 5 == 0 { f64::NAN } else { v(1) }, v(2)];
+            assert!(all.add(&p, &m));
+            assert!(shares[(next() % 3) as usize].add(&p, &m));
+        }
+        for order in [[0, 1, 2], [2, 0, 1], [1, 2, 0]] {
+            let mut merged = map(3);
+            for i in order {
+                merged.merge(&shares[i]).expect("same network");
+            }
+            assert_eq!(merged.to_json(), all.to_json());
+            assert_eq!(merged.reports(), 2000);
+        }
+        // Another network, or another cell count, is refused and changes nothing.
+        let mut merged = shares[0].clone();
+        let before = merged.to_json();
+        assert!(matches!(
+            merged.merge(&RadioMap::new(MapConfig::default(), 3, "other")),
+            Err(MapError::Network { .. })
+        ));
+        assert!(matches!(merged.merge(&map(2)), Err(MapError::Invalid(_))));
+        assert_eq!(merged.to_json(), before);
     }
 
     #[test]
