@@ -45,6 +45,7 @@ pub mod models;
 pub mod plot;
 pub mod policy;
 pub mod radio;
+pub mod replica;
 pub mod rmr;
 pub mod rng;
 pub mod scenario;

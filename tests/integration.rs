@@ -17,6 +17,7 @@ mod hardening;
 mod learning;
 mod map;
 mod oransc;
+mod replicas;
 mod restart;
 mod robustness;
 mod tls;

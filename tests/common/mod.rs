@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod fake_e2t;
+pub mod redis_server;
 
 use std::sync::Arc;
 
@@ -208,4 +209,27 @@ pub fn free_addr() -> String {
         .local_addr()
         .unwrap()
         .to_string()
+}
+
+/// A chaos run lost nothing: handovers happened, counters = ground truth, and each of the 10
+/// UAVs' episodes is the offline evaluator's despite the drops.
+pub fn assert_lost_nothing(
+    r: &uav_handover::emulator::EmulatorReport,
+    offline: &[uav_handover::sim::kpis::Kpis],
+) {
+    assert!(
+        r.handovers_applied > 50,
+        "greedy hands over: {}",
+        r.handovers_applied
+    );
+    assert!(
+        r.ground_truth_match,
+        "acknowledged {} applied {}",
+        r.xapp_acknowledged, r.handovers_applied
+    );
+    assert_eq!(
+        uav_handover::emulator::report::agreeing(&r.uavs, offline),
+        10,
+        "every UAV's episode equals the offline evaluator's despite 99 drops"
+    );
 }

@@ -1,0 +1,191 @@
+//! A named lease held by one replica at a time.
+//!
+//! Taken with `SET key me NX PX ttl`, renewed by a script that extends the key's expiry only if
+//! it still names this replica, given back by one that deletes it only then. The holder keeps
+//! its own deadline: the instant it **sent** the command that took or renewed the lease, plus
+//! `ttl - margin`. Redis starts the key's `ttl` when the command **arrives**, later, so the
+//! holder stops believing in its lease (`Lease::valid`) at least `margin` before Redis can
+//! give it to another replica, whatever happens to the network in between (a partition, a
+//! Redis restart, a slow answer): no two replicas hold one lease at once as long as their
+//! clocks and Redis's advance at the same rate to within `margin` over one `ttl`.
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use redis::Script;
+
+use super::ReplicaError;
+use super::redis::{Redis, sdl_key};
+
+/// How long a lease lasts and how early its holder stops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LeaseConfig {
+    /// The key's expiry in Redis.
+    pub ttl: Duration,
+    /// How much earlier than Redis the holder gives up (clock rate differences, the time a
+    /// decision already started takes to finish).
+    pub margin: Duration,
+}
+
+impl Default for LeaseConfig {
+    fn default() -> Self {
+        LeaseConfig {
+            ttl: Duration::from_secs(3),
+            margin: Duration::from_millis(500),
+        }
+    }
+}
+
+/// A lease this replica holds, until [`Lease::valid`] says otherwise.
+#[derive(Debug)]
+pub struct Lease {
+    name: String,
+    valid_until: Instant,
+}
+
+impl Lease {
+    /// Its name (e.g. `node:<id>`).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// True while the holder may act on it: until `ttl - margin` after the last take or
+    /// renewal was sent.
+    pub fn valid(&self) -> bool {
+        Instant::now() < self.valid_until
+    }
+
+    /// The instant [`Lease::valid`] turns false (unless renewed before).
+    pub fn valid_until(&self) -> Instant {
+        self.valid_until
+    }
+
+    /// Time left before [`Lease::valid`] turns false.
+    pub fn remaining(&self) -> Duration {
+        self.valid_until.saturating_duration_since(Instant::now())
+    }
+}
+
+/// Extends `KEYS[1]`'s expiry to `ARGV[2]` ms if it holds `ARGV[1]`: 1 if so, else 0.
+const RENEW: &str = "if redis.call('get', KEYS[1]) == ARGV[1] then \
+                     return redis.call('pexpire', KEYS[1], ARGV[2]) else return 0 end";
+/// Deletes `KEYS[1]` if it holds `ARGV[1]`: 1 if so, else 0.
+const RELEASE: &str = "if redis.call('get', KEYS[1]) == ARGV[1] then \
+                       return redis.call('del', KEYS[1]) else return 0 end";
+
+/// One replica's leases in one namespace.
+#[derive(Debug, Clone)]
+pub struct Leases {
+    redis: Arc<Redis>,
+    namespace: String,
+    me: String,
+    cfg: LeaseConfig,
+    renew: Arc<Script>,
+    release: Arc<Script>,
+}
+
+impl Leases {
+    /// Leases of the replica `me` in `namespace` (SDL's namespace: the xApp's name).
+    pub fn new(redis: Arc<Redis>, namespace: &str, me: &str, cfg: LeaseConfig) -> Self {
+        Leases {
+            redis,
+            namespace: namespace.to_string(),
+            me: me.to_string(),
+            cfg,
+            renew: Arc::new(Script::new(RENEW)),
+            release: Arc::new(Script::new(RELEASE)),
+        }
+    }
+
+    /// This replica's id.
+    pub fn me(&self) -> &str {
+        &self.me
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> LeaseConfig {
+        self.cfg
+    }
+
+    /// The Redis it uses.
+    pub fn redis(&self) -> &Arc<Redis> {
+        &self.redis
+    }
+
+    /// The namespace.
+    pub fn namespace(&self) -> &str {
+        &self.namespace
+    }
+
+    /// The Redis key of lease `name`: `{namespace},lease:<name>`.
+    pub fn key(&self, name: &str) -> String {
+        sdl_key(&self.namespace, &format!("lease:{name}"))
+    }
+
+    fn ttl_ms(&self) -> String {
+        self.cfg.ttl.as_millis().to_string()
+    }
+
+    fn until(&self, sent: Instant) -> Instant {
+        sent + self.cfg.ttl.saturating_sub(self.cfg.margin)
+    }
+
+    /// Takes lease `name` if no replica holds it.
+    pub async fn acquire(&self, name: &str) -> Result<Option<Lease>, ReplicaError> {
+        let sent = Instant::now();
+        let ok: Option<String> = self
+            .redis
+            .run(
+                "SET NX PX",
+                redis::cmd("SET")
+                    .arg(self.key(name))
+                    .arg(&self.me)
+                    .arg("NX")
+                    .arg("PX")
+                    .arg(self.ttl_ms()),
+            )
+            .await?;
+        Ok(ok.map(|_| Lease {
+            name: name.to_string(),
+            valid_until: self.until(sent),
+        }))
+    }
+
+    /// Extends `lease` if Redis still names this replica: true if so. False, or an error, leaves
+    /// its deadline where it was (it lapses by itself).
+    pub async fn renew(&self, lease: &mut Lease) -> Result<bool, ReplicaError> {
+        if !lease.valid() {
+            // Redis may already have given it to another replica.
+            return Ok(false);
+        }
+        let sent = Instant::now();
+        let key = self.key(&lease.name);
+        let ttl = self.ttl_ms();
+        let n: i64 = self
+            .redis
+            .script("renew lease", &self.renew, &[&key], &[&self.me, &ttl])
+            .await?;
+        if n == 1 {
+            lease.valid_until = self.until(sent);
+        }
+        Ok(n == 1)
+    }
+
+    /// Gives `lease` back (deleted only if Redis still names this replica): another replica
+    /// may take it at once.
+    pub async fn release(&self, lease: Lease) -> Result<bool, ReplicaError> {
+        let key = self.key(&lease.name);
+        let n: i64 = self
+            .redis
+            .script("release lease", &self.release, &[&key], &[&self.me])
+            .await?;
+        Ok(n == 1)
+    }
+
+    /// The replica Redis names as the holder of `name`, if any.
+    pub async fn holder(&self, name: &str) -> Result<Option<String>, ReplicaError> {
+        self.redis
+            .run("GET", redis::cmd("GET").arg(self.key(name)))
+            .await
+    }
+}

@@ -1,0 +1,308 @@
+//! The E2 nodes spread over the live replicas: each node's subscription belongs to the one
+//! replica holding its lease (`lease:node:<id>`), and each replica holds at most its fair share,
+//! `ceil(nodes / live replicas)`, where the live replicas are those whose heartbeat key
+//! (`{namespace},replica:<id>`, renewed every round with the leases' ttl) has not expired.
+//!
+//! A replica that dies stops renewing: its heartbeat and leases expire within `ttl`, and the
+//! others take its nodes at their next round, so a node is without a holder for at most
+//! `ttl + every` (3 s + 1 s with the defaults). A replica that joins raises the live count;
+//! the others release what is above their new share at their next round and it takes them.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::time::{Duration, Instant};
+
+use tokio::sync::watch;
+use tokio_util::sync::CancellationToken;
+
+use super::ReplicaError;
+use super::lease::{Lease, Leases};
+use super::redis::sdl_key;
+
+/// The nodes a replica holds and when each lease lapses by its clock. Check [`HeldNodes::holds`]
+/// at the moment of acting: a snapshot taken earlier may hold a lease that has lapsed since.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct HeldNodes(BTreeMap<String, Instant>);
+
+impl HeldNodes {
+    /// True if `node`'s lease is held and has not lapsed now.
+    pub fn holds(&self, node: &str) -> bool {
+        self.0
+            .get(node)
+            .is_some_and(|&until| Instant::now() < until)
+    }
+
+    /// The nodes held and not lapsed now.
+    pub fn nodes(&self) -> BTreeSet<String> {
+        let now = Instant::now();
+        self.0
+            .iter()
+            .filter(|(_, until)| now < **until)
+            .map(|(n, _)| n.clone())
+            .collect()
+    }
+}
+
+/// The most nodes one of `live` replicas holds: `ceil(nodes / live)` (all with none counted).
+pub fn fair_share(nodes: usize, live: usize) -> usize {
+    if live == 0 {
+        nodes
+    } else {
+        nodes.div_ceil(live)
+    }
+}
+
+/// One replica's share of the nodes.
+#[derive(Debug)]
+pub struct NodeShare {
+    leases: Leases,
+    nodes: Vec<String>,
+    held: BTreeMap<String, Lease>,
+}
+
+impl NodeShare {
+    /// The share of `leases`' replica among `nodes` (it holds none yet).
+    pub fn new(leases: Leases, nodes: Vec<String>) -> Self {
+        NodeShare {
+            leases,
+            nodes,
+            held: BTreeMap::new(),
+        }
+    }
+
+    /// The nodes to share from now on (a node no longer listed is given back next round).
+    pub fn set_nodes(&mut self, nodes: Vec<String>) {
+        self.nodes = nodes;
+    }
+
+    /// The nodes whose leases this replica holds now, each with the instant its lease lapses
+    /// by this replica's clock.
+    pub fn held(&self) -> HeldNodes {
+        HeldNodes(
+            self.held
+                .values()
+                .filter(|l| l.valid())
+                .map(|l| (node_of(l.name()).to_string(), l.valid_until()))
+                .collect(),
+        )
+    }
+
+    /// The earliest instant one of the held leases lapses.
+    fn next_lapse(&self) -> Option<Instant> {
+        self.held
+            .values()
+            .filter(|l| l.valid())
+            .map(Lease::valid_until)
+            .min()
+    }
+
+    /// Writes this replica's heartbeat and counts the live replicas (itself included).
+    async fn heartbeat(&self) -> Result<usize, ReplicaError> {
+        let ns = self.leases.namespace();
+        let me = self.leases.me();
+        let redis = self.leases.redis();
+        let ttl = self.leases.config().ttl.as_millis().to_string();
+        let () = redis
+            .run(
+                "SET PX heartbeat",
+                redis::cmd("SET")
+                    .arg(sdl_key(ns, &format!("replica:{me}")))
+                    .arg(me)
+                    .arg("PX")
+                    .arg(&ttl),
+            )
+            .await?;
+        let pattern = sdl_key(ns, "replica:*");
+        let mut cursor = 0u64;
+        let mut live = 0usize;
+        loop {
+            let (next, keys): (u64, Vec<String>) = redis
+                .run(
+                    "SCAN replicas",
+                    redis::cmd("SCAN")
+                        .arg(cursor)
+                        .arg("MATCH")
+                        .arg(&pattern)
+                        .arg("COUNT")
+                        .arg(1000),
+                )
+                .await?;
+            live += keys.len();
+            cursor = next;
+            if cursor == 0 {
+                break;
+            }
+        }
+        Ok(live.max(1))
+    }
+
+    /// One round: the heartbeat, every held lease renewed (one lost or lapsed is dropped),
+    /// those above the fair share given back, free nodes taken up to it. Returns the nodes
+    /// held after it. On a Redis error the leases still valid stay held (they lapse by
+    /// themselves if Redis stays away).
+    pub async fn round(&mut self) -> Result<HeldNodes, ReplicaError> {
+        // Redis away: no more round trips this round (each would wait its deadline while the
+        // held leases run down); they stay held until they lapse by this replica's clock.
+        let live = match self.heartbeat().await {
+            Ok(n) => n,
+            Err(e) => {
+                self.held.retain(|_, l| l.valid());
+                return Err(e);
+            }
+        };
+        let mut first_error: Option<String> = None;
+        let names: Vec<String> = self.held.keys().cloned().collect();
+        for name in names {
+            if first_error.is_some() {
+                break;
+            }
+            let listed = self.nodes.iter().any(|n| *n == node_of(&name));
+            let Some(mut lease) = self.held.remove(&name) else {
+                continue;
+            };
+            if !listed {
+                let _ = self.leases.release(lease).await;
+                continue;
+            }
+            match self.leases.renew(&mut lease).await {
+                Ok(true) => {
+                    self.held.insert(name, lease);
+                }
+                Ok(false) => {
+                    tracing::warn!(lease = %name, "lease lost: another replica holds it");
+                }
+                Err(e) => {
+                    first_error.get_or_insert_with(|| e.to_string());
+                    if lease.valid() {
+                        self.held.insert(name, lease);
+                    }
+                }
+            }
+        }
+        self.held.retain(|_, l| l.valid());
+        if let Some(detail) = first_error {
+            return Err(ReplicaError::Redis {
+                op: "round",
+                detail,
+            });
+        }
+        let share = fair_share(self.nodes.len(), live);
+        while self.held.len() > share {
+            let Some((_, lease)) = self.held.pop_last() else {
+                break;
+            };
+            let _ = self.leases.release(lease).await;
+        }
+        if self.held.len() < share && !self.nodes.is_empty() {
+            // Each replica starts looking at its own place in the list, so that replicas
+            // joining together do not all race for the same nodes.
+            let start = (fnv(self.leases.me()) % self.nodes.len() as u64) as usize;
+            for i in 0..self.nodes.len() {
+                if self.held.len() >= share {
+                    break;
+                }
+                let node = &self.nodes[(start + i) % self.nodes.len()];
+                let name = format!("node:{node}");
+                if self.held.contains_key(&name) {
+                    continue;
+                }
+                match self.leases.acquire(&name).await {
+                    Ok(Some(lease)) => {
+                        self.held.insert(name, lease);
+                    }
+                    Ok(None) => {}
+                    Err(e) => {
+                        first_error.get_or_insert_with(|| e.to_string());
+                        break;
+                    }
+                }
+            }
+        }
+        match first_error {
+            None => Ok(self.held()),
+            Some(detail) => Err(ReplicaError::Redis {
+                op: "round",
+                detail,
+            }),
+        }
+    }
+
+    /// Gives every held lease back and deletes the heartbeat (a replica shutting down: the
+    /// others take its nodes at their next round instead of after `ttl`).
+    pub async fn release_all(&mut self) {
+        for (_, lease) in std::mem::take(&mut self.held) {
+            let _ = self.leases.release(lease).await;
+        }
+        // Not live any more: the others' shares grow at their next round, not after `ttl`.
+        let key = sdl_key(
+            self.leases.namespace(),
+            &format!("replica:{}", self.leases.me()),
+        );
+        let _: Result<i64, _> = self
+            .leases
+            .redis()
+            .run("DEL heartbeat", redis::cmd("DEL").arg(key))
+            .await;
+    }
+}
+
+/// The node a lease of [`NodeShare`] names.
+fn node_of(lease: &str) -> &str {
+    lease.strip_prefix("node:").unwrap_or(lease)
+}
+
+/// FNV-1a of `s`: a replica's stable starting place among the nodes.
+fn fnv(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// Runs rounds every `every` until `stop`, publishing the nodes held on `held` after each (and
+/// when a lease lapses between rounds; readers still check [`HeldNodes::holds`] when they act).
+/// Gives every lease back at the end.
+pub async fn run(
+    mut share: NodeShare,
+    every: Duration,
+    held: watch::Sender<HeldNodes>,
+    stop: CancellationToken,
+) {
+    let mut next_round = Instant::now();
+    loop {
+        let now = Instant::now();
+        if now >= next_round {
+            if let Err(e) = share.round().await {
+                tracing::warn!("node leases: {e}");
+            }
+            next_round = Instant::now() + every;
+        }
+        let now_held = share.held();
+        held.send_if_modified(|h| {
+            let changed = *h != now_held;
+            if changed {
+                *h = now_held;
+            }
+            changed
+        });
+        let wake = share.next_lapse().map_or(next_round, |l| l.min(next_round));
+        tokio::select! {
+            _ = stop.cancelled() => break,
+            _ = tokio::time::sleep_until(tokio::time::Instant::from_std(wake)) => {}
+        }
+    }
+    share.release_all().await;
+    held.send_replace(HeldNodes::default());
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fair_share_is_the_ceiling_of_nodes_over_live_replicas() {
+        assert_eq!(fair_share(9, 3), 3);
+        assert_eq!(fair_share(10, 3), 4);
+        assert_eq!(fair_share(9, 2), 5);
+        assert_eq!(fair_share(9, 0), 9);
+        assert_eq!(fair_share(0, 3), 0);
+    }
+}

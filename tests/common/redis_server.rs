@@ -1,0 +1,81 @@
+//! A real `redis-server` (Debian's `redis-server` package) on a free loopback port, for the
+//! tests of several replicas: never a mock. Without the binary the tests that need it say so
+//! and pass, unless `UAV_HANDOVER_REQUIRE_REDIS=1` (set by `.ci/run`, which installs it), where
+//! its absence fails them.
+
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// A running `redis-server`, killed when dropped.
+pub struct RedisServer {
+    child: Child,
+    /// `127.0.0.1:PORT`.
+    pub addr: String,
+    _dir: tempfile::TempDir,
+}
+
+impl RedisServer {
+    /// Starts one (no persistence), or `None` (with a note) where `redis-server` is not
+    /// installed and not required.
+    pub fn start() -> Option<RedisServer> {
+        let found = Command::new("redis-server")
+            .arg("--version")
+            .stdout(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success());
+        if !found {
+            assert!(
+                std::env::var("UAV_HANDOVER_REQUIRE_REDIS").as_deref() != Ok("1"),
+                "redis-server is not installed (apt-get install redis-server) and \
+                 UAV_HANDOVER_REQUIRE_REDIS=1"
+            );
+            eprintln!("skipped: redis-server is not installed (apt-get install redis-server)");
+            return None;
+        }
+        let dir = tempfile::tempdir().expect("temp dir");
+        let addr = super::free_addr();
+        let port = addr.rsplit(':').next().expect("port").to_string();
+        let child = Command::new("redis-server")
+            .args([
+                "--bind",
+                "127.0.0.1",
+                "--port",
+                &port,
+                "--save",
+                "",
+                "--appendonly",
+                "no",
+            ])
+            .arg("--dir")
+            .arg(dir.path())
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("redis-server starts");
+        let started = Instant::now();
+        while std::net::TcpStream::connect(&addr).is_err() {
+            assert!(
+                started.elapsed() < Duration::from_secs(10),
+                "redis-server did not listen on {addr} within 10 s"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        Some(RedisServer {
+            child,
+            addr,
+            _dir: dir,
+        })
+    }
+
+    /// `redis://ADDR/`.
+    pub fn url(&self) -> String {
+        format!("redis://{}/", self.addr)
+    }
+}
+
+impl Drop for RedisServer {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
