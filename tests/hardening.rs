@@ -396,26 +396,6 @@ fn log_format_json_writes_one_json_object_per_line() {
     }
 }
 
-/// A chaos run lost nothing: handovers happened, counters = ground truth, and each of the 10
-/// UAVs' episodes is the offline evaluator's despite the drops.
-fn assert_lost_nothing(r: &emulator::EmulatorReport, offline: &[uav_handover::sim::kpis::Kpis]) {
-    assert!(
-        r.handovers_applied > 50,
-        "greedy hands over: {}",
-        r.handovers_applied
-    );
-    assert!(
-        r.ground_truth_match,
-        "acknowledged {} applied {}",
-        r.xapp_acknowledged, r.handovers_applied
-    );
-    assert_eq!(
-        emulator::report::agreeing(&r.uavs, offline),
-        10,
-        "every UAV's episode equals the offline evaluator's despite 99 drops"
-    );
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
     use uav_handover::policy::{Artefacts, PolicyKind};
@@ -428,7 +408,7 @@ async fn chaos_100_subscription_drops_over_e2t_lose_nothing() {
     let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
     let started = std::time::Instant::now();
     let r = common::fly_over_e2t(o, ep).await;
-    assert_lost_nothing(&r, &offline);
+    common::assert_lost_nothing(&r, &offline);
     // Each drop is followed by a subscription at the shortest backoff (about 6 s in all here;
     // 324 s when the backoff doubled with every drop).
     assert!(

@@ -131,15 +131,7 @@ fn a_hostile_indication_decodes_within_its_decoding_budget() {
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
     let max = XappConfig::default().max_e2_message_bytes;
     // 31 UEs of label-less measurements, just under the message limit.
-    let mut items = 65_535;
-    let msg = loop {
-        let m = sm::novalue_flood(31, items).unwrap();
-        if m.len() > max {
-            items = items * 9 / 10;
-            continue;
-        }
-        break m;
-    };
+    let (msg, items) = densest_message(max + 4096);
     let before = Heap::held();
     Heap::reset_peak();
     let t = std::time::Instant::now();
@@ -207,9 +199,44 @@ fn the_worst_allowed_plans_keep_the_heap_within_the_session_memory_limit() {
     );
 }
 
+/// The densest E2SM-KPM message (31 UEs of label-less measurements) with at most `limit`
+/// bytes, 4 KiB left for the framing around it.
+fn densest_message(limit: usize) -> (Vec<u8>, usize) {
+    let mut items = 65_535;
+    loop {
+        let m = uav_handover::e2::sm::novalue_flood(31, items).unwrap();
+        if m.len() + 4096 <= limit {
+            return (m, items);
+        }
+        items = items * 9 / 10;
+    }
+}
+
+/// A valid indication header (collected now) and [`densest_message`] under `max`.
+fn densest_indication(max: usize) -> (Vec<u8>, Vec<u8>) {
+    use uav_handover::e2::sm;
+    let now_ms = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_millis() as i64;
+    let small = sm::Indication {
+        collection_time_ms: now_ms,
+        ues: vec![sm::UeReport {
+            ue: 1,
+            serving: uav_handover::e2::cell_cgi(0),
+            cells: vec![sm::CellMeasurement {
+                cgi: uav_handover::e2::cell_cgi(0),
+                rsrp_dbm: -90.0,
+                sinr_db: 3.0,
+            }],
+        }],
+    };
+    let (header, _) = sm::encode_indication(&small, "n").unwrap();
+    (header, densest_message(max).0)
+}
+
 #[test]
 fn the_worst_allowed_e2t_input_stays_within_its_budgets() {
-    use uav_handover::e2::sm;
     use uav_handover::emulator;
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
     let rt = tokio::runtime::Builder::new_multi_thread()
@@ -236,32 +263,7 @@ fn the_worst_allowed_e2t_input_stays_within_its_budgets() {
         let x = common::start(config, None).await;
         // A valid header (collected now) and the densest message under the size limit (room
         // left for E2T's own framing around it).
-        let now_ms = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .unwrap()
-            .as_millis() as i64;
-        let small = sm::Indication {
-            collection_time_ms: now_ms,
-            ues: vec![sm::UeReport {
-                ue: 1,
-                serving: uav_handover::e2::cell_cgi(0),
-                cells: vec![sm::CellMeasurement {
-                    cgi: uav_handover::e2::cell_cgi(0),
-                    rsrp_dbm: -90.0,
-                    sinr_db: 3.0,
-                }],
-            }],
-        };
-        let (header, _) = sm::encode_indication(&small, "n").unwrap();
-        let mut items = 65_535;
-        let flood = loop {
-            let m = sm::novalue_flood(31, items).unwrap();
-            if m.len() + 4096 > max {
-                items = items * 9 / 10;
-                continue;
-            }
-            break m;
-        };
+        let (header, flood) = densest_indication(max);
         let ready = |k: usize, n: usize| {
             let fake = fake.clone();
             async move { fake.subscription(&emulator::e2t::node_id(k), n).await }
@@ -338,7 +340,7 @@ fn the_worst_allowed_e2t_input_stays_within_its_budgets() {
 fn the_worst_allowed_rmr_input_stays_within_its_budgets() {
     use tokio::io::AsyncWriteExt;
     use uav_handover::e2::e2ap::{self, Pdu, RequestId};
-    use uav_handover::e2::{CellTable, oransc, sm};
+    use uav_handover::e2::{CellTable, oransc};
     use uav_handover::emulator::{self, oransc::OranScEndpoint, oransc::OranScServer};
     use uav_handover::rmr::{Message, mtype};
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
@@ -413,32 +415,7 @@ fn the_worst_allowed_rmr_input_stays_within_its_budgets() {
             .collect();
         assert_eq!(subs.len(), 5, "{subs:?}");
         // The densest E2SM-KPM message under the limit, in a valid E2AP indication.
-        let now_ms = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .unwrap()
-            .as_millis() as i64;
-        let small = sm::Indication {
-            collection_time_ms: now_ms,
-            ues: vec![sm::UeReport {
-                ue: 1,
-                serving: uav_handover::e2::cell_cgi(0),
-                cells: vec![sm::CellMeasurement {
-                    cgi: uav_handover::e2::cell_cgi(0),
-                    rsrp_dbm: -90.0,
-                    sinr_db: 3.0,
-                }],
-            }],
-        };
-        let (header, _) = sm::encode_indication(&small, "n").unwrap();
-        let mut items = 65_535;
-        let flood = loop {
-            let m = sm::novalue_flood(31, items).unwrap();
-            if m.len() + 4096 > max_e2sm {
-                items = items * 9 / 10;
-                continue;
-            }
-            break m;
-        };
+        let (header, flood) = densest_indication(max_e2sm);
         let frames: std::sync::Arc<Vec<Vec<u8>>> = subs
             .iter()
             .map(|(instance, meid)| {

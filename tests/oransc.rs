@@ -300,21 +300,7 @@ async fn chaos_100_subscription_drops_over_oran_sc_lose_nothing() {
     let offline = emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none()).unwrap();
     let started = std::time::Instant::now();
     let r = fly(o, ep).await;
-    assert!(
-        r.handovers_applied > 50,
-        "greedy hands over: {}",
-        r.handovers_applied
-    );
-    assert!(
-        r.ground_truth_match,
-        "acknowledged {} applied {}",
-        r.xapp_acknowledged, r.handovers_applied
-    );
-    assert_eq!(
-        emulator::report::agreeing(&r.uavs, &offline),
-        10,
-        "every UAV's episode equals the offline evaluator's despite 99 drops"
-    );
+    common::assert_lost_nothing(&r, &offline);
     // Each drop is found by the next audit (50 ms here) and subscribed again at the shortest
     // backoff: seconds in all, not the minutes a doubling backoff would take.
     assert!(

@@ -394,6 +394,20 @@ impl RadioMap {
         let Some(key) = self.key(p) else {
             return false;
         };
+        let slot = self.touch(key);
+        let n = self.n_cells;
+        for (st, &x) in self.stats[slot * n..(slot + 1) * n].iter_mut().zip(m) {
+            if x.is_finite() {
+                st.push(x);
+            }
+        }
+        self.reports += 1;
+        true
+    }
+
+    /// The slot of square `key`, made (evicting first at the cap) if it is new, stamped as
+    /// updated now.
+    fn touch(&mut self, key: Key) -> usize {
         self.clock += 1;
         let slot = match self.index.get(&key) {
             Some(&s) => s as usize,
@@ -411,14 +425,7 @@ impl RadioMap {
             }
         };
         self.stamps[slot] = self.clock;
-        let n = self.n_cells;
-        for (st, &x) in self.stats[slot * n..(slot + 1) * n].iter_mut().zip(m) {
-            if x.is_finite() {
-                st.push(x);
-            }
-        }
-        self.reports += 1;
-        true
+        slot
     }
 
     /// Drops the eighth of the squares updated longest ago (at least one).
@@ -525,24 +532,7 @@ impl RadioMap {
         let mut order: Vec<usize> = (0..other.keys.len()).collect();
         order.sort_by_key(|&s| other.keys[s]);
         for s in order {
-            let key = other.keys[s];
-            self.clock += 1;
-            let slot = match self.index.get(&key) {
-                Some(&d) => d as usize,
-                None => {
-                    if self.keys.len() >= self.config.max_squares {
-                        self.evict();
-                    }
-                    let d = self.keys.len();
-                    self.index.insert(key, d as u32);
-                    self.keys.push(key);
-                    self.stamps.push(0);
-                    self.stats
-                        .extend(std::iter::repeat_n(CellStat::default(), n));
-                    d
-                }
-            };
-            self.stamps[slot] = self.clock;
+            let slot = self.touch(other.keys[s]);
             let from = &other.stats[s * n..(s + 1) * n];
             for (to, add) in self.stats[slot * n..(slot + 1) * n].iter_mut().zip(from) {
                 to.count = to.count.saturating_add(add.count);

@@ -859,6 +859,15 @@ mod tests {
             .expect("open")
     }
 
+    /// 0 once `s` is closed (1 if a byte came first); fails the test if it stays open 5 s.
+    async fn read_until_closed(s: &mut TcpStream) -> usize {
+        let mut end = [0u8; 1];
+        tokio::time::timeout(Duration::from_secs(5), s.read(&mut end))
+            .await
+            .expect("closed in time")
+            .unwrap_or(0)
+    }
+
     /// A peer's raw connection: frames read back by hand.
     async fn read_frame(s: &mut TcpStream) -> Message {
         let mut head = [0u8; frame::TP_HDR_LEN];
@@ -937,11 +946,7 @@ mod tests {
         let mut huge = good.clone();
         huge[..4].copy_from_slice(&100_000u32.to_le_bytes());
         s.write_all(&huge).await.expect("sent");
-        let mut end = [0u8; 1];
-        let n = tokio::time::timeout(Duration::from_secs(5), s.read(&mut end))
-            .await
-            .expect("closed in time")
-            .unwrap_or(0);
+        let n = read_until_closed(&mut s).await;
         assert_eq!(n, 0, "the connection was closed");
         assert_eq!(x.stats().streams_ended.load(Ordering::Relaxed), 1);
         let mut s2 = TcpStream::connect(x.local_addr()).await.expect("connect");
@@ -999,11 +1004,7 @@ mod tests {
             .expect("fits");
         let mut s = TcpStream::connect(x.local_addr()).await.expect("connect");
         s.write_all(&whole[..whole.len() / 2]).await.expect("sent");
-        let mut end = [0u8; 1];
-        let n = tokio::time::timeout(Duration::from_secs(5), s.read(&mut end))
-            .await
-            .expect("closed in time")
-            .unwrap_or(0);
+        let n = read_until_closed(&mut s).await;
         assert_eq!(n, 0, "the connection was closed");
         assert_eq!(x.stats().deadlines.load(Ordering::Relaxed), 1);
     }
@@ -1026,11 +1027,7 @@ mod tests {
             assert_eq!(recv(&mut rx).await.msg.payload, b"good");
         }
         let mut c = TcpStream::connect(x.local_addr()).await.expect("c");
-        let mut end = [0u8; 1];
-        let n = tokio::time::timeout(Duration::from_secs(5), c.read(&mut end))
-            .await
-            .expect("closed in time")
-            .unwrap_or(0);
+        let n = read_until_closed(&mut c).await;
         assert_eq!(n, 0, "the third connection was closed");
         assert_eq!(x.stats().refused_connections.load(Ordering::Relaxed), 1);
         // One closed frees its place.
