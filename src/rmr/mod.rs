@@ -657,6 +657,7 @@ impl Rmr {
                         continue;
                     }
                     Ok(Err(_)) => {
+                        self.inner.stats.shed.fetch_add(1, Ordering::Relaxed);
                         self.event(RmrEvent::Shed { mtype: None });
                         break;
                     }
@@ -676,7 +677,13 @@ impl Rmr {
                     break;
                 }
             }
-            let msg = match Message::decode_body(&body) {
+            let decoded = Message::decode_body(&body);
+            // A large frame's buffer is not kept for the next, small one (its bytes leave the
+            // budget with the message, so a kept buffer would be memory nobody counts).
+            if body.capacity() > 64 << 10 {
+                body = Vec::new();
+            }
+            let msg = match decoded {
                 Ok(m) => m,
                 Err(e) => {
                     self.inner.stats.bad_frames.fetch_add(1, Ordering::Relaxed);
@@ -685,10 +692,6 @@ impl Rmr {
                     continue;
                 }
             };
-            // A large frame's buffer is not kept for the next, small one.
-            if body.capacity() > 64 << 10 {
-                body = Vec::new();
-            }
             self.inner.stats.received.fetch_add(1, Ordering::Relaxed);
             let got = Received {
                 msg,

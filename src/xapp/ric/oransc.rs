@@ -251,6 +251,8 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
     // Each followed node's task, and what ends it when the node leaves the list.
     let mut followed: HashMap<String, (tokio::task::JoinHandle<()>, CancellationToken)> =
         HashMap::new();
+    // Tasks of nodes let go, until they have ended.
+    let mut leaving: HashMap<String, tokio::task::JoinHandle<()>> = HashMap::new();
     let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
     loop {
         let r = tokio::select! {
@@ -280,17 +282,27 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
                 let wanted = to_follow(&topology.nodes, &listed, c.max_e2_streams);
                 // A node no longer connected is let go: its subscription deleted, its
                 // sessions' node forgotten (subscribed again if it comes back).
-                followed.retain(|id, (_, stop)| {
-                    let keep = wanted.iter().any(|(_, n)| &n.id == id);
-                    if !keep {
+                let gone: Vec<String> = followed
+                    .keys()
+                    .filter(|id| !wanted.iter().any(|(_, n)| &n.id == *id))
+                    .cloned()
+                    .collect();
+                for id in gone {
+                    if let Some((task, stop)) = followed.remove(&id) {
                         tracing::info!(node = %id, "O-RAN SC: the E2 manager no longer lists the node as connected; let go");
                         stop.cancel();
+                        leaving.insert(id, task);
                     }
-                    keep
-                });
+                }
+                // A node let go is followed again only once its old task has ended (deleted
+                // its subscription): two tasks of one node would share its instance id.
+                leaving.retain(|_, t| !t.is_finished());
                 shared.nodes.set_listed(wanted.len());
                 for (index, node) in wanted {
-                    if followed.contains_key(&node.id) || followed.len() >= c.max_e2_streams {
+                    if followed.contains_key(&node.id)
+                        || leaving.contains_key(&node.id)
+                        || followed.len() >= c.max_e2_streams
+                    {
                         continue;
                     }
                     tracing::info!(
@@ -324,6 +336,9 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
         }
     }
     for (_, (t, _)) in followed {
+        let _ = t.await;
+    }
+    for (_, t) in leaving {
         let _ = t.await;
     }
     Ok(())
@@ -472,27 +487,32 @@ impl NodeTask {
         }
         let created: submgr::SubscriptionResponse =
             serde_json::from_slice(&answer).map_err(|e| format!("its 201 body: {e}"))?;
-        let instance = tokio::select! {
-            _ = self.cancel.cancelled() => {
-                self.delete(&submgr_addr, &created.subscription_id).await;
-                return Ok(());
-            }
+        let waited = tokio::select! {
+            // A node let go wins over a notification arriving at the same moment.
+            biased;
+            _ = self.cancel.cancelled() => Ok(None),
             r = tokio::time::timeout(NOTIFY_DEADLINE, rx) => match r {
-                Ok(Ok(i)) if i.succeeded() => i.e2_event_instance_id,
-                Ok(Ok(i)) => {
-                    return Err(format!(
-                        "E2 subscription failed: {} ({})",
-                        i.error_cause.unwrap_or_default(),
-                        i.error_source.unwrap_or_default()
-                    ))
-                }
-                _ => {
-                    return Err(format!(
-                        "no notification within {} s",
-                        NOTIFY_DEADLINE.as_secs()
-                    ))
-                }
+                Ok(Ok(i)) if i.succeeded() => Ok(Some(i.e2_event_instance_id)),
+                Ok(Ok(i)) => Err(format!(
+                    "E2 subscription failed: {} ({})",
+                    i.error_cause.unwrap_or_default(),
+                    i.error_source.unwrap_or_default()
+                )),
+                _ => Err(format!(
+                    "no notification within {} s",
+                    NOTIFY_DEADLINE.as_secs()
+                )),
             },
+        };
+        let instance = match waited {
+            Ok(Some(instance)) => instance,
+            other => {
+                // Not followed: the subscription the manager made is deleted and the waiter
+                // forgotten, so that neither outlives this attempt.
+                lock(&self.waiters).remove(&self.xapp_event_instance_id);
+                self.delete(&submgr_addr, &created.subscription_id).await;
+                return other.map(|_| ());
+            }
         };
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
         let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)
