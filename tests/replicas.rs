@@ -189,6 +189,87 @@ fn overlap(views: &[View]) -> BTreeSet<String> {
     twice
 }
 
+/// Every node some replica holds now.
+fn union(vs: &[View]) -> BTreeSet<String> {
+    vs.iter().flat_map(|v| v.borrow().nodes()).collect()
+}
+
+/// Waits until `want` holds of the views, checking every 10 ms that no node is held twice;
+/// how long it took.
+async fn wait_for(vs: Vec<View>, want: Want, within: Duration) -> Duration {
+    let t = Instant::now();
+    loop {
+        assert!(
+            overlap(&vs).is_empty(),
+            "a node held twice: {:?}",
+            overlap(&vs)
+        );
+        if want(&vs) {
+            return t.elapsed();
+        }
+        assert!(t.elapsed() < within, "not within {within:?}");
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+}
+
+/// A replica sharing `nodes` through the Redis at `url`, in rounds every `every`: what it
+/// holds, what stops it, its task.
+fn replica(
+    url: &str,
+    me: &str,
+    nodes: &[String],
+    every: Duration,
+) -> (View, CancellationToken, tokio::task::JoinHandle<()>) {
+    let (tx, rx) = tokio::sync::watch::channel(HeldNodes::default());
+    let stop = CancellationToken::new();
+    let s = NodeShare::new(leases(url, me), nodes.to_vec());
+    let task = tokio::spawn(share::run(s, every, tx, stop.clone()));
+    (rx, stop, task)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_redis_restarted_empty_gives_no_lease_until_every_old_holder_has_stopped() {
+    let Some(mut r) = RedisServer::start() else {
+        return;
+    };
+    // Redis up for a ttl before anything is taken from it (the quarantine below).
+    tokio::time::sleep(cfg().ttl + Duration::from_millis(100)).await;
+    let a = leases(&r.url(), "a");
+    let held = a
+        .acquire("node:gnb_001")
+        .await
+        .expect("redis")
+        .expect("free");
+    // Redis restarts empty: the lease is gone from it while a still believes in it.
+    tokio::task::block_in_place(|| r.restart());
+    let restarted = Instant::now();
+    let a_stops = held.valid_until();
+    let nodes = vec!["gnb_001".to_string()];
+    let (view, stop, task) = replica(&r.url(), "b", &nodes, Duration::from_millis(100));
+    let taken = loop {
+        if view.borrow().holds("gnb_001") {
+            break Instant::now();
+        }
+        assert!(
+            restarted.elapsed() < Duration::from_secs(5),
+            "b never took it"
+        );
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    };
+    assert!(
+        taken > a_stops,
+        "b took the node {:?} before a stopped believing it held it",
+        a_stops - taken
+    );
+    eprintln!(
+        "replicas: after Redis restarted empty, the node was taken {:?} later ({:?} after its old holder stopped)",
+        taken - restarted,
+        taken - a_stops
+    );
+    stop.cancel();
+    task.await.expect("stops");
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn live_replicas_split_the_nodes_evenly_and_take_a_dead_ones_within_the_bound() {
     let Some(r) = RedisServer::start() else {
@@ -196,33 +277,10 @@ async fn live_replicas_split_the_nodes_evenly_and_take_a_dead_ones_within_the_bo
     };
     let nodes: Vec<String> = (1..=9).map(|i| format!("gnb_{i:03}")).collect();
     let every = Duration::from_millis(200);
-    let start = |me: &str| {
-        let (tx, rx) = tokio::sync::watch::channel(HeldNodes::default());
-        let stop = CancellationToken::new();
-        let s = NodeShare::new(leases(&r.url(), me), nodes.clone());
-        let task = tokio::spawn(share::run(s, every, tx, stop.clone()));
-        (rx, stop, task)
-    };
+    let start = |me: &str| replica(&r.url(), me, &nodes, every);
     let replicas: Vec<_> = ["r1", "r2", "r3"].iter().map(|m| start(m)).collect();
     let views: Vec<_> = replicas.iter().map(|r| r.0.clone()).collect();
     let all: BTreeSet<String> = nodes.iter().cloned().collect();
-    let union =
-        |vs: &[View]| -> BTreeSet<String> { vs.iter().flat_map(|v| v.borrow().nodes()).collect() };
-    let wait_for = |vs: Vec<View>, want: Want, within: Duration| async move {
-        let t = Instant::now();
-        loop {
-            assert!(
-                overlap(&vs).is_empty(),
-                "a node held twice: {:?}",
-                overlap(&vs)
-            );
-            if want(&vs) {
-                return t.elapsed();
-            }
-            assert!(t.elapsed() < within, "not within {within:?}");
-            tokio::time::sleep(Duration::from_millis(10)).await;
-        }
-    };
     let even = {
         let all = all.clone();
         move |vs: &[View]| vs.iter().all(|v| v.borrow().nodes().len() == 3) && union(vs) == all
@@ -316,13 +374,13 @@ async fn three_replicas_maps_gathered_through_redis_equal_the_one_map_of_all_rep
     }
     let ex: Vec<MapExchange> = ["r1", "r2", "r3"]
         .iter()
-        .map(|me| MapExchange::new(redis(()), "uav-handover", me))
+        .map(|me| MapExchange::new(redis(()), "uav-handover", me, Duration::from_secs(60)))
         .collect();
     for (e, m) in ex.iter().zip(&own) {
         e.publish(m).await.expect("published");
     }
     // A contribution of another network (a replica of another scenario) is left out, named.
-    let stray = MapExchange::new(redis(()), "uav-handover", "stray");
+    let stray = MapExchange::new(redis(()), "uav-handover", "stray", Duration::from_secs(60));
     stray
         .publish(&RadioMap::new(MapConfig::default(), 3, "net-2"))
         .await

@@ -7,9 +7,19 @@
 //! holder stops believing in its lease (`Lease::valid`) at least `margin` before Redis can
 //! give it to another replica, whatever happens to the network in between (a partition, a
 //! Redis restart, a slow answer): no two replicas hold one lease at once as long as their
-//! clocks and Redis's advance at the same rate to within `margin` over one `ttl`.
+//! clocks and Redis's advance at the same rate to within `margin` over one `ttl`, **and Redis
+//! keeps every key for its whole `ttl`**. A Redis restarted without its data loses keys early;
+//! [`crate::replica::share`] covers that by taking no lease from a Redis up for less than `ttl`
+//! (by then every lease taken from the Redis before it has lapsed by its holder's clock). A
+//! failover to a replica that missed the last writes is not covered: run one Redis (O-RAN SC's
+//! dbaas is one), or one whose replicas acknowledge writes before they are answered.
+//!
+//! A lease given back ([`Leases::release_all`]) is first marked revoked (every
+//! [`crate::replica::share::HeldNodes`] snapshot sees that at once), then deleted from Redis
+//! `margin` later, the time a decision already started has to finish.
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use redis::Script;
@@ -41,6 +51,8 @@ impl Default for LeaseConfig {
 pub struct Lease {
     name: String,
     valid_until: Instant,
+    /// Set when it is given back: shared with every snapshot that names it.
+    revoked: Arc<AtomicBool>,
 }
 
 impl Lease {
@@ -52,7 +64,17 @@ impl Lease {
     /// True while the holder may act on it: until `ttl - margin` after the last take or
     /// renewal was sent.
     pub fn valid(&self) -> bool {
-        Instant::now() < self.valid_until
+        !self.revoked() && Instant::now() < self.valid_until
+    }
+
+    /// True once it has been given back.
+    pub fn revoked(&self) -> bool {
+        self.revoked.load(Ordering::Acquire)
+    }
+
+    /// The flag [`Lease::revoked`] reads, for snapshots of the leases held.
+    pub fn revocation(&self) -> Arc<AtomicBool> {
+        self.revoked.clone()
     }
 
     /// The instant [`Lease::valid`] turns false (unless renewed before).
@@ -148,6 +170,7 @@ impl Leases {
         Ok(ok.map(|_| Lease {
             name: name.to_string(),
             valid_until: self.until(sent),
+            revoked: Arc::new(AtomicBool::new(false)),
         }))
     }
 
@@ -171,15 +194,43 @@ impl Leases {
         Ok(n == 1)
     }
 
-    /// Gives `lease` back (deleted only if Redis still names this replica): another replica
-    /// may take it at once.
+    /// Gives `lease` back: [`Leases::release_all`] of one.
     pub async fn release(&self, lease: Lease) -> Result<bool, ReplicaError> {
-        let key = self.key(&lease.name);
-        let n: i64 = self
-            .redis
-            .script("release lease", &self.release, &[&key], &[&self.me])
-            .await?;
-        Ok(n == 1)
+        Ok(self.release_all(vec![lease]).await? == 1)
+    }
+
+    /// Gives `leases` back: each marked revoked at once, then, `margin` later, deleted from
+    /// Redis where Redis still names this replica (another replica may take them from then
+    /// on, not after `ttl`). Returns how many were deleted.
+    pub async fn release_all(&self, leases: Vec<Lease>) -> Result<usize, ReplicaError> {
+        if leases.is_empty() {
+            return Ok(0);
+        }
+        for l in &leases {
+            l.revoked.store(true, Ordering::Release);
+        }
+        tokio::time::sleep(self.cfg.margin).await;
+        let mut deleted = 0;
+        let mut first_error = None;
+        for l in leases {
+            let key = self.key(&l.name);
+            match self
+                .redis
+                .script::<i64>("release lease", &self.release, &[&key], &[&self.me])
+                .await
+            {
+                Ok(n) => deleted += n as usize,
+                // Not deleted (nor the rest): they expire by themselves.
+                Err(e) => {
+                    first_error = Some(e);
+                    break;
+                }
+            }
+        }
+        match first_error {
+            Some(e) if deleted == 0 => Err(e),
+            _ => Ok(deleted),
+        }
     }
 
     /// The replica Redis names as the holder of `name`, if any.

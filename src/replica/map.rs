@@ -18,6 +18,7 @@ pub struct MapExchange {
     redis: Arc<Redis>,
     namespace: String,
     me: String,
+    ttl: std::time::Duration,
 }
 
 /// What [`MapExchange::gather`] built.
@@ -32,12 +33,15 @@ pub struct Gathered {
 }
 
 impl MapExchange {
-    /// The exchange of replica `me` in `namespace`.
-    pub fn new(redis: Arc<Redis>, namespace: &str, me: &str) -> Self {
+    /// The exchange of replica `me` in `namespace`. Its contribution expires `ttl` after it
+    /// was last published (publish more often than that): a replica gone for good drops out
+    /// of the others' maps instead of staying in them under a name nobody uses.
+    pub fn new(redis: Arc<Redis>, namespace: &str, me: &str, ttl: std::time::Duration) -> Self {
         MapExchange {
             redis,
             namespace: namespace.to_string(),
             me: me.to_string(),
+            ttl,
         }
     }
 
@@ -56,7 +60,11 @@ impl MapExchange {
         self.redis
             .run(
                 "SET map",
-                redis::cmd("SET").arg(self.key(&self.me)).arg(own.to_json()),
+                redis::cmd("SET")
+                    .arg(self.key(&self.me))
+                    .arg(own.to_json())
+                    .arg("PX")
+                    .arg(self.ttl.as_millis().max(1).to_string()),
             )
             .await
     }

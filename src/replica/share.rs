@@ -7,8 +7,15 @@
 //! others take its nodes at their next round, so a node is without a holder for at most
 //! `ttl + every` (3 s + 1 s with the defaults). A replica that joins raises the live count;
 //! the others release what is above their new share at their next round and it takes them.
+//!
+//! A Redis restarted without its data has lost every lease: no replica takes one from it
+//! until it has been up for `ttl` (`INFO server`'s uptime), by which time every holder from
+//! before has stopped by its own clock. The nodes are then without a holder for up to
+//! `ttl + 1 s + every` after the restart (Redis counts its uptime in whole wall-clock seconds).
 
 use std::collections::{BTreeMap, BTreeSet};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use tokio::sync::watch;
@@ -19,26 +26,33 @@ use super::lease::{Lease, Leases};
 use super::redis::sdl_key;
 
 /// The nodes a replica holds and when each lease lapses by its clock. Check [`HeldNodes::holds`]
-/// at the moment of acting: a snapshot taken earlier may hold a lease that has lapsed since.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct HeldNodes(BTreeMap<String, Instant>);
+/// at the moment of acting: a snapshot taken earlier may name a lease that has lapsed or been
+/// given back since (a give-back is seen by every snapshot at once; a lapse by the clock).
+#[derive(Debug, Clone, Default)]
+pub struct HeldNodes(BTreeMap<String, (Instant, Arc<AtomicBool>)>);
+
+impl PartialEq for HeldNodes {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.len() == other.0.len()
+            && self
+                .0
+                .iter()
+                .zip(&other.0)
+                .all(|((a, (ta, ra)), (b, (tb, rb)))| a == b && ta == tb && Arc::ptr_eq(ra, rb))
+    }
+}
 
 impl HeldNodes {
-    /// True if `node`'s lease is held and has not lapsed now.
+    /// True if `node`'s lease is held now: not given back, not lapsed.
     pub fn holds(&self, node: &str) -> bool {
-        self.0
-            .get(node)
-            .is_some_and(|&until| Instant::now() < until)
+        self.0.get(node).is_some_and(|(until, revoked)| {
+            !revoked.load(Ordering::Acquire) && Instant::now() < *until
+        })
     }
 
-    /// The nodes held and not lapsed now.
+    /// The nodes held now.
     pub fn nodes(&self) -> BTreeSet<String> {
-        let now = Instant::now();
-        self.0
-            .iter()
-            .filter(|(_, until)| now < **until)
-            .map(|(n, _)| n.clone())
-            .collect()
+        self.0.keys().filter(|n| self.holds(n)).cloned().collect()
     }
 }
 
@@ -81,7 +95,12 @@ impl NodeShare {
             self.held
                 .values()
                 .filter(|l| l.valid())
-                .map(|l| (node_of(l.name()).to_string(), l.valid_until()))
+                .map(|l| {
+                    (
+                        node_of(l.name()).to_string(),
+                        (l.valid_until(), l.revocation()),
+                    )
+                })
                 .collect(),
         )
     }
@@ -150,6 +169,7 @@ impl NodeShare {
             }
         };
         let mut first_error: Option<String> = None;
+        let mut give_back = Vec::new();
         let names: Vec<String> = self.held.keys().cloned().collect();
         for name in names {
             if first_error.is_some() {
@@ -160,7 +180,7 @@ impl NodeShare {
                 continue;
             };
             if !listed {
-                let _ = self.leases.release(lease).await;
+                give_back.push(lease);
                 continue;
             }
             match self.leases.renew(&mut lease).await {
@@ -180,6 +200,7 @@ impl NodeShare {
         }
         self.held.retain(|_, l| l.valid());
         if let Some(detail) = first_error {
+            let _ = self.leases.release_all(give_back).await;
             return Err(ReplicaError::Redis {
                 op: "round",
                 detail,
@@ -190,9 +211,17 @@ impl NodeShare {
             let Some((_, lease)) = self.held.pop_last() else {
                 break;
             };
-            let _ = self.leases.release(lease).await;
+            give_back.push(lease);
         }
-        if self.held.len() < share && !self.nodes.is_empty() {
+        let _ = self.leases.release_all(give_back).await;
+        // A Redis up for less than `ttl` may have lost keys that holders still count on (it
+        // restarted without them): nothing is taken from it until every lease taken before has
+        // lapsed by its holder's clock.
+        let settled = self.redis_up_for_a_ttl().await;
+        if let Err(e) = &settled {
+            first_error.get_or_insert_with(|| e.to_string());
+        }
+        if settled.unwrap_or(false) && self.held.len() < share && !self.nodes.is_empty() {
             // Each replica starts looking at its own place in the list, so that replicas
             // joining together do not all race for the same nodes.
             let start = (fnv(self.leases.me()) % self.nodes.len() as u64) as usize;
@@ -226,12 +255,32 @@ impl NodeShare {
         }
     }
 
+    /// True once Redis has been up for at least the leases' ttl. `INFO server`'s
+    /// `uptime_in_seconds` is the difference of two whole-second wall-clock readings, so an
+    /// uptime of N s may be barely more than N - 1 s (seen here: 1 reported less than 0.8 s
+    /// after a restart): a ttl of T ms needs N >= T/1000 + 1.
+    async fn redis_up_for_a_ttl(&self) -> Result<bool, ReplicaError> {
+        let info: String = self
+            .leases
+            .redis()
+            .run("INFO server", redis::cmd("INFO").arg("server"))
+            .await?;
+        let up_s = info
+            .lines()
+            .find_map(|l| l.strip_prefix("uptime_in_seconds:"))
+            .and_then(|v| v.trim().parse::<u64>().ok())
+            .ok_or_else(|| ReplicaError::Redis {
+                op: "INFO server",
+                detail: "no uptime_in_seconds in its answer".into(),
+            })?;
+        Ok(u128::from(up_s) * 1000 >= self.leases.config().ttl.as_millis() + 1000)
+    }
+
     /// Gives every held lease back and deletes the heartbeat (a replica shutting down: the
     /// others take its nodes at their next round instead of after `ttl`).
     pub async fn release_all(&mut self) {
-        for (_, lease) in std::mem::take(&mut self.held) {
-            let _ = self.leases.release(lease).await;
-        }
+        let all: Vec<Lease> = std::mem::take(&mut self.held).into_values().collect();
+        let _ = self.leases.release_all(all).await;
         // Not live any more: the others' shares grow at their next round, not after `ttl`.
         let key = sdl_key(
             self.leases.namespace(),

@@ -11,7 +11,7 @@ pub struct RedisServer {
     child: Child,
     /// `127.0.0.1:PORT`.
     pub addr: String,
-    _dir: tempfile::TempDir,
+    dir: tempfile::TempDir,
 }
 
 impl RedisServer {
@@ -34,37 +34,15 @@ impl RedisServer {
         }
         let dir = tempfile::tempdir().expect("temp dir");
         let addr = super::free_addr();
-        let port = addr.rsplit(':').next().expect("port").to_string();
-        let child = Command::new("redis-server")
-            .args([
-                "--bind",
-                "127.0.0.1",
-                "--port",
-                &port,
-                "--save",
-                "",
-                "--appendonly",
-                "no",
-            ])
-            .arg("--dir")
-            .arg(dir.path())
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("redis-server starts");
-        let started = Instant::now();
-        while std::net::TcpStream::connect(&addr).is_err() {
-            assert!(
-                started.elapsed() < Duration::from_secs(10),
-                "redis-server did not listen on {addr} within 10 s"
-            );
-            std::thread::sleep(Duration::from_millis(20));
-        }
-        Some(RedisServer {
-            child,
-            addr,
-            _dir: dir,
-        })
+        let child = spawn(&addr, dir.path());
+        Some(RedisServer { child, addr, dir })
+    }
+
+    /// Kills it and starts a new one on the same port, empty (a restart without persistence).
+    pub fn restart(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+        self.child = spawn(&self.addr, self.dir.path());
     }
 
     /// `redis://ADDR/`.
@@ -78,4 +56,35 @@ impl Drop for RedisServer {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
+}
+
+/// Starts `redis-server` on `addr` (no persistence) and waits until it listens.
+fn spawn(addr: &str, dir: &std::path::Path) -> Child {
+    let port = addr.rsplit(':').next().expect("port").to_string();
+    let child = Command::new("redis-server")
+        .args([
+            "--bind",
+            "127.0.0.1",
+            "--port",
+            &port,
+            "--save",
+            "",
+            "--appendonly",
+            "no",
+        ])
+        .arg("--dir")
+        .arg(dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("redis-server starts");
+    let started = Instant::now();
+    while std::net::TcpStream::connect(addr).is_err() {
+        assert!(
+            started.elapsed() < Duration::from_secs(10),
+            "redis-server did not listen on {addr} within 10 s"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child
 }
