@@ -1,6 +1,6 @@
 //! A real `redis-server` (Debian's `redis-server` package) on a free loopback port, for the
 //! tests of several replicas: never a mock. Without the binary the tests that need it say so
-//! and pass, unless `UAV_HANDOVER_REQUIRE_REDIS=1` (set by `.ci/run`, which installs it), where
+//! and pass, unless `TESTS_REQUIRE_REDIS=1` (set by `.ci/run`, which installs it), where
 //! its absence fails them.
 
 use std::process::{Child, Command, Stdio};
@@ -25,9 +25,9 @@ impl RedisServer {
             .is_ok_and(|s| s.success());
         if !found {
             assert!(
-                std::env::var("UAV_HANDOVER_REQUIRE_REDIS").as_deref() != Ok("1"),
+                std::env::var("TESTS_REQUIRE_REDIS").as_deref() != Ok("1"),
                 "redis-server is not installed (apt-get install redis-server) and \
-                 UAV_HANDOVER_REQUIRE_REDIS=1"
+                 TESTS_REQUIRE_REDIS=1"
             );
             eprintln!("skipped: redis-server is not installed (apt-get install redis-server)");
             return None;
