@@ -163,9 +163,14 @@ echo "   the densest indication at max_e2_message_bytes) run in a container of t
 mem_test=$(ls -t "${CARGO_TARGET_DIR:-target}"/release/deps/memory-* 2>/dev/null | grep -v '\.d$' | head -1 || true)
 if [ -n "$mem_test" ]; then
   docker run --rm --memory 1g --memory-swap 1g --read-only --tmpfs /tmp --user 10001:10001 \
-    --cap-drop ALL --security-opt no-new-privileges -v "$PWD/$mem_test:/memory:ro" -w /tmp \
+    --cap-drop ALL --security-opt no-new-privileges -v "$(realpath "$mem_test"):/memory:ro" -w /tmp \
     "$base" /memory --nocapture --test-threads 1 the_worst_allowed_e2t_input 2>&1 |
     grep -E "nodes,|test result" || { echo "FAIL: the E2T flood under 1 GiB" >&2; exit 1; }
+  echo "== the worst RMR input (ric = \"oran-sc\") under the same limits: slow peers, floods, connections past the cap"
+  docker run --rm --memory 1g --memory-swap 1g --read-only --tmpfs /tmp --user 10001:10001 \
+    --cap-drop ALL --security-opt no-new-privileges -v "$(realpath "$mem_test"):/memory:ro" -w /tmp \
+    "$base" /memory --nocapture --test-threads 1 the_worst_allowed_rmr_input 2>&1 |
+    grep -E "RMR: [0-9]+ floods|test result: ok" || { echo "FAIL: the RMR flood under 1 GiB" >&2; exit 1; }
 else
   echo "no tests/memory.rs binary (cargo test --release --no-run builds it): skipped"
 fi
