@@ -341,7 +341,7 @@ fn the_worst_allowed_rmr_input_stays_within_its_budgets() {
     use tokio::io::AsyncWriteExt;
     use uav_handover::e2::e2ap::{self, Pdu, RequestId};
     use uav_handover::e2::{CellTable, oransc};
-    use uav_handover::emulator::{self, oransc::OranScEndpoint, oransc::OranScServer};
+    use uav_handover::emulator::oransc::{OranScEndpoint, OranScServer};
     use uav_handover::rmr::{Message, mtype};
     let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|p| p.into_inner());
     let rt = tokio::runtime::Builder::new_multi_thread()
@@ -358,11 +358,8 @@ fn the_worst_allowed_rmr_input_stays_within_its_budgets() {
         let rest = ep.http_addr().unwrap().to_string();
         let e2term = ep.rmr_addr().to_string();
         let s = Scenario::default_scenario();
-        let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
         let dir = tempfile::tempdir().unwrap();
-        let topo = emulator::oransc::topology(&layout, &CellTable::new(&s));
-        let path = dir.path().join("topology.json");
-        std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
+        let (layout, path) = common::oran_sc_topology(dir.path());
         let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
         let server = OranScServer::start(ep, &layout, CellTable::new(&s), false, tx)
             .await

@@ -33,11 +33,7 @@ async fn over_oran_sc_on(
     let ep = OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0")
         .await
         .unwrap();
-    let s = Scenario::default_scenario();
-    let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
-    let topo = emulator::oransc::topology(&layout, &CellTable::new(&s));
-    let path = dir.path().join("topology.json");
-    std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
+    let (_, path) = common::oran_sc_topology(dir.path());
     let rest = ep.http_addr().unwrap().to_string();
     let config = uav_handover::xapp::XappConfig {
         ric: Ric::OranSc,
@@ -202,11 +198,8 @@ async fn a_node_that_joins_the_e2_manager_later_is_followed_and_one_that_leaves_
     let rest = ep.http_addr().unwrap().to_string();
     let e2term = ep.rmr_addr().to_string();
     let s = Scenario::default_scenario();
-    let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
     let dir = tempfile::tempdir().unwrap();
-    let topo = emulator::oransc::topology(&layout, &CellTable::new(&s));
-    let path = dir.path().join("topology.json");
-    std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
+    let (layout, path) = common::oran_sc_topology(dir.path());
     let (tx, _rx) = tokio::sync::mpsc::unbounded_channel();
     let server = emulator::oransc::OranScServer::start(ep, &layout, CellTable::new(&s), false, tx)
         .await

@@ -187,7 +187,6 @@ fn sigkill_mid_flight_over_e2t_loses_no_plan_no_session_and_no_count() {
 
 #[test]
 fn sigkill_mid_flight_over_oran_sc_loses_no_plan_no_session_and_no_count() {
-    use uav_handover::e2::CellTable;
     use uav_handover::emulator::oransc::OranScEndpoint;
     let rt = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
@@ -198,11 +197,7 @@ fn sigkill_mid_flight_over_oran_sc_loses_no_plan_no_session_and_no_count() {
         .block_on(OranScEndpoint::bind("127.0.0.1:0", "127.0.0.1:0"))
         .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let s = Scenario::default_scenario();
-    let layout = emulator::node_cells(emulator::options::NodeLayout::PerCell, s.cells.len());
-    let topology = dir.path().join("topology.json");
-    let t = emulator::oransc::topology(&layout, &CellTable::new(&s));
-    std::fs::write(&topology, serde_json::to_vec(&t).unwrap()).unwrap();
+    let (_, topology) = common::oran_sc_topology(dir.path());
     // The restarted xApp listens where the first did (RMR and notifications).
     let args: Vec<String> = [
         "--oran-sc",

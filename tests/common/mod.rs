@@ -233,3 +233,18 @@ pub fn assert_lost_nothing(
         "every UAV's episode equals the offline evaluator's despite 99 drops"
     );
 }
+
+/// Each E2 node's served cells and neighbour cells (`emulator::node_cells`).
+pub type NodeCells = Vec<(Vec<usize>, Vec<usize>)>;
+
+/// The default scenario's E2 nodes (one per cell) and the O-RAN SC topology file naming them,
+/// written into `dir` as `topology.json`: the layout and the file.
+pub fn oran_sc_topology(dir: &std::path::Path) -> (NodeCells, std::path::PathBuf) {
+    let s = Scenario::default_scenario();
+    let layout = uav_handover::emulator::node_cells(NodeLayout::PerCell, s.cells.len());
+    let topo =
+        uav_handover::emulator::oransc::topology(&layout, &uav_handover::e2::CellTable::new(&s));
+    let path = dir.join("topology.json");
+    std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
+    (layout, path)
+}
