@@ -176,6 +176,9 @@ impl Default for RmrConfig {
     }
 }
 
+/// The largest read buffer a connection keeps between frames (outside the budget).
+const KEPT_BUFFER_BYTES: usize = 256 << 10;
+
 /// Bytes each held frame counts beyond its length: the message's own allocations (its
 /// strings, its queue slot).
 pub const MESSAGE_OVERHEAD: usize = 512;
@@ -679,8 +682,10 @@ impl Rmr {
             }
             let decoded = Message::decode_body(&body);
             // A large frame's buffer is not kept for the next, small one (its bytes leave the
-            // budget with the message, so a kept buffer would be memory nobody counts).
-            if body.capacity() > 64 << 10 {
+            // budget with the message, so a kept buffer is memory nobody counts: at most
+            // KEPT_BUFFER_BYTES a connection). Up to that size it is reused: a fresh buffer for
+            // every 60 kB indication of 500 UEs cost 19 % more xApp CPU per decision (bench).
+            if body.capacity() > KEPT_BUFFER_BYTES {
                 body = Vec::new();
             }
             let msg = match decoded {
