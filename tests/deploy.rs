@@ -180,10 +180,9 @@ fn the_dashboard_and_alert_rules_use_only_metrics_the_xapp_exports() {
     }
 }
 
-#[test]
-fn the_sd_ran_manifest_configures_an_e2t_client_the_xapp_accepts() {
-    let text = std::fs::read_to_string("deploy/sd-ran/uav-handover.yaml").unwrap();
-    // The ConfigMap's `config-file.json: |` block, up to the next document.
+/// The configuration a manifest's ConfigMap gives (its `config-file.json: |` block, up to the
+/// next document): valid against the controls schema, loaded and validated as the xApp does.
+fn manifest_config(text: &str) -> uav_handover::xapp::XappConfig {
     let block: String = text
         .split("config-file.json: |")
         .nth(1)
@@ -200,6 +199,13 @@ fn the_sd_ran_manifest_configures_an_e2t_client_the_xapp_accepts() {
     std::fs::write(&f, block).unwrap();
     let c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
     assert!(c.validate().is_empty(), "{:?}", c.validate());
+    c
+}
+
+#[test]
+fn the_sd_ran_manifest_configures_an_e2t_client_the_xapp_accepts() {
+    let text = std::fs::read_to_string("deploy/sd-ran/uav-handover.yaml").unwrap();
+    let c = manifest_config(&text);
     assert_eq!(c.e2t_address.as_deref(), Some("onos-e2t:5150"));
     assert_eq!(c.topo_address.as_deref(), Some("onos-topo:5150"));
     assert!(c.e2t_ca_file.is_some() && c.e2t_cert_file.is_some());
@@ -301,4 +307,33 @@ fn the_oran_sc_manifest_configures_what_the_platform_derives_and_the_xapp_accept
         c.rmr_source.as_deref(),
         Some(format!("{rmr_service}.{namespace}:{}", port(&c.rmr_listen)).as_str())
     );
+}
+
+#[test]
+fn the_replicas_manifest_runs_three_replicas_over_one_redis_with_a_disruption_budget() {
+    let text = std::fs::read_to_string("deploy/sd-ran/uav-handover-replicas.yaml").unwrap();
+    let c = manifest_config(&text);
+    assert_eq!(
+        c.redis_address.as_deref(),
+        Some("redis://uav-handover-redis:6379")
+    );
+    // The Redis it names is the one the manifest ships, on the port its Service opens.
+    assert!(text.contains("name: uav-handover-redis") && text.contains("port: 6379"));
+    let line = |prefix: &str| {
+        text.lines()
+            .map(str::trim)
+            .filter(|l| l.starts_with(prefix))
+            .map(str::to_string)
+            .collect::<Vec<_>>()
+    };
+    assert!(line("replicas:").contains(&"replicas: 3".to_string()));
+    assert!(
+        text.contains("kind: PodDisruptionBudget") && line("minAvailable:") == ["minAvailable: 2"]
+    );
+    assert!(
+        text.contains("podAntiAffinity:") && text.contains("topologyKey: kubernetes.io/hostname")
+    );
+    // Each replica's id in Redis is its pod's name.
+    assert!(text.contains("fieldPath: metadata.name"));
+    assert!(!text.contains("type: Recreate\n  selector:\n    matchLabels: {app: uav-handover}\n"));
 }

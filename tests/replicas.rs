@@ -286,14 +286,21 @@ async fn live_replicas_split_the_nodes_evenly_and_take_a_dead_ones_within_the_bo
         move |vs: &[View]| vs.iter().all(|v| v.borrow().nodes().len() == 3) && union(vs) == all
     };
     wait_for(views.clone(), Box::new(even), Duration::from_secs(10)).await;
-    // The heartbeat keys are SDL's too.
+    // The heartbeats are in SDL's namespace too: one sorted set, a member per live replica.
     let probe = leases(&r.url(), "probe");
-    let hb: Option<String> = probe
+    let mut hb: Vec<String> = probe
         .redis()
-        .run("GET", redis::cmd("GET").arg(sdl_key(NS, "replica:r2")))
+        .run(
+            "ZRANGE",
+            redis::cmd("ZRANGE")
+                .arg(sdl_key(NS, "replicas"))
+                .arg(0)
+                .arg(-1),
+        )
         .await
         .expect("redis");
-    assert_eq!(hb.as_deref(), Some("r2"));
+    hb.sort();
+    assert_eq!(hb, ["r1", "r2", "r3"]);
     // r3 dies (its task aborted: nothing given back). r1 and r2 take its nodes.
     let mut replicas = replicas;
     let (_, _, dead) = replicas.pop().expect("three");
@@ -399,4 +406,423 @@ async fn three_replicas_maps_gathered_through_redis_equal_the_one_map_of_all_rep
         .await
         .expect("redis");
     assert_eq!(n, 1);
+}
+
+/// The xApp configuration of replica `id` over the emulator's E2T at `e2t` and the Redis at
+/// `redis`: greedy, leases of 1 s renewed every 200 ms.
+fn replica_config(id: &str, e2t: &str, redis: &str) -> uav_handover::xapp::XappConfig {
+    uav_handover::xapp::XappConfig {
+        e2t_address: Some(e2t.into()),
+        topo_address: Some(e2t.into()),
+        redis_address: Some(redis.into()),
+        replica_id: Some(id.into()),
+        lease_ttl_ms: 1000,
+        lease_margin_ms: 200,
+        lease_round_ms: 200,
+        redis_timeout_ms: 300,
+        ..crate::common::policy("greedy")
+    }
+}
+
+/// Waits until `f` holds, at most `within`; how long it took.
+async fn until(within: Duration, what: &str, mut f: impl AsyncFnMut() -> bool) -> Duration {
+    let t = Instant::now();
+    while !f().await {
+        assert!(t.elapsed() < within, "{what}: not within {within:?}");
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    t.elapsed()
+}
+
+/// One metric sample of the xApp serving HTTP at `http` (`None`: it did not answer).
+async fn metric_at(http: &str, name: &str) -> Option<f64> {
+    let (code, _) =
+        crate::common::try_request(http, hyper::Method::GET, "/ric/v1/health/alive", Vec::new())
+            .await
+            .ok()?;
+    if code != 200 {
+        return None;
+    }
+    let text = metrics_text(http).await?;
+    Some(uav_handover::wire::prometheus::sample(&text, name).unwrap_or(0.0))
+}
+
+/// The `/metrics` text of the xApp at `http`.
+async fn metrics_text(http: &str) -> Option<String> {
+    use http_body_util::{BodyExt, Empty};
+    let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new())
+        .build_http::<Empty<hyper::body::Bytes>>();
+    let resp = client
+        .get(format!("http://{http}/metrics").parse().ok()?)
+        .await
+        .ok()?;
+    let body = resp.into_body().collect().await.ok()?.to_bytes();
+    String::from_utf8(body.to_vec()).ok()
+}
+
+/// The UEs each replica decided on (reports counted in its session).
+fn reported_here(x: &crate::common::Running, uavs: usize) -> BTreeSet<String> {
+    (1..=uavs)
+        .map(|u| u.to_string())
+        .filter(|ue| {
+            x.shared
+                .session_view(ue)
+                .is_some_and(|v| v.stats.reports > 0)
+        })
+        .collect()
+}
+
+/// Where the episodes differ from the offline ones, and the replicas' refusals: a failure's
+/// explanation.
+fn differences(
+    r: &uav_handover::emulator::EmulatorReport,
+    offline: &[uav_handover::sim::Kpis],
+    xs: &[crate::common::Running],
+) -> String {
+    let diff: Vec<String> = r
+        .uavs
+        .iter()
+        .zip(offline)
+        .filter(|(u, k)| u.kpis.handovers != k.handovers || u.kpis.outage_steps != k.outage_steps)
+        .map(|(u, k)| {
+            format!(
+                "UE {}: handovers {} vs {}, outage {} vs {}",
+                u.ue_id, u.kpis.handovers, k.handovers, u.kpis.outage_steps, k.outage_steps
+            )
+        })
+        .collect();
+    let why: Vec<String> = xs
+        .iter()
+        .map(|x| {
+            uav_handover::xapp::metrics::render(&x.shared.registry)
+                .lines()
+                .filter(|l| {
+                    !l.starts_with('#')
+                        && !l.ends_with(" 0")
+                        && (l.contains("failed")
+                            || l.contains("suppressed")
+                            || l.contains("invalid"))
+                })
+                .collect::<Vec<_>>()
+                .join("; ")
+        })
+        .collect();
+    format!("{}\nreplicas: {}", diff.join("\n"), why.join(" | "))
+}
+
+/// Waits until every replica of `xs` counts them all live; their HTTP endpoints.
+async fn all_live(xs: &[crate::common::Running]) -> Vec<String> {
+    let n = xs.len() as f64;
+    until(Duration::from_secs(10), "every replica live", async || {
+        xs.iter()
+            .all(|x| x.metric("uav_handover_replicas_live") == n)
+    })
+    .await;
+    xs.iter().map(|x| x.http.clone()).collect()
+}
+
+/// Starts a paced flight of `uavs` UAVs (one per path, 1200 steps) against the replicas at
+/// `http` over the emulator's E2T `ep`; the offline twin's KPIs, and the flight's task.
+#[allow(clippy::type_complexity)]
+fn fly_in_background(
+    http: &[String],
+    uavs: usize,
+    ep: uav_handover::emulator::e2t::E2tEndpoint,
+) -> (
+    Vec<uav_handover::sim::Kpis>,
+    tokio::task::JoinHandle<
+        Result<uav_handover::emulator::EmulatorReport, uav_handover::emulator::EmulatorError>,
+    >,
+) {
+    use uav_handover::policy::{Artefacts, PolicyKind};
+    let o = crate::common::fleet(&http.join(","), (0..uavs).collect(), 1200);
+    let s = uav_handover::scenario::Scenario::default_scenario();
+    let offline =
+        uav_handover::emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none())
+            .expect("offline twin");
+    fn quiet(_: usize, _: usize) {}
+    let flight = tokio::spawn(async move {
+        let s = uav_handover::scenario::Scenario::default_scenario();
+        uav_handover::emulator::run(&s, o, ep, CancellationToken::new(), &quiet).await
+    });
+    (offline, flight)
+}
+
+/// The E2 nodes the replicas `xs` hold, summed.
+fn nodes_held(xs: &[crate::common::Running]) -> f64 {
+    xs.iter()
+        .map(|x| x.metric("uav_handover_replica_nodes_held"))
+        .sum()
+}
+
+/// xApp replicas `ids` over the Redis at `redis` and an emulator E2T bound here (its address
+/// returned too), to fly with [`crate::common::fly_over_e2t`].
+async fn replicas_over_e2t(
+    ids: &[&str],
+    redis: &str,
+) -> (
+    Vec<crate::common::Running>,
+    uav_handover::emulator::e2t::E2tEndpoint,
+    String,
+) {
+    let ep = uav_handover::emulator::e2t::E2tEndpoint::bind("127.0.0.1:0")
+        .await
+        .expect("bind E2T");
+    let e2t = ep.local_addr().expect("addr").to_string();
+    let mut xs = Vec::new();
+    for id in ids {
+        xs.push(crate::common::start(replica_config(id, &e2t, redis), None).await);
+    }
+    (xs, ep, e2t)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes() {
+    use uav_handover::emulator;
+    use uav_handover::policy::{Artefacts, PolicyKind};
+    let Some(redis) = RedisServer::start() else {
+        return;
+    };
+    let (xs, ep, _) = replicas_over_e2t(&["r1", "r2", "r3"], &redis.url()).await;
+    // Every replica counts the three live before the nodes are listed: they split them at
+    // once instead of the first taking all and giving them back.
+    let http = all_live(&xs).await;
+    let uavs = 10;
+    let o = crate::common::fleet(&http.join(","), (0..uavs).collect(), 600);
+    let s = uav_handover::scenario::Scenario::default_scenario();
+    let twin =
+        emulator::fleet::offline_episodes(&s, &o, PolicyKind::Greedy, &Artefacts::none(), true)
+            .expect("offline twin");
+    let offline: Vec<_> = twin.iter().map(|e| e.kpis).collect();
+    let commands = Redis::open(&redis.url(), Duration::from_secs(1)).expect("a redis URL");
+    let processed = async || -> u64 {
+        let info: String = commands
+            .run("INFO stats", redis::cmd("INFO").arg("stats"))
+            .await
+            .expect("INFO stats");
+        info.lines()
+            .find_map(|l| l.strip_prefix("total_commands_processed:"))
+            .and_then(|v| v.trim().parse().ok())
+            .expect("total_commands_processed")
+    };
+    let before = processed().await;
+    let r = crate::common::fly_over_e2t(o, ep).await;
+    let redis_commands = processed().await - before;
+    let held: Vec<f64> = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_replica_nodes_held"))
+        .collect();
+    let mut sorted = held.clone();
+    sorted.sort_by(f64::total_cmp);
+    assert_eq!(sorted, [1.0, 2.0, 2.0], "5 nodes over 3 replicas: {held:?}");
+    assert!(r.handovers_applied > 0, "greedy hands over on these paths");
+    assert!(
+        r.ground_truth_match,
+        "handovers acknowledged, summed over the replicas, {} = applied {}",
+        r.xapp_acknowledged, r.handovers_applied
+    );
+    assert_eq!(
+        uav_handover::emulator::report::agreeing(&r.uavs, &offline),
+        uavs,
+        "every UAV's episode equals the offline evaluator's: {}",
+        differences(&r, &offline, &xs)
+    );
+    // UAVs were handed between replicas: some were decided on by two or three.
+    let seen: Vec<BTreeSet<String>> = xs.iter().map(|x| reported_here(x, uavs)).collect();
+    let moved = (1..=uavs)
+        .filter(|u| seen.iter().filter(|s| s.contains(&u.to_string())).count() > 1)
+        .count();
+    assert!(moved > 0, "no UAV moved between replicas: {seen:?}");
+    // Each replica's reports counted once: their sum is what the emulator sent.
+    let reports: f64 = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_ue_reports_received_total"))
+        .sum();
+    assert_eq!(reports as u64, r.ue_reports_sent);
+    // The plans posted to one replica were taken by the others.
+    for x in &xs {
+        assert_eq!(
+            x.shared.session_count(),
+            uavs,
+            "every replica holds every UAV's plan"
+        );
+        assert!(x.metric("uav_handover_plans_from_replicas_total") > 0.0);
+    }
+    // Redis is off the decision path: its commands come from the lease rounds and the plan
+    // reads, whatever the decisions.
+    eprintln!(
+        "three replicas: nodes held {held:?}; {moved} of {uavs} UAVs decided on by more than \
+         one replica; {} handovers; {redis_commands} Redis commands over {} UE decisions in \
+         {:.2} s ({:.4} a decision, {:.0} a second)",
+        r.handovers_applied,
+        r.xapp_ue_decisions,
+        r.flight_wall_s,
+        redis_commands as f64 / r.xapp_ue_decisions.max(1.0),
+        redis_commands as f64 / r.flight_wall_s.max(1e-9),
+    );
+    for x in xs {
+        x.stop().await;
+    }
+}
+
+/// `serve` as replica `id`, its HTTP on `http`.
+fn spawn_replica(id: &str, http: &str, e2t: &str, redis: &str) -> std::process::Child {
+    std::process::Command::new(env!("CARGO_BIN_EXE_uav-handover"))
+        .args([
+            "serve",
+            "--policy",
+            "greedy",
+            "--grpc-listen",
+            "127.0.0.1:0",
+            "--http-listen",
+            http,
+            "--e2t",
+            e2t,
+            "--redis",
+            redis,
+            "--replica-id",
+            id,
+        ])
+        .envs([
+            ("UAV_HANDOVER_LEASE_TTL_MS", "1000"),
+            ("UAV_HANDOVER_LEASE_MARGIN_MS", "200"),
+            ("UAV_HANDOVER_LEASE_ROUND_MS", "200"),
+            ("UAV_HANDOVER_REDIS_TIMEOUT_MS", "300"),
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("serve")
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is_lost_or_doubled() {
+    let Some(redis) = RedisServer::start() else {
+        return;
+    };
+    let (xs, ep, e2t) = replicas_over_e2t(&["r1", "r2"], &redis.url()).await;
+    // The third is a process of its own, to be killed with SIGKILL.
+    let victim_http = crate::common::free_addr();
+    let mut victim = spawn_replica("r3", &victim_http, &e2t, &redis.url());
+    until(Duration::from_secs(30), "three live replicas", async || {
+        xs.iter()
+            .all(|x| x.metric("uav_handover_replicas_live") == 3.0)
+            && metric_at(&victim_http, "uav_handover_replicas_live").await == Some(3.0)
+    })
+    .await;
+    let mut http: Vec<String> = xs.iter().map(|x| x.http.clone()).collect();
+    http.push(victim_http.clone());
+    let uavs = 10;
+    let (offline, flight) = fly_in_background(&http, uavs, ep);
+    // Mid-flight: once the victim has decided a while, and holds nodes.
+    until(Duration::from_secs(60), "the victim deciding", async || {
+        metric_at(&victim_http, "uav_handover_ue_decisions_total")
+            .await
+            .is_some_and(|d| d > 500.0)
+    })
+    .await;
+    let victim_nodes = metric_at(&victim_http, "uav_handover_replica_nodes_held")
+        .await
+        .unwrap_or(0.0);
+    assert!(victim_nodes >= 1.0, "the victim holds nodes");
+    victim.kill().expect("kill -9");
+    let killed = Instant::now();
+    let _ = victim.wait();
+    // Its nodes are taken over: the survivors hold all five.
+    until(
+        Duration::from_secs(10),
+        "the victim's nodes taken over",
+        async || nodes_held(&xs) == 5.0,
+    )
+    .await;
+    let takeover = killed.elapsed();
+    let r = flight.await.expect("flight task").expect("flight");
+    assert_eq!(
+        uav_handover::emulator::report::agreeing(&r.uavs, &offline),
+        uavs,
+        "every UAV's episode equals the offline evaluator's through the kill: no handover \
+         lost or doubled: {}",
+        differences(&r, &offline, &xs)
+    );
+    // ttl (1 s) + a round (0.2 s), and the slack of a loaded machine.
+    assert!(
+        takeover < Duration::from_millis(2500),
+        "takeover took {takeover:?}"
+    );
+    eprintln!(
+        "kill -9 of a replica holding {victim_nodes} nodes: taken over in {:.2} s; {} \
+         handovers applied, every episode the offline one",
+        takeover.as_secs_f64(),
+        r.handovers_applied
+    );
+    for x in xs {
+        x.stop().await;
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_safe_and_loses_nothing()
+ {
+    let Some(mut redis) = RedisServer::start() else {
+        return;
+    };
+    let (xs, ep, _) = replicas_over_e2t(&["r1", "r2", "r3"], &redis.url()).await;
+    let xs = Arc::new(xs);
+    let http = all_live(&xs).await;
+    let uavs = 10;
+    let (offline, flight) = fly_in_background(&http, uavs, ep);
+    let decisions = |xs: &[crate::common::Running]| -> f64 {
+        xs.iter()
+            .map(|x| x.metric("uav_handover_ue_decisions_total"))
+            .sum()
+    };
+    until(
+        Duration::from_secs(60),
+        "the flight under way",
+        async || decisions(&xs) > 2000.0,
+    )
+    .await;
+    redis.restart();
+    let restarted = Instant::now();
+    // Every replica stops: no node is held until its lease is safe to take again.
+    until(Duration::from_secs(5), "control stopped", async || {
+        xs.iter()
+            .all(|x| x.metric("uav_handover_replica_nodes_held") == 0.0)
+    })
+    .await;
+    let stopped = decisions(&xs);
+    let gap = until(
+        Duration::from_secs(15),
+        "the nodes held again",
+        async || nodes_held(&xs) == 5.0,
+    )
+    .await;
+    let back = restarted.elapsed();
+    let r = flight.await.expect("flight task").expect("flight");
+    assert!(decisions(&xs) > stopped, "control came back");
+    assert!(
+        xs.iter()
+            .any(|x| x.metric("uav_handover_redis_errors_total") > 0.0),
+        "the outage was counted"
+    );
+    assert_eq!(
+        uav_handover::emulator::report::agreeing(&r.uavs, &offline),
+        uavs,
+        "every UAV's episode equals the offline evaluator's through the Redis restart: {}",
+        differences(&r, &offline, &xs)
+    );
+    // ttl + 1 s of quarantine (Redis counts its uptime in whole seconds) + a round, and slack.
+    assert!(
+        back < Duration::from_secs(6),
+        "nodes held again {back:?} after the restart"
+    );
+    eprintln!(
+        "Redis restarted empty mid-flight: control stopped, the nodes held again {:.2} s after \
+         the restart ({:.2} s after control stopped); every episode the offline one",
+        back.as_secs_f64(),
+        gap.as_secs_f64()
+    );
+    for x in Arc::try_unwrap(xs).ok().expect("the only owner") {
+        x.stop().await;
+    }
 }

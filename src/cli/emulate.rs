@@ -21,8 +21,10 @@ pub struct EmulateArgs {
     /// set to it (`serve --e2t HOST:PORT`).
     #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:5150")]
     pub e2t_listen: String,
-    /// The xApp's HTTP (A1-EI, metrics) endpoint.
-    #[arg(long, value_name = "HOST:PORT", default_value = "127.0.0.1:8080")]
+    /// The xApp's HTTP (A1-EI, metrics) endpoint; several replicas' separated by commas (the
+    /// plans are posted to them in turn, each must hold them all before take-off, and their
+    /// counters are summed).
+    #[arg(long, value_name = "HOST:PORT[,...]", default_value = "127.0.0.1:8080")]
     pub http: String,
     /// The RIC to play: `e2t` (SD-RAN, on --e2t-listen) or `oran-sc` (e2term's RMR on
     /// --rmr-listen, the subscription and E2 managers on --oran-sc-listen).

@@ -74,6 +74,13 @@ pub struct ServeArgs {
     /// `oran_sc_notify_listen`, default 0.0.0.0:8090).
     #[arg(long, value_name = "ADDR")]
     pub oran_sc_notify_listen: Option<String>,
+    /// One of several replicas sharing the E2 nodes and the flight plans through the Redis
+    /// at URL (`redis://HOST:PORT`; O-RAN SC's dbaas; config `redis_address`, docs/replicas.md).
+    #[arg(long, value_name = "URL")]
+    pub redis: Option<String>,
+    /// This replica's id in Redis (config `replica_id`; default: HOSTNAME).
+    #[arg(long, value_name = "ID")]
+    pub replica_id: Option<String>,
     /// Emulator only (set by `demo`/`bench`): pace over RMR, audit subscriptions every 100 ms.
     #[arg(skip)]
     pub oran_sc_emulated: bool,
@@ -111,6 +118,12 @@ impl ServeArgs {
         if let Some(v) = &self.e2t {
             c.e2t_address = Some(v.clone());
             c.topo_address.get_or_insert_with(|| v.clone());
+        }
+        if let Some(v) = &self.redis {
+            c.redis_address = Some(v.clone());
+        }
+        if let Some(v) = &self.replica_id {
+            c.replica_id = Some(v.clone());
         }
         if let Some(v) = &self.oran_sc {
             c.ric = uav_handover::xapp::config::Ric::OranSc;

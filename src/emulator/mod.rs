@@ -49,7 +49,6 @@ pub use report::{EmulatorReport, UavOutcome, table};
 use fleet::{Accepted, Fleet};
 use judge::{Judge, Request};
 use node::{NodeEvent, NodeHandle, ToXapp};
-use report::Counters;
 
 /// The E2 nodes: which cells each serves and declares as neighbours, per `layout`.
 pub fn node_cells(layout: NodeLayout, n_cells: usize) -> Vec<(Vec<usize>, Vec<usize>)> {
@@ -93,6 +92,8 @@ impl<'a> Loop<'a> {
 
 /// How long the emulator's E2T waits for the xApp to subscribe to a node.
 const SUBSCRIBE_WAIT: Duration = Duration::from_secs(30);
+/// Longest wait, with several replicas, for every replica to hold every plan posted.
+const PLANS_SEEN_WAIT: Duration = Duration::from_secs(10);
 
 /// Where the emulator meets the xApp: SD-RAN's E2T and topology APIs ([`e2t`]), or O-RAN SC's
 /// e2term over RMR with its subscription and E2 managers ([`oransc`]).
@@ -221,22 +222,40 @@ pub async fn run(
             .map_err(EmulatorError::Stalled)?;
         nodes.push(h);
     }
-    // 3. UTM: every plan, just before take-off.
-    let http = utm::Http::new(&o.xapp_http);
+    // 3. UTM: every plan, just before take-off (spread over the replicas, when `xapp_http`
+    // names several: each must see them all before the flight starts).
+    let replicas: Vec<utm::Http> = o.xapp_endpoints().map(utm::Http::new).collect();
+
     let epoch_ms = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map(|d| d.as_millis() as i64)
         .unwrap_or(0);
     let assigned: Vec<Assignment> = fleet.uavs.iter().map(|u| u.assignment.clone()).collect();
-    utm::post_plans(
-        &http,
-        &assigned,
-        &plans,
-        epoch_ms as i128 * 1_000_000,
-        o.plan_frame,
-        scenario,
-    )
-    .await?;
+    for (i, ep) in replicas.iter().enumerate() {
+        let theirs: Vec<Assignment> = assigned
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| k % replicas.len() == i)
+            .map(|(_, a)| a.clone())
+            .collect();
+        utm::post_plans(
+            ep,
+            &theirs,
+            &plans,
+            epoch_ms as i128 * 1_000_000,
+            o.plan_frame,
+            scenario,
+        )
+        .await?;
+    }
+    if replicas.len() > 1 {
+        let took = utm::wait_seen_by_all(&replicas, &assigned, PLANS_SEEN_WAIT).await?;
+        tracing::info!(
+            replicas = replicas.len(),
+            ms = took.as_millis() as u64,
+            "every replica holds every plan"
+        );
+    }
 
     // Report at the period the xApp subscribed to, in whole simulation steps.
     let period_ms = nodes.first().map_or(step_ms, |n| n.report_period_ms as i64);
@@ -249,7 +268,7 @@ pub async fn run(
             report_every
         );
     }
-    let before = Counters::read(&http.metrics().await?);
+    let before = utm::counters(&replicas).await?.1;
     let (stages0, process0) = (crate::cpu::stage_ns(), crate::cpu::process_ns());
     let sides0 = crate::cpu::side_threads_ns();
     let mut judge = Judge::new(o.faults.reject_every);
@@ -393,8 +412,8 @@ pub async fn run(
     // 5. Let the xApp see the last acknowledgements, then compare.
     let deadline = Instant::now() + Duration::from_secs(10);
     let (text, during) = loop {
-        let text = http.metrics().await?;
-        let during = Counters::read(&text).since(before);
+        let (text, now) = utm::counters(&replicas).await?;
+        let during = now.since(before);
         if (during.acknowledged as u64 == handovers_applied
             && during.failed as u64 >= refused_total)
             || Instant::now() > deadline

@@ -41,7 +41,8 @@ pub struct Faults {
 /// What to emulate.
 #[derive(Debug, Clone, Serialize)]
 pub struct EmulatorOptions {
-    /// The xApp's HTTP endpoint, HOST:PORT.
+    /// The xApp's HTTP endpoint, HOST:PORT; several replicas' separated by commas (plans are
+    /// posted to them in turn, and their counters summed).
     pub xapp_http: String,
     /// Number of UAVs.
     pub uavs: usize,
@@ -73,6 +74,21 @@ pub struct EmulatorOptions {
 }
 
 impl EmulatorOptions {
+    /// The xApp endpoints `xapp_http` names (at least one: an empty value is one empty
+    /// endpoint, refused when it is used).
+    pub fn xapp_endpoints(&self) -> impl Iterator<Item = &str> {
+        let mut v: Vec<&str> = self
+            .xapp_http
+            .split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .collect();
+        if v.is_empty() {
+            v.push("");
+        }
+        v.into_iter()
+    }
+
     /// Checks what can be checked before anything starts, against `n_paths` generated plans.
     pub fn validate(&self, n_paths: usize) -> Result<(), EmulatorError> {
         if self.uavs == 0 || self.paths.is_empty() {

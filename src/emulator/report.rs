@@ -109,6 +109,20 @@ impl Counters {
         }
     }
 
+    /// These and `o`'s added (several replicas' counters).
+    pub fn plus(self, o: Counters) -> Counters {
+        Counters {
+            acknowledged: self.acknowledged + o.acknowledged,
+            failed: self.failed + o.failed,
+            decisions: self.decisions + o.decisions,
+            cpu_stages_s: std::array::from_fn(|i| self.cpu_stages_s[i] + o.cpu_stages_s[i]),
+            process_cpu_s: match (self.process_cpu_s, o.process_cpu_s) {
+                (Some(a), Some(b)) => Some(a + b),
+                (a, b) => a.or(b),
+            },
+        }
+    }
+
     /// What changed since `before`.
     pub fn since(self, before: Counters) -> Counters {
         Counters {

@@ -123,3 +123,71 @@ pub async fn post_plans(
     }
     Ok(())
 }
+
+/// Waits until every replica in `replicas` holds the plan of every UAV in `fleet` (`GET
+/// /v1/uavs/{ue_id}` answers 200), at most `within`; how long it took.
+pub async fn wait_seen_by_all(
+    replicas: &[Http],
+    fleet: &[Assignment],
+    within: std::time::Duration,
+) -> Result<std::time::Duration, EmulatorError> {
+    let start = std::time::Instant::now();
+    for r in replicas {
+        for a in fleet {
+            loop {
+                let (code, _) = r
+                    .request(
+                        hyper::Method::GET,
+                        &format!("/v1/uavs/{}", a.ue_id),
+                        Vec::new(),
+                    )
+                    .await?;
+                if code == 200 {
+                    break;
+                }
+                if start.elapsed() > within {
+                    return Err(EmulatorError::Http {
+                        addr: r.addr.clone(),
+                        detail: format!(
+                            "the plan of UE {} is not held there {} s after it was posted to \
+                             another replica (is redis_address the same on every replica?)",
+                            a.ue_id,
+                            within.as_secs()
+                        ),
+                    });
+                }
+                tokio::time::sleep(std::time::Duration::from_millis(10)).await;
+            }
+        }
+    }
+    Ok(start.elapsed())
+}
+
+/// Every replica's counters summed, and the first answering one's `/metrics` text. With
+/// several replicas, one that does not answer (it died) is left out, said at debug; an error
+/// only when none answers.
+pub async fn counters(
+    replicas: &[Http],
+) -> Result<(String, crate::emulator::report::Counters), EmulatorError> {
+    let mut first = None;
+    let mut last_error = None;
+    let mut sum = crate::emulator::report::Counters::default();
+    for r in replicas {
+        match r.metrics().await {
+            Ok(text) => {
+                sum = sum.plus(crate::emulator::report::Counters::read(&text));
+                first.get_or_insert(text);
+            }
+            Err(e) if replicas.len() > 1 => {
+                tracing::debug!("a replica's counters left out: {e}");
+                last_error = Some(e);
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    match (first, last_error) {
+        (Some(text), _) => Ok((text, sum)),
+        (None, Some(e)) => Err(e),
+        (None, None) => Ok((String::new(), sum)),
+    }
+}

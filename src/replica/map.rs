@@ -73,28 +73,8 @@ impl MapExchange {
     pub async fn gather(&self, own: &RadioMap) -> Result<Gathered, ReplicaError> {
         let prefix = sdl_key(&self.namespace, "map:");
         let mine = self.key(&self.me);
-        let mut keys = Vec::new();
-        let mut cursor = 0u64;
-        loop {
-            let (next, batch): (u64, Vec<String>) = self
-                .redis
-                .run(
-                    "SCAN maps",
-                    redis::cmd("SCAN")
-                        .arg(cursor)
-                        .arg("MATCH")
-                        .arg(format!("{prefix}*"))
-                        .arg("COUNT")
-                        .arg(1000),
-                )
-                .await?;
-            keys.extend(batch.into_iter().filter(|k| *k != mine));
-            cursor = next;
-            if cursor == 0 {
-                break;
-            }
-        }
-        keys.sort();
+        let mut keys = self.redis.keys("SCAN maps", &format!("{prefix}*")).await?;
+        keys.retain(|k| *k != mine);
         let mut map = own.clone();
         let mut merged = Vec::new();
         let mut skipped = Vec::new();

@@ -8,11 +8,14 @@
 //! - [`share`]: the E2 nodes spread over the live replicas, each node's lease held by one.
 //! - [`map`]: one radio map from every replica's reports (each publishes its own
 //!   contribution; each decides on the exact merge of all).
+//! - [`plans`]: flight plans posted to any replica, seen by all.
 //!
-//! Not yet wired into the xApp: `serve` still runs one replica on its redb state.
+//! `serve` runs them with `redis_address` set (`crate::xapp::replicas`): over E2T, each
+//! replica subscribes only to the nodes whose leases it holds, and shares its A1 plans.
 
 pub mod lease;
 pub mod map;
+pub mod plans;
 pub mod redis;
 pub mod share;
 

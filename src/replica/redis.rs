@@ -115,6 +115,45 @@ impl Redis {
         self.finish(op, r).await
     }
 
+    /// Every key matching `pattern` (`SCAN ... MATCH pattern`, 1000 at a time), sorted, each
+    /// once.
+    pub async fn keys(&self, op: &'static str, pattern: &str) -> Result<Vec<String>, ReplicaError> {
+        let mut keys = Vec::new();
+        let mut cursor = 0u64;
+        loop {
+            let (next, batch): (u64, Vec<String>) = self
+                .run(
+                    op,
+                    redis::cmd("SCAN")
+                        .arg(cursor)
+                        .arg("MATCH")
+                        .arg(pattern)
+                        .arg("COUNT")
+                        .arg(1000),
+                )
+                .await?;
+            keys.extend(batch);
+            cursor = next;
+            if cursor == 0 {
+                break;
+            }
+        }
+        keys.sort();
+        keys.dedup();
+        Ok(keys)
+    }
+
+    /// Runs `pipe` (named `op` in errors) as one round trip within the deadline.
+    pub async fn pipe<T: FromRedisValue>(
+        &self,
+        op: &'static str,
+        pipe: &redis::Pipeline,
+    ) -> Result<T, ReplicaError> {
+        let mut c = self.connection(op).await?;
+        let r = tokio::time::timeout(self.deadline, pipe.query_async::<T>(&mut c)).await;
+        self.finish(op, r).await
+    }
+
     /// Runs the Lua `script` on `keys` with `args` within the deadline.
     pub async fn script<T: FromRedisValue>(
         &self,

@@ -1,7 +1,8 @@
 //! The E2 nodes spread over the live replicas: each node's subscription belongs to the one
 //! replica holding its lease (`lease:node:<id>`), and each replica holds at most its fair share,
-//! `ceil(nodes / live replicas)`, where the live replicas are those whose heartbeat key
-//! (`{namespace},replica:<id>`, renewed every round with the leases' ttl) has not expired.
+//! `ceil(nodes / live replicas)`, where the live replicas are those whose heartbeat (a member
+//! of the sorted set `{namespace},replicas` scored by when it lapses, renewed every round with
+//! the leases' ttl) has not lapsed.
 //!
 //! A replica that dies stops renewing: its heartbeat and leases expire within `ttl`, and the
 //! others take its nodes at their next round, so a node is without a holder for at most
@@ -71,7 +72,20 @@ pub struct NodeShare {
     leases: Leases,
     nodes: Vec<String>,
     held: BTreeMap<String, Lease>,
+    /// Live replicas at the last heartbeat that counted them (0 before the first).
+    live: usize,
+    /// The heartbeat script ([`HEARTBEAT`]).
+    heartbeat: Arc<redis::Script>,
 }
+
+/// Drops the lapsed heartbeats from `KEYS[1]` (a sorted set scored by lapse instant, ms of
+/// Redis's clock), adds `ARGV[1]`'s lapsing `ARGV[2]` ms from now, and returns how many are live.
+const HEARTBEAT: &str = "local t = redis.call('TIME') \
+    local now = tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000) \
+    redis.call('ZREMRANGEBYSCORE', KEYS[1], '-inf', now) \
+    redis.call('ZADD', KEYS[1], now + tonumber(ARGV[2]), ARGV[1]) \
+    redis.call('PEXPIRE', KEYS[1], 10 * tonumber(ARGV[2])) \
+    return redis.call('ZCARD', KEYS[1])";
 
 impl NodeShare {
     /// The share of `leases`' replica among `nodes` (it holds none yet).
@@ -80,7 +94,19 @@ impl NodeShare {
             leases,
             nodes,
             held: BTreeMap::new(),
+            live: 0,
+            heartbeat: Arc::new(redis::Script::new(HEARTBEAT)),
         }
+    }
+
+    /// Live replicas (this one included) at the last round that reached Redis; 0 before.
+    pub fn live(&self) -> usize {
+        self.live
+    }
+
+    /// This replica's id.
+    pub fn me(&self) -> &str {
+        self.leases.me()
     }
 
     /// The nodes to share from now on (a node no longer listed is given back next round).
@@ -114,44 +140,24 @@ impl NodeShare {
             .min()
     }
 
-    /// Writes this replica's heartbeat and counts the live replicas (itself included).
+    /// Writes this replica's heartbeat and counts the live replicas (itself included), in one
+    /// round trip: the sorted set `{namespace},replicas` scores each replica by the instant its
+    /// heartbeat lapses (Redis's own clock), so counting does not walk the keyspace (a shared
+    /// dbaas holds every xApp's keys).
     async fn heartbeat(&self) -> Result<usize, ReplicaError> {
-        let ns = self.leases.namespace();
-        let me = self.leases.me();
-        let redis = self.leases.redis();
+        let key = sdl_key(self.leases.namespace(), "replicas");
         let ttl = self.leases.config().ttl.as_millis().to_string();
-        let () = redis
-            .run(
-                "SET PX heartbeat",
-                redis::cmd("SET")
-                    .arg(sdl_key(ns, &format!("replica:{me}")))
-                    .arg(me)
-                    .arg("PX")
-                    .arg(&ttl),
+        let live: i64 = self
+            .leases
+            .redis()
+            .script(
+                "heartbeat",
+                &self.heartbeat,
+                &[&key],
+                &[self.leases.me(), &ttl],
             )
             .await?;
-        let pattern = sdl_key(ns, "replica:*");
-        let mut cursor = 0u64;
-        let mut live = 0usize;
-        loop {
-            let (next, keys): (u64, Vec<String>) = redis
-                .run(
-                    "SCAN replicas",
-                    redis::cmd("SCAN")
-                        .arg(cursor)
-                        .arg("MATCH")
-                        .arg(&pattern)
-                        .arg("COUNT")
-                        .arg(1000),
-                )
-                .await?;
-            live += keys.len();
-            cursor = next;
-            if cursor == 0 {
-                break;
-            }
-        }
-        Ok(live.max(1))
+        Ok((live.max(1)) as usize)
     }
 
     /// One round: the heartbeat, every held lease renewed (one lost or lapsed is dropped),
@@ -162,7 +168,10 @@ impl NodeShare {
         // Redis away: no more round trips this round (each would wait its deadline while the
         // held leases run down); they stay held until they lapse by this replica's clock.
         let live = match self.heartbeat().await {
-            Ok(n) => n,
+            Ok(n) => {
+                self.live = n;
+                n
+            }
             Err(e) => {
                 self.held.retain(|_, l| l.valid());
                 return Err(e);
@@ -282,15 +291,27 @@ impl NodeShare {
         let all: Vec<Lease> = std::mem::take(&mut self.held).into_values().collect();
         let _ = self.leases.release_all(all).await;
         // Not live any more: the others' shares grow at their next round, not after `ttl`.
-        let key = sdl_key(
-            self.leases.namespace(),
-            &format!("replica:{}", self.leases.me()),
-        );
+        let key = sdl_key(self.leases.namespace(), "replicas");
         let _: Result<i64, _> = self
             .leases
             .redis()
-            .run("DEL heartbeat", redis::cmd("DEL").arg(key))
+            .run(
+                "ZREM heartbeat",
+                redis::cmd("ZREM").arg(key).arg(self.leases.me()),
+            )
             .await;
+    }
+}
+
+/// Waits for `rx` to change; for ever without one, or once its sender is gone (for a
+/// `select!` arm that is optional).
+pub async fn changed<T>(rx: Option<&mut watch::Receiver<T>>) {
+    let open = match rx {
+        Some(rx) => rx.changed().await.is_ok(),
+        None => false,
+    };
+    if !open {
+        std::future::pending::<()>().await
     }
 }
 
@@ -308,20 +329,41 @@ fn fnv(s: &str) -> u64 {
 
 /// Runs rounds every `every` until `stop`, publishing the nodes held on `held` after each (and
 /// when a lease lapses between rounds; readers still check [`HeldNodes::holds`] when they act).
-/// Gives every lease back at the end.
+/// Gives every lease back at the end. Without `nodes`, the share's own list is kept.
 pub async fn run(
-    mut share: NodeShare,
+    share: NodeShare,
     every: Duration,
     held: watch::Sender<HeldNodes>,
     stop: CancellationToken,
 ) {
+    run_following(share, every, None, held, stop, |_, _| {}).await
+}
+
+/// [`run`], the nodes to share read from `nodes` (a change is taken at once, not at the next
+/// round), and `after_round` called with the share after every round (its metrics).
+pub async fn run_following(
+    mut share: NodeShare,
+    every: Duration,
+    mut nodes: Option<watch::Receiver<Vec<String>>>,
+    held: watch::Sender<HeldNodes>,
+    stop: CancellationToken,
+    after_round: impl Fn(&NodeShare, &Result<HeldNodes, ReplicaError>),
+) {
     let mut next_round = Instant::now();
     loop {
+        if let Some(n) = nodes.as_mut() {
+            if n.has_changed().unwrap_or(false) {
+                share.set_nodes(n.borrow_and_update().clone());
+                next_round = Instant::now();
+            }
+        }
         let now = Instant::now();
         if now >= next_round {
-            if let Err(e) = share.round().await {
+            let r = share.round().await;
+            if let Err(e) = &r {
                 tracing::warn!("node leases: {e}");
             }
+            after_round(&share, &r);
             next_round = Instant::now() + every;
         }
         let now_held = share.held();
@@ -333,9 +375,17 @@ pub async fn run(
             changed
         });
         let wake = share.next_lapse().map_or(next_round, |l| l.min(next_round));
+        let changed = changed(nodes.as_mut());
         tokio::select! {
             _ = stop.cancelled() => break,
             _ = tokio::time::sleep_until(tokio::time::Instant::from_std(wake)) => {}
+            _ = changed => {
+                // Taken at the top of the loop (`changed` marked it seen: read it now).
+                if let Some(n) = nodes.as_mut() {
+                    share.set_nodes(n.borrow_and_update().clone());
+                    next_round = Instant::now();
+                }
+            }
         }
     }
     share.release_all().await;

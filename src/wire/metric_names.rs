@@ -143,6 +143,27 @@ pub const PROCESS_CPU_SECONDS: &str = "process_cpu_seconds";
 /// `uav_handover_process_cpu_seconds_total`, as exported.
 pub const PROCESS_CPU_SECONDS_TOTAL: &str = "uav_handover_process_cpu_seconds_total";
 
+/// Registered name of `uav_handover_replica_nodes_held`.
+pub const REPLICA_NODES_HELD: &str = "replica_nodes_held";
+/// `uav_handover_replica_nodes_held`, as exported.
+pub const REPLICA_NODES_HELD_SAMPLE: &str = "uav_handover_replica_nodes_held";
+/// Registered name of `uav_handover_replicas_live`.
+pub const REPLICAS_LIVE: &str = "replicas_live";
+/// `uav_handover_replicas_live`, as exported.
+pub const REPLICAS_LIVE_SAMPLE: &str = "uav_handover_replicas_live";
+/// Registered name of `uav_handover_redis_errors_total`.
+pub const REDIS_ERRORS: &str = "redis_errors";
+/// `uav_handover_redis_errors_total`, as exported.
+pub const REDIS_ERRORS_TOTAL: &str = "uav_handover_redis_errors_total";
+/// Registered name of `uav_handover_plans_from_replicas_total`.
+pub const PLANS_FROM_REPLICAS: &str = "plans_from_replicas";
+/// `uav_handover_plans_from_replicas_total`, as exported.
+pub const PLANS_FROM_REPLICAS_TOTAL: &str = "uav_handover_plans_from_replicas_total";
+/// Registered name of `uav_handover_replica_info`.
+pub const REPLICA: &str = "replica";
+/// `uav_handover_replica_info`, as exported.
+pub const REPLICA_INFO: &str = "uav_handover_replica_info";
+
 /// Every metric: (registered name, exported name, suffix the exposition adds).
 pub const EXPORTED: &[(&str, &str, &str)] = &[
     (STATE_WRITE_ERRORS, STATE_WRITE_ERRORS_TOTAL, "_total"),
@@ -193,4 +214,9 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (LOG_LINES_SUPPRESSED, LOG_LINES_SUPPRESSED_TOTAL, "_total"),
     (INDICATIONS_SHED, INDICATIONS_SHED_TOTAL, "_total"),
     (REPORT_AGE, REPORT_AGE_SECONDS, "_seconds"),
+    (REPLICA_NODES_HELD, REPLICA_NODES_HELD_SAMPLE, ""),
+    (REPLICAS_LIVE, REPLICAS_LIVE_SAMPLE, ""),
+    (REDIS_ERRORS, REDIS_ERRORS_TOTAL, "_total"),
+    (PLANS_FROM_REPLICAS, PLANS_FROM_REPLICAS_TOTAL, "_total"),
+    (REPLICA, REPLICA_INFO, "_info"),
 ];

@@ -82,6 +82,12 @@ pub enum ApiError {
     /// No EI job by that id holds plans.
     #[error("no plans were posted under EI job `{0}`")]
     UnknownJob(String),
+    /// A change held (or refused) by this replica could not be shared with the others.
+    #[error(
+        "not shared with the other replicas (Redis: {0}): a post is held by this replica only, \
+         a UAV's deletion was not made, a job's was made here only; send it again"
+    )]
+    NotShared(String),
     /// The body did not arrive within `http_body_read_timeout_ms`.
     #[error("the body did not arrive within {0} ms (http_body_read_timeout_ms): send it at once")]
     BodyTimeout(u64),
@@ -98,6 +104,7 @@ impl IntoResponse for ApiError {
             ApiError::Capacity(_) => (StatusCode::INSUFFICIENT_STORAGE, None),
             ApiError::UnknownJob(_) => (StatusCode::NOT_FOUND, Some("ei_job_id".to_string())),
             ApiError::BodyTimeout(_) => (StatusCode::REQUEST_TIMEOUT, Some("$".to_string())),
+            ApiError::NotShared(_) => (StatusCode::SERVICE_UNAVAILABLE, None),
             ApiError::Unauthorized => (StatusCode::UNAUTHORIZED, Some("Authorization".to_string())),
             ApiError::NotJson(_) => (
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
@@ -339,12 +346,19 @@ async fn post_results(
     // predicted observation) is ~1 ms of CPU per plan: off the async workers, which carry the
     // E2T subscriptions.
     let shared = st.shared.clone();
+    // Several replicas: the plans go to Redis once held here, for the others to take.
+    let to_share = st.shared.replica.as_ref().map(|_| plans.clone());
     tokio::task::spawn_blocking(move || shared.store_plans(plans))
         .await
         .map_err(|e| ApiError::Internal {
             what: "storing flight plans",
             source: Box::new(e),
         })??;
+    if let (Some(r), Some(plans)) = (&st.shared.replica, to_share) {
+        r.share_plans(&plans, &st.shared.config)
+            .await
+            .map_err(|e| ApiError::NotShared(e.to_string()))?;
+    }
     if unmatchable > 0 && st.shared.peer_log() {
         tracing::warn!(
             job,
@@ -362,10 +376,17 @@ async fn delete_job(
     job: Result<Path<String>, PathRejection>,
 ) -> Result<StatusCode, ApiError> {
     let job = segment(job, "ei_job_id")?;
-    match st.shared.remove_job(&job) {
-        0 => Err(ApiError::UnknownJob(job)),
-        _ => Ok(StatusCode::NO_CONTENT),
+    let removed = st.shared.remove_job_ues(&job);
+    if removed.is_empty() {
+        return Err(ApiError::UnknownJob(job));
     }
+    if let Some(r) = &st.shared.replica {
+        r.plans
+            .remove(&removed)
+            .await
+            .map_err(|e| ApiError::NotShared(e.to_string()))?;
+    }
+    Ok(StatusCode::NO_CONTENT)
 }
 
 async fn delete_uav(
@@ -373,11 +394,21 @@ async fn delete_uav(
     ue: Result<Path<String>, PathRejection>,
 ) -> Result<StatusCode, ApiError> {
     let ue = segment(ue, "ue_id")?;
-    if st.shared.remove_uav(&ue) {
-        Ok(StatusCode::NO_CONTENT)
-    } else {
-        Err(ApiError::UnknownUe(ue))
+    if st.shared.session_view(&ue).is_none() {
+        return Err(ApiError::UnknownUe(ue));
     }
+    // Several replicas: announced before it is removed here, so that a Redis away leaves it
+    // everywhere (503: delete again) rather than gone here only.
+    if let Some(r) = &st.shared.replica {
+        r.plans
+            .remove(std::slice::from_ref(&ue))
+            .await
+            .map_err(|e| ApiError::NotShared(e.to_string()))?;
+    }
+    if !st.shared.remove_uav(&ue) {
+        return Err(ApiError::UnknownUe(ue));
+    }
+    Ok(StatusCode::NO_CONTENT)
 }
 
 async fn post_telemetry(

@@ -409,6 +409,31 @@ impl CommandState {
         }
     }
 
+    /// The command in flight, if it was sent to `node`, becomes one no node may answer, as
+    /// after a restart ([`Pending::Restored`]): this replica gave the node up (its lease went
+    /// to another), and with it the calls its answer would come on. The first report collected
+    /// after it settles it. True if one was.
+    pub fn orphan(&mut self, node: u32) -> bool {
+        match self.pending {
+            Some(Pending::Sent {
+                target,
+                instance,
+                node: n,
+                after_ms,
+                ..
+            }) if n == node => {
+                self.pending = Some(Pending::Restored {
+                    target,
+                    instance,
+                    after_ms,
+                    reports: 0,
+                });
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// Forgets timed-out command `instance` on its node's failure: it was counted failed
     /// when it timed out, so the answer only settles it (no record).
     pub fn forget_timed_out(&mut self, instance: u32) {

@@ -272,6 +272,30 @@ pub struct XappConfig {
     /// RMR connections peers may hold open at once on `rmr_listen` (e2term, the routing
     /// manager's probes); one more is closed at accept, counted.
     pub rmr_max_connections: usize,
+    /// The Redis the xApp's replicas share, `redis://HOST:PORT[/DB]` (O-RAN SC's Shared Data
+    /// Layer: the `dbaas` service, `redis://service-ricplt-dbaas-tcp.ricplt:6379`). Set, this
+    /// process is one of several replicas (`docs/replicas.md`): over E2T it subscribes only to
+    /// the E2 nodes whose leases it holds (`{uav-handover},lease:node:<id>`), and the flight
+    /// plans posted to any replica are seen by all. Unset (the default): one replica.
+    pub redis_address: Option<String>,
+    /// This replica's id in Redis (its leases, heartbeat and plan announcements). Unset: the
+    /// `HOSTNAME` variable (a pod's name), else `replica-<pid>`.
+    pub replica_id: Option<String>,
+    /// A node lease's expiry in Redis, ms: a replica that dies has its nodes taken over within
+    /// `lease_ttl_ms + lease_round_ms`. 3000.
+    pub lease_ttl_ms: u64,
+    /// How much earlier than Redis a replica stops believing in its lease, ms (clock-rate
+    /// differences; a decision already started finishing). 500.
+    pub lease_margin_ms: u64,
+    /// How often a replica renews its leases, counts the live replicas and takes or gives
+    /// back nodes, ms. 1000.
+    pub lease_round_ms: u64,
+    /// How often a replica reads the plans the others took, ms: a plan posted to one replica
+    /// is seen by the others within this plus two Redis round trips. 100.
+    pub plan_sync_ms: u64,
+    /// Longest a Redis round trip may take, ms; a slower one counts as failed (and the
+    /// connection is opened again). 500.
+    pub redis_timeout_ms: u64,
 }
 
 /// Largest accepted `max_report_age_ms`: an hour (a report older than that is no report).
@@ -341,6 +365,13 @@ impl Default for XappConfig {
             rmr_route_listen: None,
             rmr_max_message_bytes: 2 << 20,
             rmr_max_connections: 64,
+            redis_address: None,
+            replica_id: None,
+            lease_ttl_ms: 3000,
+            lease_margin_ms: 500,
+            lease_round_ms: 1000,
+            plan_sync_ms: 100,
+            redis_timeout_ms: 500,
         }
     }
 }
@@ -431,6 +462,74 @@ impl XappConfig {
         if self.policy == AUTO_POLICY {
             self.policy = PolicyKind::default_for(preset).as_str().into();
         }
+    }
+
+    /// This replica's id: `replica_id`, else `HOSTNAME`, else `replica-<pid>`.
+    pub fn replica_name(&self) -> String {
+        self.replica_id
+            .clone()
+            .or_else(|| std::env::var("HOSTNAME").ok().filter(|h| !h.is_empty()))
+            .unwrap_or_else(|| format!("replica-{}", std::process::id()))
+    }
+
+    /// What is wrong with the keys of several replicas, each line naming its key.
+    fn replica_problems(&self) -> Vec<String> {
+        let mut p = Vec::new();
+        let Some(url) = &self.redis_address else {
+            return p;
+        };
+        if !url.starts_with("redis://") {
+            p.push(format!(
+                "redis_address: {url:?} is not redis://HOST:PORT[/DB] (e.g. \
+                 redis://service-ricplt-dbaas-tcp.ricplt:6379)"
+            ));
+        } else if let Err(e) = redis::Client::open(url.as_str()) {
+            p.push(format!("redis_address: {url:?}: {e}"));
+        }
+        if self.ric == Ric::OranSc {
+            p.push(
+                "redis_address: several replicas share E2 nodes over E2T only (ric = \"e2t\"); \
+                 over O-RAN SC run one replica (unset redis_address)"
+                    .into(),
+            );
+        }
+        let id = self.replica_name();
+        if id.is_empty()
+            || id.len() > 128
+            || !id
+                .bytes()
+                .all(|b| b.is_ascii_alphanumeric() || b"._:-".contains(&b))
+        {
+            p.push(format!(
+                "replica_id: {id:?} must be 1 to 128 of A-Z a-z 0-9 . _ : - (unset: HOSTNAME)"
+            ));
+        }
+        for (key, v) in [
+            ("lease_ttl_ms", self.lease_ttl_ms),
+            ("lease_round_ms", self.lease_round_ms),
+            ("plan_sync_ms", self.plan_sync_ms),
+            ("redis_timeout_ms", self.redis_timeout_ms),
+        ] {
+            if v == 0 {
+                p.push(format!("{key}: must be > 0"));
+            }
+        }
+        // A renewal sent at the start of a round must be answered before the lease lapses by
+        // the holder's clock (`ttl - margin` after the previous one was sent).
+        let lapse = self.lease_ttl_ms.saturating_sub(self.lease_margin_ms);
+        if self.lease_margin_ms >= self.lease_ttl_ms {
+            p.push(format!(
+                "lease_margin_ms: must be below lease_ttl_ms ({}), got {}",
+                self.lease_ttl_ms, self.lease_margin_ms
+            ));
+        } else if self.lease_round_ms + self.redis_timeout_ms >= lapse {
+            p.push(format!(
+                "lease_round_ms: lease_round_ms + redis_timeout_ms ({} + {}) must be below \
+                 lease_ttl_ms - lease_margin_ms ({lapse}), or leases lapse between renewals",
+                self.lease_round_ms, self.redis_timeout_ms
+            ));
+        }
+        p
     }
 
     /// Every problem with the values, each naming its key; empty when usable.
@@ -586,6 +685,7 @@ impl XappConfig {
                 p.push("rmr_max_connections: must be > 0".into());
             }
         }
+        p.extend(self.replica_problems());
         if self.e2t_cert_file.is_some() != self.e2t_key_file.is_some() {
             p.push("e2t_cert_file, e2t_key_file: give both or neither".into());
         }

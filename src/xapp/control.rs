@@ -188,13 +188,27 @@ impl NodeWorker {
                         || s.cmd.awaiting().iter().any(|a| a.target == serving);
                     let silent = received.saturating_duration_since(heard)
                         >= crate::xapp::sessions::NODE_SILENCE;
-                    if !commanded && !silent {
+                    // Several replicas: its last serving cell, or the target of the command in
+                    // flight, is on a node another replica holds: it went there (and that
+                    // replica handed it over here), or its nodes were taken over.
+                    // So may it have when the nodes held here changed since it was last heard.
+                    let moved = sh.replica.as_ref().is_some_and(|r| {
+                        r.cell_elsewhere(cur)
+                            || s.heard_epoch != r.epoch()
+                            || s.cmd
+                                .pending()
+                                .is_some_and(|p| r.cell_elsewhere(p.target()))
+                    });
+                    if !commanded && !silent && !moved {
                         Metrics::reason(&m.invalid_ue_reports, InvalidReport::OtherNodesUe);
                         continue;
                     }
                 }
             }
             s.serving_heard = Some(received);
+            if let Some(r) = &sh.replica {
+                s.heard_epoch = r.epoch();
+            }
             s.last_seen = received;
             let outage = sinr_db[serving] < sh.params.sinr_threshold_db;
             n_outage += outage as u64;
@@ -205,6 +219,20 @@ impl NodeWorker {
             if let Some(ev) = s.cmd.settle_restored(serving, ind.collection_time_ms) {
                 let cause = matches!(ev, Event::Failed { .. }).then_some(Cause::RESTART);
                 sh.commit(s, ev, live, cause);
+            }
+            // Several replicas: a command to a cell of another replica's node, still in flight
+            // when the UE is reported here on a cell that is neither its source nor its target,
+            // was executed (the UE went there
+            // and was handed back) and its acknowledgement is late: seen done, counted when the
+            // acknowledgement comes (or on expiry), as a report of the UE on its target does.
+            if let Some(r) = &sh.replica {
+                // Not while it is still on the cell it was commanded from (the command may not
+                // have run yet): only a report on a third cell proves it went and came back.
+                if let Some(target) = s.cmd.pending().map(|p| p.target()).filter(|&t| {
+                    t != serving && s.cmd.serving() != Some(serving) && r.cell_elsewhere(t)
+                }) {
+                    sh.commit(s, Event::Serving { cell: target }, live, None);
+                }
             }
             // A new serving cell (journalled: a command to it is done).
             if let Some(ev) = s.cmd.serving_event(serving) {

@@ -31,6 +31,9 @@ pub enum XappError {
     /// The E2T client cannot be set up (its keys named).
     #[error(transparent)]
     E2t(#[from] crate::xapp::ric::e2t::E2tSetupError),
+    /// The Redis of several replicas cannot be used (`redis_address`).
+    #[error("redis_address: {0}")]
+    Replica(#[from] crate::replica::ReplicaError),
     /// A listener's address could not be read.
     #[error("{which} listener: {source}")]
     Listener {

@@ -225,6 +225,14 @@ pub struct Metrics {
     pub cpu_seconds: Family<StageLabel, Counter<f64, AtomicU64>>,
     /// The process's CPU time, seconds (all threads, user and system).
     pub process_cpu_seconds: Counter<f64, AtomicU64>,
+    /// E2 nodes whose lease this replica holds (with `redis_address`; 0 otherwise).
+    pub replica_nodes_held: Gauge,
+    /// Live replicas at the last lease round, this one included (with `redis_address`).
+    pub replicas_live: Gauge,
+    /// Round trips to Redis that failed (lease rounds, plan exchange).
+    pub redis_errors: Counter,
+    /// Flight plans taken from other replicas (posted to them over A1).
+    pub plans_from_replicas: Counter,
     /// What the CPU counters had been brought to, ns (the xApp's stages, then the process).
     cpu_synced: Mutex<[u64; 4]>,
 }
@@ -246,6 +254,12 @@ pub struct StepLabel {
 impl Metrics {
     /// Creates the metrics and registers them under `uav_handover_`.
     pub fn new() -> (Self, Registry) {
+        Self::for_replica(None)
+    }
+
+    /// [`Metrics::new`], with `uav_handover_replica_info{replica="<id>"} 1` when the xApp is
+    /// one of several replicas.
+    pub fn for_replica(replica: Option<&str>) -> (Self, Registry) {
         // 10 us to ~2.5 s in 25 % steps: fine enough to read p50/p99 to within a bucket.
         let buckets = || exponential_buckets(1e-5, 1.25, 57);
         let m = Metrics {
@@ -282,6 +296,10 @@ impl Metrics {
             map_decisions: Family::default(),
             cpu_seconds: Family::default(),
             process_cpu_seconds: Counter::default(),
+            replica_nodes_held: Gauge::default(),
+            replicas_live: Gauge::default(),
+            redis_errors: Counter::default(),
+            plans_from_replicas: Counter::default(),
             cpu_synced: Mutex::new([0; 4]),
         };
         // Every stage exported from the start, at zero.
@@ -456,6 +474,36 @@ impl Metrics {
             "CPU time of the whole process (user and system), seconds",
             m.process_cpu_seconds.clone(),
         );
+        r.register(
+            names::REPLICA_NODES_HELD,
+            "E2 nodes whose lease this replica holds",
+            m.replica_nodes_held.clone(),
+        );
+        r.register(
+            names::REPLICAS_LIVE,
+            "Live replicas at the last lease round, this one included",
+            m.replicas_live.clone(),
+        );
+        r.register(
+            names::REDIS_ERRORS,
+            "Round trips to Redis that failed",
+            m.redis_errors.clone(),
+        );
+        r.register(
+            names::PLANS_FROM_REPLICAS,
+            "Flight plans taken from other replicas",
+            m.plans_from_replicas.clone(),
+        );
+        if let Some(id) = replica {
+            r.register(
+                names::REPLICA,
+                "This replica's id among the xApp's replicas",
+                prometheus_client::metrics::info::Info::new(vec![(
+                    "replica".to_string(),
+                    id.to_string(),
+                )]),
+            );
+        }
         (m, r)
     }
 
@@ -600,7 +648,7 @@ mod tests {
 
     #[test]
     fn every_exported_name_is_the_registered_name_with_prefix_and_suffix() {
-        let (m, r) = Metrics::new();
+        let (m, r) = Metrics::for_replica(Some("r1"));
         m.failed(Cause::TIMEOUT);
         // Labelled families appear once they have a series: give each one.
         Metrics::reason(&m.fallback_decisions, FallbackReason::OutsidePlan);
@@ -620,7 +668,7 @@ mod tests {
         for (registered, exported, suffix) in names::EXPORTED {
             assert_eq!(*exported, format!("{}_{registered}{suffix}", names::PREFIX));
             // Every family has its TYPE line, with or without samples yet.
-            let family = if suffix == &"_total" {
+            let family = if suffix == &"_total" || suffix == &"_info" {
                 format!("{}_{registered}", names::PREFIX)
             } else {
                 exported.to_string()

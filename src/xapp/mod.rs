@@ -12,6 +12,8 @@
 //! - [`control`]: the decision loop, one worker per E2 node (network-free, wire-free).
 //! - [`ric`]: the RIC adapters (SD-RAN's E2T: subscriptions, controls).
 //! - [`nodes`]: the node registry and the peer-log budget.
+//! - [`replicas`]: this process as one of several replicas over Redis (`redis_address`): the
+//!   node leases it holds, the plans the others took.
 //! - [`durable`]: the state file and the journal together: commit, snapshot, restore;
 //!   [`store`] (redb) and [`journal`] (write-ahead) underneath.
 //! - [`a1`]: the HTTP routes; [`http`]: the HTTP server and its limits; [`security`]: TLS
@@ -38,6 +40,7 @@ pub mod http;
 pub mod journal;
 pub mod metrics;
 pub mod nodes;
+pub mod replicas;
 pub mod ric;
 pub mod security;
 pub mod session_store;
@@ -293,6 +296,9 @@ pub async fn run(
     tokio::spawn(expire_sessions(shared.clone(), shutdown.clone()));
     // The E2T client (SD-RAN), when configured: it ends with the token.
     let e2t_client = tokio::spawn(e2t::run(shared.clone(), shutdown.clone()));
+    // Several replicas (`redis_address`): the node leases and the plan exchange; the leases
+    // are given back when the token fires.
+    let replica = tokio::spawn(replicas::run(shared.clone(), shutdown.clone()));
     // The O-RAN SC adapter (RMR, E2AP, subscription and E2 managers), when `ric = "oran-sc"`.
     let oransc_client = tokio::spawn(ric::oransc::run(shared.clone(), shutdown.clone()));
     // Sessions and counters every `state_snapshot_ms`; the radio map, when it changed, every
@@ -353,6 +359,9 @@ pub async fn run(
         Ok(Ok(Err(e))) => tracing::warn!("O-RAN SC adapter: {e}"),
         Ok(Err(e)) => tracing::warn!("O-RAN SC adapter task failed: {e}"),
         _ => {}
+    }
+    if tokio::time::timeout_at(deadline, replica).await.is_err() {
+        tracing::warn!("shutdown grace period over before the node leases were given back");
     }
     // The last snapshot, after the streams have drained.
     let last = async {

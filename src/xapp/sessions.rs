@@ -60,6 +60,9 @@ pub struct UavSession {
     /// the first report after the session was made, its plan replaced (a new flight) or the
     /// xApp restarted: that report binds the UE to its node, whichever it is.
     pub serving_heard: Option<Instant>,
+    /// Several replicas: [`crate::xapp::replicas::Replica::epoch`] when `serving_heard` was
+    /// set (a change of the nodes held since unbinds the UE from its node).
+    pub heard_epoch: u64,
     /// The UE's reports on their way into the radio map (de-filtering state).
     pub feed: ReportFeed,
     /// What the state file holds of its command state, as of the last snapshot that wrote
@@ -103,6 +106,7 @@ impl UavSession {
             plan_bytes: 0,
             last_seen: Instant::now(),
             serving_heard: None,
+            heard_epoch: 0,
             feed: ReportFeed::new(0, 0),
             saved: None,
         }

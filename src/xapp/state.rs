@@ -133,6 +133,8 @@ pub struct Shared {
     pub(crate) decode_budget: Arc<tokio::sync::Semaphore>,
     /// Bytes of partial E2T messages held over every stream (`e2_receive_buffer_bytes`).
     pub(crate) e2_receive: Arc<crate::xapp::ric::budget::ReceiveBudget>,
+    /// This process as one of several replicas (`redis_address`), else `None`.
+    pub(crate) replica: Option<crate::xapp::replicas::Replica>,
     /// Control requests sent so far (hashed into their instance ids).
     instances: AtomicU64,
     /// A per-process random key (std's `RandomState`, seeded from the OS) that makes instance
@@ -221,7 +223,8 @@ impl Shared {
             return Err(ConfigError::Invalid(vec![problem]).into());
         }
         let session_overhead = session_overhead_bytes(policy, scenario.cells.len());
-        let (metrics, registry) = Metrics::new();
+        let replica = crate::xapp::replicas::Replica::open(&config)?;
+        let (metrics, registry) = Metrics::for_replica(replica.as_ref().map(|r| r.id.as_str()));
         // Durable until a write to `state_dir` fails (and trivially without one).
         metrics.state_durable.set(1);
         // What was saved: the snapshot, and the journal records after it.
@@ -266,6 +269,7 @@ impl Shared {
             body_budget,
             decode_budget,
             e2_receive,
+            replica,
             scenario,
         });
         if let Some((loaded, replay)) = saved {
@@ -466,9 +470,49 @@ impl Shared {
         }
     }
 
+    /// Turns every command in flight sent to the node keyed `node` into one no node may answer
+    /// (settled by the UE's next report, as after a restart): the node's subscription and
+    /// calls are gone (another replica holds it now). How many.
+    pub(crate) fn orphan_commands(&self, node: u32) -> usize {
+        let mut n = 0;
+        for mut shard in self.sessions.each() {
+            for s in shard.values_mut() {
+                n += s.cmd.orphan(node) as usize;
+            }
+        }
+        n
+    }
+
+    /// True if the session of `p`'s UE holds this very plan (same job, flight, start and
+    /// waypoints): what a replica taking plans from the others skips.
+    pub(crate) fn holds_plan(&self, p: &PlanRecord) -> bool {
+        self.sessions
+            .with_session(&p.ue_id, |s| {
+                s.plan.as_ref().is_some_and(|h| {
+                    h.job == p.job
+                        && h.flight_id == p.flight_id
+                        && h.t0_unix_ns == p.t0_unix_ns
+                        && h.plan.waypoints == p.plan.waypoints
+                })
+            })
+            .unwrap_or(false)
+    }
+
     /// Removes every session whose plan came with EI job `job`; how many.
     pub fn remove_job(&self, job: &str) -> usize {
-        self.remove_where(|s| s.plan.as_ref().is_some_and(|p| p.job == job))
+        self.remove_job_ues(job).len()
+    }
+
+    /// [`Shared::remove_job`], naming the UEs removed.
+    pub fn remove_job_ues(&self, job: &str) -> Vec<String> {
+        let removed = self.sessions.remove_where(
+            |s| s.plan.as_ref().is_some_and(|p| p.job == job),
+            &self.metrics,
+        );
+        if !removed.is_empty() {
+            self.forget_durably(&removed);
+        }
+        removed
     }
 
     /// Removes the sessions idle for `session_idle_expiry_s` (no report, no plan update) whose

@@ -149,85 +149,87 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
     let refresh = Duration::from_millis(shared.config.topology_refresh_ms);
     let mut running: HashMap<String, Running> = HashMap::new();
     let (mut said_nodes, mut said_skipped, mut said_over) = (None, 0, 0);
+    // Several replicas: only the nodes whose leases this replica holds are subscribed, and a
+    // change of the leases held is acted on at once (not at the next listing).
+    let mut held = shared.replica.as_ref().map(|r| r.held());
+    // The last listing's nodes (within `max_e2_streams`), and when to list again.
+    let mut listed: Option<Vec<NodeTopology>> = None;
+    let mut next_listing = tokio::time::Instant::now();
     loop {
-        let (topology, skipped) = match (&shared.config.topology_file, &topo) {
-            (Some(f), _) => (
-                Topology::from_file(f).map_err(E2tSetupError::from)?,
-                Vec::new(),
-            ),
-            (None, Some(ch)) => {
-                let max = shared.config.max_topology_bytes;
-                // The first listing is waited for (retried); later ones are tried once each
-                // period, the nodes running meanwhile.
-                let listed = if running.is_empty() && said_nodes.is_none() {
-                    list_topology(ch.clone(), max, &cancel).await
-                } else {
-                    match list_once(ch.clone(), max).await {
-                        Ok(t) => Some(t),
-                        Err(e) => {
-                            tracing::debug!("topology listing failed ({e}); the nodes go on");
-                            None
+        // A file does not change under a running xApp: read once; onos-topo is listed again
+        // every `topology_refresh_ms`.
+        let due = topo.is_some() && tokio::time::Instant::now() >= next_listing;
+        if listed.is_none() || due {
+            let fresh = match (&shared.config.topology_file, &topo) {
+                (Some(f), _) => Some((
+                    Topology::from_file(f).map_err(E2tSetupError::from)?,
+                    Vec::new(),
+                )),
+                (None, Some(ch)) => {
+                    let max = shared.config.max_topology_bytes;
+                    // The first listing is waited for (retried); later ones are tried once
+                    // each period, the nodes running meanwhile.
+                    if listed.is_none() {
+                        match list_topology(ch.clone(), max, &cancel).await {
+                            Some(t) => Some(t),
+                            None => break, // cancelled
                         }
-                    }
-                };
-                match listed {
-                    Some(t) => t,
-                    None if cancel.is_cancelled() => break,
-                    None => {
-                        tokio::select! {
-                            _ = cancel.cancelled() => break,
-                            _ = tokio::time::sleep(refresh) => continue,
+                    } else {
+                        match list_once(ch.clone(), max).await {
+                            Ok(t) => Some(t),
+                            Err(e) => {
+                                tracing::debug!("topology listing failed ({e}); the nodes go on");
+                                None
+                            }
                         }
                     }
                 }
+                (None, None) => return Err(E2tSetupError::NoTopology.into()),
+            };
+            next_listing = tokio::time::Instant::now() + refresh;
+            if let Some((topology, skipped)) = fresh {
+                listed = Some(take_listing(
+                    &shared,
+                    topology,
+                    &skipped,
+                    (&mut said_skipped, &mut said_over),
+                ));
             }
-            (None, None) => return Err(E2tSetupError::NoTopology.into()),
+        }
+        let Some(all) = &listed else {
+            continue;
         };
-        // Said (and counted) when it changes, not at every listing.
-        if skipped.len() != said_skipped {
-            said_skipped = skipped.len();
-            if let Some(first) = skipped.first() {
-                tracing::warn!(
-                    skipped = skipped.len(),
-                    "onos-topo objects left out of the topology (the rest is used); the \
-                     first: {}",
-                    first.to_string().escape_debug()
-                );
-            }
+        shared.nodes.set_listed(all.len());
+        if said_nodes != Some(all.len()) {
+            said_nodes = Some(all.len());
+            tracing::info!(e2t = %addr, nodes = all.len(), "E2T client: subscribing to every E2 node");
         }
-        let over = topology
-            .nodes
-            .len()
-            .saturating_sub(shared.config.max_e2_streams);
-        if over != said_over {
-            said_over = over;
-            if over > 0 {
-                tracing::warn!(
-                    listed = topology.nodes.len(),
-                    max = shared.config.max_e2_streams,
-                    "more E2 nodes than max_e2_streams: subscribing to the first max_e2_streams"
-                );
-                for _ in 0..over {
-                    Metrics::reason(
-                        &shared.metrics.connections_refused,
-                        ConnectionRefused::MaxE2Streams,
-                    );
+        if let Some(r) = &shared.replica {
+            r.set_nodes(all.iter().map(|n| n.id.clone()).collect());
+        }
+        if let Some(h) = held.as_mut() {
+            h.borrow_and_update();
+        }
+        let wanted: Vec<&NodeTopology> = all
+            .iter()
+            .filter(|n| shared.replica.as_ref().is_none_or(|r| r.holds(&n.id)))
+            .collect();
+        if let Some(r) = &shared.replica {
+            let mut elsewhere = vec![false; shared.cells.len()];
+            for n in all.iter().filter(|n| !r.holds(&n.id)) {
+                for c in n.cells.iter().filter_map(|c| shared.cells.cell(c.0)) {
+                    elsewhere[c] = true;
                 }
             }
+            r.set_cells_elsewhere(elsewhere);
+            shared.metrics.replica_nodes_held.set(wanted.len() as i64);
+            tracing::debug!(replica = %r.id, held = wanted.len(), "E2 nodes held");
         }
-        let wanted: Vec<NodeTopology> = topology
-            .nodes
-            .into_iter()
-            .take(shared.config.max_e2_streams)
-            .collect();
-        shared.nodes.set_listed(wanted.len());
-        if said_nodes != Some(wanted.len()) {
-            said_nodes = Some(wanted.len());
-            tracing::info!(e2t = %addr, nodes = wanted.len(), "E2T client: subscribing to every E2 node");
-        }
-        // Nodes gone from the listing, or listed with other cells: their task ends.
+        // Nodes gone from the listing, listed with other cells, or no longer held: their task
+        // ends. A task that ended by itself (its lease lapsed under it) is started again if
+        // the node is held again.
         running.retain(|id, r| {
-            let keep = wanted.iter().any(|n| &n.id == id && *n == r.node);
+            let keep = !r.task.is_finished() && wanted.iter().any(|n| &n.id == id && **n == r.node);
             if !keep {
                 r.cancel.cancel();
             }
@@ -247,26 +249,77 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             running.insert(
                 node.id.clone(),
                 Running {
-                    node,
+                    node: node.clone(),
                     cancel: token,
                     task,
                 },
             );
         }
-        if topo.is_none() {
-            // A file does not change under a running xApp: read once.
-            cancel.cancelled().await;
-            break;
-        }
+        // A file does not change under a running xApp: read once.
+        let relist = async {
+            if topo.is_some() {
+                tokio::time::sleep_until(next_listing).await
+            } else {
+                std::future::pending::<()>().await
+            }
+        };
+        let leases_changed = crate::replica::share::changed(held.as_mut());
         tokio::select! {
             _ = cancel.cancelled() => break,
-            _ = tokio::time::sleep(refresh) => {}
+            _ = relist => {}
+            _ = leases_changed => {}
         }
     }
     for (_, r) in running {
         let _ = r.task.await;
     }
     Ok(())
+}
+
+/// The nodes of a fresh listing to subscribe to (the first `max_e2_streams`), saying (and
+/// counting) what was left out when that changes.
+fn take_listing(
+    shared: &Shared,
+    topology: Topology,
+    skipped: &[e2::topology::TopologyError],
+    (said_skipped, said_over): (&mut usize, &mut usize),
+) -> Vec<NodeTopology> {
+    if skipped.len() != *said_skipped {
+        *said_skipped = skipped.len();
+        if let Some(first) = skipped.first() {
+            tracing::warn!(
+                skipped = skipped.len(),
+                "onos-topo objects left out of the topology (the rest is used); the \
+                 first: {}",
+                first.to_string().escape_debug()
+            );
+        }
+    }
+    let over = topology
+        .nodes
+        .len()
+        .saturating_sub(shared.config.max_e2_streams);
+    if over != *said_over {
+        *said_over = over;
+        if over > 0 {
+            tracing::warn!(
+                listed = topology.nodes.len(),
+                max = shared.config.max_e2_streams,
+                "more E2 nodes than max_e2_streams: subscribing to the first max_e2_streams"
+            );
+            for _ in 0..over {
+                Metrics::reason(
+                    &shared.metrics.connections_refused,
+                    ConnectionRefused::MaxE2Streams,
+                );
+            }
+        }
+    }
+    topology
+        .nodes
+        .into_iter()
+        .take(shared.config.max_e2_streams)
+        .collect()
 }
 
 /// A node's task and what it was started for.
@@ -359,7 +412,10 @@ async fn node_loop(
             said = false;
         }
         match &end.reason {
-            EndReason::Cancelled => return,
+            EndReason::Cancelled => {
+                orphan(&shared, &node);
+                return;
+            }
             EndReason::Error(SubscriptionError::Subscribe(s))
                 if s.code() == tonic::Code::Unavailable =>
             {
@@ -387,9 +443,24 @@ async fn node_loop(
             EndReason::Closed => tracing::debug!(node = %node.id, "E2T closed the subscription"),
         }
         tokio::select! {
-            _ = cancel.cancelled() => return,
+            _ = cancel.cancelled() => {
+                orphan(&shared, &node);
+                return;
+            }
             _ = tokio::time::sleep(backoff.next_wait()) => {}
         }
+    }
+}
+
+/// The node's loop ends (the node let go: no longer held, listed or the xApp stopping): the
+/// answers to the commands in flight on it can no longer come here.
+fn orphan(shared: &Shared, node: &NodeTopology) {
+    if shared.replica.is_none() {
+        return; // one replica: the node is let go only when it left the topology or at exit
+    }
+    let n = shared.orphan_commands(shared.nodes.key(&node.id));
+    if n > 0 {
+        tracing::debug!(node = %node.id, commands = n, "commands in flight on a node let go: settled by the next report");
     }
 }
 
@@ -572,7 +643,10 @@ impl Subscription<'_> {
             reason,
         };
         loop {
+            // Answers before indications: an acknowledgement that came in before a report is
+            // applied before the report is decided on.
             let next = tokio::select! {
+                biased;
                 _ = self.cancel.cancelled() => {
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
@@ -606,6 +680,12 @@ impl Subscription<'_> {
             let Some(e2t::subscribe_response::Message::Indication(ind)) = m.message else {
                 continue;
             };
+            // Several replicas: a node whose lease this replica no longer holds is another's
+            // (or soon will be): not decided on here. Its task is being ended.
+            if sh.replica.as_ref().is_some_and(|r| !r.holds(node)) {
+                unsubscribe(open.subs, node).await;
+                return end(indications, EndReason::Cancelled);
+            }
             indications += 1;
             let arrived = super::Arrived {
                 connection: open.connection,

@@ -1,0 +1,355 @@
+//! The xApp as one of several replicas over one Redis (`redis_address`; the design is
+//! `docs/replicas.md`).
+//!
+//! - **Nodes**: the E2T client tells [`Replica::set_nodes`] which nodes the topology lists;
+//!   [`crate::replica::share`] spreads their leases over the live replicas, and the client
+//!   subscribes only to the nodes this replica holds ([`Replica::holds`]), ending a
+//!   subscription the moment its lease is given back or lapses by this replica's clock.
+//! - **UAVs**: a UE is decided on by the replica holding the node that reports it, so no two
+//!   replicas command one UE at once; when a handover takes it to a node another replica holds,
+//!   that replica's first report of it binds its session there (the plan it already has), and
+//!   each replica counts what it decided: summed over replicas, the counters are the fleet's.
+//! - **Plans**: a plan posted to any replica is written to Redis before the post is answered
+//!   and taken by every other replica within `plan_sync_ms` ([`crate::replica::plans`]).
+//!
+//! What does not move between replicas: a policy's own memory of earlier steps (A3's
+//! time-to-trigger, a learned policy's last action) starts afresh on the replica a UE moves
+//! to, as after a restart; the radio map each replica learns is its own (the exchange is
+//! built, `crate::replica::map`, not run); the journal is each replica's own.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use tokio::sync::watch;
+use tokio_util::sync::CancellationToken;
+
+use crate::replica::ReplicaError;
+use crate::replica::lease::{LeaseConfig, Leases};
+use crate::replica::plans::{Change, PlanExchange};
+use crate::replica::redis::Redis;
+use crate::replica::share::{self, HeldNodes, NodeShare};
+use crate::wire::plan::PlanRecord;
+use crate::xapp::XappConfig;
+use crate::xapp::session_store::lock;
+use crate::xapp::state::Shared;
+
+/// SDL's namespace of the xApp's keys (its descriptor's `name`).
+pub const NAMESPACE: &str = "uav-handover";
+
+/// Most plans fetched from Redis in one round trip: a plan is at most one post's body
+/// (`max_plan_bytes`, 1 MiB), so one answer holds at most 16 MiB of the pod's memory (256 held
+/// up to 256 MiB, a quarter of `deploy/`'s limit).
+const FETCH_BATCH: usize = 16;
+
+/// This process as one of several replicas.
+pub struct Replica {
+    /// Its id (`replica_id`, else `HOSTNAME`).
+    pub id: String,
+    redis: Arc<Redis>,
+    leases: LeaseConfig,
+    held: watch::Receiver<HeldNodes>,
+    /// Taken by [`run`], which publishes the leases held on it.
+    held_tx: std::sync::Mutex<Option<watch::Sender<HeldNodes>>>,
+    nodes: watch::Sender<Vec<String>>,
+    /// Taken by [`run`]: the node share reads the topology's nodes from it.
+    nodes_rx: std::sync::Mutex<Option<watch::Receiver<Vec<String>>>>,
+    /// The plan exchange.
+    pub(crate) plans: PlanExchange,
+    /// Cells served by the nodes of the topology that this replica does not hold (by
+    /// scenario index): a UE served there is another replica's.
+    elsewhere: std::sync::RwLock<Vec<bool>>,
+    /// Bumped whenever `elsewhere` changes (a node taken over or given back): a session last
+    /// heard under another epoch may have moved through nodes this replica did not hold.
+    epoch: std::sync::atomic::AtomicU64,
+}
+
+impl std::fmt::Debug for Replica {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Replica").field("id", &self.id).finish()
+    }
+}
+
+impl Replica {
+    /// The replica `config` describes, `None` without `redis_address`. Nothing is connected
+    /// yet: a Redis not up at start-up is waited for (nodes are taken once it answers).
+    pub fn open(config: &XappConfig) -> Result<Option<Self>, ReplicaError> {
+        let Some(url) = &config.redis_address else {
+            return Ok(None);
+        };
+        let redis = Arc::new(Redis::open(
+            url,
+            Duration::from_millis(config.redis_timeout_ms),
+        )?);
+        let id = config.replica_name();
+        let (held_tx, held) = watch::channel(HeldNodes::default());
+        let (nodes, nodes_rx) = watch::channel(Vec::new());
+        Ok(Some(Replica {
+            plans: PlanExchange::new(redis.clone(), NAMESPACE, &id),
+            id,
+            redis,
+            leases: LeaseConfig {
+                ttl: Duration::from_millis(config.lease_ttl_ms),
+                margin: Duration::from_millis(config.lease_margin_ms),
+            },
+            held,
+            held_tx: std::sync::Mutex::new(Some(held_tx)),
+            nodes,
+            nodes_rx: std::sync::Mutex::new(Some(nodes_rx)),
+            elsewhere: std::sync::RwLock::new(Vec::new()),
+            epoch: std::sync::atomic::AtomicU64::new(0),
+        }))
+    }
+
+    /// True if this replica holds `node`'s lease now (check when acting: a lease given back
+    /// or lapsed is seen at once).
+    pub fn holds(&self, node: &str) -> bool {
+        self.held.borrow().holds(node)
+    }
+
+    /// The leases held, to wait on their changes.
+    pub fn held(&self) -> watch::Receiver<HeldNodes> {
+        self.held.clone()
+    }
+
+    /// The nodes the topology lists now (shared among the replicas from the next round).
+    pub fn set_nodes(&self, mut ids: Vec<String>) {
+        ids.sort();
+        ids.dedup();
+        self.nodes.send_if_modified(|n| {
+            let changed = *n != ids;
+            if changed {
+                *n = ids;
+            }
+            changed
+        });
+    }
+
+    /// Records which cells are served by nodes this replica does not hold (`elsewhere[c]`).
+    pub(crate) fn set_cells_elsewhere(&self, elsewhere: Vec<bool>) {
+        let mut e = self.elsewhere.write().unwrap_or_else(|p| p.into_inner());
+        if *e != elsewhere {
+            *e = elsewhere;
+            self.epoch.fetch_add(1, std::sync::atomic::Ordering::AcqRel);
+        }
+    }
+
+    /// The number of times the nodes held here have changed: a session last heard under an
+    /// earlier epoch may have been decided on by another replica since.
+    pub fn epoch(&self) -> u64 {
+        self.epoch.load(std::sync::atomic::Ordering::Acquire)
+    }
+
+    /// True if cell `c` is served by a node of the topology that this replica does not hold:
+    /// a UE this replica last saw there has been another replica's since (a handover it
+    /// commanded, or a takeover), and the first report of it from a node held here binds it
+    /// here at once.
+    pub fn cell_elsewhere(&self, c: crate::policy::CellId) -> bool {
+        self.elsewhere
+            .read()
+            .unwrap_or_else(|p| p.into_inner())
+            .get(c)
+            .copied()
+            .unwrap_or(false)
+    }
+
+    /// Writes `plans` (just stored here) to Redis for the other replicas.
+    pub(crate) async fn share_plans(
+        &self,
+        plans: &[PlanRecord],
+        config: &XappConfig,
+    ) -> Result<(), ReplicaError> {
+        let now = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos() as i128);
+        // Kept in Redis as long as a session may live after its plan: a replica that starts
+        // meanwhile still learns it.
+        let keep = Duration::from_secs(config.session_idle_expiry_s);
+        self.plans.publish(plans, keep, now).await
+    }
+}
+
+/// Runs this replica's part until `stop`: the node share (leases given back at the end) and
+/// the plan exchange. Returns at once for a single replica.
+pub async fn run(shared: Arc<Shared>, stop: CancellationToken) {
+    let Some(r) = &shared.replica else {
+        return;
+    };
+    let (Some(held_tx), Some(nodes_rx)) = (lock(&r.held_tx).take(), lock(&r.nodes_rx).take())
+    else {
+        return; // already running
+    };
+    let c = &shared.config;
+    let leases = Leases::new(r.redis.clone(), NAMESPACE, &r.id, r.leases);
+    let node_share = NodeShare::new(leases, Vec::new());
+    let metrics = &shared.metrics;
+    tracing::info!(
+        replica = %r.id,
+        ttl_ms = c.lease_ttl_ms,
+        round_ms = c.lease_round_ms,
+        "one of several replicas: E2 nodes by lease, plans shared through Redis"
+    );
+    let nodes = share::run_following(
+        node_share,
+        Duration::from_millis(c.lease_round_ms),
+        Some(nodes_rx),
+        held_tx,
+        stop.clone(),
+        |s, result| {
+            // `replica_nodes_held` is the E2T client's (the held nodes it subscribes to).
+            if result.is_err() {
+                metrics.redis_errors.inc();
+                // Unknown while Redis is away.
+                metrics.replicas_live.set(0);
+            } else {
+                metrics.replicas_live.set(s.live() as i64);
+            }
+        },
+    );
+    let plans = sync_plans(shared.clone(), stop.clone());
+    tokio::join!(nodes, plans);
+    metrics.replica_nodes_held.set(0);
+}
+
+/// Takes the plans the other replicas took, every `plan_sync_ms`, until `stop`.
+async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
+    let Some(r) = &shared.replica else {
+        return;
+    };
+    let every = Duration::from_millis(shared.config.plan_sync_ms);
+    // Where this replica is in the change stream; `None`: read every plan first.
+    let mut since: Option<String> = None;
+    let mut said = false;
+    loop {
+        let step = async {
+            match &since {
+                None => {
+                    // Where the stream is before the plans are read: a change made while they
+                    // are read is read again next time (taking a plan twice stores it once).
+                    let head = r.plans.head().await?;
+                    let ues = r.plans.all().await?;
+                    take_plans(&shared, r, ues).await?;
+                    Ok::<_, ReplicaError>(Some(head))
+                }
+                Some(at) => {
+                    let mut at = at.clone();
+                    loop {
+                        let (changes, full) = r.plans.changes(&at).await?;
+                        if changes.gap {
+                            tracing::warn!(
+                                "plan changes were trimmed before this replica read them; \
+                                 reading every plan again"
+                            );
+                            return Ok(None);
+                        }
+                        apply(&shared, r, changes.changes).await?;
+                        if let Some(last) = changes.last {
+                            at = last;
+                        }
+                        if !full {
+                            return Ok(Some(at));
+                        }
+                    }
+                }
+            }
+        };
+        let outcome = tokio::select! {
+            _ = stop.cancelled() => return,
+            o = step => o,
+        };
+        match outcome {
+            Ok(at) => {
+                if said {
+                    tracing::info!("Redis answers again: plans shared");
+                    said = false;
+                }
+                since = at;
+            }
+            Err(e) => {
+                shared.metrics.redis_errors.inc();
+                if !said {
+                    said = true;
+                    tracing::warn!(
+                        "plans from the other replicas: {e}; retrying every {} ms (plans \
+                         posted here meanwhile are answered 503)",
+                        every.as_millis()
+                    );
+                }
+            }
+        }
+        tokio::select! {
+            _ = stop.cancelled() => return,
+            _ = tokio::time::sleep(every) => {}
+        }
+    }
+}
+
+/// Applies the changes in order (this replica's own too: a plan it posted and another replica
+/// replaced or deleted meanwhile is settled by what Redis holds now): plans put are fetched
+/// and stored when they differ from the one held, plans removed are removed here unless Redis
+/// holds a plan for the UE again.
+async fn apply(
+    shared: &Arc<Shared>,
+    r: &Replica,
+    changes: Vec<Change>,
+) -> Result<(), ReplicaError> {
+    let mut puts: Vec<String> = Vec::new();
+    for c in changes {
+        match c {
+            Change::Put(ue) => puts.push(ue),
+            Change::Removed(ue) => {
+                take_plans(shared, r, std::mem::take(&mut puts)).await?;
+                // Posted again since (by any replica): the put that follows brings it back.
+                if r.plans.plans(std::slice::from_ref(&ue)).await?.is_empty() {
+                    shared.remove_uav(&ue);
+                }
+            }
+        }
+    }
+    take_plans(shared, r, puts).await
+}
+
+/// Fetches the plans of `ues` and stores those this replica does not hold yet (a plan it
+/// holds already, the same flight, is left as it is: storing it again would reset its
+/// policy).
+async fn take_plans(
+    shared: &Arc<Shared>,
+    r: &Replica,
+    mut ues: Vec<String>,
+) -> Result<(), ReplicaError> {
+    ues.sort();
+    ues.dedup();
+    for chunk in ues.chunks(FETCH_BATCH) {
+        let mut new = Vec::new();
+        for p in r.plans.plans(chunk).await? {
+            // What Redis holds is checked as a posted plan is: another writer of the keys may
+            // not be a replica of ours.
+            let p = p.and_then(|p| {
+                p.plan
+                    .validate()
+                    .map(|()| p)
+                    .map_err(|e| format!("a plan in Redis is not usable: {e}"))
+            });
+            match p {
+                Ok(p) if !shared.holds_plan(&p) => new.push(p),
+                Ok(_) => {}
+                Err(e) => {
+                    shared.metrics.redis_errors.inc();
+                    tracing::warn!("{e}");
+                }
+            }
+        }
+        if new.is_empty() {
+            continue;
+        }
+        let n = new.len() as u64;
+        let sh = shared.clone();
+        match tokio::task::spawn_blocking(move || sh.store_plans(new)).await {
+            Ok(Ok(())) => {
+                shared.metrics.plans_from_replicas.inc_by(n);
+            }
+            Ok(Err(e)) => tracing::warn!("plans from another replica not stored here: {e}"),
+            Err(e) => tracing::warn!("storing plans from another replica: {e}"),
+        }
+    }
+    Ok(())
+}
