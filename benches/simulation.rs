@@ -139,6 +139,21 @@ fn radio_map(c: &mut Criterion) {
             }
         })
     });
+    // What a replica's map base costs (`replica::map`): the whole map written as JSON under
+    // the map's lock, and read back by a replica that starts (~30 k squares of 5 cells).
+    let json = map.to_json();
+    eprintln!(
+        "map: {} squares, {} bytes of JSON ({:.0} a cell)",
+        map.squares(),
+        json.len(),
+        json.len() as f64 / (map.squares() * ch.n_cells()) as f64
+    );
+    c.bench_function("map/to_json_30k_squares", |b| {
+        b.iter(|| black_box(map.to_json().len()))
+    });
+    c.bench_function("map/from_json_30k_squares", |b| {
+        b.iter(|| black_box(RadioMap::from_json(&json, None).map(|m| m.squares())))
+    });
     let map: Arc<dyn MapView> = Arc::new(map);
     let mut ctx_params = s.handover_params();
     ctx_params.l3_filter_k = s.radio.l3_filter_k;

@@ -75,6 +75,10 @@ impl Relay {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_holder_dies() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_holder_dies",
+        Duration::from_secs(240),
+    );
     let Some(r) = RedisServer::start() else {
         return;
     };
@@ -127,6 +131,10 @@ async fn a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_replica_cut_off_from_redis_stops_holding_before_another_takes_its_node() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_replica_cut_off_from_redis_stops_holding_before_another_takes_its_node",
+        Duration::from_secs(240),
+    );
     let Some(r) = RedisServer::start() else {
         return;
     };
@@ -229,6 +237,10 @@ fn replica(
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_redis_restarted_empty_gives_no_lease_until_every_old_holder_has_stopped() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_redis_restarted_empty_gives_no_lease_until_every_old_holder_has_stopped",
+        Duration::from_secs(240),
+    );
     let Some(mut r) = RedisServer::start() else {
         return;
     };
@@ -272,6 +284,10 @@ async fn a_redis_restarted_empty_gives_no_lease_until_every_old_holder_has_stopp
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn live_replicas_split_the_nodes_evenly_and_take_a_dead_ones_within_the_bound() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "live_replicas_split_the_nodes_evenly_and_take_a_dead_ones_within_the_bound",
+        Duration::from_secs(240),
+    );
     let Some(r) = RedisServer::start() else {
         return;
     };
@@ -349,63 +365,181 @@ async fn live_replicas_split_the_nodes_evenly_and_take_a_dead_ones_within_the_bo
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn three_replicas_maps_gathered_through_redis_equal_the_one_map_of_all_reports() {
+async fn replicas_maps_shared_through_redis_equal_the_one_map_of_all_reports() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "replicas_maps_shared_through_redis_equal_the_one_map_of_all_reports",
+        Duration::from_secs(240),
+    );
+    use std::sync::RwLock;
     use uav_handover::geometry::Position;
     use uav_handover::radio::map::{MapConfig, RadioMap};
-    use uav_handover::replica::map::MapExchange;
-    let Some(r) = RedisServer::start() else {
+    use uav_handover::replica::map::{MapLog, MapSync};
+    let Some(mut r) = RedisServer::start() else {
         return;
     };
-    let redis = |_: ()| Arc::new(Redis::open(&r.url(), Duration::from_millis(300)).expect("url"));
+    let url = r.url();
     let new_map = || RadioMap::new(MapConfig::default(), 3, "net-1");
-    // 3,000 reports over a few squares, each seen by one of three replicas.
-    let mut all = new_map();
-    let mut own = [new_map(), new_map(), new_map()];
-    let mut x: u64 = 0x2545_f491_4f6c_dd1d;
-    for _ in 0..3000 {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        let p = Position::new((x % 11) as f64, ((x >> 8) % 3) as f64, 30.0);
-        let m = [
-            ((x >> 16) % 3000) as f64 / 41.0 - 40.0,
-            ((x >> 28) % 3000) as f64 / 43.0 - 40.0,
-            if x % 7 == 0 {
-                f64::NAN
-            } else {
-                ((x >> 40) % 3000) as f64 / 47.0 - 40.0
-            },
-        ];
-        all.add(&p, &m);
-        own[((x >> 52) % 3) as usize].add(&p, &m);
+    // Bases written every round: trimming, and so gaps, come soon.
+    let replica = |me: &str| {
+        let redis = Arc::new(Redis::open(&url, Duration::from_secs(5)).expect("url"));
+        let log = MapLog::new(redis, NS, &format!("{me}/1"));
+        (
+            MapSync::new(log, &new_map(), Duration::ZERO),
+            RwLock::new(new_map()),
+        )
+    };
+    // Several histories: which replica sees a report and which replicas round when are
+    // drawn from the seed.
+    for seed in [
+        0x2545_f491_4f6c_dd1d_u64,
+        7,
+        0x9e37_79b9_7f4a_7c15,
+        12345,
+        0xdead_beef,
+    ] {
+        let flush = Redis::open(&url, Duration::from_secs(1)).expect("url");
+        let _: () = flush
+            .run("FLUSHALL", &redis::cmd("FLUSHALL"))
+            .await
+            .expect("redis");
+        let mut rs = vec![replica("r1"), replica("r2"), replica("r3")];
+        let mut all = new_map();
+        let mut x: u64 = seed;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        async fn round(r: &(MapSync, RwLock<RadioMap>)) -> uav_handover::replica::map::Round {
+            r.0.round(&r.1).await.expect("a round")
+        }
+        // Twice round every replica: each has published, then each has read the others'.
+        async fn settle(rs: &[(MapSync, RwLock<RadioMap>)]) {
+            for _ in 0..2 {
+                for r in rs {
+                    round(r).await;
+                }
+            }
+        }
+        let mut gap_loaded = false;
+        for chunk in 0..30 {
+            // 100 reports over a few squares, each seen by one replica.
+            for _ in 0..100 {
+                let v = next();
+                let p = Position::new((v % 11) as f64, ((v >> 8) % 3) as f64, 30.0);
+                let m = [
+                    ((v >> 16) % 3000) as f64 / 41.0 - 40.0,
+                    ((v >> 28) % 3000) as f64 / 43.0 - 40.0,
+                    if v % 7 == 0 {
+                        f64::NAN
+                    } else {
+                        ((v >> 40) % 3000) as f64 / 47.0 - 40.0
+                    },
+                ];
+                all.add(&p, &m);
+                let r = &rs[(v >> 52) as usize % rs.len()];
+                r.0.add(&mut r.1.write().expect("lock"), &p, &m);
+            }
+            // Replicas round at random, except r3 silent from chunk 8 to 15 while the others
+            // write bases (and trim): it comes back to find its place trimmed away.
+            let v = next();
+            for (i, r) in rs.iter().enumerate() {
+                if (v >> (i * 3)) % 3 == 0 || (i == 2 && (8..16).contains(&chunk)) {
+                    continue;
+                }
+                let done = round(r).await;
+                if i == 2 && chunk >= 16 {
+                    gap_loaded |= done.loaded;
+                }
+            }
+            match chunk {
+                10 => {
+                    // A replica joins with an empty map: it loads the base and the log after it.
+                    rs.push(replica("r4"));
+                    let joined = round(&rs[3]).await;
+                    assert!(joined.loaded, "{joined:?}");
+                }
+                20 => {
+                    // Redis restarts empty once every replica is up to date: one founds a new
+                    // epoch with its map, the others load it; nothing is lost.
+                    settle(&rs).await;
+                    tokio::task::block_in_place(|| r.restart());
+                    let mut founded = Vec::new();
+                    for x in &rs {
+                        // The first round trip finds the old connection broken; the next
+                        // connects again.
+                        let mut tries = 0;
+                        let done = loop {
+                            match x.0.round(&x.1).await {
+                                Ok(d) => break d,
+                                Err(e) => {
+                                    tries += 1;
+                                    assert!(tries < 3, "after the restart: {e}");
+                                }
+                            }
+                        };
+                        founded.push(done.founded);
+                    }
+                    assert_eq!(founded.iter().filter(|f| **f).count(), 1, "{founded:?}");
+                }
+                _ => {}
+            }
+        }
+        assert!(gap_loaded, "r3 never found its place trimmed away");
+        // An entry of another network (a replica of another scenario) is left out, named.
+        let stray = Redis::open(&url, Duration::from_secs(1)).expect("url");
+        let _: String = stray
+            .run(
+                "XADD",
+                redis::cmd("XADD")
+                    .arg(sdl_key(NS, "map:log"))
+                    .arg("*")
+                    .arg("from")
+                    .arg("stray/1")
+                    .arg("delta")
+                    .arg(RadioMap::new(MapConfig::default(), 3, "net-2").to_json()),
+            )
+            .await
+            .expect("redis");
+        let mut refused = 0;
+        for _ in 0..2 {
+            for r in &rs {
+                refused += round(r).await.refused.len();
+            }
+        }
+        // Read by one replica at least (the others may load a base past it, which holds none of
+        // it: bases are written every round here).
+        assert!(refused >= 1, "the stray entry was merged or never read");
+        for (i, (_, m)) in rs.iter().enumerate() {
+            assert_eq!(
+                m.read().expect("lock").to_json(),
+                all.to_json(),
+                "replica {i}'s map, bit for bit"
+            );
+        }
+        // A publish repeated (its answer lost) appends nothing; the log is trimmed; SDL's layout.
+        let log = MapLog::new(
+            Arc::new(Redis::open(&url, Duration::from_secs(1)).expect("url")),
+            NS,
+            "r9/1",
+        );
+        assert!(log.publish(7, &all).await.expect("redis"));
+        assert!(!log.publish(7, &all).await.expect("redis"));
+        let (len, base): (i64, i64) = stray
+            .pipe(
+                "XLEN",
+                redis::pipe()
+                    .cmd("XLEN")
+                    .arg(sdl_key(NS, "map:log"))
+                    .cmd("EXISTS")
+                    .arg("{uav-handover},map:base"),
+            )
+            .await
+            .expect("redis");
+        assert!(len < 20, "the log keeps {len} entries");
+        assert_eq!(base, 1);
     }
-    let ex: Vec<MapExchange> = ["r1", "r2", "r3"]
-        .iter()
-        .map(|me| MapExchange::new(redis(()), "uav-handover", me, Duration::from_secs(60)))
-        .collect();
-    for (e, m) in ex.iter().zip(&own) {
-        e.publish(m).await.expect("published");
-    }
-    // A contribution of another network (a replica of another scenario) is left out, named.
-    let stray = MapExchange::new(redis(()), "uav-handover", "stray", Duration::from_secs(60));
-    stray
-        .publish(&RadioMap::new(MapConfig::default(), 3, "net-2"))
-        .await
-        .expect("published");
-    for (e, m) in ex.iter().zip(&own) {
-        let g = e.gather(m).await.expect("gathered");
-        assert_eq!(g.merged.len(), 2, "{:?}", g.merged);
-        assert_eq!(g.skipped.len(), 1);
-        assert_eq!(g.skipped[0].0, "stray");
-        assert_eq!(g.map.to_json(), all.to_json(), "bit for bit");
-    }
-    // In SDL's layout.
-    let n: i64 = ex[0]
-        .redis()
-        .run("EXISTS", redis::cmd("EXISTS").arg("{uav-handover},map:r2"))
-        .await
-        .expect("redis");
-    assert_eq!(n, 1);
 }
 
 /// The xApp configuration of replica `id` over the emulator's E2T at `e2t` and the Redis at
@@ -420,6 +554,8 @@ fn replica_config(id: &str, e2t: &str, redis: &str) -> uav_handover::xapp::XappC
         lease_margin_ms: 200,
         lease_round_ms: 200,
         redis_timeout_ms: 300,
+        map_sync_ms: 200,
+        map_base_ms: 2000,
         ..crate::common::policy("greedy")
     }
 }
@@ -578,6 +714,10 @@ async fn replicas_over_e2t(
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes",
+        Duration::from_secs(240),
+    );
     use uav_handover::emulator;
     use uav_handover::policy::{Artefacts, PolicyKind};
     let Some(redis) = RedisServer::start() else {
@@ -648,8 +788,39 @@ async fn three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes(
         );
         assert!(x.metric("uav_handover_plans_from_replicas_total") > 0.0);
     }
+    // One radio map from every replica's reports: each report mapped by one replica is in
+    // every replica's map once, and the three maps are one, bit for bit.
+    let mapped: f64 = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_map_reports_total"))
+        .sum();
+    assert!(mapped > 0.0);
+    let map_reports = |x: &crate::common::Running| {
+        uav_handover::radio::map::RadioMap::from_json(&x.shared.map_json(), None)
+            .expect("a map")
+            .reports()
+    };
+    let synced = until(
+        Duration::from_secs(10),
+        "every map holding every report",
+        async || xs.iter().all(|x| map_reports(x) == mapped as u64),
+    )
+    .await;
+    let maps: Vec<String> = xs.iter().map(|x| x.shared.map_json()).collect();
+    assert!(
+        maps.iter().all(|m| *m == maps[0]),
+        "the replicas' maps differ"
+    );
+    for x in &xs {
+        assert!(x.metric("uav_handover_map_reports_from_replicas_total") > 0.0);
+    }
     // Redis is off the decision path: its commands come from the lease rounds and the plan
     // reads, whatever the decisions.
+    eprintln!(
+        "three replicas: {mapped} reports mapped, every map holding all of them {:.2} s after \
+         the flight",
+        synced.as_secs_f64()
+    );
     eprintln!(
         "three replicas: nodes held {held:?}; {moved} of {uavs} UAVs decided on by more than \
          one replica; {} handovers; {redis_commands} Redis commands over {} UE decisions in \
@@ -697,6 +868,10 @@ fn spawn_replica(id: &str, http: &str, e2t: &str, redis: &str) -> std::process::
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is_lost_or_doubled() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is_lost_or_doubled",
+        Duration::from_secs(240),
+    );
     let Some(redis) = RedisServer::start() else {
         return;
     };
@@ -763,6 +938,10 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_safe_and_loses_nothing()
  {
+    let _watchdog = crate::common::Watchdog::arm(
+        "redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_safe_and_loses_nothing",
+        Duration::from_secs(240),
+    );
     let Some(mut redis) = RedisServer::start() else {
         return;
     };
@@ -816,11 +995,32 @@ async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_saf
         back < Duration::from_secs(6),
         "nodes held again {back:?} after the restart"
     );
+    // One replica founded the map exchange again with its map; the others loaded it: the
+    // maps are one again (reports in the old log that the founder had not read are lost with
+    // the old Redis, at most a sync round's).
+    let mapped: f64 = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_map_reports_total"))
+        .sum();
+    let one_map = until(Duration::from_secs(10), "the maps one again", async || {
+        let maps: Vec<String> = xs.iter().map(|x| x.shared.map_json()).collect();
+        maps.iter().all(|m| *m == maps[0])
+    })
+    .await;
+    let held = uav_handover::radio::map::RadioMap::from_json(&xs[0].shared.map_json(), None)
+        .expect("a map")
+        .reports();
+    assert!(
+        held as f64 <= mapped,
+        "{held} reports in the map, {mapped} mapped"
+    );
     eprintln!(
         "Redis restarted empty mid-flight: control stopped, the nodes held again {:.2} s after \
-         the restart ({:.2} s after control stopped); every episode the offline one",
+         the restart ({:.2} s after control stopped); every episode the offline one; the \
+         maps one again {:.2} s after the flight, holding {held} of the {mapped} reports mapped",
         back.as_secs_f64(),
-        gap.as_secs_f64()
+        gap.as_secs_f64(),
+        one_map.as_secs_f64()
     );
     for x in Arc::try_unwrap(xs).ok().expect("the only owner") {
         x.stop().await;

@@ -39,7 +39,9 @@ data:
         "lease_ttl_ms": 3000,
         "lease_margin_ms": 500,
         "lease_round_ms": 1000,
-        "plan_sync_ms": 100
+        "plan_sync_ms": 100,
+        "map_sync_ms": 1000,
+        "map_base_ms": 30000
       }
     }
 ---

@@ -1,103 +1,655 @@
-//! One radio map from every replica's reports. Each replica maps the reports it receives into
-//! its own contribution and publishes it under `{namespace},map:<replica>`; the map it decides
-//! on is its own contribution plus every other replica's last published one
-//! ([`RadioMap::merge`], exact: integer sums). A report one replica maps informs another's
-//! decisions once the first has published and the second gathered: within one publish period
-//! plus one gather period.
+//! One radio map learned from every replica's reports.
+//!
+//! The map's sums are integer counts ([`crate::radio::map::CellStat`]), so adding maps is
+//! exact and commutative ([`RadioMap::merge`]): a replica decides on its own reports plus
+//! every other replica's, and the sum does not depend on the order they arrive in.
+//!
+//! Layout (after `{namespace},`):
+//!
+//! - `map:log`, a stream: one entry per replica per sync round with new reports (`from` = the
+//!   replica's incarnation, `delta` = the [`RadioMap::to_json`] of the reports it mapped since
+//!   its last entry). Every replica appends its own and merges the others' into its map.
+//! - `map:base`, a hash: a whole map (`map`) that holds exactly the entries up to `cursor`
+//!   plus the entry `skip`; written every `map_base_ms` by the replica holding the lease
+//!   `map-base`, which then trims the log up to the previous base's cursor. A replica that
+//!   starts, or finds entries it never read trimmed away, loads the base and the entries after
+//!   it, then adds what it has not published yet: its map is again exactly every published
+//!   report.
+//! - `map:epoch`: a token set with the first base. A Redis restarted empty has none; the first
+//!   replica to notice founds a new epoch with its own map as the base, and the others load
+//!   it (what the log held and they had not read is lost with the old Redis: at most one sync
+//!   round of reports).
+//!
+//! A report mapped by one replica informs another's decisions within two sync rounds (its
+//! publisher's, then the reader's) plus the round trips.
 
 use std::sync::Arc;
+
+use redis::Script;
 
 use crate::radio::map::RadioMap;
 
 use super::ReplicaError;
 use super::redis::{Redis, sdl_key};
 
+/// About how many entries the log keeps at most (`XADD MAXLEN ~`), a bound on Redis's memory
+/// should no base be written (the base trims it far sooner): at one entry a second per
+/// replica, minutes of reports.
+pub const LOG_ENTRIES: usize = 1000;
+
+/// Most log entries read in one round trip (each is one replica's reports of one round).
+const READ_BATCH: usize = 64;
+
+/// Writes a base (and the delta taken with it), checking the epoch; `found` sets a new epoch
+/// where there is none (then a delta must be given, empty or not: its entry is the base's
+/// cursor). Returns the delta's entry id (`""`: no delta), or nil when the epoch
+/// is not the one given (another replica founded one meanwhile, or Redis lost it).
+const WRITE_BASE: &str = r"
+local e = redis.call('GET', KEYS[3])
+if ARGV[2] == 'found' then
+  if e then return false end
+  redis.call('SET', KEYS[3], ARGV[1])
+elseif e ~= ARGV[1] then
+  return false
+end
+local skip = ''
+if ARGV[4] ~= '' then
+  skip = redis.call('XADD', KEYS[1], 'MAXLEN', '~', ARGV[7], '*', 'from', ARGV[3], 'delta', ARGV[4])
+  redis.call('SET', KEYS[4], ARGV[8], 'PX', 3600000)
+end
+local function id(s)
+  local a, b = string.match(s, '^(%d+)-(%d+)$')
+  return tonumber(a) or 0, tonumber(b) or 0
+end
+local cursor = ARGV[5]
+-- A founding base holds what the new log held before it: whatever other replicas appended
+-- to a Redis restarted empty before they learnt of the new epoch is lost with the old one
+-- (never counted twice).
+if ARGV[2] == 'found' then cursor = skip end
+local old = redis.call('HGET', KEYS[2], 'cursor')
+local t = redis.call('TIME')
+local at = tostring(tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000))
+redis.call('HSET', KEYS[2], 'cursor', cursor, 'skip', skip, 'map', ARGV[6], 'from', ARGV[3], 'at', at)
+-- Trim what both the old and the new base hold (another writer's new base may be behind).
+if old then
+  local oa, ob = id(old)
+  local na, nb = id(ARGV[5])
+  local cut = old
+  if na < oa or (na == oa and nb < ob) then cut = ARGV[5] end
+  if cut ~= '0-0' then redis.call('XTRIM', KEYS[1], 'MINID', cut) end
+end
+return skip
+";
+
+/// How long ago the base was written, ms (`-1`: none), by Redis's clock.
+const BASE_AGE: &str = r"
+local at = redis.call('HGET', KEYS[1], 'at')
+if not at then return -1 end
+local t = redis.call('TIME')
+return tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000) - tonumber(at)
+";
+
+/// Appends one delta unless its `seq` was appended already (KEYS: log, the incarnation's
+/// last seq; ARGV: seq, from, delta, maxlen). Returns the entry id, `""` for a repeat. The
+/// seq key outlives a silent incarnation by an hour.
+const PUBLISH: &str = r"
+local last = tonumber(redis.call('GET', KEYS[2]) or '0')
+if last >= tonumber(ARGV[1]) then return '' end
+local id = redis.call('XADD', KEYS[1], 'MAXLEN', '~', ARGV[4], '*', 'from', ARGV[2], 'delta', ARGV[3])
+redis.call('SET', KEYS[2], ARGV[1], 'PX', 3600000)
+return id
+";
+
+/// One entry of the log.
+#[derive(Debug, Clone)]
+pub struct Entry {
+    /// Its stream id.
+    pub id: String,
+    /// The incarnation that wrote it.
+    pub from: String,
+    /// The reports it carries ([`RadioMap::to_json`]).
+    pub delta: String,
+}
+
+/// Entries read after a cursor.
+#[derive(Debug, Default)]
+pub struct Read {
+    /// The entries, oldest first.
+    pub entries: Vec<Entry>,
+    /// Entries after the cursor were trimmed before they were read: load the base again.
+    pub gap: bool,
+    /// A whole batch: read again.
+    pub full: bool,
+}
+
+/// A base read from Redis.
+#[derive(Debug, Clone)]
+pub struct Base {
+    /// The map.
+    pub map: String,
+    /// It holds every entry up to this id ...
+    pub cursor: String,
+    /// ... and this one (`""`: none).
+    pub skip: String,
+}
+
+/// A stream entry id `ms-seq` as a pair, for ordering (`None` if malformed).
+pub fn entry_id(id: &str) -> Option<(u64, u64)> {
+    let (a, b) = id.split_once('-')?;
+    Some((a.parse().ok()?, b.parse().ok()?))
+}
+
 /// One replica's side of the map exchange.
 #[derive(Debug, Clone)]
-pub struct MapExchange {
+pub struct MapLog {
     redis: Arc<Redis>,
     namespace: String,
+    /// This process's incarnation (`<replica>/<nonce>`): entries of an earlier run of the same
+    /// replica are someone else's to this one.
     me: String,
-    ttl: std::time::Duration,
+    publish: Arc<Script>,
+    write_base: Arc<Script>,
+    base_age: Arc<Script>,
 }
 
-/// What [`MapExchange::gather`] built.
-#[derive(Debug)]
-pub struct Gathered {
-    /// Own contribution plus the others'.
-    pub map: RadioMap,
-    /// The replicas whose contributions were merged (not counting this one).
-    pub merged: Vec<String>,
-    /// Contributions left out, each with why (another network, another cell count, not a map).
-    pub skipped: Vec<(String, String)>,
-}
-
-impl MapExchange {
-    /// The exchange of replica `me` in `namespace`. Its contribution expires `ttl` after it
-    /// was last published (publish more often than that): a replica gone for good drops out
-    /// of the others' maps instead of staying in them under a name nobody uses.
-    pub fn new(redis: Arc<Redis>, namespace: &str, me: &str, ttl: std::time::Duration) -> Self {
-        MapExchange {
+impl MapLog {
+    /// The exchange of incarnation `me` in `namespace`, over `redis` (give the map its own
+    /// connection with a longer deadline than the leases': a base is one large value, and on
+    /// a shared multiplexed connection it would hold up the renewals behind it).
+    pub fn new(redis: Arc<Redis>, namespace: &str, me: &str) -> Self {
+        MapLog {
             redis,
             namespace: namespace.to_string(),
             me: me.to_string(),
-            ttl,
+            publish: Arc::new(Script::new(PUBLISH)),
+            write_base: Arc::new(Script::new(WRITE_BASE)),
+            base_age: Arc::new(Script::new(BASE_AGE)),
         }
     }
 
-    /// The Redis it uses.
-    pub fn redis(&self) -> &Arc<Redis> {
-        &self.redis
+    /// This incarnation.
+    pub fn me(&self) -> &str {
+        &self.me
     }
 
-    fn key(&self, replica: &str) -> String {
-        sdl_key(&self.namespace, &format!("map:{replica}"))
+    fn key(&self, k: &str) -> String {
+        sdl_key(&self.namespace, k)
     }
 
-    /// Publishes `own`, this replica's contribution (the versioned JSON of
-    /// [`RadioMap::to_json`]).
-    pub async fn publish(&self, own: &RadioMap) -> Result<(), ReplicaError> {
+    /// The epoch now (`None`: no map exchange in this Redis yet, or a Redis restarted empty).
+    pub async fn epoch(&self) -> Result<Option<String>, ReplicaError> {
         self.redis
             .run(
-                "SET map",
-                redis::cmd("SET")
-                    .arg(self.key(&self.me))
-                    .arg(own.to_json())
-                    .arg("PX")
-                    .arg(self.ttl.as_millis().max(1).to_string()),
+                "GET map:epoch",
+                redis::cmd("GET").arg(self.key("map:epoch")),
             )
             .await
     }
 
-    /// `own` plus every other replica's published contribution of the same network.
-    pub async fn gather(&self, own: &RadioMap) -> Result<Gathered, ReplicaError> {
-        let prefix = sdl_key(&self.namespace, "map:");
-        let mine = self.key(&self.me);
-        let mut keys = self.redis.keys("SCAN maps", &format!("{prefix}*")).await?;
-        keys.retain(|k| *k != mine);
-        let mut map = own.clone();
-        let mut merged = Vec::new();
-        let mut skipped = Vec::new();
-        for key in keys {
-            let replica = key.strip_prefix(&prefix).unwrap_or(&key).to_string();
-            let text: Option<String> = self
-                .redis
-                .run("GET map", redis::cmd("GET").arg(&key))
-                .await?;
-            let Some(text) = text else {
-                continue; // deleted since the scan
-            };
-            match RadioMap::from_json(&text, Some(own.network_hash()))
-                .and_then(|other| map.merge(&other))
-            {
-                Ok(()) => merged.push(replica),
-                Err(e) => skipped.push((replica, e.to_string())),
+    /// Appends `delta` (this incarnation's reports since its entry `seq - 1`), once: a retry
+    /// of a `seq` already appended (its answer lost) appends nothing. True if appended now.
+    pub async fn publish(&self, seq: u64, delta: &RadioMap) -> Result<bool, ReplicaError> {
+        let (log, last) = (self.key("map:log"), self.seq_key());
+        let (seq, maxlen) = (seq.to_string(), LOG_ENTRIES.to_string());
+        let json = delta.to_json();
+        let id: String = self
+            .redis
+            .script(
+                "XADD map:log",
+                &self.publish,
+                &[&log, &last],
+                &[&seq, &self.me, &json, &maxlen],
+            )
+            .await?;
+        Ok(!id.is_empty())
+    }
+
+    /// The key holding the last `seq` this incarnation appended.
+    fn seq_key(&self) -> String {
+        self.key(&format!("map:seq:{}", self.me))
+    }
+
+    /// The entries after `cursor` (at most a batch), and whether some were trimmed unread.
+    pub async fn read(&self, cursor: &str) -> Result<Read, ReplicaError> {
+        let mut pipe = redis::pipe();
+        pipe.cmd("XRANGE")
+            .arg(self.key("map:log"))
+            .arg(format!("({cursor}"))
+            .arg("+")
+            .arg("COUNT")
+            .arg(READ_BATCH);
+        pipe.cmd("XRANGE")
+            .arg(self.key("map:log"))
+            .arg("-")
+            .arg("+")
+            .arg("COUNT")
+            .arg(1);
+        type Entries = Vec<(String, Vec<String>)>;
+        let (entries, first): (Entries, Entries) = self.redis.pipe("XRANGE map:log", &pipe).await?;
+        // Entries between the cursor and the log's first one may have been trimmed unread. A
+        // cursor `0-0` (no base to start from: nothing was trimmed by a base yet) reads the
+        // log from its start.
+        let gap = match (
+            first.first().and_then(|(id, _)| entry_id(id)),
+            entry_id(cursor),
+        ) {
+            (Some(first), Some(c)) => c != (0, 0) && first > c,
+            _ => false,
+        };
+        let full = entries.len() >= READ_BATCH;
+        let entries = entries
+            .into_iter()
+            .filter_map(|(id, fields)| {
+                let field = |name: &str| {
+                    fields
+                        .chunks(2)
+                        .find(|kv| kv.first().is_some_and(|k| k == name))
+                        .and_then(|kv| kv.get(1))
+                        .cloned()
+                };
+                Some(Entry {
+                    from: field("from")?,
+                    delta: field("delta")?,
+                    id,
+                })
+            })
+            .collect();
+        Ok(Read { entries, gap, full })
+    }
+
+    /// The base now, if any.
+    pub async fn base(&self) -> Result<Option<Base>, ReplicaError> {
+        let (map, cursor, skip): (Option<String>, Option<String>, Option<String>) = self
+            .redis
+            .run(
+                "HMGET map:base",
+                redis::cmd("HMGET")
+                    .arg(self.key("map:base"))
+                    .arg("map")
+                    .arg("cursor")
+                    .arg("skip"),
+            )
+            .await?;
+        Ok(match (map, cursor) {
+            (Some(map), Some(cursor)) => Some(Base {
+                map,
+                cursor,
+                skip: skip.unwrap_or_default(),
+            }),
+            _ => None,
+        })
+    }
+
+    /// Writes `map` as the base of `epoch`: it holds the entries up to `cursor` and `delta`,
+    /// which is appended to the log in the same script (its id is the base's `skip`).
+    /// `found`: set `epoch` first, only if there is none, and take the delta's entry as the
+    /// cursor (give a delta, empty or not). Returns `None` when refused (the epoch is not
+    /// `epoch`, or, founding, there is one already); else the delta's entry id (`""` without
+    /// one).
+    pub async fn write_base(
+        &self,
+        epoch: &str,
+        found: bool,
+        delta: Option<(u64, &RadioMap)>,
+        cursor: &str,
+        map: &str,
+    ) -> Result<Option<String>, ReplicaError> {
+        let (seq, delta) = delta.map_or((0, String::new()), |(s, d)| (s, d.to_json()));
+        let (log, base, ep, last) = (
+            self.key("map:log"),
+            self.key("map:base"),
+            self.key("map:epoch"),
+            self.seq_key(),
+        );
+        let (maxlen, seq) = (LOG_ENTRIES.to_string(), seq.to_string());
+        self.redis
+            .script(
+                "write map:base",
+                &self.write_base,
+                &[&log, &base, &ep, &last],
+                &[
+                    epoch,
+                    if found { "found" } else { "base" },
+                    &self.me,
+                    &delta,
+                    cursor,
+                    map,
+                    &maxlen,
+                    &seq,
+                ],
+            )
+            .await
+    }
+
+    /// How long ago the base was written, by Redis's clock (`None`: there is none).
+    pub async fn base_age(&self) -> Result<Option<std::time::Duration>, ReplicaError> {
+        let base = self.key("map:base");
+        let ms: i64 = self
+            .redis
+            .script("base age", &self.base_age, &[&base], &[])
+            .await?;
+        Ok((ms >= 0).then(|| std::time::Duration::from_millis(ms as u64)))
+    }
+}
+
+/// What one [`MapSync::round`] did.
+#[derive(Debug, Default, Clone, PartialEq, Eq)]
+pub struct Round {
+    /// Reports this replica published.
+    pub published: u64,
+    /// Other replicas' reports merged into this one's map.
+    pub merged: u64,
+    /// The base (and the log after it) was loaded in place of the map.
+    pub loaded: bool,
+    /// This replica wrote the base.
+    pub wrote_base: bool,
+    /// This replica founded a new epoch (a Redis with no map exchange yet, or restarted
+    /// empty).
+    pub founded: bool,
+    /// Entries refused (another network, not a map), each with why.
+    pub refused: Vec<String>,
+}
+
+/// Where a replica is in the exchange.
+#[derive(Debug, Default)]
+struct Place {
+    epoch: Option<String>,
+    cursor: String,
+    /// The delta taken for the log and not yet acknowledged, with its seq: sent again as it is
+    /// (a repeat of an appended seq appends nothing), so no report is published twice.
+    unsent: Option<(u64, RadioMap)>,
+    seq: u64,
+}
+
+/// A replica's side of the map exchange: the reports it mapped and has not published yet,
+/// and where it is in the log. The map itself is the caller's (the xApp's, under its lock).
+#[derive(Debug)]
+pub struct MapSync {
+    log: MapLog,
+    pending: std::sync::Mutex<RadioMap>,
+    place: tokio::sync::Mutex<Place>,
+    base_every: std::time::Duration,
+}
+
+fn empty_like(m: &RadioMap) -> RadioMap {
+    RadioMap::new(m.config().clone(), m.n_cells(), m.network_hash())
+}
+
+fn lock<T>(m: &std::sync::Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+impl MapSync {
+    /// The exchange over `log` of a map shaped as `like`; a base is written about every
+    /// `base_every` (by whichever replica finds it that old).
+    pub fn new(log: MapLog, like: &RadioMap, base_every: std::time::Duration) -> Self {
+        MapSync {
+            log,
+            pending: std::sync::Mutex::new(empty_like(like)),
+            place: tokio::sync::Mutex::new(Place {
+                cursor: "0-0".to_string(),
+                ..Place::default()
+            }),
+            base_every,
+        }
+    }
+
+    /// The log it uses.
+    pub fn log(&self) -> &MapLog {
+        &self.log
+    }
+
+    /// Maps measurement `m` at `p` into `map` (held under the caller's write lock) and into
+    /// what this replica publishes next. True if mapped.
+    pub fn add(&self, map: &mut RadioMap, p: &crate::geometry::Position, m: &[f64]) -> bool {
+        let added = map.add(p, m);
+        if added {
+            lock(&self.pending).add(p, m);
+        }
+        added
+    }
+
+    /// Reports mapped here and not yet published.
+    pub fn pending_reports(&self) -> u64 {
+        lock(&self.pending).reports()
+    }
+
+    /// The pending reports, taken (`None`: none). Call under the map's write lock where the
+    /// map must hold exactly the published reports plus the pending ones.
+    fn take_pending(&self) -> Option<RadioMap> {
+        let mut p = lock(&self.pending);
+        if p.reports() == 0 {
+            return None;
+        }
+        let empty = empty_like(&p);
+        Some(std::mem::replace(&mut *p, empty))
+    }
+
+    /// One round: the epoch checked (a new one founded where Redis has none; the base loaded
+    /// where it changed or this replica has not joined yet), what was mapped here published,
+    /// the others' entries merged, and the base written when due. On an error, what was not
+    /// acknowledged is kept for the next round: nothing is lost or published twice.
+    pub async fn round(&self, map: &std::sync::RwLock<RadioMap>) -> Result<Round, ReplicaError> {
+        let mut place = self.place.lock().await;
+        let mut out = Round::default();
+        match self.log.epoch().await? {
+            None => {
+                // Found an epoch with this replica's map as its base.
+                self.send_unsent(&mut place).await?;
+                let token = format!("{}/{}", self.log.me(), nonce());
+                let (delta, json) = {
+                    let m = map.write().unwrap_or_else(|p| p.into_inner());
+                    let d = self.take_pending().unwrap_or_else(|| empty_like(&m));
+                    (d, m.to_json())
+                };
+                place.seq += 1;
+                let r = self
+                    .log
+                    .write_base(&token, true, Some((place.seq, &delta)), "", &json)
+                    .await;
+                match r {
+                    Ok(Some(cursor)) => {
+                        out.published = delta.reports();
+                        place.epoch = Some(token);
+                        place.cursor = cursor;
+                        out.founded = true;
+                        out.wrote_base = true;
+                    }
+                    other => {
+                        // Refused (another replica founded it first: loaded next round) or
+                        // unanswered: sent again as it is.
+                        if delta.reports() > 0 {
+                            place.unsent = Some((place.seq, delta));
+                        }
+                        return other.map(|_| out);
+                    }
+                }
+            }
+            Some(e) if place.epoch.as_deref() == Some(e.as_str()) => {}
+            Some(e) => {
+                self.send_unsent(&mut place).await?;
+                self.load(map, &mut place, &mut out).await?;
+                place.epoch = Some(e);
+                out.loaded = true;
             }
         }
-        Ok(Gathered {
-            map,
-            merged,
-            skipped,
-        })
+        // What was mapped here since the last round.
+        out.published += self.send_unsent(&mut place).await?;
+        if let Some(d) = self.take_pending() {
+            place.seq += 1;
+            place.unsent = Some((place.seq, d));
+            out.published += self.send_unsent(&mut place).await?;
+        }
+        // The others'.
+        loop {
+            let read = self.log.read(&place.cursor).await?;
+            if read.gap {
+                tracing::warn!(
+                    "radio map entries were trimmed before this replica read them; loading the \
+                     base again"
+                );
+                self.load(map, &mut place, &mut out).await?;
+                out.loaded = true;
+                break;
+            }
+            let me = self.log.me().to_string();
+            let others: Vec<&Entry> = read.entries.iter().filter(|e| e.from != me).collect();
+            if !others.is_empty() {
+                let mut m = map.write().unwrap_or_else(|p| p.into_inner());
+                out.merged += merge_entries(&mut m, others, &mut out.refused);
+            }
+            if let Some(last) = read.entries.last() {
+                place.cursor = last.id.clone();
+            }
+            if !read.full {
+                break;
+            }
+        }
+        // The base, when due.
+        let due = match self.log.base_age().await? {
+            None => true,
+            Some(age) => age >= self.base_every,
+        };
+        if due && let Some(epoch) = place.epoch.clone() {
+            let (delta, json, cursor) = {
+                let m = map.write().unwrap_or_else(|p| p.into_inner());
+                (self.take_pending(), m.to_json(), place.cursor.clone())
+            };
+            let seq = place.seq + 1;
+            let r = self
+                .log
+                .write_base(
+                    &epoch,
+                    false,
+                    delta.as_ref().map(|d| (seq, d)),
+                    &cursor,
+                    &json,
+                )
+                .await;
+            if let Some(d) = delta {
+                place.seq = seq;
+                if matches!(r, Ok(Some(_))) {
+                    out.published += d.reports();
+                } else {
+                    place.unsent = Some((seq, d));
+                }
+            }
+            out.wrote_base = r?.is_some();
+        }
+        Ok(out)
+    }
+
+    /// Sends the unacknowledged delta, if any; the reports it carried (0 if none, or if an
+    /// earlier try had appended it).
+    async fn send_unsent(&self, place: &mut Place) -> Result<u64, ReplicaError> {
+        let Some((seq, d)) = place.unsent.take() else {
+            return Ok(0);
+        };
+        match self.log.publish(seq, &d).await {
+            Ok(true) => Ok(d.reports()),
+            Ok(false) => Ok(0),
+            Err(e) => {
+                place.unsent = Some((seq, d));
+                Err(e)
+            }
+        }
+    }
+
+    /// Replaces the map by the base, the entries after it (this incarnation's own too: they
+    /// are published reports) and the reports not yet published.
+    async fn load(
+        &self,
+        map: &std::sync::RwLock<RadioMap>,
+        place: &mut Place,
+        out: &mut Round,
+    ) -> Result<(), ReplicaError> {
+        let like = empty_like(&map.read().unwrap_or_else(|p| p.into_inner()));
+        let (mut fresh, mut cursor, skip) = match self.log.base().await? {
+            Some(b) => match RadioMap::from_json(&b.map, Some(like.network_hash())) {
+                Ok(m) if m.n_cells() == like.n_cells() => (m, b.cursor, b.skip),
+                Ok(m) => {
+                    out.refused.push(format!(
+                        "the base has {} cells, this map {}",
+                        m.n_cells(),
+                        like.n_cells()
+                    ));
+                    (like.clone(), "0-0".to_string(), String::new())
+                }
+                Err(e) => {
+                    out.refused.push(format!("the base: {e}"));
+                    (like.clone(), "0-0".to_string(), String::new())
+                }
+            },
+            None => (like.clone(), "0-0".to_string(), String::new()),
+        };
+        loop {
+            let read = self.log.read(&cursor).await?;
+            if read.gap {
+                // A newer base trimmed the log meanwhile: start over next round.
+                return Err(ReplicaError::Redis {
+                    op: "load map:base",
+                    detail: "the log was trimmed while the base was read; loading again".into(),
+                });
+            }
+            let entries: Vec<&Entry> = read.entries.iter().filter(|e| e.id != skip).collect();
+            out.merged += merge_entries(&mut fresh, entries, &mut out.refused);
+            if let Some(last) = read.entries.last() {
+                cursor = last.id.clone();
+            }
+            if !read.full {
+                break;
+            }
+        }
+        // Every caller has sent what was unacknowledged first (a delta whose answer was lost
+        // may be in the log or not: only sending it again with its seq settles which).
+        debug_assert!(place.unsent.is_none());
+        let mut m = map.write().unwrap_or_else(|p| p.into_inner());
+        let pending = lock(&self.pending);
+        if let Err(e) = fresh.merge(&pending) {
+            out.refused.push(format!("own reports: {e}"));
+        }
+        *m = fresh;
+        place.cursor = cursor;
+        Ok(())
+    }
+}
+
+/// Merges the entries' deltas into `map`; the reports merged. Entries that are not maps of
+/// this network are left out, each noted in `refused`.
+fn merge_entries(map: &mut RadioMap, entries: Vec<&Entry>, refused: &mut Vec<String>) -> u64 {
+    let mut n = 0;
+    for e in entries {
+        match RadioMap::from_json(&e.delta, Some(map.network_hash()))
+            .and_then(|d| map.merge(&d).map(|()| d.reports()))
+        {
+            Ok(r) => n += r,
+            Err(err) => refused.push(format!("entry {} from {}: {err}", e.id, e.from)),
+        }
+    }
+    n
+}
+
+/// A random token (std's per-process random hash keys), hex.
+pub fn nonce() -> String {
+    use std::hash::BuildHasher;
+    let t = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    format!(
+        "{:016x}",
+        std::collections::hash_map::RandomState::new().hash_one(t)
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stream_ids_order_by_time_then_sequence() {
+        assert!(entry_id("5-1") > entry_id("4-9"));
+        assert!(entry_id("5-2") > entry_id("5-1"));
+        assert_eq!(entry_id("0-0"), Some((0, 0)));
+        assert_eq!(entry_id("x"), None);
     }
 }

@@ -159,6 +159,10 @@ pub const REDIS_ERRORS_TOTAL: &str = "uav_handover_redis_errors_total";
 pub const PLANS_FROM_REPLICAS: &str = "plans_from_replicas";
 /// `uav_handover_plans_from_replicas_total`, as exported.
 pub const PLANS_FROM_REPLICAS_TOTAL: &str = "uav_handover_plans_from_replicas_total";
+/// Registered name of `uav_handover_map_reports_from_replicas_total`.
+pub const MAP_REPORTS_FROM_REPLICAS: &str = "map_reports_from_replicas";
+/// `uav_handover_map_reports_from_replicas_total`, as exported.
+pub const MAP_REPORTS_FROM_REPLICAS_TOTAL: &str = "uav_handover_map_reports_from_replicas_total";
 /// Registered name of `uav_handover_replica_info`.
 pub const REPLICA: &str = "replica";
 /// `uav_handover_replica_info`, as exported.

@@ -293,6 +293,13 @@ pub struct XappConfig {
     /// How often a replica reads the plans the others took, ms: a plan posted to one replica
     /// is seen by the others within this plus two Redis round trips. 100.
     pub plan_sync_ms: u64,
+    /// How often a replica publishes the reports it mapped and merges the others' into its
+    /// radio map, ms: a report mapped by one replica informs another's decisions within two
+    /// of these plus the round trips. 1000.
+    pub map_sync_ms: u64,
+    /// How often a whole radio map is written to Redis as the base a replica that starts
+    /// loads (and the log before it trimmed), ms. 30000.
+    pub map_base_ms: u64,
     /// Longest a Redis round trip may take, ms; a slower one counts as failed (and the
     /// connection is opened again). 500.
     pub redis_timeout_ms: u64,
@@ -371,6 +378,8 @@ impl Default for XappConfig {
             lease_margin_ms: 500,
             lease_round_ms: 1000,
             plan_sync_ms: 100,
+            map_sync_ms: 1000,
+            map_base_ms: 30_000,
             redis_timeout_ms: 500,
         }
     }
@@ -508,6 +517,8 @@ impl XappConfig {
             ("lease_ttl_ms", self.lease_ttl_ms),
             ("lease_round_ms", self.lease_round_ms),
             ("plan_sync_ms", self.plan_sync_ms),
+            ("map_sync_ms", self.map_sync_ms),
+            ("map_base_ms", self.map_base_ms),
             ("redis_timeout_ms", self.redis_timeout_ms),
         ] {
             if v == 0 {

@@ -233,6 +233,8 @@ pub struct Metrics {
     pub redis_errors: Counter,
     /// Flight plans taken from other replicas (posted to them over A1).
     pub plans_from_replicas: Counter,
+    /// Radio map reports merged from other replicas' entries (with `redis_address`).
+    pub map_reports_from_replicas: Counter,
     /// What the CPU counters had been brought to, ns (the xApp's stages, then the process).
     cpu_synced: Mutex<[u64; 4]>,
 }
@@ -300,6 +302,7 @@ impl Metrics {
             replicas_live: Gauge::default(),
             redis_errors: Counter::default(),
             plans_from_replicas: Counter::default(),
+            map_reports_from_replicas: Counter::default(),
             cpu_synced: Mutex::new([0; 4]),
         };
         // Every stage exported from the start, at zero.
@@ -493,6 +496,11 @@ impl Metrics {
             names::PLANS_FROM_REPLICAS,
             "Flight plans taken from other replicas",
             m.plans_from_replicas.clone(),
+        );
+        r.register(
+            names::MAP_REPORTS_FROM_REPLICAS,
+            "Radio map reports merged from other replicas",
+            m.map_reports_from_replicas.clone(),
         );
         if let Some(id) = replica {
             r.register(

@@ -12,10 +12,13 @@
 //! - **Plans**: a plan posted to any replica is written to Redis before the post is answered
 //!   and taken by every other replica within `plan_sync_ms` ([`crate::replica::plans`]).
 //!
+//! - **The radio map**: each replica publishes the reports it mapped every `map_sync_ms` and
+//!   merges the others' into its map ([`crate::replica::map`]): every replica decides on the
+//!   map of every replica's reports, exact (integer sums), within two sync rounds.
+//!
 //! What does not move between replicas: a policy's own memory of earlier steps (A3's
 //! time-to-trigger, a learned policy's last action) starts afresh on the replica a UE moves
-//! to, as after a restart; the radio map each replica learns is its own (the exchange is
-//! built, `crate::replica::map`, not run); the journal is each replica's own.
+//! to, as after a restart; the journal is each replica's own.
 
 use std::sync::Arc;
 use std::time::Duration;
@@ -25,6 +28,7 @@ use tokio_util::sync::CancellationToken;
 
 use crate::replica::ReplicaError;
 use crate::replica::lease::{LeaseConfig, Leases};
+use crate::replica::map::{MapLog, MapSync};
 use crate::replica::plans::{Change, PlanExchange};
 use crate::replica::redis::Redis;
 use crate::replica::share::{self, HeldNodes, NodeShare};
@@ -41,6 +45,11 @@ pub const NAMESPACE: &str = "uav-handover";
 /// up to 256 MiB, a quarter of `deploy/`'s limit).
 const FETCH_BATCH: usize = 16;
 
+/// Longest a round trip of the map exchange may take: a base is the whole map in one value
+/// (~50 bytes a cell: a million squares of 5 cells is ~250 MB), far more than a lease's
+/// renewal, and it travels on a connection of its own so that it never holds a renewal up.
+pub const MAP_DEADLINE: Duration = Duration::from_secs(30);
+
 /// This process as one of several replicas.
 pub struct Replica {
     /// Its id (`replica_id`, else `HOSTNAME`).
@@ -55,6 +64,10 @@ pub struct Replica {
     nodes_rx: std::sync::Mutex<Option<watch::Receiver<Vec<String>>>>,
     /// The plan exchange.
     pub(crate) plans: PlanExchange,
+    /// The map exchange (set by [`Replica::share_map`] once the map's shape is known).
+    map: std::sync::OnceLock<MapSync>,
+    /// The Redis the map exchange uses (its own connection, [`MAP_DEADLINE`]).
+    map_redis: Arc<Redis>,
     /// Cells served by the nodes of the topology that this replica does not hold (by
     /// scenario index): a UE served there is another replica's.
     elsewhere: std::sync::RwLock<Vec<bool>>,
@@ -81,10 +94,13 @@ impl Replica {
             Duration::from_millis(config.redis_timeout_ms),
         )?);
         let id = config.replica_name();
+        let map_redis = Arc::new(Redis::open(url, MAP_DEADLINE.max(redis.deadline()))?);
         let (held_tx, held) = watch::channel(HeldNodes::default());
         let (nodes, nodes_rx) = watch::channel(Vec::new());
         Ok(Some(Replica {
             plans: PlanExchange::new(redis.clone(), NAMESPACE, &id),
+            map: std::sync::OnceLock::new(),
+            map_redis,
             id,
             redis,
             leases: LeaseConfig {
@@ -104,6 +120,19 @@ impl Replica {
     /// or lapsed is seen at once).
     pub fn holds(&self, node: &str) -> bool {
         self.held.borrow().holds(node)
+    }
+
+    /// Shares the radio map shaped as `like` (called once, at start-up; later calls are
+    /// ignored): from then on [`Replica::map_sync`] maps reports for the exchange.
+    pub(crate) fn share_map(&self, like: &crate::radio::map::RadioMap, base_every: Duration) {
+        let me = format!("{}/{}", self.id, crate::replica::map::nonce());
+        let log = MapLog::new(self.map_redis.clone(), NAMESPACE, &me);
+        let _ = self.map.set(MapSync::new(log, like, base_every));
+    }
+
+    /// The map exchange, once shared.
+    pub(crate) fn map_sync(&self) -> Option<&MapSync> {
+        self.map.get()
     }
 
     /// The leases held, to wait on their changes.
@@ -206,7 +235,8 @@ pub async fn run(shared: Arc<Shared>, stop: CancellationToken) {
         },
     );
     let plans = sync_plans(shared.clone(), stop.clone());
-    tokio::join!(nodes, plans);
+    let map = sync_map(shared.clone(), stop.clone());
+    tokio::join!(nodes, plans, map);
     metrics.replica_nodes_held.set(0);
 }
 
@@ -279,6 +309,74 @@ async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
         tokio::select! {
             _ = stop.cancelled() => return,
             _ = tokio::time::sleep(every) => {}
+        }
+    }
+}
+
+/// Publishes the reports mapped here and merges the other replicas', every `map_sync_ms`,
+/// until `stop`; once more at the end, so that a replica stopping publishes what it mapped.
+async fn sync_map(shared: Arc<Shared>, stop: CancellationToken) {
+    let Some(sync) = shared.replica.as_ref().and_then(Replica::map_sync) else {
+        return;
+    };
+    let every = Duration::from_millis(shared.config.map_sync_ms);
+    let mut said = false;
+    loop {
+        let round = tokio::select! {
+            _ = stop.cancelled() => break,
+            r = sync.round(&shared.map) => r,
+        };
+        note_round(&shared, round, &mut said);
+        tokio::select! {
+            _ = stop.cancelled() => break,
+            _ = tokio::time::sleep(every) => {}
+        }
+    }
+    if sync.pending_reports() > 0 {
+        let r = tokio::time::timeout(MAP_DEADLINE, sync.round(&shared.map)).await;
+        match r {
+            Ok(r) => note_round(&shared, r, &mut said),
+            Err(_) => tracing::warn!("the last radio map reports were not published at stop"),
+        }
+    }
+}
+
+/// Counts what a map round did, and says when Redis goes away or comes back.
+fn note_round(
+    shared: &Shared,
+    round: Result<crate::replica::map::Round, ReplicaError>,
+    said: &mut bool,
+) {
+    match round {
+        Ok(r) => {
+            if *said {
+                tracing::info!("Redis answers again: radio map shared");
+                *said = false;
+            }
+            shared.metrics.map_reports_from_replicas.inc_by(r.merged);
+            if r.merged > 0 || r.loaded {
+                shared.note_map();
+            }
+            if r.founded {
+                tracing::info!("radio map exchange founded in Redis with this replica's map");
+            } else if r.loaded {
+                tracing::info!("radio map loaded from Redis (the base and the log after it)");
+            }
+            for why in r.refused {
+                shared.metrics.redis_errors.inc();
+                tracing::warn!("radio map from Redis left out: {why}");
+            }
+        }
+        Err(e) => {
+            shared.metrics.redis_errors.inc();
+            if !*said {
+                *said = true;
+                tracing::warn!(
+                    "radio map exchange: {e}; retrying every {} ms (reports mapped here \
+                     meanwhile are kept and published once Redis answers)",
+                    shared.config.map_sync_ms
+                );
+            }
         }
     }
 }

@@ -224,6 +224,12 @@ impl Shared {
         }
         let session_overhead = session_overhead_bytes(policy, scenario.cells.len());
         let replica = crate::xapp::replicas::Replica::open(&config)?;
+        if let Some(r) = &replica {
+            r.share_map(
+                &map.read().unwrap_or_else(|p| p.into_inner()),
+                std::time::Duration::from_millis(config.map_base_ms),
+            );
+        }
         let (metrics, registry) = Metrics::for_replica(replica.as_ref().map(|r| r.id.as_str()));
         // Durable until a write to `state_dir` fails (and trivially without one).
         metrics.state_durable.set(1);
@@ -591,8 +597,13 @@ impl Shared {
         let mut added = 0;
         {
             let mut map = self.map.write().unwrap_or_else(|p| p.into_inner());
+            let sync = self.replica.as_ref().and_then(|r| r.map_sync());
             for (p, v) in positions.iter().zip(values.chunks_exact(n)) {
-                added += map.add(p, v) as u64;
+                added += match sync {
+                    // Also kept for the other replicas.
+                    Some(s) => s.add(&mut map, p, v),
+                    None => map.add(p, v),
+                } as u64;
             }
         }
         self.metrics.map_reports.inc_by(added);

@@ -248,3 +248,36 @@ pub fn oran_sc_topology(dir: &std::path::Path) -> (NodeCells, std::path::PathBuf
     std::fs::write(&path, serde_json::to_vec(&topo).unwrap()).unwrap();
     (layout, path)
 }
+
+/// Ends the test binary if the test holding it has not finished within its bound: a test that
+/// waits on other processes (a Redis, several `serve`s) fails loudly in bounded time instead
+/// of holding CI until its machine is taken away.
+pub struct Watchdog {
+    done: std::sync::Arc<std::sync::atomic::AtomicBool>,
+}
+
+impl Watchdog {
+    /// Arms a watchdog of `within` for the test `name`.
+    pub fn arm(name: &'static str, within: std::time::Duration) -> Watchdog {
+        let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let seen = done.clone();
+        std::thread::spawn(move || {
+            let t = std::time::Instant::now();
+            while t.elapsed() < within {
+                if seen.load(std::sync::atomic::Ordering::Relaxed) {
+                    return;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+            eprintln!("test {name} not done within {within:?}: ending the test binary");
+            std::process::exit(101);
+        });
+        Watchdog { done }
+    }
+}
+
+impl Drop for Watchdog {
+    fn drop(&mut self) {
+        self.done.store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+}
