@@ -545,6 +545,16 @@ async fn replicas_maps_shared_through_redis_equal_the_one_map_of_all_reports() {
 /// The xApp configuration of replica `id` over the emulator's E2T at `e2t` and the Redis at
 /// `redis`: greedy, leases of 1 s renewed every 200 ms.
 fn replica_config(id: &str, e2t: &str, redis: &str) -> uav_handover::xapp::XappConfig {
+    replica_config_with(id, e2t, redis, "greedy")
+}
+
+/// [`replica_config`] with `policy`.
+fn replica_config_with(
+    id: &str,
+    e2t: &str,
+    redis: &str,
+    policy: &str,
+) -> uav_handover::xapp::XappConfig {
     uav_handover::xapp::XappConfig {
         e2t_address: Some(e2t.into()),
         topo_address: Some(e2t.into()),
@@ -556,7 +566,7 @@ fn replica_config(id: &str, e2t: &str, redis: &str) -> uav_handover::xapp::XappC
         redis_timeout_ms: 300,
         map_sync_ms: 200,
         map_base_ms: 2000,
-        ..crate::common::policy("greedy")
+        ..crate::common::policy(policy)
     }
 }
 
@@ -696,6 +706,7 @@ fn nodes_held(xs: &[crate::common::Running]) -> f64 {
 async fn replicas_over_e2t(
     ids: &[&str],
     redis: &str,
+    policy: &str,
 ) -> (
     Vec<crate::common::Running>,
     uav_handover::emulator::e2t::E2tEndpoint,
@@ -707,7 +718,7 @@ async fn replicas_over_e2t(
     let e2t = ep.local_addr().expect("addr").to_string();
     let mut xs = Vec::new();
     for id in ids {
-        xs.push(crate::common::start(replica_config(id, &e2t, redis), None).await);
+        xs.push(crate::common::start(replica_config_with(id, &e2t, redis, policy), None).await);
     }
     (xs, ep, e2t)
 }
@@ -718,21 +729,38 @@ async fn three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes(
         "three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes",
         Duration::from_secs(240),
     );
+    fly_three_replicas(uav_handover::policy::PolicyKind::Greedy).await;
+}
+
+/// A3 keeps a memory (its time-to-trigger timer) that does not move with a UE; a UE moves to
+/// another replica only through a handover, which ends the timer on either side: the
+/// episodes are still the offline ones.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn three_replicas_fly_a3_the_offline_episodes_as_each_handover_ends_its_timer() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "three_replicas_fly_a3_the_offline_episodes_as_each_handover_ends_its_timer",
+        Duration::from_secs(240),
+    );
+    fly_three_replicas(uav_handover::policy::PolicyKind::A3).await;
+}
+
+/// Three replicas fly 10 UAVs under `policy`: nodes spread, counters summed = ground truth,
+/// every episode the offline one, plans and the map shared.
+async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
     use uav_handover::emulator;
-    use uav_handover::policy::{Artefacts, PolicyKind};
+    use uav_handover::policy::Artefacts;
     let Some(redis) = RedisServer::start() else {
         return;
     };
-    let (xs, ep, _) = replicas_over_e2t(&["r1", "r2", "r3"], &redis.url()).await;
+    let (xs, ep, _) = replicas_over_e2t(&["r1", "r2", "r3"], &redis.url(), policy.as_str()).await;
     // Every replica counts the three live before the nodes are listed: they split them at
     // once instead of the first taking all and giving them back.
     let http = all_live(&xs).await;
     let uavs = 10;
     let o = crate::common::fleet(&http.join(","), (0..uavs).collect(), 600);
     let s = uav_handover::scenario::Scenario::default_scenario();
-    let twin =
-        emulator::fleet::offline_episodes(&s, &o, PolicyKind::Greedy, &Artefacts::none(), true)
-            .expect("offline twin");
+    let twin = emulator::fleet::offline_episodes(&s, &o, policy, &Artefacts::none(), true)
+        .expect("offline twin");
     let offline: Vec<_> = twin.iter().map(|e| e.kpis).collect();
     let commands = Redis::open(&redis.url(), Duration::from_secs(1)).expect("a redis URL");
     let processed = async || -> u64 {
@@ -755,7 +783,10 @@ async fn three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes(
     let mut sorted = held.clone();
     sorted.sort_by(f64::total_cmp);
     assert_eq!(sorted, [1.0, 2.0, 2.0], "5 nodes over 3 replicas: {held:?}");
-    assert!(r.handovers_applied > 0, "greedy hands over on these paths");
+    assert!(
+        r.handovers_applied > 0,
+        "{policy} hands over on these paths"
+    );
     assert!(
         r.ground_truth_match,
         "handovers acknowledged, summed over the replicas, {} = applied {}",
@@ -817,12 +848,12 @@ async fn three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes(
     // Redis is off the decision path: its commands come from the lease rounds and the plan
     // reads, whatever the decisions.
     eprintln!(
-        "three replicas: {mapped} reports mapped, every map holding all of them {:.2} s after \
+        "three replicas ({policy}): {mapped} reports mapped, every map holding all of them {:.2} s after \
          the flight",
         synced.as_secs_f64()
     );
     eprintln!(
-        "three replicas: nodes held {held:?}; {moved} of {uavs} UAVs decided on by more than \
+        "three replicas ({policy}): nodes held {held:?}; {moved} of {uavs} UAVs decided on by more than \
          one replica; {} handovers; {redis_commands} Redis commands over {} UE decisions in \
          {:.2} s ({:.4} a decision, {:.0} a second)",
         r.handovers_applied,
@@ -875,7 +906,7 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
     let Some(redis) = RedisServer::start() else {
         return;
     };
-    let (xs, ep, e2t) = replicas_over_e2t(&["r1", "r2"], &redis.url()).await;
+    let (xs, ep, e2t) = replicas_over_e2t(&["r1", "r2"], &redis.url(), "greedy").await;
     // The third is a process of its own, to be killed with SIGKILL.
     let victim_http = crate::common::free_addr();
     let mut victim = spawn_replica("r3", &victim_http, &e2t, &redis.url());
@@ -936,6 +967,88 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_replica_cut_off_from_redis_mid_flight_stops_commanding_before_its_nodes_are_taken() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_replica_cut_off_from_redis_mid_flight_stops_commanding_before_its_nodes_are_taken",
+        Duration::from_secs(240),
+    );
+    let Some(redis) = RedisServer::start() else {
+        return;
+    };
+    // r3 reaches Redis through a relay that can be cut: a partition (packets unanswered, no
+    // reset), while its E2T connection stays up.
+    let relay = Relay::start(redis.addr.clone()).await;
+    let ep = uav_handover::emulator::e2t::E2tEndpoint::bind("127.0.0.1:0")
+        .await
+        .expect("bind E2T");
+    let e2t = ep.local_addr().expect("addr").to_string();
+    let mut xs = Vec::new();
+    for (id, url) in [
+        ("r1", redis.url()),
+        ("r2", redis.url()),
+        ("r3", format!("redis://{}/", relay.addr)),
+    ] {
+        xs.push(crate::common::start(replica_config(id, &e2t, &url), None).await);
+    }
+    let http = all_live(&xs).await;
+    let uavs = 10;
+    let (offline, flight) = fly_in_background(&http, uavs, ep);
+    until(Duration::from_secs(60), "r3 deciding", async || {
+        xs[2].metric("uav_handover_ue_decisions_total") > 500.0
+            && xs[2].metric("uav_handover_replica_nodes_held") >= 1.0
+    })
+    .await;
+    relay.cut.cancel();
+    let cut = Instant::now();
+    // Every 2 ms until the others hold all five nodes: never more than five held at once (a
+    // node held twice), and r3 holds none before the others hold all.
+    let mut r3_stopped = None;
+    let mut worst = 0.0f64;
+    let taken = loop {
+        let held: Vec<f64> = xs
+            .iter()
+            .map(|x| x.metric("uav_handover_replica_nodes_held"))
+            .collect();
+        worst = worst.max(held.iter().sum());
+        if held[2] == 0.0 && r3_stopped.is_none() {
+            r3_stopped = Some(cut.elapsed());
+        }
+        if held[0] + held[1] == 5.0 {
+            break cut.elapsed();
+        }
+        assert!(cut.elapsed() < Duration::from_secs(10), "not taken over");
+        tokio::time::sleep(Duration::from_millis(2)).await;
+    };
+    assert!(
+        worst <= 5.0,
+        "{worst} nodes held at once: a node held twice"
+    );
+    let stopped = r3_stopped.expect("r3 stopped holding its nodes before they were taken");
+    // Cut off, r3 decides no more.
+    let decided = xs[2].metric("uav_handover_ue_decisions_total");
+    let r = flight.await.expect("flight task").expect("flight");
+    assert_eq!(xs[2].metric("uav_handover_ue_decisions_total"), decided);
+    assert_eq!(
+        uav_handover::emulator::report::agreeing(&r.uavs, &offline),
+        uavs,
+        "every UAV's episode equals the offline evaluator's through the partition: {}",
+        differences(&r, &offline, &xs)
+    );
+    assert!(r.ground_truth_match, "acknowledged = applied");
+    eprintln!(
+        "partition: r3 cut off from Redis stopped holding its nodes {:.2} s after the cut, \
+         the others held them {:.2} s after it ({:.0} ms later); never more than {worst} of 5 \
+         held at once",
+        stopped.as_secs_f64(),
+        taken.as_secs_f64(),
+        (taken - stopped).as_secs_f64() * 1000.0
+    );
+    for x in xs {
+        x.stop().await;
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_safe_and_loses_nothing()
  {
     let _watchdog = crate::common::Watchdog::arm(
@@ -945,7 +1058,7 @@ async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_saf
     let Some(mut redis) = RedisServer::start() else {
         return;
     };
-    let (xs, ep, _) = replicas_over_e2t(&["r1", "r2", "r3"], &redis.url()).await;
+    let (xs, ep, _) = replicas_over_e2t(&["r1", "r2", "r3"], &redis.url(), "greedy").await;
     let xs = Arc::new(xs);
     let http = all_live(&xs).await;
     let uavs = 10;

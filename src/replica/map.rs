@@ -10,15 +10,17 @@
 //!   replica's incarnation, `delta` = the [`RadioMap::to_json`] of the reports it mapped since
 //!   its last entry). Every replica appends its own and merges the others' into its map.
 //! - `map:base`, a hash: a whole map (`map`) that holds exactly the entries up to `cursor`
-//!   plus the entry `skip`; written every `map_base_ms` by the replica holding the lease
-//!   `map-base`, which then trims the log up to the previous base's cursor. A replica that
+//!   plus the entry `skip`; written every `map_base_ms` (or when the log passes
+//!   [`BASE_AT_ENTRIES`]) by the replica that claims it (`map:base:claim`, `SET NX`), which
+//!   then trims the log up to the older of the previous and the new base's cursor. A replica that
 //!   starts, or finds entries it never read trimmed away, loads the base and the entries after
 //!   it, then adds what it has not published yet: its map is again exactly every published
 //!   report.
 //! - `map:epoch`: a token set with the first base. A Redis restarted empty has none; the first
-//!   replica to notice founds a new epoch with its own map as the base, and the others load
-//!   it (what the log held and they had not read is lost with the old Redis: at most one sync
-//!   round of reports).
+//!   replica to notice founds a new epoch with its own map as the base (one that never was in
+//!   an epoch and holds no map of its own waits [`FOUND_WAIT_ROUNDS`] first), and the others
+//!   load it. What the founder's map lacks is lost with the old Redis: the other replicas'
+//!   entries it had not read (about a sync round's), never a report counted twice.
 //!
 //! A report mapped by one replica informs another's decisions within two sync rounds (its
 //! publisher's, then the reader's) plus the round trips.
@@ -33,9 +35,15 @@ use super::ReplicaError;
 use super::redis::{Redis, sdl_key};
 
 /// About how many entries the log keeps at most (`XADD MAXLEN ~`), a bound on Redis's memory
-/// should no base be written (the base trims it far sooner): at one entry a second per
-/// replica, minutes of reports.
-pub const LOG_ENTRIES: usize = 1000;
+/// should no base be written for long (bases trim it far sooner; a replica whose place is
+/// trimmed this way loads what is left).
+pub const LOG_ENTRIES: usize = 10_000;
+
+/// A log this long makes a base due whatever its age (many replicas, or short rounds).
+pub const BASE_AT_ENTRIES: usize = 1000;
+
+/// Tries at loading the base before going on without the entries trimmed after it.
+const LOAD_ATTEMPTS: u32 = 3;
 
 /// Most log entries read in one round trip (each is one replica's reports of one round).
 const READ_BATCH: usize = 64;
@@ -55,7 +63,7 @@ end
 local skip = ''
 if ARGV[4] ~= '' then
   skip = redis.call('XADD', KEYS[1], 'MAXLEN', '~', ARGV[7], '*', 'from', ARGV[3], 'delta', ARGV[4])
-  redis.call('SET', KEYS[4], ARGV[8], 'PX', 3600000)
+  redis.call('SET', KEYS[4], ARGV[8], 'PX', 86400000)
 end
 local function id(s)
   local a, b = string.match(s, '^(%d+)-(%d+)$')
@@ -71,32 +79,42 @@ local t = redis.call('TIME')
 local at = tostring(tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000))
 redis.call('HSET', KEYS[2], 'cursor', cursor, 'skip', skip, 'map', ARGV[6], 'from', ARGV[3], 'at', at)
 -- Trim what both the old and the new base hold (another writer's new base may be behind).
-if old then
+if old and ARGV[2] ~= 'found' then
   local oa, ob = id(old)
-  local na, nb = id(ARGV[5])
+  local na, nb = id(cursor)
   local cut = old
-  if na < oa or (na == oa and nb < ob) then cut = ARGV[5] end
+  if na < oa or (na == oa and nb < ob) then cut = cursor end
   if cut ~= '0-0' then redis.call('XTRIM', KEYS[1], 'MINID', cut) end
 end
 return skip
 ";
 
-/// How long ago the base was written, ms (`-1`: none), by Redis's clock.
-const BASE_AGE: &str = r"
+/// Claims the next base write (KEYS: base, claim, log; ARGV: period ms, claimant, log
+/// length): 1 if the base is older than the period (by Redis's clock) or the log longer
+/// than the length, and the claim was free (it then lasts a period), else 0.
+const CLAIM_BASE: &str = r"
+local due = true
 local at = redis.call('HGET', KEYS[1], 'at')
-if not at then return -1 end
-local t = redis.call('TIME')
-return tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000) - tonumber(at)
+if at then
+  local t = redis.call('TIME')
+  local now = tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000)
+  due = now - tonumber(at) >= tonumber(ARGV[1])
+end
+if not due and redis.call('XLEN', KEYS[3]) < tonumber(ARGV[3]) then return 0 end
+if redis.call('SET', KEYS[2], ARGV[2], 'NX', 'PX', math.max(tonumber(ARGV[1]), 1)) then
+  return 1
+end
+return 0
 ";
 
 /// Appends one delta unless its `seq` was appended already (KEYS: log, the incarnation's
 /// last seq; ARGV: seq, from, delta, maxlen). Returns the entry id, `""` for a repeat. The
-/// seq key outlives a silent incarnation by an hour.
+/// seq key outlives a silent incarnation by a day.
 const PUBLISH: &str = r"
 local last = tonumber(redis.call('GET', KEYS[2]) or '0')
 if last >= tonumber(ARGV[1]) then return '' end
 local id = redis.call('XADD', KEYS[1], 'MAXLEN', '~', ARGV[4], '*', 'from', ARGV[2], 'delta', ARGV[3])
-redis.call('SET', KEYS[2], ARGV[1], 'PX', 3600000)
+redis.call('SET', KEYS[2], ARGV[1], 'PX', 86400000)
 return id
 ";
 
@@ -120,6 +138,8 @@ pub struct Read {
     pub gap: bool,
     /// A whole batch: read again.
     pub full: bool,
+    /// The id of the last entry read, well-formed or not (where the reader is now).
+    pub last: Option<String>,
 }
 
 /// A base read from Redis.
@@ -149,7 +169,7 @@ pub struct MapLog {
     me: String,
     publish: Arc<Script>,
     write_base: Arc<Script>,
-    base_age: Arc<Script>,
+    claim_base: Arc<Script>,
 }
 
 impl MapLog {
@@ -163,7 +183,7 @@ impl MapLog {
             me: me.to_string(),
             publish: Arc::new(Script::new(PUBLISH)),
             write_base: Arc::new(Script::new(WRITE_BASE)),
-            base_age: Arc::new(Script::new(BASE_AGE)),
+            claim_base: Arc::new(Script::new(CLAIM_BASE)),
         }
     }
 
@@ -237,6 +257,7 @@ impl MapLog {
             _ => false,
         };
         let full = entries.len() >= READ_BATCH;
+        let last = entries.last().map(|(id, _)| id.clone());
         let entries = entries
             .into_iter()
             .filter_map(|(id, fields)| {
@@ -254,7 +275,12 @@ impl MapLog {
                 })
             })
             .collect();
-        Ok(Read { entries, gap, full })
+        Ok(Read {
+            entries,
+            gap,
+            full,
+            last,
+        })
     }
 
     /// The base now, if any.
@@ -321,14 +347,26 @@ impl MapLog {
             .await
     }
 
-    /// How long ago the base was written, by Redis's clock (`None`: there is none).
-    pub async fn base_age(&self) -> Result<Option<std::time::Duration>, ReplicaError> {
-        let base = self.key("map:base");
-        let ms: i64 = self
+    /// True if this incarnation is to write the next base now: the base is older than
+    /// `every` (by Redis's clock) or the log longer than [`BASE_AT_ENTRIES`], and no other
+    /// replica claimed the write within `every`.
+    pub async fn claim_base(&self, every: std::time::Duration) -> Result<bool, ReplicaError> {
+        let (base, claim, log) = (
+            self.key("map:base"),
+            self.key("map:base:claim"),
+            self.key("map:log"),
+        );
+        let (every, len) = (every.as_millis().to_string(), BASE_AT_ENTRIES.to_string());
+        let n: i64 = self
             .redis
-            .script("base age", &self.base_age, &[&base], &[])
+            .script(
+                "claim map:base",
+                &self.claim_base,
+                &[&base, &claim, &log],
+                &[&every, &self.me, &len],
+            )
             .await?;
-        Ok((ms >= 0).then(|| std::time::Duration::from_millis(ms as u64)))
+        Ok(n == 1)
     }
 }
 
@@ -337,7 +375,8 @@ impl MapLog {
 pub struct Round {
     /// Reports this replica published.
     pub published: u64,
-    /// Other replicas' reports merged into this one's map.
+    /// Reports merged into this replica's map from Redis: the others' entries, and when it
+    /// loaded, the base's reports and the entries after it.
     pub merged: u64,
     /// The base (and the log after it) was loaded in place of the map.
     pub loaded: bool,
@@ -350,15 +389,37 @@ pub struct Round {
     pub refused: Vec<String>,
 }
 
+/// A delta taken for the log and not yet acknowledged: sent again as it is (a repeat of an
+/// appended seq appends nothing), so no report is published twice, and none is lost when a
+/// round is cancelled or fails.
+#[derive(Debug)]
+struct Unsent {
+    seq: u64,
+    delta: RadioMap,
+    /// The epoch it was first sent in (`None`: with a founding). Sent in another epoch it
+    /// could be counted twice (the founder's map may hold it): dropped instead.
+    epoch: Option<String>,
+    /// When it was first sent: past [`UNSENT_MAX_AGE`] its seq key may have expired in
+    /// Redis, so it is dropped and the map loaded again instead.
+    since: std::time::Instant,
+}
+
+/// How long a delta is sent again before it is given up (half the seq key's life).
+const UNSENT_MAX_AGE: std::time::Duration = std::time::Duration::from_secs(12 * 3600);
+
+/// Rounds a replica that has never been in an epoch and holds no map of its own waits before
+/// founding one: a replica with the fleet's map should found it, not a fresh pod with none.
+const FOUND_WAIT_ROUNDS: u32 = 5;
+
 /// Where a replica is in the exchange.
 #[derive(Debug, Default)]
 struct Place {
     epoch: Option<String>,
     cursor: String,
-    /// The delta taken for the log and not yet acknowledged, with its seq: sent again as it is
-    /// (a repeat of an appended seq appends nothing), so no report is published twice.
-    unsent: Option<(u64, RadioMap)>,
+    unsent: Option<Unsent>,
     seq: u64,
+    /// Rounds waited before founding ([`FOUND_WAIT_ROUNDS`]).
+    found_wait: u32,
 }
 
 /// A replica's side of the map exchange: the reports it mapped and has not published yet,
@@ -381,7 +442,7 @@ fn lock<T>(m: &std::sync::Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 
 impl MapSync {
     /// The exchange over `log` of a map shaped as `like`; a base is written about every
-    /// `base_every` (by whichever replica finds it that old).
+    /// `base_every` (by the replica that claims it first once it is that old).
     pub fn new(log: MapLog, like: &RadioMap, base_every: std::time::Duration) -> Self {
         MapSync {
             log,
@@ -409,13 +470,15 @@ impl MapSync {
         added
     }
 
-    /// Reports mapped here and not yet published.
-    pub fn pending_reports(&self) -> u64 {
-        lock(&self.pending).reports()
+    /// True while reports mapped here are not yet published (pending, or sent without an
+    /// answer).
+    pub async fn has_unpublished(&self) -> bool {
+        lock(&self.pending).reports() > 0 || self.place.lock().await.unsent.is_some()
     }
 
-    /// The pending reports, taken (`None`: none). Call under the map's write lock where the
-    /// map must hold exactly the published reports plus the pending ones.
+    /// The pending reports, taken (`None`: none). Call under a lock of the map where the map
+    /// must hold exactly the published reports plus the pending ones (mapping takes its write
+    /// lock, so a read lock is enough).
     fn take_pending(&self) -> Option<RadioMap> {
         let mut p = lock(&self.pending);
         if p.reports() == 0 {
@@ -427,59 +490,100 @@ impl MapSync {
 
     /// One round: the epoch checked (a new one founded where Redis has none; the base loaded
     /// where it changed or this replica has not joined yet), what was mapped here published,
-    /// the others' entries merged, and the base written when due. On an error, what was not
-    /// acknowledged is kept for the next round: nothing is lost or published twice.
+    /// the others' entries merged, and the base written when due. Cancel-safe, and on an
+    /// error what was not acknowledged is kept for the next round: nothing is lost or
+    /// published twice (within one Redis; see [`Unsent`]).
     pub async fn round(&self, map: &std::sync::RwLock<RadioMap>) -> Result<Round, ReplicaError> {
         let mut place = self.place.lock().await;
         let mut out = Round::default();
+        if place
+            .unsent
+            .as_ref()
+            .is_some_and(|u| u.since.elapsed() > UNSENT_MAX_AGE)
+        {
+            // Its seq key may be gone: whether it was appended cannot be told any more.
+            place.unsent = None;
+            place.epoch = None;
+            out.refused.push(
+                "reports sent without an answer for 12 h were given up; loading the map again"
+                    .into(),
+            );
+        }
         match self.log.epoch().await? {
             None => {
-                // Found an epoch with this replica's map as its base.
-                self.send_unsent(&mut place).await?;
+                // A map worth founding with: this replica was in an epoch (it holds the
+                // fleet's map) or holds more than its own new reports (restored from its
+                // state_dir). Else others may have one: wait a few rounds first.
+                let worth = place.epoch.is_some()
+                    || map.read().unwrap_or_else(|p| p.into_inner()).reports()
+                        > lock(&self.pending).reports();
+                if !worth && place.found_wait < FOUND_WAIT_ROUNDS {
+                    place.found_wait += 1;
+                    return Ok(out);
+                }
+                // The map this replica founds with holds whatever it sent without an answer,
+                // and the founding base's cursor covers any entry that reached the new log.
+                place.unsent = None;
                 let token = format!("{}/{}", self.log.me(), nonce());
-                let (delta, json) = {
-                    let m = map.write().unwrap_or_else(|p| p.into_inner());
+                let json = {
+                    let m = map.read().unwrap_or_else(|p| p.into_inner());
                     let d = self.take_pending().unwrap_or_else(|| empty_like(&m));
-                    (d, m.to_json())
+                    place.seq += 1;
+                    place.unsent = Some(Unsent {
+                        seq: place.seq,
+                        delta: d,
+                        epoch: None,
+                        since: std::time::Instant::now(),
+                    });
+                    m.to_json()
                 };
-                place.seq += 1;
-                let r = self
-                    .log
-                    .write_base(&token, true, Some((place.seq, &delta)), "", &json)
-                    .await;
+                let r = match &place.unsent {
+                    Some(u) => {
+                        self.log
+                            .write_base(&token, true, Some((u.seq, &u.delta)), "", &json)
+                            .await
+                    }
+                    None => Ok(None),
+                };
                 match r {
                     Ok(Some(cursor)) => {
-                        out.published = delta.reports();
+                        out.published = place.unsent.take().map_or(0, |u| u.delta.reports());
                         place.epoch = Some(token);
                         place.cursor = cursor;
                         out.founded = true;
                         out.wrote_base = true;
                     }
-                    other => {
-                        // Refused (another replica founded it first: loaded next round) or
-                        // unanswered: sent again as it is.
-                        if delta.reports() > 0 {
-                            place.unsent = Some((place.seq, delta));
-                        }
-                        return other.map(|_| out);
-                    }
+                    // Refused (another replica founded it first: loaded next round) or
+                    // unanswered: the delta is sent again as it is.
+                    other => return other.map(|_| out),
                 }
             }
             Some(e) if place.epoch.as_deref() == Some(e.as_str()) => {}
             Some(e) => {
-                self.send_unsent(&mut place).await?;
+                // Joining (or the epoch changed): publish what was mapped here first (the
+                // load takes this incarnation's entries too), then load.
+                out.published += self
+                    .send_unsent(&mut place, Some(&e), &mut out.refused)
+                    .await?;
+                self.stage_pending(&mut place, Some(&e));
+                out.published += self
+                    .send_unsent(&mut place, Some(&e), &mut out.refused)
+                    .await?;
                 self.load(map, &mut place, &mut out).await?;
                 place.epoch = Some(e);
+                place.found_wait = 0;
                 out.loaded = true;
             }
         }
+        let epoch = place.epoch.clone();
         // What was mapped here since the last round.
-        out.published += self.send_unsent(&mut place).await?;
-        if let Some(d) = self.take_pending() {
-            place.seq += 1;
-            place.unsent = Some((place.seq, d));
-            out.published += self.send_unsent(&mut place).await?;
-        }
+        out.published += self
+            .send_unsent(&mut place, epoch.as_deref(), &mut out.refused)
+            .await?;
+        self.stage_pending(&mut place, epoch.as_deref());
+        out.published += self
+            .send_unsent(&mut place, epoch.as_deref(), &mut out.refused)
+            .await?;
         // The others'.
         loop {
             let read = self.log.read(&place.cursor).await?;
@@ -498,61 +602,89 @@ impl MapSync {
                 let mut m = map.write().unwrap_or_else(|p| p.into_inner());
                 out.merged += merge_entries(&mut m, others, &mut out.refused);
             }
-            if let Some(last) = read.entries.last() {
-                place.cursor = last.id.clone();
+            if let Some(last) = read.last {
+                place.cursor = last;
             }
             if !read.full {
                 break;
             }
         }
-        // The base, when due.
-        let due = match self.log.base_age().await? {
-            None => true,
-            Some(age) => age >= self.base_every,
-        };
-        if due && let Some(epoch) = place.epoch.clone() {
-            let (delta, json, cursor) = {
-                let m = map.write().unwrap_or_else(|p| p.into_inner());
-                (self.take_pending(), m.to_json(), place.cursor.clone())
+        // The base, when due and claimed by this replica.
+        if let Some(epoch) = epoch
+            && self.log.claim_base(self.base_every).await?
+        {
+            let (json, cursor) = {
+                let m = map.read().unwrap_or_else(|p| p.into_inner());
+                if let Some(d) = self.take_pending() {
+                    place.seq += 1;
+                    place.unsent = Some(Unsent {
+                        seq: place.seq,
+                        delta: d,
+                        epoch: Some(epoch.clone()),
+                        since: std::time::Instant::now(),
+                    });
+                }
+                (m.to_json(), place.cursor.clone())
             };
-            let seq = place.seq + 1;
             let r = self
                 .log
                 .write_base(
                     &epoch,
                     false,
-                    delta.as_ref().map(|d| (seq, d)),
+                    place.unsent.as_ref().map(|u| (u.seq, &u.delta)),
                     &cursor,
                     &json,
                 )
-                .await;
-            if let Some(d) = delta {
-                place.seq = seq;
-                if matches!(r, Ok(Some(_))) {
-                    out.published += d.reports();
-                } else {
-                    place.unsent = Some((seq, d));
-                }
+                .await?;
+            if r.is_some() {
+                out.published += place.unsent.take().map_or(0, |u| u.delta.reports());
+                out.wrote_base = true;
             }
-            out.wrote_base = r?.is_some();
         }
         Ok(out)
     }
 
-    /// Sends the unacknowledged delta, if any; the reports it carried (0 if none, or if an
-    /// earlier try had appended it).
-    async fn send_unsent(&self, place: &mut Place) -> Result<u64, ReplicaError> {
-        let Some((seq, d)) = place.unsent.take() else {
+    /// Moves the pending reports into `unsent` (which must be empty), to send in `epoch`.
+    fn stage_pending(&self, place: &mut Place, epoch: Option<&str>) {
+        if place.unsent.is_some() {
+            return;
+        }
+        if let Some(d) = self.take_pending() {
+            place.seq += 1;
+            place.unsent = Some(Unsent {
+                seq: place.seq,
+                delta: d,
+                epoch: epoch.map(str::to_string),
+                since: std::time::Instant::now(),
+            });
+        }
+    }
+
+    /// Sends the unacknowledged delta, if any, in `epoch` (the epoch Redis has now); the
+    /// reports it carried (0 if none, or if an earlier try had appended it). A delta first
+    /// sent in another epoch is dropped instead, noted in `refused`.
+    async fn send_unsent(
+        &self,
+        place: &mut Place,
+        epoch: Option<&str>,
+        refused: &mut Vec<String>,
+    ) -> Result<u64, ReplicaError> {
+        let Some(u) = &place.unsent else {
             return Ok(0);
         };
-        match self.log.publish(seq, &d).await {
-            Ok(true) => Ok(d.reports()),
-            Ok(false) => Ok(0),
-            Err(e) => {
-                place.unsent = Some((seq, d));
-                Err(e)
-            }
+        if u.epoch.is_some() && u.epoch.as_deref() != epoch {
+            let n = u.delta.reports();
+            place.unsent = None;
+            refused.push(format!(
+                "{n} reports sent without an answer before Redis lost the map exchange were \
+                 dropped (they may be in the founder's map; never counted twice)"
+            ));
+            return Ok(0);
         }
+        // Kept in place during the round trip: a cancelled round sends it again.
+        let appended = self.log.publish(u.seq, &u.delta).await?;
+        let n = place.unsent.take().map_or(0, |u| u.delta.reports());
+        Ok(if appended { n } else { 0 })
     }
 
     /// Replaces the map by the base, the entries after it (this incarnation's own too: they
@@ -564,42 +696,69 @@ impl MapSync {
         out: &mut Round,
     ) -> Result<(), ReplicaError> {
         let like = empty_like(&map.read().unwrap_or_else(|p| p.into_inner()));
-        let (mut fresh, mut cursor, skip) = match self.log.base().await? {
-            Some(b) => match RadioMap::from_json(&b.map, Some(like.network_hash())) {
-                Ok(m) if m.n_cells() == like.n_cells() => (m, b.cursor, b.skip),
-                Ok(m) => {
-                    out.refused.push(format!(
-                        "the base has {} cells, this map {}",
-                        m.n_cells(),
-                        like.n_cells()
-                    ));
-                    (like.clone(), "0-0".to_string(), String::new())
+        let mut attempt = 0;
+        let mut merged;
+        let (mut fresh, cursor) = loop {
+            attempt += 1;
+            let (mut fresh, mut cursor, skip) = match self.log.base().await? {
+                Some(b) => match RadioMap::from_json(&b.map, Some(like.network_hash())) {
+                    Ok(m)
+                        if m.n_cells() == like.n_cells()
+                            && m.config().square_m == like.config().square_m
+                            && m.config().band_m == like.config().band_m =>
+                    {
+                        (m, b.cursor, b.skip)
+                    }
+                    Ok(m) => {
+                        out.refused.push(format!(
+                            "the base is a map of {} cells in {} m squares and {} m bands, \
+                             this one of {} in {} m and {} m",
+                            m.n_cells(),
+                            m.config().square_m,
+                            m.config().band_m,
+                            like.n_cells(),
+                            like.config().square_m,
+                            like.config().band_m
+                        ));
+                        (like.clone(), "0-0".to_string(), String::new())
+                    }
+                    Err(e) => {
+                        out.refused.push(format!("the base: {e}"));
+                        (like.clone(), "0-0".to_string(), String::new())
+                    }
+                },
+                None => (like.clone(), "0-0".to_string(), String::new()),
+            };
+            let mut gap = false;
+            merged = fresh.reports();
+            loop {
+                let read = self.log.read(&cursor).await?;
+                gap |= read.gap;
+                let entries: Vec<&Entry> = read.entries.iter().filter(|e| e.id != skip).collect();
+                merged += merge_entries(&mut fresh, entries, &mut out.refused);
+                if let Some(last) = read.last {
+                    cursor = last;
                 }
-                Err(e) => {
-                    out.refused.push(format!("the base: {e}"));
-                    (like.clone(), "0-0".to_string(), String::new())
+                if !read.full {
+                    break;
                 }
-            },
-            None => (like.clone(), "0-0".to_string(), String::new()),
+            }
+            if !gap {
+                break (fresh, cursor);
+            }
+            if attempt >= LOAD_ATTEMPTS {
+                // The log lost entries after the base (trimmed by `LOG_ENTRIES` before a base
+                // covered them: bases failing, or more entries a base period than the cap).
+                // Go on without them rather than never loading.
+                out.refused.push(format!(
+                    "the log was trimmed past the base {attempt} times running: the reports of \
+                     the entries trimmed are missing from this replica's map"
+                ));
+                break (fresh, cursor);
+            }
+            // A newer base trimmed the log while this one was read: read the newer one.
         };
-        loop {
-            let read = self.log.read(&cursor).await?;
-            if read.gap {
-                // A newer base trimmed the log meanwhile: start over next round.
-                return Err(ReplicaError::Redis {
-                    op: "load map:base",
-                    detail: "the log was trimmed while the base was read; loading again".into(),
-                });
-            }
-            let entries: Vec<&Entry> = read.entries.iter().filter(|e| e.id != skip).collect();
-            out.merged += merge_entries(&mut fresh, entries, &mut out.refused);
-            if let Some(last) = read.entries.last() {
-                cursor = last.id.clone();
-            }
-            if !read.full {
-                break;
-            }
-        }
+        out.merged += merged;
         // Every caller has sent what was unacknowledged first (a delta whose answer was lost
         // may be in the log or not: only sending it again with its seq settles which).
         debug_assert!(place.unsent.is_none());

@@ -131,6 +131,19 @@ impl NodeShare {
         )
     }
 
+    /// The instants the held leases lapse, earliest first, each once.
+    fn lapses(&self) -> Vec<Instant> {
+        let mut l: Vec<Instant> = self
+            .held
+            .values()
+            .filter(|l| l.valid())
+            .map(Lease::valid_until)
+            .collect();
+        l.sort();
+        l.dedup();
+        l
+    }
+
     /// The earliest instant one of the held leases lapses.
     fn next_lapse(&self) -> Option<Instant> {
         self.held
@@ -359,7 +372,24 @@ pub async fn run_following(
         }
         let now = Instant::now();
         if now >= next_round {
-            let r = share.round().await;
+            // A round through a Redis that does not answer waits out its deadlines: a lease
+            // that lapses meanwhile is announced at its instant, not when the round returns
+            // (readers check the clock; the E2T client ends that node's subscription).
+            let mut lapses = share.lapses().into_iter();
+            let mut lapse = lapses.next();
+            let r = {
+                let mut round = std::pin::pin!(share.round());
+                loop {
+                    let at = lapse.map(tokio::time::Instant::from_std);
+                    tokio::select! {
+                        r = &mut round => break r,
+                        _ = async { tokio::time::sleep_until(at.unwrap_or_else(tokio::time::Instant::now)).await }, if at.is_some() => {
+                            held.send_modify(|_| {});
+                            lapse = lapses.next();
+                        }
+                    }
+                }
+            };
             if let Err(e) = &r {
                 tracing::warn!("node leases: {e}");
             }

@@ -332,7 +332,7 @@ async fn sync_map(shared: Arc<Shared>, stop: CancellationToken) {
             _ = tokio::time::sleep(every) => {}
         }
     }
-    if sync.pending_reports() > 0 {
+    if sync.has_unpublished().await {
         let r = tokio::time::timeout(MAP_DEADLINE, sync.round(&shared.map)).await;
         match r {
             Ok(r) => note_round(&shared, r, &mut said),
