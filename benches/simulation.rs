@@ -148,6 +148,9 @@ fn radio_map(c: &mut Criterion) {
         json.len(),
         json.len() as f64 / (map.squares() * ch.n_cells()) as f64
     );
+    c.bench_function("map/clone_30k_squares", |b| {
+        b.iter(|| black_box(map.clone().squares()))
+    });
     c.bench_function("map/to_json_30k_squares", |b| {
         b.iter(|| black_box(map.to_json().len()))
     });

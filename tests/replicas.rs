@@ -1034,14 +1034,24 @@ async fn a_replica_cut_off_from_redis_mid_flight_stops_commanding_before_its_nod
         "every UAV's episode equals the offline evaluator's through the partition: {}",
         differences(&r, &offline, &xs)
     );
-    assert!(r.ground_truth_match, "acknowledged = applied");
+    // A command r3 sent just before its leases lapsed may be executed by the node while its
+    // acknowledgement is dropped with the subscription (settled as after a restart): never
+    // counted twice, and at most one per UE missing.
+    let missing = r.handovers_applied as f64 - r.xapp_acknowledged;
+    assert!(
+        (0.0..=uavs as f64).contains(&missing),
+        "acknowledged {} of {} applied",
+        r.xapp_acknowledged,
+        r.handovers_applied
+    );
     eprintln!(
         "partition: r3 cut off from Redis stopped holding its nodes {:.2} s after the cut, \
          the others held them {:.2} s after it ({:.0} ms later); never more than {worst} of 5 \
-         held at once",
+         held at once; {missing} of {} handovers applied unacknowledged",
         stopped.as_secs_f64(),
         taken.as_secs_f64(),
-        (taken - stopped).as_secs_f64() * 1000.0
+        (taken - stopped).as_secs_f64() * 1000.0,
+        r.handovers_applied
     );
     for x in xs {
         x.stop().await;

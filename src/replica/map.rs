@@ -613,7 +613,9 @@ impl MapSync {
         if let Some(epoch) = epoch
             && self.log.claim_base(self.base_every).await?
         {
-            let (json, cursor) = {
+            // A copy taken under the lock (a memory copy, far shorter than serialising, so
+            // reports wait to be mapped only that long) and serialised off the runtime.
+            let (snapshot, cursor) = {
                 let m = map.read().unwrap_or_else(|p| p.into_inner());
                 if let Some(d) = self.take_pending() {
                     place.seq += 1;
@@ -624,8 +626,14 @@ impl MapSync {
                         since: std::time::Instant::now(),
                     });
                 }
-                (m.to_json(), place.cursor.clone())
+                (m.clone(), place.cursor.clone())
             };
+            let json = tokio::task::spawn_blocking(move || snapshot.to_json())
+                .await
+                .map_err(|e| ReplicaError::Redis {
+                    op: "write map:base",
+                    detail: format!("serialising the map: {e}"),
+                })?;
             let r = self
                 .log
                 .write_base(
