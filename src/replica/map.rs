@@ -32,7 +32,7 @@ use redis::Script;
 use crate::radio::map::RadioMap;
 
 use super::ReplicaError;
-use super::redis::{Redis, sdl_key};
+use super::redis::{Redis, entry_id, sdl_key};
 
 /// About how many entries the log keeps at most (`XADD MAXLEN ~`), a bound on Redis's memory
 /// should no base be written for long (bases trim it far sooner; a replica whose place is
@@ -151,12 +151,6 @@ pub struct Base {
     pub cursor: String,
     /// ... and this one (`""`: none).
     pub skip: String,
-}
-
-/// A stream entry id `ms-seq` as a pair, for ordering (`None` if malformed).
-pub fn entry_id(id: &str) -> Option<(u64, u64)> {
-    let (a, b) = id.split_once('-')?;
-    Some((a.parse().ok()?, b.parse().ok()?))
 }
 
 /// One replica's side of the map exchange.
@@ -806,17 +800,4 @@ pub fn nonce() -> String {
         "{:016x}",
         std::collections::hash_map::RandomState::new().hash_one(t)
     )
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn stream_ids_order_by_time_then_sequence() {
-        assert!(entry_id("5-1") > entry_id("4-9"));
-        assert!(entry_id("5-2") > entry_id("5-1"));
-        assert_eq!(entry_id("0-0"), Some((0, 0)));
-        assert_eq!(entry_id("x"), None);
-    }
 }

@@ -14,7 +14,7 @@ use std::sync::Arc;
 use crate::wire::plan::PlanRecord;
 
 use super::ReplicaError;
-use super::redis::{Redis, sdl_key};
+use super::redis::{Redis, entry_id, sdl_key};
 
 /// About how many entries the change stream keeps (`XADD MAXLEN ~`): a replica that falls
 /// further behind reads every plan again.
@@ -51,12 +51,6 @@ pub struct PlanExchange {
     redis: Arc<Redis>,
     namespace: String,
     me: String,
-}
-
-/// A stream entry id `ms-seq` as a pair, for ordering (`None` if malformed).
-fn entry_id(id: &str) -> Option<(u64, u64)> {
-    let (a, b) = id.split_once('-')?;
-    Some((a.parse().ok()?, b.parse().ok()?))
 }
 
 impl PlanExchange {
@@ -245,17 +239,5 @@ impl PlanExchange {
             .into_iter()
             .filter_map(|k| k.strip_prefix(&prefix).map(str::to_string))
             .collect())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn stream_ids_order_by_time_then_sequence() {
-        assert!(entry_id("5-1") > entry_id("4-9"));
-        assert!(entry_id("5-2") > entry_id("5-1"));
-        assert_eq!(entry_id("x"), None);
     }
 }

@@ -16,6 +16,12 @@ pub fn sdl_key(namespace: &str, key: &str) -> String {
     format!("{{{namespace}}},{key}")
 }
 
+/// A stream entry id `ms-seq` as a pair, for ordering (`None` if malformed).
+pub fn entry_id(id: &str) -> Option<(u64, u64)> {
+    let (a, b) = id.split_once('-')?;
+    Some((a.parse().ok()?, b.parse().ok()?))
+}
+
 /// A reconnecting connection to one Redis.
 pub struct Redis {
     client: redis::Client,
@@ -172,5 +178,23 @@ impl Redis {
         }
         let r = tokio::time::timeout(self.deadline, inv.invoke_async::<T>(&mut c)).await;
         self.finish(op, r).await
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stream_ids_order_by_time_then_sequence() {
+        assert!(entry_id("5-1") > entry_id("4-9"));
+        assert!(entry_id("5-2") > entry_id("5-1"));
+        assert_eq!(entry_id("0-0"), Some((0, 0)));
+        assert_eq!(entry_id("x"), None);
+    }
+
+    #[test]
+    fn sdl_keys_carry_the_namespace_as_a_cluster_hash_tag() {
+        assert_eq!(sdl_key("uav-handover", "map:log"), "{uav-handover},map:log");
     }
 }
