@@ -421,9 +421,45 @@ struct Place {
 #[derive(Debug)]
 pub struct MapSync {
     log: MapLog,
-    pending: std::sync::Mutex<RadioMap>,
+    /// An empty map of the shape exchanged.
+    shape: RadioMap,
+    /// The reports mapped here since they were last taken for the log, as they came: kept raw
+    /// (a copy) so that mapping pays no second map add; made into a delta by the round.
+    pending: std::sync::Mutex<Raw>,
     place: tokio::sync::Mutex<Place>,
     base_every: std::time::Duration,
+}
+
+/// Raw reports kept at most before they are folded into a map (~4 MB of 5-cell reports):
+/// a replica cut off from Redis for long holds a map's worth, not every report since.
+const RAW_FOLD: usize = 65_536;
+
+/// Reports as mapped: positions, and `n_cells` values each (and, past [`RAW_FOLD`], those
+/// before them folded into a map).
+#[derive(Debug, Default)]
+struct Raw {
+    positions: Vec<crate::geometry::Position>,
+    values: Vec<f64>,
+    folded: Option<RadioMap>,
+}
+
+impl Raw {
+    /// Reports held.
+    fn len(&self) -> u64 {
+        self.positions.len() as u64 + self.folded.as_ref().map_or(0, RadioMap::reports)
+    }
+
+    /// Adds every report to `map`.
+    fn add_to(&self, map: &mut RadioMap) {
+        if let Some(f) = &self.folded {
+            // Same shape: cannot fail.
+            let _ = map.merge(f);
+        }
+        let n = map.n_cells().max(1);
+        for (p, v) in self.positions.iter().zip(self.values.chunks_exact(n)) {
+            map.add(p, v);
+        }
+    }
 }
 
 fn empty_like(m: &RadioMap) -> RadioMap {
@@ -440,7 +476,8 @@ impl MapSync {
     pub fn new(log: MapLog, like: &RadioMap, base_every: std::time::Duration) -> Self {
         MapSync {
             log,
-            pending: std::sync::Mutex::new(empty_like(like)),
+            shape: empty_like(like),
+            pending: std::sync::Mutex::new(Raw::default()),
             place: tokio::sync::Mutex::new(Place {
                 cursor: "0-0".to_string(),
                 ..Place::default()
@@ -459,7 +496,17 @@ impl MapSync {
     pub fn add(&self, map: &mut RadioMap, p: &crate::geometry::Position, m: &[f64]) -> bool {
         let added = map.add(p, m);
         if added {
-            lock(&self.pending).add(p, m);
+            let mut raw = lock(&self.pending);
+            raw.positions.push(*p);
+            raw.values.extend_from_slice(m);
+            if raw.positions.len() >= RAW_FOLD {
+                let mut f = raw.folded.take().unwrap_or_else(|| self.shape.clone());
+                raw.add_to(&mut f);
+                *raw = Raw {
+                    folded: Some(f),
+                    ..Raw::default()
+                };
+            }
         }
         added
     }
@@ -467,19 +514,30 @@ impl MapSync {
     /// True while reports mapped here are not yet published (pending, or sent without an
     /// answer).
     pub async fn has_unpublished(&self) -> bool {
-        lock(&self.pending).reports() > 0 || self.place.lock().await.unsent.is_some()
+        lock(&self.pending).len() > 0 || self.place.lock().await.unsent.is_some()
     }
 
     /// The pending reports, taken (`None`: none). Call under a lock of the map where the map
     /// must hold exactly the published reports plus the pending ones (mapping takes its write
-    /// lock, so a read lock is enough).
-    fn take_pending(&self) -> Option<RadioMap> {
+    /// lock, so a read lock is enough); make them a delta with [`MapSync::delta`] after.
+    fn take_raw(&self) -> Option<Raw> {
         let mut p = lock(&self.pending);
-        if p.reports() == 0 {
+        if p.len() == 0 {
             return None;
         }
-        let empty = empty_like(&p);
-        Some(std::mem::replace(&mut *p, empty))
+        Some(std::mem::take(&mut *p))
+    }
+
+    /// The reports `raw` as a map.
+    fn delta(&self, raw: &Raw) -> RadioMap {
+        let mut d = self.shape.clone();
+        raw.add_to(&mut d);
+        d
+    }
+
+    /// The pending reports, taken, as a delta.
+    fn take_pending(&self) -> Option<RadioMap> {
+        self.take_raw().map(|r| self.delta(&r))
     }
 
     /// One round: the epoch checked (a new one founded where Redis has none; the base loaded
@@ -510,7 +568,7 @@ impl MapSync {
                 // state_dir). Else others may have one: wait a few rounds first.
                 let worth = place.epoch.is_some()
                     || map.read().unwrap_or_else(|p| p.into_inner()).reports()
-                        > lock(&self.pending).reports();
+                        > lock(&self.pending).len();
                 if !worth && place.found_wait < FOUND_WAIT_ROUNDS {
                     place.found_wait += 1;
                     return Ok(out);
@@ -519,18 +577,17 @@ impl MapSync {
                 // and the founding base's cursor covers any entry that reached the new log.
                 place.unsent = None;
                 let token = format!("{}/{}", self.log.me(), nonce());
-                let json = {
+                let (json, raw) = {
                     let m = map.read().unwrap_or_else(|p| p.into_inner());
-                    let d = self.take_pending().unwrap_or_else(|| empty_like(&m));
-                    place.seq += 1;
-                    place.unsent = Some(Unsent {
-                        seq: place.seq,
-                        delta: d,
-                        epoch: None,
-                        since: std::time::Instant::now(),
-                    });
-                    m.to_json()
+                    (m.to_json(), self.take_raw().unwrap_or_default())
                 };
+                place.seq += 1;
+                place.unsent = Some(Unsent {
+                    seq: place.seq,
+                    delta: self.delta(&raw),
+                    epoch: None,
+                    since: std::time::Instant::now(),
+                });
                 let r = match &place.unsent {
                     Some(u) => {
                         self.log
@@ -609,19 +666,20 @@ impl MapSync {
         {
             // A copy taken under the lock (a memory copy, far shorter than serialising, so
             // reports wait to be mapped only that long) and serialised off the runtime.
-            let (snapshot, cursor) = {
+            let (snapshot, raw) = {
                 let m = map.read().unwrap_or_else(|p| p.into_inner());
-                if let Some(d) = self.take_pending() {
-                    place.seq += 1;
-                    place.unsent = Some(Unsent {
-                        seq: place.seq,
-                        delta: d,
-                        epoch: Some(epoch.clone()),
-                        since: std::time::Instant::now(),
-                    });
-                }
-                (m.clone(), place.cursor.clone())
+                (m.clone(), self.take_raw())
             };
+            let cursor = place.cursor.clone();
+            if let Some(raw) = raw {
+                place.seq += 1;
+                place.unsent = Some(Unsent {
+                    seq: place.seq,
+                    delta: self.delta(&raw),
+                    epoch: Some(epoch.clone()),
+                    since: std::time::Instant::now(),
+                });
+            }
             let json = tokio::task::spawn_blocking(move || snapshot.to_json())
                 .await
                 .map_err(|e| ReplicaError::Redis {
@@ -697,7 +755,7 @@ impl MapSync {
         place: &mut Place,
         out: &mut Round,
     ) -> Result<(), ReplicaError> {
-        let like = empty_like(&map.read().unwrap_or_else(|p| p.into_inner()));
+        let like = self.shape.clone();
         let mut attempt = 0;
         let mut merged;
         let (mut fresh, cursor) = loop {
@@ -765,10 +823,7 @@ impl MapSync {
         // may be in the log or not: only sending it again with its seq settles which).
         debug_assert!(place.unsent.is_none());
         let mut m = map.write().unwrap_or_else(|p| p.into_inner());
-        let pending = lock(&self.pending);
-        if let Err(e) = fresh.merge(&pending) {
-            out.refused.push(format!("own reports: {e}"));
-        }
+        lock(&self.pending).add_to(&mut fresh);
         *m = fresh;
         place.cursor = cursor;
         Ok(())
@@ -800,4 +855,42 @@ pub fn nonce() -> String {
         "{:016x}",
         std::collections::hash_map::RandomState::new().hash_one(t)
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Position;
+    use crate::radio::map::MapConfig;
+
+    #[test]
+    fn pending_reports_folded_past_the_raw_cap_make_the_same_delta() {
+        let redis = Arc::new(
+            Redis::open("redis://127.0.0.1:1/", std::time::Duration::from_secs(1)).expect("a URL"),
+        );
+        let mut map = RadioMap::new(MapConfig::default(), 2, "net");
+        let sync = MapSync::new(
+            MapLog::new(redis, "ns", "me/1"),
+            &map,
+            std::time::Duration::from_secs(30),
+        );
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let n = RAW_FOLD + RAW_FOLD / 2;
+        for _ in 0..n {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let p = Position::new((x % 50) as f64, ((x >> 8) % 7) as f64, 30.0);
+            let m = [
+                ((x >> 16) % 4000) as f64 / 50.0 - 40.0,
+                -(((x >> 32) % 30) as f64),
+            ];
+            assert!(sync.add(&mut map, &p, &m));
+        }
+        assert!(lock(&sync.pending).folded.is_some(), "folded once");
+        assert_eq!(lock(&sync.pending).len(), n as u64);
+        let delta = sync.take_pending().expect("pending");
+        assert_eq!(delta.to_json(), map.to_json(), "bit for bit");
+        assert!(sync.take_pending().is_none());
+    }
 }
