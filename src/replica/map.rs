@@ -511,6 +511,35 @@ impl MapSync {
         added
     }
 
+    /// [`MapSync::add`] for a batch (`values`: `n_cells` per position), under one lock of
+    /// the pending reports. How many were mapped.
+    pub fn add_batch(
+        &self,
+        map: &mut RadioMap,
+        positions: &[crate::geometry::Position],
+        values: &[f64],
+    ) -> u64 {
+        let n = map.n_cells().max(1);
+        let mut raw = lock(&self.pending);
+        let mut added = 0;
+        for (p, v) in positions.iter().zip(values.chunks_exact(n)) {
+            if map.add(p, v) {
+                added += 1;
+                raw.positions.push(*p);
+                raw.values.extend_from_slice(v);
+            }
+        }
+        if raw.positions.len() >= RAW_FOLD {
+            let mut f = raw.folded.take().unwrap_or_else(|| self.shape.clone());
+            raw.add_to(&mut f);
+            *raw = Raw {
+                folded: Some(f),
+                ..Raw::default()
+            };
+        }
+        added
+    }
+
     /// True while reports mapped here are not yet published (pending, or sent without an
     /// answer).
     pub async fn has_unpublished(&self) -> bool {

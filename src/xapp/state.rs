@@ -597,13 +597,14 @@ impl Shared {
         let mut added = 0;
         {
             let mut map = self.map.write().unwrap_or_else(|p| p.into_inner());
-            let sync = self.replica.as_ref().and_then(|r| r.map_sync());
-            for (p, v) in positions.iter().zip(values.chunks_exact(n)) {
-                added += match sync {
-                    // Also kept for the other replicas.
-                    Some(s) => s.add(&mut map, p, v),
-                    None => map.add(p, v),
-                } as u64;
+            match self.replica.as_ref().and_then(|r| r.map_sync()) {
+                // Also kept for the other replicas.
+                Some(s) => added = s.add_batch(&mut map, positions, values),
+                None => {
+                    for (p, v) in positions.iter().zip(values.chunks_exact(n)) {
+                        added += map.add(p, v) as u64;
+                    }
+                }
             }
         }
         self.metrics.map_reports.inc_by(added);
