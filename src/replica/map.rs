@@ -32,7 +32,7 @@ use redis::Script;
 use crate::radio::map::RadioMap;
 
 use super::ReplicaError;
-use super::redis::{Redis, entry_id, sdl_key};
+use super::redis::{Redis, sdl_key, stream_field};
 
 /// About how many entries the log keeps at most (`XADD MAXLEN ~`), a bound on Redis's memory
 /// should no base be written for long (bases trim it far sooner; a replica whose place is
@@ -225,54 +225,26 @@ impl MapLog {
 
     /// The entries after `cursor` (at most a batch), and whether some were trimmed unread.
     pub async fn read(&self, cursor: &str) -> Result<Read, ReplicaError> {
-        let mut pipe = redis::pipe();
-        pipe.cmd("XRANGE")
-            .arg(self.key("map:log"))
-            .arg(format!("({cursor}"))
-            .arg("+")
-            .arg("COUNT")
-            .arg(READ_BATCH);
-        pipe.cmd("XRANGE")
-            .arg(self.key("map:log"))
-            .arg("-")
-            .arg("+")
-            .arg("COUNT")
-            .arg(1);
-        type Entries = Vec<(String, Vec<String>)>;
-        let (entries, first): (Entries, Entries) = self.redis.pipe("XRANGE map:log", &pipe).await?;
-        // Entries between the cursor and the log's first one may have been trimmed unread. A
-        // cursor `0-0` (no base to start from: nothing was trimmed by a base yet) reads the
-        // log from its start.
-        let gap = match (
-            first.first().and_then(|(id, _)| entry_id(id)),
-            entry_id(cursor),
-        ) {
-            (Some(first), Some(c)) => c != (0, 0) && first > c,
-            _ => false,
-        };
-        let full = entries.len() >= READ_BATCH;
-        let last = entries.last().map(|(id, _)| id.clone());
-        let entries = entries
+        let r = self
+            .redis
+            .read_stream("XRANGE map:log", &self.key("map:log"), cursor, READ_BATCH)
+            .await?;
+        let last = r.entries.last().map(|(id, _)| id.clone());
+        let entries = r
+            .entries
             .into_iter()
             .filter_map(|(id, fields)| {
-                let field = |name: &str| {
-                    fields
-                        .chunks(2)
-                        .find(|kv| kv.first().is_some_and(|k| k == name))
-                        .and_then(|kv| kv.get(1))
-                        .cloned()
-                };
                 Some(Entry {
-                    from: field("from")?,
-                    delta: field("delta")?,
+                    from: stream_field(&fields, "from")?.clone(),
+                    delta: stream_field(&fields, "delta")?.clone(),
                     id,
                 })
             })
             .collect();
         Ok(Read {
             entries,
-            gap,
-            full,
+            gap: r.gap,
+            full: r.full,
             last,
         })
     }
@@ -494,21 +466,7 @@ impl MapSync {
     /// Maps measurement `m` at `p` into `map` (held under the caller's write lock) and into
     /// what this replica publishes next. True if mapped.
     pub fn add(&self, map: &mut RadioMap, p: &crate::geometry::Position, m: &[f64]) -> bool {
-        let added = map.add(p, m);
-        if added {
-            let mut raw = lock(&self.pending);
-            raw.positions.push(*p);
-            raw.values.extend_from_slice(m);
-            if raw.positions.len() >= RAW_FOLD {
-                let mut f = raw.folded.take().unwrap_or_else(|| self.shape.clone());
-                raw.add_to(&mut f);
-                *raw = Raw {
-                    folded: Some(f),
-                    ..Raw::default()
-                };
-            }
-        }
-        added
+        m.len() == map.n_cells() && self.add_batch(map, std::slice::from_ref(p), m) == 1
     }
 
     /// [`MapSync::add`] for a batch (`values`: `n_cells` per position), under one lock of

@@ -14,7 +14,7 @@ use std::sync::Arc;
 use crate::wire::plan::PlanRecord;
 
 use super::ReplicaError;
-use super::redis::{Redis, entry_id, sdl_key};
+use super::redis::{Redis, sdl_key, stream_field};
 
 /// About how many entries the change stream keeps (`XADD MAXLEN ~`): a replica that falls
 /// further behind reads every plan again.
@@ -156,44 +156,20 @@ impl PlanExchange {
     /// The changes after entry `since` (at most [`READ_BATCH`]; call again while it returns a
     /// full batch), with the stream's first entry to tell whether some were trimmed unread.
     pub async fn changes(&self, since: &str) -> Result<(Changes, bool), ReplicaError> {
-        let mut pipe = redis::pipe();
-        pipe.cmd("XRANGE")
-            .arg(self.log_key())
-            .arg(format!("({since}"))
-            .arg("+")
-            .arg("COUNT")
-            .arg(READ_BATCH);
-        pipe.cmd("XRANGE")
-            .arg(self.log_key())
-            .arg("-")
-            .arg("+")
-            .arg("COUNT")
-            .arg(1);
-        type Entries = Vec<(String, Vec<String>)>;
-        let (entries, first): (Entries, Entries) = self.redis.pipe("XRANGE plans", &pipe).await?;
-        let full = entries.len() >= READ_BATCH;
+        let r = self
+            .redis
+            .read_stream("XRANGE plans", &self.log_key(), since, READ_BATCH)
+            .await?;
         // Trimmed unread (conservatively: a reader behind the stream's first entry reads
         // every plan again, which is harmless, as a plan already held is not stored again).
-        let gap = match (
-            first.first().and_then(|(id, _)| entry_id(id)),
-            entry_id(since),
-        ) {
-            (Some(first), Some(since)) => since != (0, 0) && first > since,
-            _ => false,
-        };
         let mut out = Changes {
-            changes: Vec::with_capacity(entries.len()),
-            last: entries.last().map(|(id, _)| id.clone()),
-            gap,
+            changes: Vec::with_capacity(r.entries.len()),
+            last: r.entries.last().map(|(id, _)| id.clone()),
+            gap: r.gap,
         };
-        for (_, fields) in entries {
-            let field = |name: &str| {
-                fields
-                    .chunks(2)
-                    .find(|kv| kv.first().is_some_and(|k| k == name))
-                    .and_then(|kv| kv.get(1))
-            };
-            let (Some(ue), Some(op)) = (field("ue"), field("op")) else {
+        for (_, fields) in &r.entries {
+            let (Some(ue), Some(op)) = (stream_field(fields, "ue"), stream_field(fields, "op"))
+            else {
                 continue; // not an entry of ours
             };
             match op.as_str() {
@@ -202,7 +178,7 @@ impl PlanExchange {
                 _ => {}
             }
         }
-        Ok((out, full))
+        Ok((out, r.full))
     }
 
     /// The plans of `ues` held in Redis now (a UE whose key has expired or been deleted since

@@ -22,6 +22,30 @@ pub fn entry_id(id: &str) -> Option<(u64, u64)> {
     Some((a.parse().ok()?, b.parse().ok()?))
 }
 
+/// One stream entry as read: its id, then its fields and values in turn.
+pub type StreamEntry = (String, Vec<String>);
+
+/// The value of field `name` in a stream entry's fields.
+pub fn stream_field<'a>(fields: &'a [String], name: &str) -> Option<&'a String> {
+    fields
+        .chunks(2)
+        .find(|kv| kv.first().is_some_and(|k| k == name))
+        .and_then(|kv| kv.get(1))
+}
+
+/// Entries read from a stream after a cursor ([`Redis::read_stream`]).
+#[derive(Debug, Default)]
+pub struct StreamRead {
+    /// The entries, oldest first.
+    pub entries: Vec<StreamEntry>,
+    /// A whole batch: read again from the last.
+    pub full: bool,
+    /// Entries after the cursor may have been trimmed before they were read (the stream's
+    /// first entry is later than the cursor; a cursor `0-0` reads from the start and never
+    /// finds a gap).
+    pub gap: bool,
+}
+
 /// A reconnecting connection to one Redis.
 pub struct Redis {
     client: redis::Client,
@@ -147,6 +171,43 @@ impl Redis {
         keys.sort();
         keys.dedup();
         Ok(keys)
+    }
+
+    /// Up to `count` entries of the stream `key` after entry `since`, and the stream's first
+    /// entry to tell whether some were trimmed unread: one round trip.
+    pub async fn read_stream(
+        &self,
+        op: &'static str,
+        key: &str,
+        since: &str,
+        count: usize,
+    ) -> Result<StreamRead, ReplicaError> {
+        let mut pipe = redis::pipe();
+        pipe.cmd("XRANGE")
+            .arg(key)
+            .arg(format!("({since}"))
+            .arg("+")
+            .arg("COUNT")
+            .arg(count);
+        pipe.cmd("XRANGE")
+            .arg(key)
+            .arg("-")
+            .arg("+")
+            .arg("COUNT")
+            .arg(1);
+        let (entries, first): (Vec<StreamEntry>, Vec<StreamEntry>) = self.pipe(op, &pipe).await?;
+        let gap = match (
+            first.first().and_then(|(id, _)| entry_id(id)),
+            entry_id(since),
+        ) {
+            (Some(first), Some(c)) => c != (0, 0) && first > c,
+            _ => false,
+        };
+        Ok(StreamRead {
+            full: entries.len() >= count,
+            entries,
+            gap,
+        })
     }
 
     /// Runs `pipe` (named `op` in errors) as one round trip within the deadline.
