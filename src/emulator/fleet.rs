@@ -165,6 +165,8 @@ pub struct Accepted {
     pub target: usize,
     /// The node it came through (where the acknowledgement goes).
     pub via: usize,
+    /// The node's subscription generation it came on.
+    pub generation: u32,
     /// The instance id of its pending `Control` call.
     pub instance: u32,
 }
@@ -298,7 +300,7 @@ impl Fleet {
         &mut self,
         t: usize,
         refused: &mut HashMap<String, u64>,
-    ) -> Vec<(usize, ToXapp)> {
+    ) -> Vec<(usize, u32, ToXapp)> {
         let mut out = Vec::new();
         for u in self.uavs.iter_mut() {
             let Some(c) = u.pending else {
@@ -313,7 +315,7 @@ impl Fleet {
                     instance: c.instance,
                     outcome: Outcome::Acked,
                 };
-                out.push((c.via, ToXapp::Answer(ack)));
+                out.push((c.via, c.generation, ToXapp::Answer(ack)));
             } else if t + 1 >= u.len {
                 // The flight ended first: the UE is gone.
                 let r = Refusal::UnknownUe;
@@ -323,7 +325,7 @@ impl Fleet {
                     outcome: Outcome::Failed { cause: r.cause() },
                 };
                 *refused.entry(r.label()).or_default() += 1;
-                out.push((c.via, ToXapp::Answer(f)));
+                out.push((c.via, c.generation, ToXapp::Answer(f)));
                 u.pending = None;
             }
         }

@@ -386,7 +386,7 @@ pub async fn run(
                             waiting[n] = true;
                         }
                         Some((n, g, ev)) => {
-                            for (n, m) in handle_event(&mut lp, &nodes, n, g, ev, t) {
+                            for (n, m) in handle_event(&mut lp, &mut nodes, n, g, ev, t) {
                                 // Realtime: send without waiting (a full channel drops the
                                 // answer, which the xApp then times out).
                                 let _ = nodes[n].tx.try_send(m);
@@ -398,8 +398,19 @@ pub async fn run(
                 }
             }
         }
-        for (via, m) in lp.fleet.execute_due(t, &mut lp.refused) {
-            nodes[via].send(m).await;
+        for (via, g, m) in lp.fleet.execute_due(t, &mut lp.refused) {
+            nodes[via].send_answer(m, g).await;
+        }
+        if pace {
+            // The answers given in this step are applied before the next step is reported:
+            // else a UE handed to another replica's node and back could be reported to the
+            // first before it saw its acknowledgement, which real time never does.
+            let mut relink = Relink {
+                server: &mut server,
+                layout: &layout,
+                step_msgs: &[],
+            };
+            wait_settled(&mut ev_rx, &mut nodes, &mut lp, t, &mut relink).await?;
         }
     }
     let flight_wall_s = start.elapsed().as_secs_f64();
@@ -560,17 +571,59 @@ async fn wait_processed(
     Ok(())
 }
 
+/// Handles the xApp's messages until it has settled every answer given on a node that says so
+/// ([`NodeHandle::unsettled`]). A node whose subscription the xApp ended is subscribed again
+/// (its answers are the old subscription's: not waited for).
+async fn wait_settled(
+    ev_rx: &mut mpsc::UnboundedReceiver<(usize, u32, NodeEvent)>,
+    nodes: &mut [NodeHandle],
+    lp: &mut Loop<'_>,
+    t: usize,
+    relink: &mut Relink<'_>,
+) -> Result<(), EmulatorError> {
+    while nodes.iter().any(NodeHandle::unsettled) {
+        let ev = tokio::time::timeout(Duration::from_secs(30), ev_rx.recv())
+            .await
+            .map_err(|_| {
+                EmulatorError::Stalled(format!(
+                    "step {t}: the xApp did not settle its control calls within 30 s"
+                ))
+            })?;
+        let Some((n, g, ev)) = ev else {
+            return Err(EmulatorError::Stalled("the E2T server stopped".into()));
+        };
+        if let NodeEvent::Closed(why) = &ev {
+            if nodes.get(n).is_some_and(|h| h.generation == g) {
+                tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
+                let s = &mut *relink.server;
+                resubscribe(s, nodes, relink.layout, n, t, relink.step_msgs).await?;
+                continue;
+            }
+        }
+        for (n, m) in handle_event(lp, nodes, n, g, ev, t) {
+            nodes[n].send(m).await;
+        }
+    }
+    Ok(())
+}
+
 /// Handles one message from the xApp (node `n`, stream generation `generation`) at step `t`;
 /// returns the answers to send.
 fn handle_event(
     lp: &mut Loop<'_>,
-    nodes: &[NodeHandle],
+    nodes: &mut [NodeHandle],
     n: usize,
     generation: u32,
     ev: NodeEvent,
     t: usize,
 ) -> Vec<(usize, ToXapp)> {
     let mut out = Vec::new();
+    if let NodeEvent::Settled(k) = ev {
+        if let Some(h) = nodes.get_mut(n).filter(|h| h.generation == generation) {
+            h.settled = h.settled.max(k);
+        }
+        return out;
+    }
     let Some(h) = nodes.get(n).filter(|h| h.generation == generation) else {
         // Of a subscription replaced since: no node takes a control of it, but its call is
         // answered (else it would hang, and its pending entry stay, until the xApp gives up).
@@ -599,6 +652,7 @@ fn handle_event(
                             at: t + 1 + lp.o.ho_delay_steps,
                             target: k,
                             via: n,
+                            generation,
                             instance: c.instance,
                         });
                     }
@@ -617,7 +671,7 @@ fn handle_event(
                 }
             }
         }
-        NodeEvent::Closed(_) => {}
+        NodeEvent::Closed(_) | NodeEvent::Settled(_) => {}
     }
     out
 }
@@ -652,20 +706,12 @@ mod tests {
         let mut lp = Loop::new(&mut fleet, &mut judge, &o);
         let (tx, _rx) = mpsc::channel(4);
         let (served, neighbours) = layout[0].clone();
-        let nodes = vec![NodeHandle {
-            index: 0,
-            tx,
-            report_period_ms: 100,
-            sequence: 0,
-            served,
-            neighbours,
-            generation: 2,
-        }];
+        let mut nodes = vec![NodeHandle::new(0, tx, 100, served, neighbours, 2)];
         let serving = lp.fleet.uavs[0].serving;
         let target = (serving + 1) % n_cells;
 
         // Sent on generation 1, read after generation 2 took the node: answered, not taken.
-        let out = handle_event(&mut lp, &nodes, 0, 1, control(7, 1, target), 0);
+        let out = handle_event(&mut lp, &mut nodes, 0, 1, control(7, 1, target), 0);
         assert!(
             matches!(out.as_slice(), [(0, ToXapp::Unreached(7))]),
             "{out:?}"
@@ -674,7 +720,7 @@ mod tests {
         assert!(lp.refused.is_empty());
 
         // The same control on the current generation is taken (a handover pending).
-        let out = handle_event(&mut lp, &nodes, 0, 2, control(8, 1, target), 0);
+        let out = handle_event(&mut lp, &mut nodes, 0, 2, control(8, 1, target), 0);
         assert!(out.is_empty(), "{out:?}");
         assert!(lp.fleet.uavs[0].pending.is_some());
     }

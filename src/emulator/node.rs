@@ -44,6 +44,9 @@ pub enum NodeEvent {
     Control(ControlRequest),
     /// Pacing: the xApp has handled an indication and sent every control it caused.
     Processed,
+    /// Pacing: the xApp has settled this many of the subscription's control calls in all
+    /// (applied their answers, or given them up at their deadline).
+    Settled(u64),
     /// The xApp ended its subscription to the node.
     Closed(String),
 }
@@ -65,12 +68,62 @@ pub struct NodeHandle {
     pub neighbours: Vec<usize>,
     /// Subscription generation (increases every time the xApp subscribes to it anew).
     pub generation: u32,
+    /// Whether the xApp tells this node when it has settled its control calls
+    /// ([`NodeEvent::Settled`]): the paced E2T front. A step then waits for every answer
+    /// given on it to be applied.
+    pub settles: bool,
+    /// Answers given on this subscription.
+    pub answered: u64,
+    /// Control calls the xApp says it has settled on this subscription.
+    pub settled: u64,
 }
 
 impl NodeHandle {
-    /// Sends a message; false if the subscription is gone.
-    pub async fn send(&self, m: ToXapp) -> bool {
-        self.tx.send(m).await.is_ok()
+    /// A handle on `tx` for subscription generation `generation`, nothing sent yet.
+    pub fn new(
+        index: usize,
+        tx: mpsc::Sender<ToXapp>,
+        report_period_ms: u32,
+        served: Vec<usize>,
+        neighbours: Vec<usize>,
+        generation: u32,
+    ) -> Self {
+        NodeHandle {
+            index,
+            tx,
+            report_period_ms,
+            sequence: 0,
+            served,
+            neighbours,
+            generation,
+            settles: false,
+            answered: 0,
+            settled: 0,
+        }
+    }
+
+    /// Sends a message; false if the subscription is gone. An answer (to a control of this
+    /// subscription) is counted.
+    pub async fn send(&mut self, m: ToXapp) -> bool {
+        let answer = matches!(m, ToXapp::Answer(_));
+        let sent = self.tx.send(m).await.is_ok();
+        self.answered += (sent && answer) as u64;
+        sent
+    }
+
+    /// Sends `m`, the answer to a control that came on subscription generation `generation`:
+    /// one of an earlier subscription is not counted (the xApp settles it as that one's).
+    pub async fn send_answer(&mut self, m: ToXapp, generation: u32) -> bool {
+        if generation == self.generation {
+            self.send(m).await
+        } else {
+            self.tx.send(m).await.is_ok()
+        }
+    }
+
+    /// Whether an answer given on this subscription waits for the xApp to apply it.
+    pub fn unsettled(&self) -> bool {
+        self.settles && self.settled < self.answered
     }
 }
 

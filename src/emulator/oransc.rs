@@ -274,15 +274,8 @@ impl OranScServer {
         let (tx, rx) = mpsc::channel::<ToXapp>(1024);
         let period_ms = s.period_ms;
         tokio::spawn(forward(self.hub.clone(), index, generation, rx, s));
-        NodeHandle {
-            index,
-            tx,
-            report_period_ms: period_ms,
-            sequence: 0,
-            served,
-            neighbours,
-            generation,
-        }
+        // Control answers come over RMR in order with the indications: nothing to settle.
+        NodeHandle::new(index, tx, period_ms, served, neighbours, generation)
     }
 }
 

@@ -298,15 +298,10 @@ impl E2tServer {
             s.stream,
             s.layout,
         ));
-        NodeHandle {
-            index,
-            tx,
-            report_period_ms: s.period_ms,
-            sequence: 0,
-            served,
-            neighbours,
-            generation,
-        }
+        let mut h = NodeHandle::new(index, tx, s.period_ms, served, neighbours, generation);
+        // Paced, the xApp says when it has applied the answers to its control calls.
+        h.settles = self.hub.pace;
+        h
     }
 }
 

@@ -1,6 +1,7 @@
 //! The emulator-only pacing side channel (`uav_handover.emulator.v1.Pacing`): the xApp's note
 //! that it handled an indication, passed to the flight loop once every control it announces
-//! has arrived.
+//! has arrived; and its note that it settled its control calls (applied the answers), passed
+//! on at once.
 
 use std::time::Duration;
 
@@ -44,5 +45,28 @@ impl pacing::pacing_server::Pacing for Svc {
         };
         let _ = self.0.events.send((node, generation, NodeEvent::Processed));
         Ok(Response::new(pacing::ProcessedResponse {}))
+    }
+
+    async fn settled(
+        &self,
+        request: Request<pacing::SettledRequest>,
+    ) -> Result<Response<pacing::SettledResponse>, Status> {
+        let req = request.into_inner();
+        let node =
+            *self.0.ids.get(&req.e2_node_id).ok_or_else(|| {
+                Status::not_found(format!("E2 node {:?} unknown", req.e2_node_id))
+            })?;
+        let generation = {
+            let slots = lock(&self.0.slots);
+            // Of a dropped subscription: its answers are not waited for.
+            (slots[node].serial == req.subscription).then_some(slots[node].generation)
+        };
+        if let Some(g) = generation {
+            let _ = self
+                .0
+                .events
+                .send((node, g, NodeEvent::Settled(req.settled)));
+        }
+        Ok(Response::new(pacing::SettledResponse {}))
     }
 }

@@ -28,7 +28,7 @@ use super::{Backoff, Intake};
 use crate::cpu::{self, Stage};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{NodeTopology, Topology};
-use crate::e2::{self, Answer, pacing, sm};
+use crate::e2::{self, pacing, sm};
 use crate::xapp::XappError;
 use crate::xapp::control::NodeWorker;
 use crate::xapp::metrics::{ConnectionRefused, Metrics, ProtocolError};
@@ -386,7 +386,7 @@ async fn node_loop(
     let mut backoff = Backoff::new(Duration::from_millis(20), MAX_BACKOFF);
     // Answers to control calls outlive a subscription: an acknowledgement of a command sent on
     // one that has ended is handled by the next (the same node's key matches it).
-    let (answers_tx, mut answers) = mpsc::unbounded_channel::<Answer>();
+    let (answers_tx, mut answers) = mpsc::unbounded_channel::<e2t_control::Settled>();
     // Since when E2T has not let the node be subscribed (an outage is said once at info when
     // it lasts UNREACHABLE_NOTICE; shorter gaps, as between a demo's rounds, at debug).
     let mut unreachable_since: Option<std::time::Instant> = None;
@@ -499,7 +499,7 @@ struct Subscription<'a> {
     shared: Arc<Shared>,
     ch: Channel,
     node: &'a NodeTopology,
-    answers_tx: &'a mpsc::UnboundedSender<Answer>,
+    answers_tx: &'a mpsc::UnboundedSender<e2t_control::Settled>,
     cancel: &'a CancellationToken,
 }
 
@@ -518,7 +518,10 @@ struct Open {
 
 impl Subscription<'_> {
     /// Subscribes, registers the node, handles the stream until it ends, and unregisters.
-    async fn run(self, answers: &mut mpsc::UnboundedReceiver<Answer>) -> SubscriptionEnd {
+    async fn run(
+        self,
+        answers: &mut mpsc::UnboundedReceiver<e2t_control::Settled>,
+    ) -> SubscriptionEnd {
         let open = match self.open().await {
             Ok(Some(o)) => o,
             Ok(None) => {
@@ -627,7 +630,7 @@ impl Subscription<'_> {
     async fn handle(
         &self,
         mut open: Open,
-        answers: &mut mpsc::UnboundedReceiver<Answer>,
+        answers: &mut mpsc::UnboundedReceiver<e2t_control::Settled>,
     ) -> SubscriptionEnd {
         let sh = &self.shared;
         let node = &self.node.id;
@@ -637,7 +640,7 @@ impl Subscription<'_> {
         let mut pacing = pacing::pacing_client::PacingClient::new(self.ch.clone())
             .max_decoding_message_size(ANSWER_BYTES);
         let timeout = Duration::from_millis(sh.config.control_timeout_ms);
-        let (mut indications, mut controls) = (0u64, 0u64);
+        let (mut indications, mut controls, mut settled) = (0u64, 0u64, 0u64);
         let end = |indications, reason| SubscriptionEnd {
             indications,
             reason,
@@ -652,8 +655,23 @@ impl Subscription<'_> {
                     return end(indications, EndReason::Cancelled);
                 }
                 a = answers.recv() => {
-                    if let Some(a) = a {
-                        open.worker.on_answer(&a);
+                    let Some(a) = a else { continue };
+                    if let Some(answer) = &a.answer {
+                        open.worker.on_answer(answer);
+                    }
+                    // Paced: the emulator's next step waits until this subscription's
+                    // answers are applied.
+                    if let Some(subscription) = open.pace.filter(|&p| a.paced == Some(p)) {
+                        settled += 1;
+                        let mut note = tonic::Request::new(pacing::SettledRequest {
+                            e2_node_id: node.clone(),
+                            settled,
+                            subscription,
+                        });
+                        note.set_timeout(PACING_DEADLINE);
+                        if let Err(s) = pacing.settled(note).await {
+                            return end(indications, EndReason::Error(SubscriptionError::Pacing(s)));
+                        }
                     }
                     continue;
                 }

@@ -14,7 +14,17 @@ use crate::e2::onos::e2t;
 use crate::e2::{self, Answer, Cause, CauseGroup, CauseValue, Cgi, Command, Outcome, sm};
 use crate::xapp::control::undelivered;
 
-/// Sends `c` to `node` (its target's NR CGI `target`) and reports the node's answer on
+/// A control call, settled: the node's answer, or none (the call was given up at its
+/// deadline: the session's own timeout counts it).
+#[derive(Debug)]
+pub struct Settled {
+    /// The emulator's paced subscription the call was made on (see `pacing.proto`).
+    pub paced: Option<u64>,
+    /// The answer.
+    pub answer: Option<Answer>,
+}
+
+/// Sends `c` to `node` (its target's NR CGI `target`) and reports the call settled on
 /// `answers`; `paced` names the emulator's paced subscription.
 pub async fn send(
     mut client: e2t::control_service_client::ControlServiceClient<Channel>,
@@ -23,8 +33,21 @@ pub async fn send(
     c: Command,
     timeout: Duration,
     paced: Option<u64>,
-    answers: mpsc::UnboundedSender<Answer>,
+    answers: mpsc::UnboundedSender<Settled>,
 ) {
+    let answer = call(&mut client, node, target, c, timeout, paced).await;
+    let _ = answers.send(Settled { paced, answer });
+}
+
+/// The control call of [`send`]: the node's answer, `None` past the deadline.
+async fn call(
+    client: &mut e2t::control_service_client::ControlServiceClient<Channel>,
+    node: String,
+    target: Cgi,
+    c: Command,
+    timeout: Duration,
+    paced: Option<u64>,
+) -> Option<Answer> {
     let encoded = crate::cpu::timed(crate::cpu::Stage::XappControlEncode, || {
         sm::encode_handover(&sm::Handover { ue: c.ue, target })
     });
@@ -32,8 +55,7 @@ pub async fn send(
         Ok(x) => x,
         Err(e) => {
             tracing::warn!(ue = c.ue, "handover not encoded: {e}");
-            let _ = answers.send(undelivered(&c, CauseValue::ControlMessageInvalid));
-            return;
+            return Some(undelivered(&c, CauseValue::ControlMessageInvalid));
         }
     };
     let mut req = tonic::Request::new(e2t::ControlRequest {
@@ -54,17 +76,17 @@ pub async fn send(
         Err(s)
             if s.code() == tonic::Code::DeadlineExceeded || s.code() == tonic::Code::Cancelled =>
         {
-            return;
+            return None;
         }
         Err(s) => Outcome::Failed {
             cause: cause_of(&s),
         },
     };
-    let _ = answers.send(Answer {
+    Some(Answer {
         ue: c.ue,
         instance: c.instance,
         outcome,
-    });
+    })
 }
 
 /// An onos RIC cause by its E2AP name (E2AP §9.2.1 CauseRICrequest).
