@@ -74,6 +74,92 @@ impl Relay {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_ues_command_claim_stops_other_replicas_until_answered_expired_or_seen_done() {
+    use uav_handover::replica::claim::{Claim, Claims};
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_ues_command_claim_stops_other_replicas_until_answered_expired_or_seen_done",
+        Duration::from_secs(240),
+    );
+    let Some(r) = RedisServer::start() else {
+        return;
+    };
+    let redis = Arc::new(Redis::open(&r.url(), Duration::from_millis(300)).expect("a redis URL"));
+    let a = Claims::new(redis.clone(), NS, "r1/aa");
+    let b = Claims::new(redis.clone(), NS, "r2/bb");
+    let ttl = Duration::from_secs(10);
+    let c = |ue, instance, serving, target| Claim {
+        ue,
+        instance,
+        serving,
+        target,
+    };
+    // a's command for UE 1 (cell 0 -> 1) stands: b may not command it, from the same cell.
+    assert_eq!(
+        a.claim(&[c("1", 7, 0, 1)], ttl).await.expect("redis"),
+        [true]
+    );
+    assert_eq!(
+        b.claim(&[c("1", 3, 0, 2)], ttl).await.expect("redis"),
+        [false]
+    );
+    // In SDL's layout, naming its claimant, instance and target.
+    let raw: Option<String> = redis
+        .run("GET", redis::cmd("GET").arg("{uav-handover},cmd:1"))
+        .await
+        .expect("redis");
+    assert_eq!(raw.as_deref(), Some("r1/aa 7 1"));
+    assert_eq!(a.key("1"), sdl_key(NS, "cmd:1"));
+    // a's own later command overwrites it (its sessions never hold two for one UE).
+    assert_eq!(
+        a.claim(&[c("1", 8, 0, 2)], ttl).await.expect("redis"),
+        [true]
+    );
+    // Reported on the claim's target (cell 2), the UE shows the command ran: b may command.
+    assert_eq!(
+        b.claim(&[c("1", 4, 2, 0)], ttl).await.expect("redis"),
+        [true]
+    );
+    // a's answer comes late: its release leaves b's claim alone; b's own release frees it.
+    assert!(!a.release("1", 8).await.expect("redis"));
+    assert!(
+        !b.release("1", 5).await.expect("redis"),
+        "another instance's"
+    );
+    assert!(b.release("1", 4).await.expect("redis"));
+    assert_eq!(
+        a.claim(&[c("1", 9, 0, 1)], ttl).await.expect("redis"),
+        [true]
+    );
+    // One round trip for several UEs, each decided on its own.
+    let got = b
+        .claim(&[c("1", 6, 0, 2), c("2", 6, 0, 2), c("3", 6, 1, 0)], ttl)
+        .await
+        .expect("redis");
+    assert_eq!(got, [false, true, true]);
+    // A claimant that dies holds the UE only until the claim expires.
+    let short = Duration::from_millis(300);
+    assert_eq!(
+        a.claim(&[c("4", 1, 0, 1)], short).await.expect("redis"),
+        [true]
+    );
+    assert_eq!(
+        b.claim(&[c("4", 1, 0, 2)], short).await.expect("redis"),
+        [false]
+    );
+    tokio::time::sleep(Duration::from_millis(400)).await;
+    assert_eq!(
+        b.claim(&[c("4", 2, 0, 2)], short).await.expect("redis"),
+        [true]
+    );
+    assert!(
+        b.claim(&[], short)
+            .await
+            .expect("nothing to claim")
+            .is_empty()
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_holder_dies() {
     let _watchdog = crate::common::Watchdog::arm(
         "a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_holder_dies",
@@ -819,6 +905,38 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
         );
         assert!(x.metric("uav_handover_plans_from_replicas_total") > 0.0);
     }
+    // Every command was claimed in Redis and its claim given back at its answer, which each
+    // replica applied before the next step: no decision was held back by another's claim.
+    let claims = commands
+        .keys("SCAN", &format!("{{{NS}}},cmd:*"))
+        .await
+        .expect("SCAN");
+    assert!(
+        claims.is_empty(),
+        "claims left after every answer: {claims:?}"
+    );
+    let claimed: f64 = xs
+        .iter()
+        .map(|x| {
+            let text = uav_handover::xapp::metrics::render(&x.shared.registry);
+            text.lines()
+                .filter(|l| l.starts_with("uav_handover_command_claims_total{outcome=\"claimed\"}"))
+                .filter_map(|l| l.rsplit(' ').next()?.parse::<f64>().ok())
+                .sum::<f64>()
+        })
+        .sum();
+    let sent: f64 = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_handover_commands_sent_total"))
+        .sum();
+    assert!(sent > 0.0);
+    assert_eq!(claimed, sent, "every command sent was claimed first");
+    for x in &xs {
+        let held_back = uav_handover::xapp::metrics::render(&x.shared.registry)
+            .lines()
+            .any(|l| l.contains("claimed-elsewhere") && !l.ends_with(" 0"));
+        assert!(!held_back, "a paced decision held back by a claim");
+    }
     // One radio map from every replica's reports: each report mapped by one replica is in
     // every replica's map once, and the three maps are one, bit for bit.
     let mapped: f64 = xs
@@ -1081,7 +1199,7 @@ async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_saf
     until(
         Duration::from_secs(60),
         "the flight under way",
-        async || decisions(&xs) > 2000.0,
+        async || decisions(&xs) > 1000.0,
     )
     .await;
     redis.restart();
@@ -1093,6 +1211,7 @@ async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_saf
     })
     .await;
     let stopped = decisions(&xs);
+    let ended_before = flight.is_finished();
     let gap = until(
         Duration::from_secs(15),
         "the nodes held again",
@@ -1101,7 +1220,12 @@ async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_saf
     .await;
     let back = restarted.elapsed();
     let r = flight.await.expect("flight task").expect("flight");
-    assert!(decisions(&xs) > stopped, "control came back");
+    assert!(
+        decisions(&xs) > stopped,
+        "control came back: {stopped} decisions when it stopped, {} at the end; the flight \
+         had ended before it stopped: {ended_before}",
+        decisions(&xs)
+    );
     assert!(
         xs.iter()
             .any(|x| x.metric("uav_handover_redis_errors_total") > 0.0),

@@ -164,6 +164,8 @@ pub struct Command {
     pub target: CellId,
     /// The command's instance id.
     pub instance: u32,
+    /// The cell serving the UE when it was decided.
+    pub serving: CellId,
 }
 
 /// What became of a command.

@@ -9,10 +9,13 @@
 //! - [`map`]: one radio map from every replica's reports (each publishes its own
 //!   contribution; each decides on the exact merge of all).
 //! - [`plans`]: flight plans posted to any replica, seen by all.
+//! - [`claim`]: a UE's command in flight, claimed in Redis: no two replicas command one UE at
+//!   once.
 //!
 //! `serve` runs them with `redis_address` set (`crate::xapp::replicas`): over E2T, each
 //! replica subscribes only to the nodes whose leases it holds, and shares its A1 plans.
 
+pub mod claim;
 pub mod lease;
 pub mod map;
 pub mod plans;

@@ -163,6 +163,10 @@ pub const PLANS_FROM_REPLICAS_TOTAL: &str = "uav_handover_plans_from_replicas_to
 pub const MAP_REPORTS_FROM_REPLICAS: &str = "map_reports_from_replicas";
 /// `uav_handover_map_reports_from_replicas_total`, as exported.
 pub const MAP_REPORTS_FROM_REPLICAS_TOTAL: &str = "uav_handover_map_reports_from_replicas_total";
+/// Registered name of `uav_handover_command_claims_total`.
+pub const COMMAND_CLAIMS: &str = "command_claims";
+/// `uav_handover_command_claims_total`, as exported.
+pub const COMMAND_CLAIMS_TOTAL: &str = "uav_handover_command_claims_total";
 /// Registered name of `uav_handover_replica_info`.
 pub const REPLICA: &str = "replica";
 /// `uav_handover_replica_info`, as exported.
@@ -222,5 +226,11 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (REPLICAS_LIVE, REPLICAS_LIVE_SAMPLE, ""),
     (REDIS_ERRORS, REDIS_ERRORS_TOTAL, "_total"),
     (PLANS_FROM_REPLICAS, PLANS_FROM_REPLICAS_TOTAL, "_total"),
+    (
+        MAP_REPORTS_FROM_REPLICAS,
+        MAP_REPORTS_FROM_REPLICAS_TOTAL,
+        "_total",
+    ),
+    (COMMAND_CLAIMS, COMMAND_CLAIMS_TOTAL, "_total"),
     (REPLICA, REPLICA_INFO, "_info"),
 ];

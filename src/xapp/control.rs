@@ -55,6 +55,9 @@ pub struct NodeWorker {
     batched: Vec<Decision>,
     /// Report index and serving cell of each batched decision.
     queued: Vec<(usize, CellId)>,
+    /// Whether the commands are returned proposed, to be claimed and committed by the caller
+    /// ([`NodeWorker::claim_before_commit`]).
+    claiming: bool,
     /// Reasons of the reports the last resolution left out.
     invalid: Vec<InvalidReport>,
     /// Positions of this indication's reports for the radio map.
@@ -99,6 +102,7 @@ impl NodeWorker {
             batch,
             batched: Vec::new(),
             queued: Vec::new(),
+            claiming: false,
             invalid: Vec::new(),
             map_positions: Vec::new(),
             map_values: Vec::new(),
@@ -331,10 +335,23 @@ impl NodeWorker {
             sh.map_reports(&self.map_positions, &self.map_values);
         }
         self.infer(ind, &mut decided);
-        let controls = self.commands(ind, decided, received);
+        let proposed = self.proposed(ind, decided);
+        let controls = if self.claiming {
+            proposed
+        } else {
+            let granted = vec![true; proposed.len()];
+            self.commit_commands(ind.collection_time_ms, received, proposed, &granted)
+        };
         m.decision_latency_seconds
             .observe(received.elapsed().as_secs_f64());
         controls
+    }
+
+    /// Has [`NodeWorker::on_indication`] return its commands proposed, not committed: the
+    /// caller claims them first (several replicas, [`crate::replica::claim`]) and commits them
+    /// with [`NodeWorker::commit_commands`].
+    pub(crate) fn claim_before_commit(&mut self) {
+        self.claiming = true;
     }
 
     /// One tract call for every batched decision of `ind`, appended to `decided`; A3 decides
@@ -370,19 +387,9 @@ impl NodeWorker {
     }
 
     /// The commands for the handovers in `decided`, each checked (target declared and not
-    /// serving, serving cell unchanged, none in flight) and committed as sent.
-    fn commands(
-        &self,
-        ind: &Indication,
-        decided: Vec<(usize, CellId, Decision)>,
-        now: Instant,
-    ) -> Vec<Command> {
+    /// serving, serving cell unchanged, none in flight), not committed yet.
+    fn proposed(&self, ind: &Indication, decided: Vec<(usize, CellId, Decision)>) -> Vec<Command> {
         let sh = &self.shared;
-        let m = &sh.metrics;
-        let live = Origin::Live {
-            node: self.node_id,
-            now,
-        };
         let mut commands = Vec::new();
         for (i, serving, d) in decided {
             let Decision::HandoverTo(target) = d else {
@@ -392,8 +399,8 @@ impl NodeWorker {
                 continue;
             };
             let key = UeKey::new(r.ue);
-            let mut shard = sh.sessions.shard(key.as_str());
-            let Some(s) = shard.get_mut(key.as_str()) else {
+            let shard = sh.sessions.shard(key.as_str());
+            let Some(s) = shard.get(key.as_str()) else {
                 continue;
             };
             let reason = if target == serving {
@@ -403,27 +410,77 @@ impl NodeWorker {
                 Some(Suppressed::ServingChanged)
             } else if !self.targets.get(target).copied().unwrap_or(false) {
                 Some(Suppressed::TargetNotDeclared)
-            } else if s.cmd.pending().is_some() {
-                Some(Suppressed::Pending)
             } else {
-                None
+                Self::in_flight(s, serving)
             };
             if let Some(r) = reason {
-                Metrics::reason(&m.handover_decisions_suppressed, r);
+                Metrics::reason(&sh.metrics.handover_decisions_suppressed, r);
                 continue;
             }
-            let instance = sh.next_instance();
-            let sent = Event::Sent {
-                target,
-                instance,
-                after_ms: ind.collection_time_ms,
-            };
-            sh.commit(s, sent, live, None);
             commands.push(Command {
                 ue: r.ue,
                 target,
-                instance,
+                instance: sh.next_instance(),
+                serving,
             });
+        }
+        commands
+    }
+
+    /// Why a command for session `s`, decided on `serving`, may not be sent now, if it may not:
+    /// the UE moved since, or a command for it is in flight.
+    fn in_flight(s: &crate::xapp::sessions::UavSession, serving: CellId) -> Option<Suppressed> {
+        if s.cmd.serving() != Some(serving) {
+            Some(Suppressed::ServingChanged)
+        } else if s.cmd.pending().is_some() {
+            Some(Suppressed::Pending)
+        } else {
+            None
+        }
+    }
+
+    /// Commits the `granted` ones of `proposed` (decided on an indication collected at
+    /// `collected_ms`, received at `received`) as sent, checked again (an answer on another
+    /// stream may have moved the UE meanwhile); the others were claimed by another replica.
+    /// Returns the commands to send.
+    pub(crate) fn commit_commands(
+        &self,
+        collected_ms: i64,
+        received: Instant,
+        proposed: Vec<Command>,
+        granted: &[bool],
+    ) -> Vec<Command> {
+        let sh = &self.shared;
+        let m = &sh.metrics;
+        let live = Origin::Live {
+            node: self.node_id,
+            now: received,
+        };
+        let mut commands = Vec::with_capacity(proposed.len());
+        for (c, &ok) in proposed.into_iter().zip(granted) {
+            if !ok {
+                Metrics::reason(
+                    &m.handover_decisions_suppressed,
+                    Suppressed::ClaimedElsewhere,
+                );
+                continue;
+            }
+            let key = UeKey::new(c.ue);
+            let mut shard = sh.sessions.shard(key.as_str());
+            let Some(s) = shard.get_mut(key.as_str()) else {
+                continue;
+            };
+            if let Some(r) = Self::in_flight(s, c.serving) {
+                Metrics::reason(&m.handover_decisions_suppressed, r);
+                continue;
+            }
+            let sent = Event::Sent {
+                target: c.target,
+                instance: c.instance,
+                after_ms: collected_ms,
+            };
+            sh.commit(s, sent, live, None);
+            commands.push(c);
         }
         commands
     }

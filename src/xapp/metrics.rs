@@ -55,6 +55,42 @@ label_values! {
 }
 
 label_values! {
+    /// What became of a command's claim in Redis (several replicas).
+    pub enum ClaimOutcome {
+        /// Claimed: sent.
+        Claimed => "claimed",
+        /// Another replica's command for the UE stands: not sent.
+        HeldElsewhere => "held-elsewhere",
+        /// Redis did not answer: sent unclaimed.
+        Unclaimed => "unclaimed",
+    }
+}
+
+/// An `outcome` label of a command's claim.
+#[derive(Clone, Copy, Debug, Hash, PartialEq, Eq)]
+pub struct ClaimLabel {
+    /// The outcome.
+    pub outcome: ClaimOutcome,
+}
+
+impl Metrics {
+    /// Counts `n` claims with `outcome`.
+    pub fn claims(&self, outcome: ClaimOutcome, n: u64) {
+        if n > 0 {
+            self.command_claims
+                .get_or_create(&ClaimLabel { outcome })
+                .inc_by(n);
+        }
+    }
+}
+
+impl EncodeLabelSet for ClaimLabel {
+    fn encode(&self, encoder: &mut LabelSetEncoder) -> Result<(), std::fmt::Error> {
+        [("outcome", self.outcome)].encode(encoder)
+    }
+}
+
+label_values! {
     /// Why a decided handover was not commanded.
     pub enum Suppressed {
         /// The target is the serving cell.
@@ -65,6 +101,8 @@ label_values! {
         TargetNotDeclared => "target-not-declared",
         /// A command for the UE is in flight.
         Pending => "pending",
+        /// Another replica's command for the UE is in flight (its claim in Redis).
+        ClaimedElsewhere => "claimed-elsewhere",
     }
 }
 
@@ -235,6 +273,8 @@ pub struct Metrics {
     pub plans_from_replicas: Counter,
     /// Radio map reports merged from other replicas' entries (with `redis_address`).
     pub map_reports_from_replicas: Counter,
+    /// Commands claimed in Redis before they were sent, by outcome (with `redis_address`).
+    pub command_claims: Family<ClaimLabel, Counter>,
     /// What the CPU counters had been brought to, ns (the xApp's stages, then the process).
     cpu_synced: Mutex<[u64; 4]>,
 }
@@ -303,6 +343,7 @@ impl Metrics {
             redis_errors: Counter::default(),
             plans_from_replicas: Counter::default(),
             map_reports_from_replicas: Counter::default(),
+            command_claims: Family::default(),
             cpu_synced: Mutex::new([0; 4]),
         };
         // Every stage exported from the start, at zero.
@@ -501,6 +542,11 @@ impl Metrics {
             names::MAP_REPORTS_FROM_REPLICAS,
             "Radio map reports merged from other replicas",
             m.map_reports_from_replicas.clone(),
+        );
+        r.register(
+            names::COMMAND_CLAIMS,
+            "Handover commands claimed in Redis before they were sent, by outcome",
+            m.command_claims.clone(),
         );
         if let Some(id) = replica {
             r.register(

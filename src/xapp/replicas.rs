@@ -27,6 +27,7 @@ use tokio::sync::watch;
 use tokio_util::sync::CancellationToken;
 
 use crate::replica::ReplicaError;
+use crate::replica::claim::{Claim, Claims};
 use crate::replica::lease::{LeaseConfig, Leases};
 use crate::replica::map::{MapLog, MapSync};
 use crate::replica::plans::{Change, PlanExchange};
@@ -64,6 +65,8 @@ pub struct Replica {
     nodes_rx: std::sync::Mutex<Option<watch::Receiver<Vec<String>>>>,
     /// The plan exchange.
     pub(crate) plans: PlanExchange,
+    /// The commands in flight, claimed per UE.
+    claims: Claims,
     /// The map exchange (set by [`Replica::share_map`] once the map's shape is known).
     map: std::sync::OnceLock<MapSync>,
     /// The Redis the map exchange uses (its own connection, [`MAP_DEADLINE`]).
@@ -97,7 +100,9 @@ impl Replica {
         let map_redis = Arc::new(Redis::open(url, MAP_DEADLINE.max(redis.deadline()))?);
         let (held_tx, held) = watch::channel(HeldNodes::default());
         let (nodes, nodes_rx) = watch::channel(Vec::new());
+        let incarnation = format!("{id}/{}", crate::replica::map::nonce());
         Ok(Some(Replica {
+            claims: Claims::new(redis.clone(), NAMESPACE, &incarnation),
             plans: PlanExchange::new(redis.clone(), NAMESPACE, &id),
             map: std::sync::OnceLock::new(),
             map_redis,
@@ -179,6 +184,56 @@ impl Replica {
             .get(c)
             .copied()
             .unwrap_or(false)
+    }
+
+    /// Claims each of `commands` for `ttl` (the command timeout): whether each may be sent
+    /// ([`crate::replica::claim`]). A Redis that does not answer withholds none (counted).
+    pub(crate) async fn claim(
+        &self,
+        commands: &[crate::e2::Command],
+        ttl: Duration,
+        metrics: &crate::xapp::metrics::Metrics,
+    ) -> Vec<bool> {
+        use crate::xapp::session_store::UeKey;
+        let keys: Vec<UeKey> = commands.iter().map(|c| UeKey::new(c.ue)).collect();
+        let claims: Vec<Claim<'_>> = commands
+            .iter()
+            .zip(&keys)
+            .map(|(c, k)| Claim {
+                ue: k.as_str(),
+                instance: c.instance,
+                serving: c.serving,
+                target: c.target,
+            })
+            .collect();
+        use crate::xapp::metrics::ClaimOutcome;
+        match self.claims.claim(&claims, ttl).await {
+            Ok(granted) => {
+                let n = granted.iter().filter(|&&g| g).count() as u64;
+                metrics.claims(ClaimOutcome::Claimed, n);
+                metrics.claims(ClaimOutcome::HeldElsewhere, granted.len() as u64 - n);
+                granted
+            }
+            Err(e) => {
+                metrics.redis_errors.inc();
+                metrics.claims(ClaimOutcome::Unclaimed, commands.len() as u64);
+                tracing::warn!("{} commands sent unclaimed: {e}", commands.len());
+                vec![true; commands.len()]
+            }
+        }
+    }
+
+    /// Gives back the claim of the command `a` answers (if it is still this incarnation's).
+    pub(crate) async fn release(
+        &self,
+        a: &crate::e2::Answer,
+        metrics: &crate::xapp::metrics::Metrics,
+    ) {
+        let key = crate::xapp::session_store::UeKey::new(a.ue);
+        if let Err(e) = self.claims.release(key.as_str(), a.instance).await {
+            metrics.redis_errors.inc();
+            tracing::debug!("claim of UE {} left to expire: {e}", a.ue);
+        }
     }
 
     /// Writes `plans` (just stored here) to Redis for the other replicas.

@@ -601,7 +601,11 @@ impl Subscription<'_> {
             .and_then(|v| v.parse::<u64>().ok());
         let stream = response.into_inner();
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
-        let worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)?;
+        let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)?;
+        if sh.replica.is_some() {
+            // Several replicas: a command is claimed in Redis before it is committed and sent.
+            worker.claim_before_commit();
+        }
         let info = NodeInfo {
             connection,
             global_e2_node_id: node.id.clone(),
@@ -658,6 +662,10 @@ impl Subscription<'_> {
                     let Some(a) = a else { continue };
                     if let Some(answer) = &a.answer {
                         open.worker.on_answer(answer);
+                        // Answered: the UE's claim is given back (a timed-out call's expires).
+                        if let Some(r) = &sh.replica {
+                            r.release(answer, &sh.metrics).await;
+                        }
                     }
                     // Paced: the emulator's next step waits until this subscription's
                     // answers are applied.
@@ -732,6 +740,21 @@ impl Subscription<'_> {
                 let resolved = open.worker.resolve(&decoded);
                 open.worker.on_indication(&resolved)
             });
+            // Several replicas: sent only where no other replica's command for the UE stands.
+            let commands = match sh.replica.as_ref() {
+                Some(r) if !commands.is_empty() => {
+                    let granted = r.claim(&commands, timeout, &sh.metrics).await;
+                    // The claim waited on Redis: a lease that lapsed meanwhile sends nothing.
+                    if !r.holds(node) {
+                        unsubscribe(open.subs, node).await;
+                        return end(indications, EndReason::Cancelled);
+                    }
+                    let now = std::time::Instant::now();
+                    open.worker
+                        .commit_commands(collected_ms, now, commands, &granted)
+                }
+                _ => commands,
+            };
             super::observe_report_age(sh, collected_ms, open.pace.is_some());
             controls += commands.len() as u64;
             for c in commands {

@@ -1,0 +1,153 @@
+//! A UE's command in flight, visible to every replica: before a replica sends a handover it
+//! claims the UE in Redis, and no other replica sends one while the claim stands.
+//!
+//! A UE is decided on by the replica holding the node that reports it, so two replicas decide
+//! on one UE at once only around a move: a node's lease taken over while its old holder's
+//! command is still in flight at the node, or a UE reported on another replica's node before
+//! the first replica's command was answered. The claim closes that gap: `{namespace},cmd:<ue>`
+//! holds `<incarnation> <instance> <target>` and expires after `control_timeout_ms` (the
+//! claimant's own timeout for the command). A replica may claim a UE when:
+//!
+//! - no claim stands (none was made, or it expired, or its claimant released it at the
+//!   answer);
+//! - the claim is its own incarnation's (an earlier command its own session state has already
+//!   settled: a replica's sessions never hold two commands for one UE);
+//! - the UE is reported on the claim's target: that command has run (its claimant may be
+//!   dead, its acknowledgement lost).
+//!
+//! All claims of one indication are one script, one round trip; a release (at the answer) is
+//! one more. A Redis that does not answer withholds nothing: the caller sends its commands
+//! unclaimed (counted as a Redis error), as it decides from local state while its leases last.
+
+use std::time::Duration;
+
+use redis::Script;
+
+use super::ReplicaError;
+use super::redis::{Redis, sdl_key};
+
+/// Claims `KEYS[i]` for command `ARGV[3i..3i+2]` (instance, serving cell, target cell) of
+/// incarnation `ARGV[1]`, expiring in `ARGV[2]` ms, where the rules of the module docs allow:
+/// one 1 (claimed) or 0 (another's command stands) per key.
+const CLAIM: &str = r"
+local me, ttl = ARGV[1], ARGV[2]
+local out = {}
+for i, k in ipairs(KEYS) do
+  local instance, serving, target = ARGV[3 * i], ARGV[3 * i + 1], ARGV[3 * i + 2]
+  local v = redis.call('get', k)
+  local free = true
+  if v then
+    local owner, _, held = string.match(v, '^(%S+) (%S+) (%S+)$')
+    free = owner == nil or owner == me or held == serving
+  end
+  if free then
+    redis.call('set', k, me .. ' ' .. instance .. ' ' .. target, 'PX', ttl)
+    out[i] = 1
+  else
+    out[i] = 0
+  end
+end
+return out
+";
+
+/// Deletes `KEYS[1]` if it is the claim of incarnation `ARGV[1]`'s command `ARGV[2]`: 1 if so.
+const RELEASE: &str = r"
+local v = redis.call('get', KEYS[1])
+local mine = ARGV[1] .. ' ' .. ARGV[2] .. ' '
+if v and string.sub(v, 1, #mine) == mine then return redis.call('del', KEYS[1]) end
+return 0
+";
+
+/// One command to claim.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Claim<'a> {
+    /// The UE (its E2 id as text).
+    pub ue: &'a str,
+    /// The command's instance id.
+    pub instance: u32,
+    /// The cell serving the UE when it was decided (scenario index).
+    pub serving: usize,
+    /// The command's target (scenario index).
+    pub target: usize,
+}
+
+/// One incarnation's claims in one namespace.
+#[derive(Debug)]
+pub struct Claims {
+    redis: std::sync::Arc<Redis>,
+    namespace: String,
+    me: String,
+    claim: Script,
+    release: Script,
+}
+
+impl Claims {
+    /// The claims of incarnation `me` (unique per process: `<replica>/<nonce>`) in `namespace`.
+    pub fn new(redis: std::sync::Arc<Redis>, namespace: &str, me: &str) -> Self {
+        Claims {
+            redis,
+            namespace: namespace.to_string(),
+            me: me.to_string(),
+            claim: Script::new(CLAIM),
+            release: Script::new(RELEASE),
+        }
+    }
+
+    /// This incarnation.
+    pub fn me(&self) -> &str {
+        &self.me
+    }
+
+    /// The key of UE `ue`'s claim.
+    pub fn key(&self, ue: &str) -> String {
+        sdl_key(&self.namespace, &format!("cmd:{ue}"))
+    }
+
+    /// Claims each of `claims` for `ttl`: whether each may be sent, in order. One round trip.
+    pub async fn claim(
+        &self,
+        claims: &[Claim<'_>],
+        ttl: Duration,
+    ) -> Result<Vec<bool>, ReplicaError> {
+        if claims.is_empty() {
+            return Ok(Vec::new());
+        }
+        let keys: Vec<String> = claims.iter().map(|c| self.key(c.ue)).collect();
+        let mut args = vec![self.me.clone(), ttl.as_millis().max(1).to_string()];
+        for c in claims {
+            args.push(c.instance.to_string());
+            args.push(c.serving.to_string());
+            args.push(c.target.to_string());
+        }
+        let keys: Vec<&str> = keys.iter().map(String::as_str).collect();
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let got: Vec<i64> = self
+            .redis
+            .script("command claim", &self.claim, &keys, &args)
+            .await?;
+        if got.len() != claims.len() {
+            return Err(ReplicaError::Redis {
+                op: "command claim",
+                detail: format!("{} answers for {} claims", got.len(), claims.len()),
+            });
+        }
+        Ok(got.into_iter().map(|g| g == 1).collect())
+    }
+
+    /// Releases UE `ue`'s claim for command `instance` if it is still this incarnation's:
+    /// true if it was.
+    pub async fn release(&self, ue: &str, instance: u32) -> Result<bool, ReplicaError> {
+        let key = self.key(ue);
+        let instance = instance.to_string();
+        let n: i64 = self
+            .redis
+            .script(
+                "command release",
+                &self.release,
+                &[&key],
+                &[&self.me, &instance],
+            )
+            .await?;
+        Ok(n == 1)
+    }
+}
