@@ -712,6 +712,7 @@ mod tests {
         Metrics::reason(&m.plans_refused, PlanRefused::Memory);
         Metrics::reason(&m.connections_refused, ConnectionRefused::MaxE2Streams);
         Metrics::reason(&m.indications_shed, Shed::Stale);
+        m.claims(ClaimOutcome::Claimed, 1);
         m.map_decisions
             .get_or_create(&StepLabel {
                 step: MapStep::Mapped,
