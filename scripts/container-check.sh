@@ -6,8 +6,8 @@
 #
 #   scripts/container-check.sh             (needs docker; debootstrap when no base image)
 #
-# 1. The image: the Dockerfile's runtime stage as written, on a debian:bookworm-slim made
-#    here with debootstrap (no registry serves one), with this checkout's release binary
+# 1. The image (scripts/check-image.sh): the Dockerfile's runtime stage as written, on a
+#    debian:bookworm-slim made here with debootstrap, with this checkout's release binary
 #    (stripped) in place of the build stage's (scripts/image-check.sh builds that stage too).
 # 2. `serve --policy map-planner --state-dir /state` (the policy with the most state per
 #    session) in the container; flight plans posted, 1,000 per request, until the memory
@@ -30,26 +30,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-base=debian:bookworm-slim
-if ! docker image inspect "$base" >/dev/null 2>&1; then
-  echo "== base image $base: debootstrap bookworm (minbase), imported"
-  command -v debootstrap >/dev/null || apt-get install -y -q debootstrap >/dev/null
-  debootstrap --variant=minbase bookworm "$work/rootfs" http://deb.debian.org/debian >/dev/null
-  tar -C "$work/rootfs" -c . | docker import - "$base" >/dev/null
-  rm -rf "$work/rootfs"
-fi
-
-echo "== the image: the Dockerfile's runtime stage with this checkout's binary (stripped)"
-bin="${CARGO_TARGET_DIR:-target}/release/uav-handover"
-[ -x "$bin" ] || cargo build --release
-mkdir -p "$work/ctx"
-cp -r config "$work/ctx/"
-cp "$bin" "$work/ctx/uav-handover"
-strip "$work/ctx/uav-handover"
-sed -n '/^FROM debian/,$p' Dockerfile |
-  sed 's#COPY --from=build /src/target/release/uav-handover#COPY uav-handover#' > "$work/ctx/Containerfile"
-docker build -q -t uav-handover:check -f "$work/ctx/Containerfile" "$work/ctx" >/dev/null
-echo "image: $(docker image inspect -f '{{.Size}}' uav-handover:check) bytes"
+scripts/check-image.sh
 
 # HTTP GET: `code URL` prints the status, `body URL` the body (python3: no curl needed).
 code() {

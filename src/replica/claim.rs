@@ -15,9 +15,18 @@
 //! - the UE is reported on the claim's target: that command has run (its claimant may be
 //!   dead, its acknowledgement lost).
 //!
-//! All claims of one indication are one script, one round trip; a release (at the answer) is
-//! one more. A Redis that does not answer withholds nothing: the caller sends its commands
-//! unclaimed (counted as a Redis error), as it decides from local state while its leases last.
+//! All claims of one indication are one script, one round trip; a release (at the answer, or
+//! of a claim whose command was not sent after all) is one more. A Redis that does not answer
+//! withholds nothing: the caller sends its commands unclaimed (counted), as it decides from
+//! local state while its leases last; such a command is invisible to the others, so the gap
+//! the claims close is open again while Redis is away (the leases then lapse within
+//! `ttl - margin`, and with them all commanding).
+//!
+//! One replica's claims of one UE overwrite each other (the second rule): two of its nodes
+//! reporting one UE in the same instant would leave the first command's claim overwritten by
+//! the second's, which is then dropped at the commit (the first is in flight) and its claim
+//! given back, leaving the first unclaimed. A UE is reported by the node serving it, so this
+//! does not arise with nodes that report only the UEs they serve.
 
 use std::time::Duration;
 
@@ -96,6 +105,11 @@ impl Claims {
     /// This incarnation.
     pub fn me(&self) -> &str {
         &self.me
+    }
+
+    /// The Redis it claims on.
+    pub fn redis(&self) -> &Redis {
+        &self.redis
     }
 
     /// The key of UE `ue`'s claim.

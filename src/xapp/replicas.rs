@@ -101,8 +101,10 @@ impl Replica {
         let (held_tx, held) = watch::channel(HeldNodes::default());
         let (nodes, nodes_rx) = watch::channel(Vec::new());
         let incarnation = format!("{id}/{}", crate::replica::map::nonce());
+        // Claims on a connection of their own: a reconnect on it never holds a lease renewal up.
+        let claims_redis = Arc::new(Redis::open(url, redis.deadline())?);
         Ok(Some(Replica {
-            claims: Claims::new(redis.clone(), NAMESPACE, &incarnation),
+            claims: Claims::new(claims_redis, NAMESPACE, &incarnation),
             plans: PlanExchange::new(redis.clone(), NAMESPACE, &id),
             map: std::sync::OnceLock::new(),
             map_redis,
@@ -186,14 +188,17 @@ impl Replica {
             .unwrap_or(false)
     }
 
-    /// Claims each of `commands` for `ttl` (the command timeout): whether each may be sent
-    /// ([`crate::replica::claim`]). A Redis that does not answer withholds none (counted).
+    /// Claims each of `commands`, whose calls give up after `timeout`: whether each may be
+    /// sent ([`crate::replica::claim`]). A claim lasts `timeout` plus the claim's own round
+    /// trip bound (the call's deadline starts once the claim is answered). A Redis that does
+    /// not answer withholds none (counted).
     pub(crate) async fn claim(
         &self,
         commands: &[crate::e2::Command],
-        ttl: Duration,
+        timeout: Duration,
         metrics: &crate::xapp::metrics::Metrics,
     ) -> Vec<bool> {
+        let ttl = timeout + self.claims.redis().deadline();
         use crate::xapp::session_store::UeKey;
         let keys: Vec<UeKey> = commands.iter().map(|c| UeKey::new(c.ue)).collect();
         let claims: Vec<Claim<'_>> = commands
@@ -223,16 +228,17 @@ impl Replica {
         }
     }
 
-    /// Gives back the claim of the command `a` answers (if it is still this incarnation's).
+    /// Gives back UE `ue`'s claim for command `instance` (if it is still this incarnation's).
     pub(crate) async fn release(
         &self,
-        a: &crate::e2::Answer,
+        ue: crate::e2::UeId,
+        instance: u32,
         metrics: &crate::xapp::metrics::Metrics,
     ) {
-        let key = crate::xapp::session_store::UeKey::new(a.ue);
-        if let Err(e) = self.claims.release(key.as_str(), a.instance).await {
+        let key = crate::xapp::session_store::UeKey::new(ue);
+        if let Err(e) = self.claims.release(key.as_str(), instance).await {
             metrics.redis_errors.inc();
-            tracing::debug!("claim of UE {} left to expire: {e}", a.ue);
+            tracing::debug!("claim of UE {ue} left to expire: {e}");
         }
     }
 

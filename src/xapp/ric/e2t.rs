@@ -662,14 +662,18 @@ impl Subscription<'_> {
                     let Some(a) = a else { continue };
                     if let Some(answer) = &a.answer {
                         open.worker.on_answer(answer);
-                        // Answered: the UE's claim is given back (a timed-out call's expires).
-                        if let Some(r) = &sh.replica {
-                            r.release(answer, &sh.metrics).await;
+                        // Answered: the UE's claim is given back (a timed-out call's expires);
+                        // paced, before the note, so that the next step finds it free.
+                        if sh.replica.is_some() {
+                            let c = [(answer.ue, answer.instance)];
+                            release_claims(sh, &c, open.pace.is_some()).await;
                         }
                     }
                     // Paced: the emulator's next step waits until this subscription's
-                    // answers are applied.
-                    if let Some(subscription) = open.pace.filter(|&p| a.paced == Some(p)) {
+                    // answers are applied (those it gave: not a call it refused unread).
+                    if let Some(subscription) =
+                        open.pace.filter(|&p| a.paced == Some(p) && a.by_node)
+                    {
                         settled += 1;
                         let mut note = tonic::Request::new(pacing::SettledRequest {
                             e2_node_id: node.clone(),
@@ -744,14 +748,30 @@ impl Subscription<'_> {
             let commands = match sh.replica.as_ref() {
                 Some(r) if !commands.is_empty() => {
                     let granted = r.claim(&commands, timeout, &sh.metrics).await;
-                    // The claim waited on Redis: a lease that lapsed meanwhile sends nothing.
+                    let claimed: Vec<(crate::e2::UeId, u32)> = commands
+                        .iter()
+                        .zip(&granted)
+                        .filter(|(_, g)| **g)
+                        .map(|(c, _)| (c.ue, c.instance))
+                        .collect();
+                    // The claim waited on Redis: a lease that lapsed meanwhile sends nothing
+                    // (and gives its claims back).
                     if !r.holds(node) {
+                        release_claims(sh, &claimed, false).await;
                         unsubscribe(open.subs, node).await;
                         return end(indications, EndReason::Cancelled);
                     }
                     let now = std::time::Instant::now();
-                    open.worker
-                        .commit_commands(collected_ms, now, commands, &granted)
+                    let sent = open
+                        .worker
+                        .commit_commands(collected_ms, now, commands, &granted);
+                    // Claimed, then found moved or in flight at the commit: given back.
+                    let unsent: Vec<_> = claimed
+                        .into_iter()
+                        .filter(|&(_, i)| !sent.iter().any(|c| c.instance == i))
+                        .collect();
+                    release_claims(sh, &unsent, open.pace.is_some()).await;
+                    sent
                 }
                 _ => commands,
             };
@@ -783,6 +803,28 @@ impl Subscription<'_> {
                 }
             }
         }
+    }
+}
+
+/// Gives back this replica's claims of the commands `(ue, instance)`: waited for when `wait`
+/// (paced: the next step must find them free), else off the node's loop.
+async fn release_claims(sh: &Arc<Shared>, commands: &[(crate::e2::UeId, u32)], wait: bool) {
+    if commands.is_empty() || sh.replica.is_none() {
+        return;
+    }
+    let sh2 = sh.clone();
+    let commands = commands.to_vec();
+    let release = async move {
+        if let Some(r) = &sh2.replica {
+            for (ue, instance) in commands {
+                r.release(ue, instance, &sh2.metrics).await;
+            }
+        }
+    };
+    if wait {
+        release.await;
+    } else {
+        tokio::spawn(release);
     }
 }
 

@@ -22,6 +22,10 @@ pub struct Settled {
     pub paced: Option<u64>,
     /// The answer.
     pub answer: Option<Answer>,
+    /// Whether the node answered it (acknowledged or failed it), or might still (its deadline
+    /// passed): not a call E2T refused unread (a replaced subscription, a bad message, the
+    /// transport), which no node counts as answered.
+    pub by_node: bool,
 }
 
 /// Sends `c` to `node` (its target's NR CGI `target`) and reports the call settled on
@@ -35,11 +39,16 @@ pub async fn send(
     paced: Option<u64>,
     answers: mpsc::UnboundedSender<Settled>,
 ) {
-    let answer = call(&mut client, node, target, c, timeout, paced).await;
-    let _ = answers.send(Settled { paced, answer });
+    let (answer, by_node) = call(&mut client, node, target, c, timeout, paced).await;
+    let _ = answers.send(Settled {
+        paced,
+        answer,
+        by_node,
+    });
 }
 
-/// The control call of [`send`]: the node's answer, `None` past the deadline.
+/// The control call of [`send`]: the node's answer (`None` past the deadline), and whether
+/// the node answered it ([`Settled::by_node`]).
 async fn call(
     client: &mut e2t::control_service_client::ControlServiceClient<Channel>,
     node: String,
@@ -47,7 +56,7 @@ async fn call(
     c: Command,
     timeout: Duration,
     paced: Option<u64>,
-) -> Option<Answer> {
+) -> (Option<Answer>, bool) {
     let encoded = crate::cpu::timed(crate::cpu::Stage::XappControlEncode, || {
         sm::encode_handover(&sm::Handover { ue: c.ue, target })
     });
@@ -55,7 +64,10 @@ async fn call(
         Ok(x) => x,
         Err(e) => {
             tracing::warn!(ue = c.ue, "handover not encoded: {e}");
-            return Some(undelivered(&c, CauseValue::ControlMessageInvalid));
+            return (
+                Some(undelivered(&c, CauseValue::ControlMessageInvalid)),
+                false,
+            );
         }
     };
     let mut req = tonic::Request::new(e2t::ControlRequest {
@@ -70,23 +82,28 @@ async fn call(
             tonic::metadata::MetadataValue::from(s),
         );
     }
-    let outcome = match client.control(req).await {
-        Ok(_) => Outcome::Acked,
+    let (outcome, by_node) = match client.control(req).await {
+        Ok(_) => (Outcome::Acked, true),
         // The deadline: the session's own timeout counts it (the call is gone: no late ack).
         Err(s)
             if s.code() == tonic::Code::DeadlineExceeded || s.code() == tonic::Code::Cancelled =>
         {
-            return None;
+            return (None, true);
         }
-        Err(s) => Outcome::Failed {
-            cause: cause_of(&s),
-        },
+        // A RIC CONTROL FAILURE is `ABORTED`; anything else E2T refused on its own.
+        Err(s) => (
+            Outcome::Failed {
+                cause: cause_of(&s),
+            },
+            s.code() == tonic::Code::Aborted,
+        ),
     };
-    Some(Answer {
+    let answer = Answer {
         ue: c.ue,
         instance: c.instance,
         outcome,
-    })
+    };
+    (Some(answer), by_node)
 }
 
 /// An onos RIC cause by its E2AP name (E2AP §9.2.1 CauseRICrequest).
