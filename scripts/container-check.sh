@@ -31,6 +31,7 @@ cleanup() {
 trap cleanup EXIT
 
 scripts/check-image.sh
+base=debian:bookworm-slim
 
 # HTTP GET: `code URL` prints the status, `body URL` the body (python3: no curl needed).
 code() {
