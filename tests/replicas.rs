@@ -74,10 +74,10 @@ impl Relay {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_ues_command_claim_stops_other_replicas_until_answered_expired_or_seen_done() {
+async fn a_ues_command_claim_holds_others_back_while_it_may_still_run() {
     use uav_handover::replica::claim::{Claim, Claims};
     let _watchdog = crate::common::Watchdog::arm(
-        "a_ues_command_claim_stops_other_replicas_until_answered_expired_or_seen_done",
+        "a_ues_command_claim_holds_others_back_while_it_may_still_run",
         Duration::from_secs(240),
     );
     let Some(r) = RedisServer::start() else {
@@ -107,14 +107,15 @@ async fn a_ues_command_claim_stops_other_replicas_until_answered_expired_or_seen
         .run("GET", redis::cmd("GET").arg("{uav-handover},cmd:1"))
         .await
         .expect("redis");
-    assert_eq!(raw.as_deref(), Some("r1/aa 7 1"));
+    assert_eq!(raw.as_deref(), Some("r1/aa 7 0 1"));
     assert_eq!(a.key("1"), sdl_key(NS, "cmd:1"));
     // a's own later command overwrites it (its sessions never hold two for one UE).
     assert_eq!(
         a.claim(&[c("1", 8, 0, 2)], ttl).await.expect("redis"),
         [true]
     );
-    // Reported on the claim's target (cell 2), the UE shows the command ran: b may command.
+    // Reported off the claim's source (on its target, cell 2), the command ran or cannot run
+    // any more: b may command.
     assert_eq!(
         b.claim(&[c("1", 4, 2, 0)], ttl).await.expect("redis"),
         [true]
@@ -156,6 +157,15 @@ async fn a_ues_command_claim_stops_other_replicas_until_answered_expired_or_seen
             .await
             .expect("nothing to claim")
             .is_empty()
+    );
+    // Reported on a third cell, too: a node hands over only a UE it still serves.
+    assert_eq!(
+        a.claim(&[c("5", 1, 0, 1)], ttl).await.expect("redis"),
+        [true]
+    );
+    assert_eq!(
+        b.claim(&[c("5", 1, 3, 4)], ttl).await.expect("redis"),
+        [true]
     );
 }
 
@@ -905,16 +915,14 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
         );
         assert!(x.metric("uav_handover_plans_from_replicas_total") > 0.0);
     }
-    // Every command was claimed in Redis and its claim given back at its answer, which each
-    // replica applied before the next step: no decision was held back by another's claim.
+    // Every command was claimed in Redis; an acknowledged one's claim stays until it expires,
+    // but names the cell the UE went to, which frees it: no decision was held back by
+    // another's claim. At most one claim a UE.
     let claims = commands
         .keys("SCAN", &format!("{{{NS}}},cmd:*"))
         .await
         .expect("SCAN");
-    assert!(
-        claims.is_empty(),
-        "claims left after every answer: {claims:?}"
-    );
+    assert!(!claims.is_empty() && claims.len() <= uavs, "{claims:?}");
     let claimed: f64 = xs
         .iter()
         .map(|x| {

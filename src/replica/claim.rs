@@ -5,18 +5,25 @@
 //! on one UE at once only around a move: a node's lease taken over while its old holder's
 //! command is still in flight at the node, or a UE reported on another replica's node before
 //! the first replica's command was answered. The claim closes that gap: `{namespace},cmd:<ue>`
-//! holds `<incarnation> <instance> <target>` and expires after `control_timeout_ms` (the
-//! claimant's own timeout for the command). A replica may claim a UE when:
+//! holds `<incarnation> <instance> <source> <target>` (cells by scenario index) and expires
+//! after `control_timeout_ms` plus the claim's round trip (the claimant's own timeout for the
+//! command starts after it). A replica may claim a UE when:
 //!
-//! - no claim stands (none was made, or it expired, or its claimant released it at the
-//!   answer);
+//! - no claim stands (none was made, or it expired, or its claimant released it: a command
+//!   that failed, or was not sent after all);
 //! - the claim is its own incarnation's (an earlier command its own session state has already
 //!   settled: a replica's sessions never hold two commands for one UE);
-//! - the UE is reported on the claim's target: that command has run (its claimant may be
-//!   dead, its acknowledgement lost).
+//! - the UE is reported on a cell other than the claim's source: that command has run (the UE
+//!   is on its target) or can no longer run (a node executes a handover only of a UE it still
+//!   serves); its claimant may be dead, its acknowledgement lost. Only while the UE is still
+//!   on the cell it was commanded from may that command yet move it: then it holds.
 //!
-//! All claims of one indication are one script, one round trip; a release (at the answer, or
-//! of a claim whose command was not sent after all) is one more. A Redis that does not answer
+//! All claims of one indication are one script, one round trip; a release (of a command that
+//! failed, or was not sent after all) is one more. An acknowledged command's claim is not
+//! released: the UE is on its target, which frees the claim by the third rule, and one round
+//! trip per handover is saved (at 1,000 UAVs releasing every answer cost ~50 % more CPU per
+//! decision than claiming alone). A UE that comes back to a claim's source through commands
+//! the claim did not see (sent unclaimed while Redis was away) is held until it expires. A Redis that does not answer
 //! withholds nothing: the caller sends its commands unclaimed (counted), as it decides from
 //! local state while its leases last; such a command is invisible to the others, so the gap
 //! the claims close is open again while Redis is away (the leases then lapse within
@@ -46,11 +53,11 @@ for i, k in ipairs(KEYS) do
   local v = redis.call('get', k)
   local free = true
   if v then
-    local owner, _, held = string.match(v, '^(%S+) (%S+) (%S+)$')
-    free = owner == nil or owner == me or held == serving
+    local owner, _, source = string.match(v, '^(%S+) (%S+) (%S+) %S+$')
+    free = owner == nil or owner == me or source ~= serving
   end
   if free then
-    redis.call('set', k, me .. ' ' .. instance .. ' ' .. target, 'PX', ttl)
+    redis.call('set', k, me .. ' ' .. instance .. ' ' .. serving .. ' ' .. target, 'PX', ttl)
     out[i] = 1
   else
     out[i] = 0

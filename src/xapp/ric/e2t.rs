@@ -662,9 +662,11 @@ impl Subscription<'_> {
                     let Some(a) = a else { continue };
                     if let Some(answer) = &a.answer {
                         open.worker.on_answer(answer);
-                        // Answered: the UE's claim is given back (a timed-out call's expires);
-                        // paced, before the note, so that the next step finds it free.
-                        if sh.replica.is_some() {
+                        // A failed command's claim is given back (paced, before the note, so
+                        // that the next step finds it free). An acknowledged one's is left to
+                        // expire: the UE is on its target, where it frees the claim for
+                        // anyone; a timed-out one's expires.
+                        if sh.replica.is_some() && answer.outcome != crate::e2::Outcome::Acked {
                             let c = [(answer.ue, answer.instance)];
                             release_claims(sh, &c, open.pace.is_some()).await;
                         }
