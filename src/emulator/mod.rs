@@ -531,9 +531,7 @@ async fn resubscribe(
     Ok(())
 }
 
-/// Handles the xApp's messages until it has processed every indication in `sent_to`. A node
-/// whose subscription the xApp ended is subscribed again and sent its indications of this step
-/// again.
+/// Handles the xApp's messages until it has processed every indication in `sent_to`.
 async fn wait_processed(
     ev_rx: &mut mpsc::UnboundedReceiver<(usize, u32, NodeEvent)>,
     sent_to: &[usize],
@@ -544,36 +542,13 @@ async fn wait_processed(
 ) -> Result<(), EmulatorError> {
     // One pacing note per indication sent since the last clear.
     while lp.processed.len() < sent_to.len() {
-        let ev = tokio::time::timeout(Duration::from_secs(30), ev_rx.recv())
-            .await
-            .map_err(|_| {
-                EmulatorError::Stalled(format!(
-                    "step {t}: the xApp did not handle the indications within 30 s"
-                ))
-            })?;
-        let Some((n, g, ev)) = ev else {
-            return Err(EmulatorError::Stalled("the E2T server stopped".into()));
-        };
-        if let NodeEvent::Closed(why) = &ev {
-            if nodes.get(n).is_some_and(|h| h.generation == g) {
-                tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
-                let s = &mut *relink.server;
-                resubscribe(s, nodes, relink.layout, n, t, relink.step_msgs).await?;
-                // What the old subscription processed is processed again.
-                lp.processed.retain(|&k| k != n);
-                continue;
-            }
-        }
-        for (n, m) in handle_event(lp, nodes, n, g, ev, t) {
-            nodes[n].send(m).await;
-        }
+        next_event(ev_rx, nodes, lp, t, relink, "handle the indications").await?;
     }
     Ok(())
 }
 
 /// Handles the xApp's messages until it has settled every answer given on a node that says so
-/// ([`NodeHandle::unsettled`]). A node whose subscription the xApp ended is subscribed again
-/// (its answers are the old subscription's: not waited for).
+/// ([`NodeHandle::unsettled`]).
 async fn wait_settled(
     ev_rx: &mut mpsc::UnboundedReceiver<(usize, u32, NodeEvent)>,
     nodes: &mut [NodeHandle],
@@ -582,27 +557,42 @@ async fn wait_settled(
     relink: &mut Relink<'_>,
 ) -> Result<(), EmulatorError> {
     while nodes.iter().any(NodeHandle::unsettled) {
-        let ev = tokio::time::timeout(Duration::from_secs(30), ev_rx.recv())
-            .await
-            .map_err(|_| {
-                EmulatorError::Stalled(format!(
-                    "step {t}: the xApp did not settle its control calls within 30 s"
-                ))
-            })?;
-        let Some((n, g, ev)) = ev else {
-            return Err(EmulatorError::Stalled("the E2T server stopped".into()));
-        };
-        if let NodeEvent::Closed(why) = &ev {
-            if nodes.get(n).is_some_and(|h| h.generation == g) {
-                tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
-                let s = &mut *relink.server;
-                resubscribe(s, nodes, relink.layout, n, t, relink.step_msgs).await?;
-                continue;
-            }
+        next_event(ev_rx, nodes, lp, t, relink, "settle its control calls").await?;
+    }
+    Ok(())
+}
+
+/// Handles the xApp's next message within 30 s (else the run stalled: it did not `what`). A
+/// node whose subscription the xApp ended is subscribed again and sent its indications of
+/// `relink.step_msgs` again: what the old subscription processed is processed again, and its
+/// answers are the old subscription's (not waited for).
+async fn next_event(
+    ev_rx: &mut mpsc::UnboundedReceiver<(usize, u32, NodeEvent)>,
+    nodes: &mut [NodeHandle],
+    lp: &mut Loop<'_>,
+    t: usize,
+    relink: &mut Relink<'_>,
+    what: &str,
+) -> Result<(), EmulatorError> {
+    let ev = tokio::time::timeout(Duration::from_secs(30), ev_rx.recv())
+        .await
+        .map_err(|_| {
+            EmulatorError::Stalled(format!("step {t}: the xApp did not {what} within 30 s"))
+        })?;
+    let Some((n, g, ev)) = ev else {
+        return Err(EmulatorError::Stalled("the E2T server stopped".into()));
+    };
+    if let NodeEvent::Closed(why) = &ev {
+        if nodes.get(n).is_some_and(|h| h.generation == g) {
+            tracing::info!(node = n, step = t, "{why}: waiting for the xApp");
+            let s = &mut *relink.server;
+            resubscribe(s, nodes, relink.layout, n, t, relink.step_msgs).await?;
+            lp.processed.retain(|&k| k != n);
+            return Ok(());
         }
-        for (n, m) in handle_event(lp, nodes, n, g, ev, t) {
-            nodes[n].send(m).await;
-        }
+    }
+    for (n, m) in handle_event(lp, nodes, n, g, ev, t) {
+        nodes[n].send(m).await;
     }
     Ok(())
 }

@@ -11,6 +11,17 @@ use super::{Svc, lock};
 use crate::e2::pacing;
 use crate::emulator::node::NodeEvent;
 
+impl Svc {
+    /// The index of the node a note names.
+    fn node_index(&self, id: &str) -> Result<usize, Status> {
+        self.0
+            .ids
+            .get(id)
+            .copied()
+            .ok_or_else(|| Status::not_found(format!("E2 node {id:?} unknown")))
+    }
+}
+
 #[tonic::async_trait]
 impl pacing::pacing_server::Pacing for Svc {
     async fn processed(
@@ -18,10 +29,7 @@ impl pacing::pacing_server::Pacing for Svc {
         request: Request<pacing::ProcessedRequest>,
     ) -> Result<Response<pacing::ProcessedResponse>, Status> {
         let req = request.into_inner();
-        let node =
-            *self.0.ids.get(&req.e2_node_id).ok_or_else(|| {
-                Status::not_found(format!("E2 node {:?} unknown", req.e2_node_id))
-            })?;
+        let node = self.node_index(&req.e2_node_id)?;
         // Every control the xApp sent before this note reaches the loop first.
         let deadline = tokio::time::Instant::now() + Duration::from_secs(30);
         let generation = loop {
@@ -52,10 +60,7 @@ impl pacing::pacing_server::Pacing for Svc {
         request: Request<pacing::SettledRequest>,
     ) -> Result<Response<pacing::SettledResponse>, Status> {
         let req = request.into_inner();
-        let node =
-            *self.0.ids.get(&req.e2_node_id).ok_or_else(|| {
-                Status::not_found(format!("E2 node {:?} unknown", req.e2_node_id))
-            })?;
+        let node = self.node_index(&req.e2_node_id)?;
         let generation = {
             let slots = lock(&self.0.slots);
             // Of a dropped subscription: its answers are not waited for.
