@@ -93,6 +93,25 @@ async fn a_ues_command_claim_holds_others_back_while_it_may_still_run() {
         serving,
         target,
     };
+    // Both replicas live: their heartbeats lapse in an hour (ms of Redis's clock).
+    let live = |id: &'static str| {
+        let redis = redis.clone();
+        async move {
+            let (s, _): (u64, u64) = redis.run("TIME", &redis::cmd("TIME")).await.expect("TIME");
+            let _: i64 = redis
+                .run(
+                    "ZADD",
+                    redis::cmd("ZADD")
+                        .arg(sdl_key(NS, "replicas"))
+                        .arg(s * 1000 + 3_600_000)
+                        .arg(id),
+                )
+                .await
+                .expect("ZADD");
+        }
+    };
+    live("r1").await;
+    live("r2").await;
     // a's command for UE 1 (cell 0 -> 1) stands: b may not command it, from the same cell.
     assert_eq!(
         a.claim(&[c("1", 7, 0, 1)], ttl).await.expect("redis"),
@@ -158,6 +177,28 @@ async fn a_ues_command_claim_holds_others_back_while_it_may_still_run() {
             .expect("nothing to claim")
             .is_empty()
     );
+    // A claimant whose heartbeat is gone (dead, cut off, stopped) holds nothing: its nodes
+    // are taken over only once its leases expired with it.
+    assert_eq!(
+        a.claim(&[c("6", 1, 0, 1)], ttl).await.expect("redis"),
+        [true]
+    );
+    assert_eq!(
+        b.claim(&[c("6", 1, 0, 2)], ttl).await.expect("redis"),
+        [false]
+    );
+    let _: i64 = redis
+        .run(
+            "ZREM",
+            redis::cmd("ZREM").arg(sdl_key(NS, "replicas")).arg("r1"),
+        )
+        .await
+        .expect("ZREM");
+    assert_eq!(
+        b.claim(&[c("6", 2, 0, 2)], ttl).await.expect("redis"),
+        [true]
+    );
+    live("r1").await;
     // Reported on a third cell, too: a node hands over only a UE it still serves.
     assert_eq!(
         a.claim(&[c("5", 1, 0, 1)], ttl).await.expect("redis"),

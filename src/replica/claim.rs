@@ -16,7 +16,15 @@
 //! - the UE is reported on a cell other than the claim's source: that command has run (the UE
 //!   is on its target) or can no longer run (a node executes a handover only of a UE it still
 //!   serves); its claimant may be dead, its acknowledgement lost. Only while the UE is still
-//!   on the cell it was commanded from may that command yet move it: then it holds.
+//!   on the cell it was commanded from may that command yet move it: then it holds;
+//! - its claimant's heartbeat (`{namespace},replicas`) has lapsed or was removed: a dead,
+//!   partitioned or stopped replica's nodes are taken over only once its leases have expired,
+//!   which the heartbeat does in the same round, so a claim protects the nodes a live replica
+//!   hands over (a replica joining, a rolling update) and not a dead one's: there, as without
+//!   claims, a command the dead replica left in flight meets the new holder's duplicate at the
+//!   node, which refuses a handover of a UE already being handed over. Else a claim whose
+//!   command was never sent (its claimant died between the claim and the send) would hold the
+//!   UE back for its whole life.
 //!
 //! All claims of one indication are one script, one round trip; a release (of a command that
 //! failed, or was not sent after all) is one more. An acknowledged command's claim is not
@@ -42,25 +50,35 @@ use redis::Script;
 use super::ReplicaError;
 use super::redis::{Redis, sdl_key};
 
-/// Claims `KEYS[i]` for command `ARGV[3i..3i+2]` (instance, serving cell, target cell) of
-/// incarnation `ARGV[1]`, expiring in `ARGV[2]` ms, where the rules of the module docs allow:
-/// one 1 (claimed) or 0 (another's command stands) per key.
+/// Claims `KEYS[j + 1]` for command `ARGV[3j..3j+2]` (instance, serving cell, target cell) of
+/// incarnation `ARGV[1]`, expiring in `ARGV[2]` ms, where the rules of the module docs allow
+/// (`KEYS[1]`: the live replicas' heartbeats, [`crate::replica::share`]): one 1 (claimed) or 0
+/// (another's command stands) per claim.
 const CLAIM: &str = r"
 local me, ttl = ARGV[1], ARGV[2]
+local t = redis.call('TIME')
+local now = tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000)
 local out = {}
-for i, k in ipairs(KEYS) do
-  local instance, serving, target = ARGV[3 * i], ARGV[3 * i + 1], ARGV[3 * i + 2]
+for i = 2, #KEYS do
+  local k = KEYS[i]
+  local j = i - 1
+  local instance, serving, target = ARGV[3 * j], ARGV[3 * j + 1], ARGV[3 * j + 2]
   local v = redis.call('get', k)
   local free = true
   if v then
     local owner, _, source = string.match(v, '^(%S+) (%S+) (%S+) %S+$')
     free = owner == nil or owner == me or source ~= serving
+    if not free then
+      local replica = string.match(owner, '^(.*)/[^/]*$') or owner
+      local lapses = redis.call('zscore', KEYS[1], replica)
+      free = not lapses or tonumber(lapses) <= now
+    end
   end
   if free then
     redis.call('set', k, me .. ' ' .. instance .. ' ' .. serving .. ' ' .. target, 'PX', ttl)
-    out[i] = 1
+    out[j] = 1
   else
-    out[i] = 0
+    out[j] = 0
   end
 end
 return out
@@ -133,7 +151,8 @@ impl Claims {
         if claims.is_empty() {
             return Ok(Vec::new());
         }
-        let keys: Vec<String> = claims.iter().map(|c| self.key(c.ue)).collect();
+        let mut keys = vec![sdl_key(&self.namespace, "replicas")];
+        keys.extend(claims.iter().map(|c| self.key(c.ue)));
         let mut args = vec![self.me.clone(), ttl.as_millis().max(1).to_string()];
         for c in claims {
             args.push(c.instance.to_string());
