@@ -54,6 +54,11 @@ pub struct RpcStatus {
 pub const PACING_HEADER: &str = "uav-handover-pacing";
 /// Request metadata on `Control` naming the paced subscription it belongs to.
 pub const SUBSCRIPTION_HEADER: &str = "uav-handover-subscription";
+/// Request metadata on `Subscribe` by which an xApp says it will note each control call it
+/// settles (`Pacing.Settled`), so that a paced step waits for the answers to be applied: one
+/// of several replicas says so (another replica may see the UE next). One xApp does not need
+/// it (it sees the UE on the target itself) and saves the round trip per handover.
+pub const SETTLES_HEADER: &str = "uav-handover-settles";
 
 pub mod sm;
 pub mod topology;

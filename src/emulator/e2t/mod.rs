@@ -79,6 +79,8 @@ struct Subscribed {
     /// The subscription's measurement list, when it names one measurement per cell.
     layout: Option<Arc<sm::MeasurementLayout>>,
     stream: mpsc::Sender<Result<e2t::SubscribeResponse, Status>>,
+    /// The xApp will note the control calls it settles ([`crate::e2::SETTLES_HEADER`]).
+    settles: bool,
 }
 
 /// One node's side of the hub.
@@ -299,8 +301,8 @@ impl E2tServer {
             s.layout,
         ));
         let mut h = NodeHandle::new(index, tx, s.period_ms, served, neighbours, generation);
-        // Paced, the xApp says when it has applied the answers to its control calls.
-        h.settles = self.hub.pace;
+        // Paced, an xApp that said so on Subscribe notes when it has applied the answers.
+        h.settles = self.hub.pace && s.settles;
         h
     }
 }

@@ -22,6 +22,7 @@ impl e2t::subscription_service_server::SubscriptionService for Svc {
         &self,
         request: Request<e2t::SubscribeRequest>,
     ) -> Result<Response<Self::SubscribeStream>, Status> {
+        let settles = request.metadata().get(e2::SETTLES_HEADER).is_some();
         let req = request.into_inner();
         let node = self.node_of(req.headers.as_ref(), sm::KPM_SM)?;
         let spec = req
@@ -67,6 +68,7 @@ impl e2t::subscription_service_server::SubscriptionService for Svc {
                 // Names one measurement per cell: the node reports in that order, nameless.
                 layout: sm::MeasurementLayout::from_names(&kpm.measurements).map(Arc::new),
                 stream: tx,
+                settles,
             })
             .map_err(|_| Status::unavailable("the emulator has stopped"))?;
         let mut response = Response::new(ReceiverStream::new(rx));

@@ -580,11 +580,19 @@ impl Subscription<'_> {
                 nanos: 0,
             }),
         };
+        let mut request = tonic::Request::new(req);
+        if sh.replica.is_some() {
+            // One of several replicas: a paced emulator waits for its answers to be applied.
+            request.metadata_mut().insert(
+                e2::SETTLES_HEADER,
+                tonic::metadata::MetadataValue::from_static("1"),
+            );
+        }
         // A Subscribe that E2T never answers is tried again, not waited on for ever (the
         // deadline is on the answer's headers; the stream itself lives as long as E2T keeps it).
         let response = tokio::select! {
             _ = self.cancel.cancelled() => return Ok(None),
-            r = tokio::time::timeout(SUBSCRIBE_DEADLINE, subs.subscribe(req)) => match r {
+            r = tokio::time::timeout(SUBSCRIBE_DEADLINE, subs.subscribe(request)) => match r {
                 Ok(r) => r.map_err(SubscriptionError::Subscribe)?,
                 Err(_) => {
                     return Err(SubscriptionError::Subscribe(tonic::Status::deadline_exceeded(
@@ -673,8 +681,9 @@ impl Subscription<'_> {
                     }
                     // Paced: the emulator's next step waits until this subscription's
                     // answers are applied (those it gave: not a call it refused unread).
-                    if let Some(subscription) =
-                        open.pace.filter(|&p| a.paced == Some(p) && a.by_node)
+                    if let Some(subscription) = open
+                        .pace
+                        .filter(|&p| a.paced == Some(p) && a.by_node && sh.replica.is_some())
                     {
                         settled += 1;
                         let mut note = tonic::Request::new(pacing::SettledRequest {
