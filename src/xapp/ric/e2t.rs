@@ -672,8 +672,8 @@ impl Subscription<'_> {
                         open.worker.on_answer(answer);
                         // A failed command's claim is given back (paced, before the note, so
                         // that the next step finds it free). An acknowledged one's is left to
-                        // expire: the UE is on its target, where it frees the claim for
-                        // anyone; a timed-out one's expires.
+                        // expire: the UE has left its source, which frees it for anyone; a
+                        // timed-out one's expires.
                         if sh.replica.is_some() && answer.outcome != crate::e2::Outcome::Acked {
                             let c = [(answer.ue, answer.instance)];
                             release_claims(sh, &c, open.pace.is_some()).await;
