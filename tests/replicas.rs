@@ -211,6 +211,130 @@ async fn a_ues_command_claim_holds_others_back_while_it_may_still_run() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_newer_one() {
+    use uav_handover::policy::Memory;
+    use uav_handover::replica::claim::{Claim, Claims};
+    use uav_handover::replica::sessions::{self, SessionRecord, Write, Writes, Written};
+    use uav_handover::xapp::sessions::SessionStats;
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_newer_one",
+        Duration::from_secs(240),
+    );
+    let Some(r) = RedisServer::start() else {
+        return;
+    };
+    let redis = Arc::new(Redis::open(&r.url(), Duration::from_millis(300)).expect("a redis URL"));
+    let a = Claims::new(redis.clone(), NS, "r1/aa");
+    let b = Claims::new(redis.clone(), NS, "r2/bb");
+    // r1 holds node n1, r2 holds n2 (the lease values are the replica ids).
+    let la = leases(&r.url(), "r1");
+    let lb = leases(&r.url(), "r2");
+    la.acquire("node:n1").await.expect("redis").expect("free");
+    lb.acquire("node:n2").await.expect("redis").expect("free");
+    let fence1 = sessions::node_lease_key(NS, "n1");
+    let fence2 = sessions::node_lease_key(NS, "n2");
+    assert_eq!(fence1, la.key("node:n1"), "the fence is the node's lease");
+    let record = |by: &str, serving, reports, timer| SessionRecord {
+        by: by.into(),
+        serving: Some(serving),
+        stats: SessionStats {
+            reports,
+            handovers: reports / 10,
+            ..Default::default()
+        },
+        fallback: Some(Memory { timer }),
+        policy: None,
+    };
+    let write = |ue: &str, rec: &SessionRecord| Write {
+        ue: ue.into(),
+        reports: rec.stats.reports,
+        json: serde_json::to_string(rec).expect("json"),
+    };
+    fn writes<'a>(fence: &'a str, holder: &'a str, records: &'a [Write]) -> Writes<'a> {
+        Writes {
+            fence,
+            holder,
+            ttl: Duration::from_secs(3600),
+            records,
+        }
+    }
+    let ttl = Duration::from_secs(10);
+    // r1 claims UE 7's handover from cell 0 to cell 3 and writes its record, one round trip.
+    let r7 = record("r1/aa", 0, 20, Some((3, 18)));
+    let claim = [Claim {
+        ue: "7",
+        instance: 1,
+        serving: 0,
+        target: 3,
+    }];
+    let (granted, written) = a
+        .round(&claim, ttl, Some(writes(&fence1, "r1", &[write("7", &r7)])))
+        .await
+        .expect("redis");
+    assert_eq!((granted, written), (vec![true], Some(Written::Some(1))));
+    // r2, which does not hold n1, cannot write a record of a UE n1 reported.
+    let forged = record("r2/bb", 0, 99, None);
+    let (_, written) = b
+        .round(&[], ttl, Some(writes(&fence1, "r2", &[write("7", &forged)])))
+        .await
+        .expect("redis");
+    assert_eq!(written, Some(Written::Fenced));
+    // r2 reads what r1 left: the record, and the claim naming the handover's cells.
+    let found = sessions::fetch(&redis, NS, &["7".to_string(), "8".to_string()])
+        .await
+        .expect("redis");
+    assert_eq!(found[0].record.as_ref(), Some(&r7));
+    assert_eq!(found[0].command, Some((0, 3)));
+    assert_eq!(found[1], sessions::Found::default(), "nothing of UE 8");
+    // r2 takes the UE up on n2 and writes on; r1's late record of a report it still got
+    // (fewer reports than r2's) does not replace it; r2's next one does.
+    let r2_first = record("r2/bb", 3, 22, None);
+    let (_, written) = b
+        .round(&[], ttl, Some(writes(&fence2, "r2", &[write("7", &r2_first)])))
+        .await
+        .expect("redis");
+    assert_eq!(written, Some(Written::Some(1)));
+    let late = record("r1/aa", 0, 21, Some((3, 18)));
+    let same = record("r1/aa", 0, 22, None);
+    let (_, written) = a
+        .round(
+            &[],
+            ttl,
+            Some(writes(&fence1, "r1", &[write("7", &late), write("7", &same)])),
+        )
+        .await
+        .expect("redis");
+    assert_eq!(written, Some(Written::Some(0)), "an older record stands back");
+    let found = sessions::fetch(&redis, NS, &["7".to_string()])
+        .await
+        .expect("redis");
+    assert_eq!(found[0].record.as_ref(), Some(&r2_first));
+    // A record that does not parse is replaced, and reads as none.
+    let key = sessions::key(NS, "9");
+    assert_eq!(key, sdl_key(NS, "session:9"), "SDL's layout");
+    let _: () = redis
+        .run("SET", redis::cmd("SET").arg(&key).arg("not json"))
+        .await
+        .expect("SET");
+    let found = sessions::fetch(&redis, NS, &["9".to_string()])
+        .await
+        .expect("redis");
+    assert_eq!(found[0].record, None);
+    let r9 = record("r2/bb", 4, 1, None);
+    let (_, written) = b
+        .round(&[], ttl, Some(writes(&fence2, "r2", &[write("9", &r9)])))
+        .await
+        .expect("redis");
+    assert_eq!(written, Some(Written::Some(1)));
+    // Records expire with their ttl, as an idle session does.
+    let pttl: i64 = redis
+        .run("PTTL", redis::cmd("PTTL").arg(&key))
+        .await
+        .expect("PTTL");
+    assert!(pttl > 3_500_000 && pttl <= 3_600_000, "{pttl}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_holder_dies() {
     let _watchdog = crate::common::Watchdog::arm(
         "a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_holder_dies",

@@ -13,8 +13,8 @@
 //! (0, 40, 64, 80, 100, 128, 160, 256, 320, 480, 512, 640, 1024, 1280, 2560, 5120 ms).
 
 use super::{
-    CellId, Decision, EpisodeContext, Measurement, Policy, PolicyError, PolicyKind, StepContext,
-    best_other,
+    CellId, Decision, EpisodeContext, Measurement, Memory, Policy, PolicyError, PolicyKind,
+    StepContext, best_other,
 };
 
 /// The A3 scheme.
@@ -76,6 +76,12 @@ impl Policy for A3 {
             Decision::Stay
         }
     }
+    fn memory(&self) -> Option<Memory> {
+        Some(Memory { timer: self.timer })
+    }
+    fn recall(&mut self, memory: &Memory) {
+        self.timer = memory.timer;
+    }
 }
 
 #[cfg(test)]
@@ -86,6 +92,35 @@ mod tests {
 
     fn trace(rows: Vec<[f64; 3]>) -> Series {
         Series::from_rows(3, rows.into_iter().map(|r| r.to_vec()))
+    }
+
+    #[test]
+    fn an_a3_that_recalls_anothers_memory_mid_timer_fires_when_that_one_would() {
+        use crate::policy::testutil::step;
+        // Cell 1 beats the serving cell from step 10: with TTT 20 the handover is at step 30.
+        // Half-way through the timer a fresh A3 takes over: with the first one's memory it
+        // fires at step 30 too; without it, its timer starts again (step 40).
+        let better = [0.0, 5.0, -9.0];
+        let decide = |a3: &mut A3, t: usize| {
+            let m = Measurement {
+                step: t,
+                serving: 0,
+                sinr_db: &better,
+            };
+            a3.decide(&m, &step(t))
+        };
+        let mut first = A3::new(0.0, 3.0, 20);
+        for t in 10..20 {
+            assert_eq!(decide(&mut first, t), Decision::Stay);
+        }
+        let memory = first.memory().expect("A3 has a memory");
+        assert_eq!(memory.timer, Some((1, 10)));
+        let mut recalled = A3::new(0.0, 3.0, 20);
+        recalled.recall(&memory);
+        let mut fresh = A3::new(0.0, 3.0, 20);
+        let fires = |a3: &mut A3| (20..60).find(|&t| decide(a3, t) != Decision::Stay);
+        assert_eq!(fires(&mut recalled), Some(30));
+        assert_eq!(fires(&mut fresh), Some(40));
     }
 
     #[test]

@@ -140,6 +140,26 @@ pub trait Policy: Send {
     fn propose(&mut self, m: &Measurement<'_>, ctx: &StepContext) -> Proposal {
         Proposal::Decided(self.decide(m, ctx))
     }
+    /// What the policy remembers of the episode's earlier steps beyond [`Policy::reset`]'s
+    /// context, for the xApp to carry a UAV's session to another replica (`None`: nothing, the
+    /// policy decides from the step alone).
+    fn memory(&self) -> Option<Memory> {
+        None
+    }
+    /// Takes up `memory`, written by [`Policy::memory`] of the same policy on another replica,
+    /// in place of its own. A policy without memory ignores it.
+    fn recall(&mut self, _memory: &Memory) {}
+}
+
+/// A policy's memory of earlier steps ([`Policy::memory`]): what a UAV's session carries to
+/// another replica. Only A3 has one today (its time-to-trigger timer); the map planner's
+/// filter state and re-plans are rebuilt from its map, as after a restart.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Memory {
+    /// A3's running timer: the neighbour it runs for, and the step it started at (on the
+    /// clock the policy is stepped with).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub timer: Option<(CellId, usize)>,
 }
 
 /// What [`Policy::propose`] made of one report.

@@ -26,7 +26,8 @@
 //!   command was never sent (its claimant died between the claim and the send) would hold the
 //!   UE back for its whole life.
 //!
-//! All claims of one indication are one script, one round trip; a release (of a command that
+//! All claims of one indication are one script, one round trip, which also carries that
+//! indication's session writes ([`crate::replica::sessions`]); a release (of a command that
 //! failed, or was not sent after all) is one more. An acknowledged command's claim is not
 //! released: the UE is on its target, which frees the claim by the third rule, and one round
 //! trip per handover is saved (at 1,000 UAVs releasing every answer cost ~50 % more CPU per
@@ -49,20 +50,27 @@ use redis::Script;
 
 use super::ReplicaError;
 use super::redis::{Redis, sdl_key};
+use super::sessions::{self, Writes, Written};
 
-/// Claims `KEYS[j + 1]` for command `ARGV[3j..3j+2]` (instance, serving cell, target cell) of
-/// incarnation `ARGV[1]`, expiring in `ARGV[2]` ms, where the rules of the module docs allow
-/// (`KEYS[1]`: the live replicas' heartbeats, [`crate::replica::share`]): one 1 (claimed) or 0
-/// (another's command stands) per claim.
+/// One indication's round trip: claims `KEYS[j + 1]` for command `ARGV[4 + 3(j-1)..]`
+/// (instance, serving cell, target cell) of incarnation `ARGV[1]`, expiring in `ARGV[2]` ms,
+/// for the `ARGV[3]` claims, where the rules of the module docs allow (`KEYS[1]`: the live
+/// replicas' heartbeats, [`crate::replica::share`]); then, if a key follows the claims, the
+/// session writes of [`crate::replica::sessions`]: that key is the reporting node's lease,
+/// which must hold `ARGV[base]`; each session key after it is set to its value (`ARGV`
+/// pairs of report count and JSON after `ARGV[base + 1]`, the records' ttl in ms) unless
+/// the record standing has as many reports or more. Returns one 1 (claimed) or 0 (another's
+/// command stands) per claim, then the records written, or -1 if the lease was not the
+/// writer's.
 const CLAIM: &str = r"
-local me, ttl = ARGV[1], ARGV[2]
+local me, ttl, n = ARGV[1], ARGV[2], tonumber(ARGV[3])
 local t = redis.call('TIME')
 local now = tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000)
 local out = {}
-for i = 2, #KEYS do
-  local k = KEYS[i]
-  local j = i - 1
-  local instance, serving, target = ARGV[3 * j], ARGV[3 * j + 1], ARGV[3 * j + 2]
+for j = 1, n do
+  local k = KEYS[j + 1]
+  local a = 3 * j + 1
+  local instance, serving, target = ARGV[a], ARGV[a + 1], ARGV[a + 2]
   local v = redis.call('get', k)
   local free = true
   if v then
@@ -80,6 +88,34 @@ for i = 2, #KEYS do
   else
     out[j] = 0
   end
+end
+local fence = KEYS[n + 2]
+if fence then
+  local base = 3 * n + 4
+  if redis.call('get', fence) ~= ARGV[base] then
+    out[n + 1] = -1
+    return out
+  end
+  local rttl = ARGV[base + 1]
+  local written = 0
+  for i = n + 3, #KEYS do
+    local a = base + 2 + 2 * (i - n - 3)
+    local reports = tonumber(ARGV[a])
+    local old = redis.call('get', KEYS[i])
+    local newer = true
+    if old then
+      local ok, rec = pcall(cjson.decode, old)
+      if ok and type(rec) == 'table' and type(rec.stats) == 'table'
+          and type(rec.stats.reports) == 'number' then
+        newer = reports > rec.stats.reports
+      end
+    end
+    if newer then
+      redis.call('set', KEYS[i], ARGV[a + 1], 'PX', rttl)
+      written = written + 1
+    end
+  end
+  out[n + 1] = written
 end
 return out
 ";
@@ -151,27 +187,62 @@ impl Claims {
         if claims.is_empty() {
             return Ok(Vec::new());
         }
+        Ok(self.round(claims, ttl, None).await?.0)
+    }
+
+    /// [`Claims::claim`] and, in the same round trip, the session `writes` (fenced by their
+    /// node's lease, [`crate::replica::sessions`]): whether each claim may be sent, and what
+    /// the writes did (`None` without writes).
+    pub async fn round(
+        &self,
+        claims: &[Claim<'_>],
+        ttl: Duration,
+        writes: Option<Writes<'_>>,
+    ) -> Result<(Vec<bool>, Option<Written>), ReplicaError> {
+        let writes = writes.filter(|w| !w.records.is_empty());
+        if claims.is_empty() && writes.is_none() {
+            return Ok((Vec::new(), None));
+        }
         let mut keys = vec![sdl_key(&self.namespace, "replicas")];
         keys.extend(claims.iter().map(|c| self.key(c.ue)));
-        let mut args = vec![self.me.clone(), ttl.as_millis().max(1).to_string()];
+        let mut args = vec![
+            self.me.clone(),
+            ttl.as_millis().max(1).to_string(),
+            claims.len().to_string(),
+        ];
         for c in claims {
             args.push(c.instance.to_string());
             args.push(c.serving.to_string());
             args.push(c.target.to_string());
         }
+        if let Some(w) = &writes {
+            keys.push(w.fence.to_string());
+            args.push(w.holder.to_string());
+            args.push(w.ttl.as_millis().max(1).to_string());
+            for r in w.records {
+                keys.push(sessions::key(&self.namespace, &r.ue));
+                args.push(r.reports.to_string());
+                args.push(r.json.clone());
+            }
+        }
         let keys: Vec<&str> = keys.iter().map(String::as_str).collect();
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let got: Vec<i64> = self
+        let mut got: Vec<i64> = self
             .redis
             .script("command claim", &self.claim, &keys, &args)
             .await?;
-        if got.len() != claims.len() {
+        let want = claims.len() + writes.is_some() as usize;
+        if got.len() != want {
             return Err(ReplicaError::Redis {
                 op: "command claim",
-                detail: format!("{} answers for {} claims", got.len(), claims.len()),
+                detail: format!("{} answers for {want}", got.len()),
             });
         }
-        Ok(got.into_iter().map(|g| g == 1).collect())
+        let written = writes.map(|_| match got.pop() {
+            Some(n) if n >= 0 => Written::Some(n as usize),
+            _ => Written::Fenced,
+        });
+        Ok((got.into_iter().map(|g| g == 1).collect(), written))
     }
 
     /// Releases UE `ue`'s claim for command `instance` if it is still this incarnation's:

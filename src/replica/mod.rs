@@ -11,6 +11,8 @@
 //! - [`plans`]: flight plans posted to any replica, seen by all.
 //! - [`claim`]: a UE's command in flight, claimed in Redis: no two replicas command one UE at
 //!   once.
+//! - [`sessions`]: a UAV's session (counters, policy memory) carried to the replica a UE
+//!   moves to.
 //!
 //! `serve` runs them with `redis_address` set (`crate::xapp::replicas`): over E2T, each
 //! replica subscribes only to the nodes whose leases it holds, and shares its A1 plans.
@@ -20,6 +22,7 @@ pub mod lease;
 pub mod map;
 pub mod plans;
 pub mod redis;
+pub mod sessions;
 pub mod share;
 
 /// What a replica could not do with Redis.

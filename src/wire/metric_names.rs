@@ -167,6 +167,10 @@ pub const MAP_REPORTS_FROM_REPLICAS_TOTAL: &str = "uav_handover_map_reports_from
 pub const COMMAND_CLAIMS: &str = "command_claims";
 /// `uav_handover_command_claims_total`, as exported.
 pub const COMMAND_CLAIMS_TOTAL: &str = "uav_handover_command_claims_total";
+/// Registered name of `uav_handover_session_records_total`.
+pub const SESSION_RECORDS: &str = "session_records";
+/// `uav_handover_session_records_total`, as exported.
+pub const SESSION_RECORDS_TOTAL: &str = "uav_handover_session_records_total";
 /// Registered name of `uav_handover_replica_info`.
 pub const REPLICA: &str = "replica";
 /// `uav_handover_replica_info`, as exported.
@@ -232,5 +236,6 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
         "_total",
     ),
     (COMMAND_CLAIMS, COMMAND_CLAIMS_TOTAL, "_total"),
+    (SESSION_RECORDS, SESSION_RECORDS_TOTAL, "_total"),
     (REPLICA, REPLICA_INFO, "_info"),
 ];

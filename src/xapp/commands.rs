@@ -450,6 +450,14 @@ impl CommandState {
         }
     }
 
+    /// Takes up the counters another replica wrote of the UE's session (several replicas,
+    /// [`crate::replica::sessions`]): they count every replica's reports and handovers, this
+    /// one's earlier ones included. Not journalled, as the report counts are not: as fresh as
+    /// the last snapshot here, and as the record in Redis.
+    pub fn adopt_stats(&mut self, stats: SessionStats) {
+        self.stats = stats;
+    }
+
     /// Counts a decision the A3 fallback took (as fresh as the last snapshot).
     pub fn count_fallback(&mut self) {
         self.stats.fallbacks += 1;

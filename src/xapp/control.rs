@@ -58,6 +58,9 @@ pub struct NodeWorker {
     /// Whether the commands are returned proposed, to be claimed and committed by the caller
     /// ([`NodeWorker::claim_before_commit`]).
     claiming: bool,
+    /// Several replicas: the session records this indication brought, to write to Redis in
+    /// its round trip ([`NodeWorker::share_sessions`]; `None`: a single replica).
+    records: Option<Vec<crate::replica::sessions::Write>>,
     /// Reasons of the reports the last resolution left out.
     invalid: Vec<InvalidReport>,
     /// Positions of this indication's reports for the radio map.
@@ -103,6 +106,7 @@ impl NodeWorker {
             batched: Vec::new(),
             queued: Vec::new(),
             claiming: false,
+            records: None,
             invalid: Vec::new(),
             map_positions: Vec::new(),
             map_values: Vec::new(),
@@ -322,6 +326,9 @@ impl NodeWorker {
                 // A learned policy without a model cannot be built; A3 decides if it was.
                 (Proposal::Infer(_), None) => decided.push((i, serving, a3)),
             }
+            if let Some(records) = self.records.as_mut() {
+                Self::note_record(&sh, key, s, records);
+            }
         }
         m.ue_decisions.inc_by(n_decisions);
         m.outage_reports.inc_by(n_outage);
@@ -352,6 +359,141 @@ impl NodeWorker {
     /// with [`NodeWorker::commit_commands`].
     pub(crate) fn claim_before_commit(&mut self) {
         self.claiming = true;
+    }
+
+    /// Several replicas: has [`NodeWorker::on_indication`] note the session records due
+    /// ([`crate::replica::sessions`]), for the caller to write with its claims
+    /// ([`NodeWorker::take_records`]); and [`NodeWorker::stale`] and [`NodeWorker::take_up`]
+    /// bring in what another replica wrote of a UE before it is decided on here.
+    pub(crate) fn share_sessions(&mut self) {
+        if self.shared.replica.is_some() {
+            self.records = Some(Vec::new());
+        }
+    }
+
+    /// The session records the last indication brought (empty for a single replica).
+    pub(crate) fn take_records(&mut self) -> Vec<crate::replica::sessions::Write> {
+        self.records.as_mut().map(std::mem::take).unwrap_or_default()
+    }
+
+    /// Adds `s`'s record to `records` if one is due.
+    fn note_record(
+        sh: &Shared,
+        ue: &str,
+        s: &mut crate::xapp::sessions::UavSession,
+        records: &mut Vec<crate::replica::sessions::Write>,
+    ) {
+        let Some(r) = &sh.replica else {
+            return;
+        };
+        let stats = s.cmd.stats();
+        let fallback = s.fallback.memory();
+        let policy = s.policy.as_ref().and_then(|p| p.memory());
+        let now = crate::xapp::sessions::SharedMark {
+            serving: s.cmd.serving(),
+            handovers: stats.handovers,
+            commands_failed: stats.commands_failed,
+            fallback,
+            policy,
+            reports: stats.reports,
+        };
+        if s.shared.is_some_and(|last| !last.due(&now)) {
+            return;
+        }
+        let record = crate::replica::sessions::SessionRecord {
+            by: r.incarnation().to_string(),
+            serving: now.serving,
+            stats,
+            fallback,
+            policy,
+        };
+        match serde_json::to_string(&record) {
+            Ok(json) => {
+                records.push(crate::replica::sessions::Write {
+                    ue: ue.to_string(),
+                    reports: stats.reports,
+                    json,
+                });
+                s.shared = Some(now);
+            }
+            Err(e) => tracing::warn!("session record of UE {ue} not written: {e}"),
+        }
+    }
+
+    /// Several replicas: the UEs of `ind` (with the cell each is reported on) whose sessions
+    /// another replica may have decided on since this one last did: never reported here since
+    /// the session was made, last served by a cell of a node this replica does not hold, or
+    /// last heard before the nodes held here changed. Empty in the steady state.
+    pub(crate) fn stale(&self, ind: &Indication) -> Vec<(String, CellId)> {
+        let sh = &self.shared;
+        let (Some(r), Some(_)) = (&sh.replica, &self.records) else {
+            return Vec::new();
+        };
+        let epoch = r.epoch();
+        let mut out = Vec::new();
+        for rep in ind.reports() {
+            let key = UeKey::new(rep.ue);
+            let shard = sh.sessions.shard(key.as_str());
+            let Some(s) = shard.get(key.as_str()) else {
+                continue;
+            };
+            let stale = s.serving_heard.is_none()
+                || s.heard_epoch != epoch
+                || s.cmd.serving().is_none_or(|c| r.cell_elsewhere(c));
+            if stale {
+                out.push((key.as_str().to_string(), rep.serving));
+            }
+        }
+        out
+    }
+
+    /// Takes up what Redis holds of the `stale` UEs' sessions (`found`, in order): a record
+    /// another incarnation wrote, with as many reports as this replica counted or more, gives
+    /// the session its counters and its policies' memories; a handover it was written before
+    /// (its serving cell the claimed command's source, the UE reported on the target) is
+    /// counted. The next report writes this replica's own record.
+    pub(crate) fn take_up(
+        &mut self,
+        stale: &[(String, CellId)],
+        found: Vec<crate::replica::sessions::Found>,
+    ) {
+        let sh = self.shared.clone();
+        let Some(r) = &sh.replica else {
+            return;
+        };
+        use crate::xapp::metrics::SessionRecordOutcome as O;
+        for ((ue, serving), f) in stale.iter().zip(found) {
+            let Some(rec) = f.record else {
+                sh.metrics.session_records(O::NoneFound, 1);
+                continue;
+            };
+            if rec.by == r.incarnation() {
+                // Its own: this replica's session is as new.
+                continue;
+            }
+            let outcome = sh.sessions.with_session(ue, |s| {
+                if rec.stats.reports < s.cmd.stats().reports {
+                    return O::OlderThanHere;
+                }
+                let mut stats = rec.stats;
+                let handed = f.command.is_some_and(|(source, target)| {
+                    rec.serving == Some(source) && source != *serving && target == *serving
+                });
+                if handed {
+                    stats.handovers += 1;
+                }
+                s.cmd.adopt_stats(stats);
+                s.fallback.recall(&rec.fallback.unwrap_or_default());
+                if let (Some(p), Some(m)) = (s.policy.as_mut(), rec.policy.as_ref()) {
+                    p.recall(m);
+                }
+                s.shared = None;
+                O::TakenUp
+            });
+            if let Some(o) = outcome {
+                sh.metrics.session_records(o, 1);
+            }
+        }
     }
 
     /// One tract call for every batched decision of `ind`, appended to `decided`; A3 decides

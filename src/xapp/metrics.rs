@@ -91,6 +91,53 @@ impl EncodeLabelSet for ClaimLabel {
 }
 
 label_values! {
+    /// What became of a UAV's session record in Redis (several replicas,
+    /// [`crate::replica::sessions`]).
+    pub enum SessionRecordOutcome {
+        /// Written.
+        Written => "written",
+        /// Not written: the record standing counts as many reports or more.
+        StoodNewer => "stood-newer",
+        /// Not written: Redis names another holder of the reporting node.
+        Fenced => "fenced",
+        /// Not written: Redis did not answer.
+        Unwritten => "unwritten",
+        /// Read and taken up by this replica's session of the UE.
+        TakenUp => "taken-up",
+        /// Read and left: it counts fewer reports than this replica's session.
+        OlderThanHere => "older-than-here",
+        /// Looked for and not found (the UE's first report anywhere, or expired).
+        NoneFound => "none-found",
+        /// Not read: Redis did not answer (the session goes on from what this replica holds).
+        Unread => "unread",
+    }
+}
+
+/// An `outcome` label of a session record.
+#[derive(Clone, Copy, Debug, Hash, PartialEq, Eq)]
+pub struct SessionRecordLabel {
+    /// The outcome.
+    pub outcome: SessionRecordOutcome,
+}
+
+impl Metrics {
+    /// Counts `n` session records with `outcome`.
+    pub fn session_records(&self, outcome: SessionRecordOutcome, n: u64) {
+        if n > 0 {
+            self.session_records
+                .get_or_create(&SessionRecordLabel { outcome })
+                .inc_by(n);
+        }
+    }
+}
+
+impl EncodeLabelSet for SessionRecordLabel {
+    fn encode(&self, encoder: &mut LabelSetEncoder) -> Result<(), std::fmt::Error> {
+        [("outcome", self.outcome)].encode(encoder)
+    }
+}
+
+label_values! {
     /// Why a decided handover was not commanded.
     pub enum Suppressed {
         /// The target is the serving cell.
@@ -275,6 +322,8 @@ pub struct Metrics {
     pub map_reports_from_replicas: Counter,
     /// Commands claimed in Redis before they were sent, by outcome (with `redis_address`).
     pub command_claims: Family<ClaimLabel, Counter>,
+    /// UAV session records written to and read from Redis, by outcome (with `redis_address`).
+    pub session_records: Family<SessionRecordLabel, Counter>,
     /// What the CPU counters had been brought to, ns (the xApp's stages, then the process).
     cpu_synced: Mutex<[u64; 4]>,
 }
@@ -344,6 +393,7 @@ impl Metrics {
             plans_from_replicas: Counter::default(),
             map_reports_from_replicas: Counter::default(),
             command_claims: Family::default(),
+            session_records: Family::default(),
             cpu_synced: Mutex::new([0; 4]),
         };
         // Every stage exported from the start, at zero.
@@ -548,6 +598,11 @@ impl Metrics {
             "Handover commands claimed in Redis before they were sent, by outcome",
             m.command_claims.clone(),
         );
+        r.register(
+            names::SESSION_RECORDS,
+            "UAV session records written to and read from Redis, by outcome",
+            m.session_records.clone(),
+        );
         if let Some(id) = replica {
             r.register(
                 names::REPLICA,
@@ -713,6 +768,7 @@ mod tests {
         Metrics::reason(&m.connections_refused, ConnectionRefused::MaxE2Streams);
         Metrics::reason(&m.indications_shed, Shed::Stale);
         m.claims(ClaimOutcome::Claimed, 1);
+        m.session_records(SessionRecordOutcome::Written, 1);
         m.map_decisions
             .get_or_create(&StepLabel {
                 step: MapStep::Mapped,

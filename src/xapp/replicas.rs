@@ -188,14 +188,26 @@ impl Replica {
             .unwrap_or(false)
     }
 
-    /// Claims each of `commands`, whose calls give up after `timeout`: whether each may be
-    /// sent ([`crate::replica::claim`]). A claim lasts `timeout` plus the claim's own round
-    /// trip bound (the call's deadline starts once the claim is answered). A Redis that does
-    /// not answer withholds none (counted).
-    pub(crate) async fn claim(
+    /// This process's incarnation (`<replica>/<nonce>`): what its claims and session records
+    /// name.
+    pub fn incarnation(&self) -> &str {
+        self.claims.me()
+    }
+
+    /// One indication's round trip to Redis: claims each of `commands`, whose calls give up
+    /// after `timeout` ([`crate::replica::claim`]), and writes the session `records` of the UEs
+    /// node `node` reported, fenced by its lease ([`crate::replica::sessions`]); whether each
+    /// command may be sent. A claim lasts `timeout` plus the round trip's own bound (the
+    /// call's deadline starts once the claim is answered). A Redis that does not answer
+    /// withholds no command and writes no record (both counted). `session_ttl`: how long a
+    /// record lives.
+    pub(crate) async fn round(
         &self,
+        node: &str,
         commands: &[crate::e2::Command],
         timeout: Duration,
+        records: &[crate::replica::sessions::Write],
+        session_ttl: Duration,
         metrics: &crate::xapp::metrics::Metrics,
     ) -> Vec<bool> {
         let ttl = timeout + self.claims.redis().deadline();
@@ -211,19 +223,63 @@ impl Replica {
                 target: c.target,
             })
             .collect();
-        use crate::xapp::metrics::ClaimOutcome;
-        match self.claims.claim(&claims, ttl).await {
-            Ok(granted) => {
+        let fence = crate::replica::sessions::node_lease_key(NAMESPACE, node);
+        let writes = crate::replica::sessions::Writes {
+            fence: &fence,
+            holder: &self.id,
+            ttl: session_ttl,
+            records,
+        };
+        use crate::replica::sessions::Written;
+        use crate::xapp::metrics::{ClaimOutcome, SessionRecordOutcome as R};
+        match self.claims.round(&claims, ttl, Some(writes)).await {
+            Ok((granted, written)) => {
                 let n = granted.iter().filter(|&&g| g).count() as u64;
                 metrics.claims(ClaimOutcome::Claimed, n);
                 metrics.claims(ClaimOutcome::HeldElsewhere, granted.len() as u64 - n);
+                match written {
+                    Some(Written::Some(w)) => {
+                        metrics.session_records(R::Written, w as u64);
+                        metrics.session_records(R::StoodNewer, (records.len() - w) as u64);
+                    }
+                    Some(Written::Fenced) => {
+                        metrics.session_records(R::Fenced, records.len() as u64)
+                    }
+                    None => {}
+                }
                 granted
             }
             Err(e) => {
                 metrics.redis_errors.inc();
                 metrics.claims(ClaimOutcome::Unclaimed, commands.len() as u64);
-                tracing::warn!("{} commands sent unclaimed: {e}", commands.len());
+                metrics.session_records(R::Unwritten, records.len() as u64);
+                if !commands.is_empty() {
+                    tracing::warn!("{} commands sent unclaimed: {e}", commands.len());
+                } else {
+                    tracing::debug!("{} session records not written: {e}", records.len());
+                }
                 vec![true; commands.len()]
+            }
+        }
+    }
+
+    /// What Redis holds of the sessions of `ues` (another replica may have decided on them
+    /// since this one did): one round trip, on the claims' connection. A Redis that does not
+    /// answer finds nothing (counted): the sessions go on from what this replica holds.
+    pub(crate) async fn fetch_sessions(
+        &self,
+        ues: &[(String, crate::policy::CellId)],
+        metrics: &crate::xapp::metrics::Metrics,
+    ) -> Vec<crate::replica::sessions::Found> {
+        let ids: Vec<String> = ues.iter().map(|(u, _)| u.clone()).collect();
+        match crate::replica::sessions::fetch(self.claims.redis(), NAMESPACE, &ids).await {
+            Ok(found) => found,
+            Err(e) => {
+                metrics.redis_errors.inc();
+                use crate::xapp::metrics::SessionRecordOutcome as R;
+                metrics.session_records(R::Unread, ues.len() as u64);
+                tracing::debug!("{} session records not read: {e}", ues.len());
+                vec![Default::default(); ues.len()]
             }
         }
     }

@@ -68,6 +68,38 @@ pub struct UavSession {
     /// What the state file holds of its command state, as of the last snapshot that wrote
     /// it: a snapshot writes only the sessions that differ (`None`: not written yet).
     pub(crate) saved: Option<crate::xapp::store::StoredSession>,
+    /// Several replicas: what the last session record this replica wrote of it to Redis held
+    /// (`None`: none written since it was made or taken up here).
+    pub(crate) shared: Option<SharedMark>,
+}
+
+/// What a session record written to Redis held ([`crate::replica::sessions`]): the next one
+/// is written when any of it but the report count changed, or that count is
+/// [`crate::replica::sessions::REPORT_LAG`] further on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct SharedMark {
+    /// The serving cell.
+    pub serving: Option<crate::policy::CellId>,
+    /// Handovers counted.
+    pub handovers: u64,
+    /// Failed commands counted.
+    pub commands_failed: u64,
+    /// The A3 fallback's memory.
+    pub fallback: Option<crate::policy::Memory>,
+    /// The configured policy's memory.
+    pub policy: Option<crate::policy::Memory>,
+    /// Reports counted.
+    pub reports: u64,
+}
+
+impl SharedMark {
+    /// Whether a record of `now` is due, this having been the last written.
+    pub fn due(&self, now: &SharedMark) -> bool {
+        let lag = crate::replica::sessions::REPORT_LAG;
+        (self.serving, self.handovers, self.commands_failed, self.fallback, self.policy)
+            != (now.serving, now.handovers, now.commands_failed, now.fallback, now.policy)
+            || now.reports >= self.reports.saturating_add(lag)
+    }
 }
 
 /// How long the node serving a UE must have been silent about it before another node's
@@ -109,6 +141,7 @@ impl UavSession {
             heard_epoch: 0,
             feed: ReportFeed::new(0, 0),
             saved: None,
+            shared: None,
         }
     }
 }

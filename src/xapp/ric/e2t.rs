@@ -611,8 +611,10 @@ impl Subscription<'_> {
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
         let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)?;
         if sh.replica.is_some() {
-            // Several replicas: a command is claimed in Redis before it is committed and sent.
+            // Several replicas: a command is claimed in Redis before it is committed and sent,
+            // and the sessions' records are shared.
             worker.claim_before_commit();
+            worker.share_sessions();
         }
         let info = NodeInfo {
             connection,
@@ -751,14 +753,27 @@ impl Subscription<'_> {
                 }
             };
             let collected_ms = decoded.collection_time_ms;
-            let commands = cpu::timed(Stage::XappDecide, || {
-                let resolved = open.worker.resolve(&decoded);
-                open.worker.on_indication(&resolved)
-            });
-            // Several replicas: sent only where no other replica's command for the UE stands.
+            let resolved = cpu::timed(Stage::XappDecide, || open.worker.resolve(&decoded));
+            // Several replicas: a UE another replica may have decided on since this one did
+            // takes up the session record it left in Redis before it is decided on here.
+            if let Some(r) = sh.replica.as_ref() {
+                let stale = open.worker.stale(&resolved);
+                if !stale.is_empty() {
+                    let found = r.fetch_sessions(&stale, &sh.metrics).await;
+                    open.worker.take_up(&stale, found);
+                }
+            }
+            let commands =
+                cpu::timed(Stage::XappDecide, || open.worker.on_indication(&resolved));
+            let records = open.worker.take_records();
+            // Several replicas: sent only where no other replica's command for the UE stands;
+            // the session records due are written in the same round trip.
             let commands = match sh.replica.as_ref() {
-                Some(r) if !commands.is_empty() => {
-                    let granted = r.claim(&commands, timeout, &sh.metrics).await;
+                Some(r) if !commands.is_empty() || !records.is_empty() => {
+                    let session_ttl = Duration::from_secs(sh.config.session_idle_expiry_s);
+                    let granted = r
+                        .round(node, &commands, timeout, &records, session_ttl, &sh.metrics)
+                        .await;
                     let claimed: Vec<(crate::e2::UeId, u32)> = commands
                         .iter()
                         .zip(&granted)
@@ -772,17 +787,21 @@ impl Subscription<'_> {
                         unsubscribe(open.subs, node).await;
                         return end(indications, EndReason::Cancelled);
                     }
-                    let now = std::time::Instant::now();
-                    let sent = open
-                        .worker
-                        .commit_commands(collected_ms, now, commands, &granted);
-                    // Claimed, then found moved or in flight at the commit: given back.
-                    let unsent: Vec<_> = claimed
-                        .into_iter()
-                        .filter(|&(_, i)| !sent.iter().any(|c| c.instance == i))
-                        .collect();
-                    release_claims(sh, &unsent, open.pace.is_some()).await;
-                    sent
+                    if commands.is_empty() {
+                        commands
+                    } else {
+                        let now = std::time::Instant::now();
+                        let sent = open
+                            .worker
+                            .commit_commands(collected_ms, now, commands, &granted);
+                        // Claimed, then found moved or in flight at the commit: given back.
+                        let unsent: Vec<_> = claimed
+                            .into_iter()
+                            .filter(|&(_, i)| !sent.iter().any(|c| c.instance == i))
+                            .collect();
+                        release_claims(sh, &unsent, open.pace.is_some()).await;
+                        sent
+                    }
                 }
                 _ => commands,
             };
