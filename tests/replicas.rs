@@ -14,6 +14,7 @@ use uav_handover::replica::redis::{Redis, sdl_key};
 use uav_handover::replica::share::{self, HeldNodes, NodeShare};
 
 use crate::common::redis_server::RedisServer;
+use uav_handover::policy::PolicyKind;
 
 const NS: &str = "uav-handover";
 
@@ -275,7 +276,11 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
     // r2, which does not hold n1, cannot write a record of a UE n1 reported.
     let forged = record("r2/bb", 0, 99, None);
     let (_, written) = b
-        .round(&[], ttl, Some(writes(&fence1, "r2", &[write("7", &forged)])))
+        .round(
+            &[],
+            ttl,
+            Some(writes(&fence1, "r2", &[write("7", &forged)])),
+        )
         .await
         .expect("redis");
     assert_eq!(written, Some(Written::Fenced));
@@ -290,7 +295,11 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
     // (fewer reports than r2's) does not replace it; r2's next one does.
     let r2_first = record("r2/bb", 3, 22, None);
     let (_, written) = b
-        .round(&[], ttl, Some(writes(&fence2, "r2", &[write("7", &r2_first)])))
+        .round(
+            &[],
+            ttl,
+            Some(writes(&fence2, "r2", &[write("7", &r2_first)])),
+        )
         .await
         .expect("redis");
     assert_eq!(written, Some(Written::Some(1)));
@@ -300,11 +309,19 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         .round(
             &[],
             ttl,
-            Some(writes(&fence1, "r1", &[write("7", &late), write("7", &same)])),
+            Some(writes(
+                &fence1,
+                "r1",
+                &[write("7", &late), write("7", &same)],
+            )),
         )
         .await
         .expect("redis");
-    assert_eq!(written, Some(Written::Some(0)), "an older record stands back");
+    assert_eq!(
+        written,
+        Some(Written::Some(0)),
+        "an older record stands back"
+    );
     let found = sessions::fetch(&redis, NS, &["7".to_string()])
         .await
         .expect("redis");
@@ -935,18 +952,18 @@ fn fly_in_background(
     http: &[String],
     uavs: usize,
     ep: uav_handover::emulator::e2t::E2tEndpoint,
+    policy: uav_handover::policy::PolicyKind,
 ) -> (
     Vec<uav_handover::sim::Kpis>,
     tokio::task::JoinHandle<
         Result<uav_handover::emulator::EmulatorReport, uav_handover::emulator::EmulatorError>,
     >,
 ) {
-    use uav_handover::policy::{Artefacts, PolicyKind};
+    use uav_handover::policy::Artefacts;
     let o = crate::common::fleet(&http.join(","), (0..uavs).collect(), 1200);
     let s = uav_handover::scenario::Scenario::default_scenario();
-    let offline =
-        uav_handover::emulator::offline_kpis(&s, &o, PolicyKind::Greedy, &Artefacts::none())
-            .expect("offline twin");
+    let offline = uav_handover::emulator::offline_kpis(&s, &o, policy, &Artefacts::none())
+        .expect("offline twin");
     fn quiet(_: usize, _: usize) {}
     let flight = tokio::spawn(async move {
         let s = uav_handover::scenario::Scenario::default_scenario();
@@ -960,6 +977,60 @@ fn nodes_held(xs: &[crate::common::Running]) -> f64 {
     xs.iter()
         .map(|x| x.metric("uav_handover_replica_nodes_held"))
         .sum()
+}
+
+/// Per UE, the session counters of the replica that decided on it last (the one counting
+/// the most reports: each takes up the record of the one before) against the emulator's: the
+/// UEs whose handovers differ, and the reports those sessions count, summed.
+fn session_counts(
+    r: &uav_handover::emulator::EmulatorReport,
+    xs: &[crate::common::Running],
+) -> (Vec<String>, u64) {
+    let mut reports = 0;
+    let off = r
+        .uavs
+        .iter()
+        .filter_map(|u| {
+            let Some(last) = xs
+                .iter()
+                .filter_map(|x| x.shared.session_view(&u.ue_id))
+                .map(|v| v.stats)
+                .max_by_key(|s| s.reports)
+            else {
+                return Some(format!("UE {}: no session", u.ue_id));
+            };
+            reports += last.reports;
+            (last.handovers != u64::from(u.kpis.handovers)).then(|| {
+                format!(
+                    "UE {}: handovers {} (emulator {})",
+                    u.ue_id, last.handovers, u.kpis.handovers
+                )
+            })
+        })
+        .collect();
+    (off, reports)
+}
+
+/// The replicas' `session_records_total`, by outcome, summed.
+fn session_record_counts(xs: &[crate::common::Running]) -> String {
+    let mut by: std::collections::BTreeMap<String, f64> = Default::default();
+    for x in xs {
+        let text = uav_handover::xapp::metrics::render(&x.shared.registry);
+        for l in text
+            .lines()
+            .filter(|l| l.starts_with("uav_handover_session_records_total{"))
+        {
+            let outcome = l.split('"').nth(1).unwrap_or("?").to_string();
+            let v: f64 = l
+                .rsplit(' ')
+                .next()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0.0);
+            *by.entry(outcome).or_default() += v;
+        }
+    }
+    let parts: Vec<String> = by.iter().map(|(k, v)| format!("{k} {v}")).collect();
+    format!("session records: {}", parts.join(", "))
 }
 
 /// xApp replicas `ids` over the Redis at `redis` and an emulator E2T bound here (its address
@@ -1065,6 +1136,15 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
         .filter(|u| seen.iter().filter(|s| s.contains(&u.to_string())).count() > 1)
         .count();
     assert!(moved > 0, "no UAV moved between replicas: {seen:?}");
+    // Each UE's session counters moved with it from replica to replica: those of the one
+    // that decided on it last are the emulator's, exact.
+    let (off, reports) = session_counts(&r, &xs);
+    assert!(off.is_empty(), "session counters: {off:?}");
+    assert_eq!(
+        reports, r.ue_reports_sent,
+        "the UEs' sessions count every report"
+    );
+    eprintln!("three replicas ({policy}): {}", session_record_counts(&xs));
     // Each replica's reports counted once: their sum is what the emulator sent.
     let reports: f64 = xs
         .iter()
@@ -1159,12 +1239,18 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
 }
 
 /// `serve` as replica `id`, its HTTP on `http`.
-fn spawn_replica(id: &str, http: &str, e2t: &str, redis: &str) -> std::process::Child {
+fn spawn_replica(
+    id: &str,
+    http: &str,
+    e2t: &str,
+    redis: &str,
+    policy: PolicyKind,
+) -> std::process::Child {
     std::process::Command::new(env!("CARGO_BIN_EXE_uav-handover"))
         .args([
             "serve",
             "--policy",
-            "greedy",
+            policy.as_str(),
             "--grpc-listen",
             "127.0.0.1:0",
             "--http-listen",
@@ -1194,13 +1280,59 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
         "a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is_lost_or_doubled",
         Duration::from_secs(240),
     );
+    kill_one_of_three(PolicyKind::Greedy).await;
+}
+
+/// A3's timer runs across a takeover: the node's new holder takes the UE's session up from
+/// the record the killed replica left in Redis, its timer and counters with it.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_replica_killed_mid_flight_under_a3_hands_its_uavs_timers_and_counters_to_the_next() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_replica_killed_mid_flight_under_a3_hands_its_uavs_timers_and_counters_to_the_next",
+        Duration::from_secs(240),
+    );
+    kill_one_of_three(PolicyKind::A3).await;
+}
+
+/// Polls the replica at `http` until a UE it is deciding on (its report count grew since the
+/// last poll) has its policy's timer running: that UE and its timer. Panics after 30 s.
+async fn running_timer(http: &str) -> (String, serde_json::Value) {
+    let started = Instant::now();
+    let mut last: std::collections::HashMap<String, u64> = Default::default();
+    loop {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "no UE of the victim ran an A3 timer"
+        );
+        let Ok((200, body)) =
+            crate::common::try_request(http, hyper::Method::GET, "/v1/uavs", Vec::new()).await
+        else {
+            continue;
+        };
+        for v in body.as_array().into_iter().flatten() {
+            let ue = v["ue_id"].as_str().unwrap_or_default().to_string();
+            let reports = v["stats"]["reports"].as_u64().unwrap_or(0);
+            let grew = last.get(&ue).is_some_and(|&r| reports > r);
+            let timer = &v["policy_memory"]["timer"];
+            if grew && !timer.is_null() {
+                return (ue, timer.clone());
+            }
+            last.insert(ue, reports);
+        }
+    }
+}
+
+/// Three replicas fly 10 UAVs under `policy`; one, a process of its own, is killed with
+/// `kill -9` mid-flight: its nodes are taken over within the bound, every episode is the
+/// offline one, and every UE's session counters are the emulator's.
+async fn kill_one_of_three(policy: PolicyKind) {
     let Some(redis) = RedisServer::start() else {
         return;
     };
-    let (xs, ep, e2t) = replicas_over_e2t(&["r1", "r2"], &redis.url(), "greedy").await;
+    let (xs, ep, e2t) = replicas_over_e2t(&["r1", "r2"], &redis.url(), policy.as_str()).await;
     // The third is a process of its own, to be killed with SIGKILL.
     let victim_http = crate::common::free_addr();
-    let mut victim = spawn_replica("r3", &victim_http, &e2t, &redis.url());
+    let mut victim = spawn_replica("r3", &victim_http, &e2t, &redis.url(), policy);
     until(Duration::from_secs(30), "three live replicas", async || {
         xs.iter()
             .all(|x| x.metric("uav_handover_replicas_live") == 3.0)
@@ -1210,7 +1342,7 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
     let mut http: Vec<String> = xs.iter().map(|x| x.http.clone()).collect();
     http.push(victim_http.clone());
     let uavs = 10;
-    let (offline, flight) = fly_in_background(&http, uavs, ep);
+    let (offline, flight) = fly_in_background(&http, uavs, ep, policy);
     // Mid-flight: once the victim has decided a while, and holds nodes.
     until(Duration::from_secs(60), "the victim deciding", async || {
         metric_at(&victim_http, "uav_handover_ue_decisions_total")
@@ -1222,6 +1354,13 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
         .await
         .unwrap_or(0.0);
     assert!(victim_nodes >= 1.0, "the victim holds nodes");
+    // A policy with a memory: killed while it runs a timer for a UE it decides on (its
+    // reports growing), so that the takeover must carry that timer.
+    let timer = if policy == PolicyKind::A3 {
+        Some(running_timer(&victim_http).await)
+    } else {
+        None
+    };
     victim.kill().expect("kill -9");
     let killed = Instant::now();
     let _ = victim.wait();
@@ -1246,11 +1385,23 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
         takeover < Duration::from_millis(2500),
         "takeover took {takeover:?}"
     );
+    // Each UE's counters moved with it: its handovers are exact; of its reports, the victim
+    // took those it counted since its last record with it (fewer than REPORT_LAG a UE).
+    let lag = uav_handover::replica::sessions::REPORT_LAG;
+    let (off, reports) = session_counts(&r, &xs);
+    assert!(off.is_empty(), "session counters: {off:?}");
+    assert!(
+        reports <= r.ue_reports_sent && r.ue_reports_sent - reports < lag * uavs as u64,
+        "the UEs' sessions count {reports} reports of {} sent",
+        r.ue_reports_sent
+    );
     eprintln!(
-        "kill -9 of a replica holding {victim_nodes} nodes: taken over in {:.2} s; {} \
-         handovers applied, every episode the offline one",
+        "kill -9 of a replica holding {victim_nodes} nodes ({policy}, timer running at the \
+         kill: {timer:?}): taken over in {:.2} s; {} handovers applied, every episode the \
+         offline one; {}",
         takeover.as_secs_f64(),
-        r.handovers_applied
+        r.handovers_applied,
+        session_record_counts(&xs)
     );
     for x in xs {
         x.stop().await;
@@ -1283,7 +1434,7 @@ async fn a_replica_cut_off_from_redis_mid_flight_stops_commanding_before_its_nod
     }
     let http = all_live(&xs).await;
     let uavs = 10;
-    let (offline, flight) = fly_in_background(&http, uavs, ep);
+    let (offline, flight) = fly_in_background(&http, uavs, ep, PolicyKind::Greedy);
     until(Duration::from_secs(60), "r3 deciding", async || {
         xs[2].metric("uav_handover_ue_decisions_total") > 500.0
             && xs[2].metric("uav_handover_replica_nodes_held") >= 1.0
@@ -1363,7 +1514,7 @@ async fn redis_restarted_empty_mid_flight_stops_control_until_its_leases_are_saf
     let xs = Arc::new(xs);
     let http = all_live(&xs).await;
     let uavs = 10;
-    let (offline, flight) = fly_in_background(&http, uavs, ep);
+    let (offline, flight) = fly_in_background(&http, uavs, ep, PolicyKind::Greedy);
     let decisions = |xs: &[crate::common::Running]| -> f64 {
         xs.iter()
             .map(|x| x.metric("uav_handover_ue_decisions_total"))

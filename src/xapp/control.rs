@@ -373,7 +373,10 @@ impl NodeWorker {
 
     /// The session records the last indication brought (empty for a single replica).
     pub(crate) fn take_records(&mut self) -> Vec<crate::replica::sessions::Write> {
-        self.records.as_mut().map(std::mem::take).unwrap_or_default()
+        self.records
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default()
     }
 
     /// Adds `s`'s record to `records` if one is due.

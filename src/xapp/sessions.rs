@@ -96,9 +96,19 @@ impl SharedMark {
     /// Whether a record of `now` is due, this having been the last written.
     pub fn due(&self, now: &SharedMark) -> bool {
         let lag = crate::replica::sessions::REPORT_LAG;
-        (self.serving, self.handovers, self.commands_failed, self.fallback, self.policy)
-            != (now.serving, now.handovers, now.commands_failed, now.fallback, now.policy)
-            || now.reports >= self.reports.saturating_add(lag)
+        (
+            self.serving,
+            self.handovers,
+            self.commands_failed,
+            self.fallback,
+            self.policy,
+        ) != (
+            now.serving,
+            now.handovers,
+            now.commands_failed,
+            now.fallback,
+            now.policy,
+        ) || now.reports >= self.reports.saturating_add(lag)
     }
 }
 
@@ -226,6 +236,11 @@ pub struct SessionView {
     pub pending_target: Option<usize>,
     /// Counters.
     pub stats: SessionStats,
+    /// The configured policy's memory of earlier steps, if it keeps one (A3: its
+    /// time-to-trigger timer, `[neighbour, since step]`): what moves with the UAV to another
+    /// replica.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub policy_memory: Option<crate::policy::Memory>,
     /// Plan start, RFC 3339.
     pub plan_start: Option<String>,
     /// Plan duration, s.
@@ -246,6 +261,7 @@ impl UavSession {
             serving_nr_cgi: serving.map(|c| cells.cgi(c).to_string()),
             pending_target: self.cmd.pending().map(|p| p.target()),
             stats: self.cmd.stats(),
+            policy_memory: self.policy.as_ref().and_then(|p| p.memory()),
             plan_start: self.plan.as_ref().map(|p| rfc3339(p.t0_unix_ns)),
             plan_duration_s: self.plan.as_ref().map(|p| p.plan.duration_s()),
             plan: if with_plan {

@@ -763,8 +763,7 @@ impl Subscription<'_> {
                     open.worker.take_up(&stale, found);
                 }
             }
-            let commands =
-                cpu::timed(Stage::XappDecide, || open.worker.on_indication(&resolved));
+            let commands = cpu::timed(Stage::XappDecide, || open.worker.on_indication(&resolved));
             let records = open.worker.take_records();
             // Several replicas: sent only where no other replica's command for the UE stands;
             // the session records due are written in the same round trip.
@@ -791,9 +790,9 @@ impl Subscription<'_> {
                         commands
                     } else {
                         let now = std::time::Instant::now();
-                        let sent = open
-                            .worker
-                            .commit_commands(collected_ms, now, commands, &granted);
+                        let sent =
+                            open.worker
+                                .commit_commands(collected_ms, now, commands, &granted);
                         // Claimed, then found moved or in flight at the commit: given back.
                         let unsent: Vec<_> = claimed
                             .into_iter()
