@@ -1283,6 +1283,86 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
     kill_one_of_three(PolicyKind::Greedy).await;
 }
 
+/// A replica that joins mid-flight takes its share of the nodes from the others, which write
+/// the records of the sessions they give up as they go: every UAV's episode is the offline
+/// one, and its counters are exact, reports included (nothing died).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_replica_joining_mid_flight_takes_its_share_and_every_uavs_counters_stay_exact() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_replica_joining_mid_flight_takes_its_share_and_every_uavs_counters_stay_exact",
+        Duration::from_secs(240),
+    );
+    let Some(redis) = RedisServer::start() else {
+        return;
+    };
+    let policy = PolicyKind::A3;
+    let (mut xs, ep, e2t) = replicas_over_e2t(&["r1", "r2"], &redis.url(), policy.as_str()).await;
+    let http = all_live(&xs).await;
+    let uavs = 10;
+    let (offline, flight) = fly_in_background(&http, uavs, ep, policy);
+    until(
+        Duration::from_secs(60),
+        "the flight under way",
+        async || {
+            xs.iter()
+                .map(|x| x.metric("uav_handover_ue_decisions_total"))
+                .sum::<f64>()
+                > 2000.0
+        },
+    )
+    .await;
+    let joiner = crate::common::start(
+        replica_config_with("r3", &e2t, &redis.url(), policy.as_str()),
+        None,
+    )
+    .await;
+    xs.push(joiner);
+    let joined = Instant::now();
+    let took = until(
+        Duration::from_secs(20),
+        "the joiner holding its share",
+        async || xs[2].metric("uav_handover_replica_nodes_held") >= 1.0,
+    )
+    .await;
+    let r = flight.await.expect("flight task").expect("flight");
+    assert!(
+        xs[2].metric("uav_handover_ue_decisions_total") > 0.0,
+        "the joiner decided before the flight ended"
+    );
+    assert_eq!(
+        uav_handover::emulator::report::agreeing(&r.uavs, &offline),
+        uavs,
+        "every UAV's episode equals the offline evaluator's through the join: {}",
+        differences(&r, &offline, &xs)
+    );
+    // The emulator reads the acknowledgements of the replicas it was given; the joiner's are
+    // counted here.
+    let acked: f64 = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_handover_commands_acknowledged_total"))
+        .sum();
+    assert_eq!(
+        acked as u64, r.handovers_applied,
+        "handovers acknowledged, summed over the three, = applied"
+    );
+    let (off, reports) = session_counts(&r, &xs);
+    assert!(off.is_empty(), "session counters: {off:?}");
+    assert_eq!(
+        reports, r.ue_reports_sent,
+        "the UEs' sessions count every report through the join"
+    );
+    eprintln!(
+        "a replica joining mid-flight ({policy}): its share held {:.2} s after it started \
+         ({:.2} s measured from the join); every episode the offline one; {}",
+        took.as_secs_f64(),
+        joined.elapsed().as_secs_f64(),
+        session_record_counts(&xs)
+    );
+    for x in xs {
+        x.stop().await;
+    }
+}
+
 /// A3's timer runs across a takeover: the node's new holder takes the UE's session up from
 /// the record the killed replica left in Redis, its timer and counters with it.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

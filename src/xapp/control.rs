@@ -301,6 +301,7 @@ impl NodeWorker {
                 (true, true, None) => Err(FallbackReason::PlanRefused),
                 (true, true, Some(p)) => Ok(p),
             };
+            let fallback_decides = policy.is_err();
             let proposal = match policy {
                 Ok(p) => {
                     let proposal = p.propose(&meas, &sc);
@@ -327,7 +328,7 @@ impl NodeWorker {
                 (Proposal::Infer(_), None) => decided.push((i, serving, a3)),
             }
             if let Some(records) = self.records.as_mut() {
-                Self::note_record(&sh, key, s, records);
+                Self::note_record(&sh, key, s, fallback_decides, records);
             }
         }
         m.ue_decisions.inc_by(n_decisions);
@@ -379,11 +380,15 @@ impl NodeWorker {
             .unwrap_or_default()
     }
 
-    /// Adds `s`'s record to `records` if one is due.
+    /// Adds `s`'s record to `records` if one is due (`fallback_decides`: a change of the A3
+    /// fallback's memory makes one due only while the fallback decides; else it rides along
+    /// with the next record: for a planned UAV it is the memory of a policy not deciding, and
+    /// its timer changes, on every policy, made a third of the records).
     fn note_record(
         sh: &Shared,
         ue: &str,
         s: &mut crate::xapp::sessions::UavSession,
+        fallback_decides: bool,
         records: &mut Vec<crate::replica::sessions::Write>,
     ) {
         let Some(r) = &sh.replica else {
@@ -400,7 +405,9 @@ impl NodeWorker {
             policy,
             reports: stats.reports,
         };
-        if s.shared.is_some_and(|last| !last.due(&now)) {
+        if s.shared
+            .is_some_and(|last| !last.due(&now, fallback_decides))
+        {
             return;
         }
         let record = crate::replica::sessions::SessionRecord {
@@ -421,6 +428,31 @@ impl NodeWorker {
             }
             Err(e) => tracing::warn!("session record of UE {ue} not written: {e}"),
         }
+    }
+
+    /// Several replicas: the records of every session this node serves that changed since its
+    /// last record, written when the node is given up (its lease given back or lapsed, or the
+    /// xApp stopping): the replica taking it over goes on from the last report decided here,
+    /// its report counts included.
+    pub(crate) fn final_records(&mut self) -> Vec<crate::replica::sessions::Write> {
+        let sh = self.shared.clone();
+        let mut records = Vec::new();
+        if sh.replica.is_none() || self.records.is_none() {
+            return records;
+        }
+        for mut shard in sh.sessions.each() {
+            for (ue, s) in shard.iter_mut() {
+                let here = s
+                    .cmd
+                    .serving()
+                    .is_some_and(|c| self.served.get(c).copied().unwrap_or(false));
+                if here && s.shared.is_some_and(|m| m.reports != s.cmd.stats().reports) {
+                    s.shared = None;
+                    Self::note_record(&sh, ue.as_str(), s, true, &mut records);
+                }
+            }
+        }
+        records
     }
 
     /// Several replicas: the UEs of `ind` (with the cell each is reported on) whose sessions

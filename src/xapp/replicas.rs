@@ -6,9 +6,11 @@
 //!   subscribes only to the nodes this replica holds ([`Replica::holds`]), ending a
 //!   subscription the moment its lease is given back or lapses by this replica's clock.
 //! - **UAVs**: a UE is decided on by the replica holding the node that reports it, so no two
-//!   replicas command one UE at once; when a handover takes it to a node another replica holds,
-//!   that replica's first report of it binds its session there (the plan it already has), and
-//!   each replica counts what it decided: summed over replicas, the counters are the fleet's.
+//!   replicas command one UE at once; when a handover takes it to a node another replica holds
+//!   (or its node is taken over), that replica's first report of it binds its session there
+//!   and takes up the session record the last replica wrote to Redis: the UE's counters and
+//!   its A3 timers ([`crate::replica::sessions`]). Each replica's metrics count what it
+//!   decided: summed over replicas, they are the fleet's.
 //! - **Plans**: a plan posted to any replica is written to Redis before the post is answered
 //!   and taken by every other replica within `plan_sync_ms` ([`crate::replica::plans`]).
 //!
@@ -16,9 +18,8 @@
 //!   merges the others' into its map ([`crate::replica::map`]): every replica decides on the
 //!   map of every replica's reports, exact (integer sums), within two sync rounds.
 //!
-//! What does not move between replicas: a policy's own memory of earlier steps (A3's
-//! time-to-trigger, a learned policy's last action) starts afresh on the replica a UE moves
-//! to, as after a restart; the journal is each replica's own.
+//! What does not move between replicas: the map planner's filter state and re-plans (rebuilt
+//! from the shared map, as after a restart); the journal, each replica's own.
 
 use std::sync::Arc;
 use std::time::Duration;

@@ -93,22 +93,14 @@ pub(crate) struct SharedMark {
 }
 
 impl SharedMark {
-    /// Whether a record of `now` is due, this having been the last written.
-    pub fn due(&self, now: &SharedMark) -> bool {
+    /// Whether a record of `now` is due, this having been the last written (`with_fallback`:
+    /// whether a change of the A3 fallback's memory alone makes it due).
+    pub fn due(&self, now: &SharedMark, with_fallback: bool) -> bool {
         let lag = crate::replica::sessions::REPORT_LAG;
-        (
-            self.serving,
-            self.handovers,
-            self.commands_failed,
-            self.fallback,
-            self.policy,
-        ) != (
-            now.serving,
-            now.handovers,
-            now.commands_failed,
-            now.fallback,
-            now.policy,
-        ) || now.reports >= self.reports.saturating_add(lag)
+        let kept = |m: &SharedMark| (m.serving, m.handovers, m.commands_failed, m.policy);
+        kept(self) != kept(now)
+            || (with_fallback && self.fallback != now.fallback)
+            || now.reports >= self.reports.saturating_add(lag)
     }
 }
 

@@ -665,6 +665,7 @@ impl Subscription<'_> {
             let next = tokio::select! {
                 biased;
                 _ = self.cancel.cancelled() => {
+                    final_records(sh, &mut open.worker, node).await;
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }
@@ -726,6 +727,7 @@ impl Subscription<'_> {
             // Several replicas: a node whose lease this replica no longer holds is another's
             // (or soon will be): not decided on here. Its task is being ended.
             if sh.replica.as_ref().is_some_and(|r| !r.holds(node)) {
+                final_records(sh, &mut open.worker, node).await;
                 unsubscribe(open.subs, node).await;
                 return end(indications, EndReason::Cancelled);
             }
@@ -833,6 +835,23 @@ impl Subscription<'_> {
             }
         }
     }
+}
+
+/// Several replicas: writes the records of the sessions `node` serves that changed since
+/// their last (the node given up: its lease is still this replica's in Redis for the lease
+/// margin after it is given back, which fences the write; a lapsed one fences it off).
+async fn final_records(sh: &Arc<Shared>, worker: &mut NodeWorker, node: &str) {
+    let Some(r) = &sh.replica else {
+        return;
+    };
+    let records = worker.final_records();
+    if records.is_empty() {
+        return;
+    }
+    let ttl = Duration::from_secs(sh.config.session_idle_expiry_s);
+    let timeout = Duration::from_millis(sh.config.control_timeout_ms);
+    r.round(node, &[], timeout, &records, ttl, &sh.metrics)
+        .await;
 }
 
 /// Gives back this replica's claims of the commands `(ue, instance)`: waited for when `wait`
