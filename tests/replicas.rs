@@ -235,7 +235,7 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
     let fence1 = sessions::node_lease_key(NS, "n1");
     let fence2 = sessions::node_lease_key(NS, "n2");
     assert_eq!(fence1, la.key("node:n1"), "the fence is the node's lease");
-    let record = |by: &str, serving, reports, timer| SessionRecord {
+    let record = |by: &str, serving, generation, reports, timer| SessionRecord {
         by: by.into(),
         serving: Some(serving),
         stats: SessionStats {
@@ -245,9 +245,13 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         },
         fallback: Some(Memory { timer }),
         policy: None,
+        pending: None,
+        generation,
+        plan: Some("f7@0".into()),
     };
     let write = |ue: &str, rec: &SessionRecord| Write {
         ue: ue.into(),
+        generation: rec.generation,
         reports: rec.stats.reports,
         json: serde_json::to_string(rec).expect("json"),
     };
@@ -261,7 +265,10 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
     }
     let ttl = Duration::from_secs(10);
     // r1 claims UE 7's handover from cell 0 to cell 3 and writes its record, one round trip.
-    let r7 = record("r1/aa", 0, 20, Some((3, 18)));
+    let r7 = SessionRecord {
+        pending: Some(1),
+        ..record("r1/aa", 0, 0, 20, Some((3, 18)))
+    };
     let claim = [Claim {
         ue: "7",
         instance: 1,
@@ -274,7 +281,7 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         .expect("redis");
     assert_eq!((granted, written), (vec![true], Some(Written::Some(1))));
     // r2, which does not hold n1, cannot write a record of a UE n1 reported.
-    let forged = record("r2/bb", 0, 99, None);
+    let forged = record("r2/bb", 0, 5, 99, None);
     let (_, written) = b
         .round(
             &[],
@@ -289,11 +296,12 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         .await
         .expect("redis");
     assert_eq!(found[0].record.as_ref(), Some(&r7));
-    assert_eq!(found[0].command, Some((0, 3)));
+    assert_eq!(found[0].command, Some((1, 0, 3)));
     assert_eq!(found[1], sessions::Found::default(), "nothing of UE 8");
-    // r2 takes the UE up on n2 and writes on; r1's late record of a report it still got
-    // (fewer reports than r2's) does not replace it; r2's next one does.
-    let r2_first = record("r2/bb", 3, 22, None);
+    // r2 takes the UE up on n2 (the next generation) and writes on, from the 20 reports of
+    // r1's record; r1's late records of reports it still got (more than r2 counted since, but
+    // of the generation before) do not replace it.
+    let r2_first = record("r2/bb", 3, 1, 21, None);
     let (_, written) = b
         .round(
             &[],
@@ -303,8 +311,8 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         .await
         .expect("redis");
     assert_eq!(written, Some(Written::Some(1)));
-    let late = record("r1/aa", 0, 21, Some((3, 18)));
-    let same = record("r1/aa", 0, 22, None);
+    let late = record("r1/aa", 0, 0, 21, Some((3, 18)));
+    let same = record("r1/aa", 0, 0, 30, None);
     let (_, written) = a
         .round(
             &[],
@@ -326,6 +334,25 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         .await
         .expect("redis");
     assert_eq!(found[0].record.as_ref(), Some(&r2_first));
+    // Within one generation, more reports replace fewer, and not the other way round.
+    let r2_next = record("r2/bb", 3, 1, 31, None);
+    let (_, written) = b
+        .round(
+            &[],
+            ttl,
+            Some(writes(
+                &fence2,
+                "r2",
+                &[write("7", &r2_next), write("7", &r2_first)],
+            )),
+        )
+        .await
+        .expect("redis");
+    assert_eq!(written, Some(Written::Some(1)));
+    let found = sessions::fetch(&redis, NS, &["7".to_string()])
+        .await
+        .expect("redis");
+    assert_eq!(found[0].record.as_ref(), Some(&r2_next));
     // A record that does not parse is replaced, and reads as none.
     let key = sessions::key(NS, "9");
     assert_eq!(key, sdl_key(NS, "session:9"), "SDL's layout");
@@ -337,7 +364,7 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         .await
         .expect("redis");
     assert_eq!(found[0].record, None);
-    let r9 = record("r2/bb", 4, 1, None);
+    let r9 = record("r2/bb", 4, 0, 1, None);
     let (_, written) = b
         .round(&[], ttl, Some(writes(&fence2, "r2", &[write("9", &r9)])))
         .await

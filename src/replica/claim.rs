@@ -58,8 +58,9 @@ use super::sessions::{self, Writes, Written};
 /// replicas' heartbeats, [`crate::replica::share`]); then, if a key follows the claims, the
 /// session writes of [`crate::replica::sessions`]: that key is the reporting node's lease,
 /// which must hold `ARGV[base]`; each session key after it is set to its value (`ARGV`
-/// pairs of report count and JSON after `ARGV[base + 1]`, the records' ttl in ms) unless
-/// the record standing has as many reports or more. Returns one 1 (claimed) or 0 (another's
+/// triples of generation, report count and JSON after `ARGV[base + 1]`, the records' ttl in
+/// ms) unless the record standing is of a newer generation, or of the same one with as many
+/// reports or more. Returns one 1 (claimed) or 0 (another's
 /// command stands) per claim, then the records written, or -1 if the lease was not the
 /// writer's.
 const CLAIM: &str = r"
@@ -99,19 +100,21 @@ if fence then
   local rttl = ARGV[base + 1]
   local written = 0
   for i = n + 3, #KEYS do
-    local a = base + 2 + 2 * (i - n - 3)
-    local reports = tonumber(ARGV[a])
+    local a = base + 2 + 3 * (i - n - 3)
+    local generation, reports = tonumber(ARGV[a]), tonumber(ARGV[a + 1])
     local old = redis.call('get', KEYS[i])
     local newer = true
     if old then
       local ok, rec = pcall(cjson.decode, old)
       if ok and type(rec) == 'table' and type(rec.stats) == 'table'
           and type(rec.stats.reports) == 'number' then
-        newer = reports > rec.stats.reports
+        local g = rec.generation
+        if type(g) ~= 'number' then g = 0 end
+        newer = generation > g or (generation == g and reports > rec.stats.reports)
       end
     end
     if newer then
-      redis.call('set', KEYS[i], ARGV[a + 1], 'PX', rttl)
+      redis.call('set', KEYS[i], ARGV[a + 2], 'PX', rttl)
       written = written + 1
     end
   end
@@ -221,6 +224,7 @@ impl Claims {
             args.push(w.ttl.as_millis().max(1).to_string());
             for r in w.records {
                 keys.push(sessions::key(&self.namespace, &r.ue));
+                args.push(r.generation.to_string());
                 args.push(r.reports.to_string());
                 args.push(r.json.clone());
             }

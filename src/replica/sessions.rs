@@ -11,17 +11,20 @@
 //! - **Written** by the replica deciding on the UE, in the round trip each indication already
 //!   makes for its command claims ([`super::claim`]), for the UEs whose serving cell, handover
 //!   or failure counts or policy memory changed at that report, or whose report count is
-//!   [`REPORT_LAG`] past the last record. A write is **fenced**: it lands only while Redis
-//!   names the writer as the holder of the node that reported the UE (its lease), so a
-//!   replica that lost the node never overwrites its new holder's record; and it lands only
-//!   over a record with fewer reports, so a late write from the old holder (a report it still
-//!   got after its command was sent) never replaces the newer holder's.
+//!   [`REPORT_LAG`] past the last record, or that are about to be sent a command (the record
+//!   then names its instance). A write is **fenced**: it lands only while Redis names the
+//!   writer as the holder of the node that reported the UE (its lease), so a replica that lost
+//!   the node never overwrites its new holder's record; and it lands only over a record of an
+//!   older generation, or of the same generation with fewer reports ([`SessionRecord::generation`]),
+//!   so a late write from the old holder (a report it still got after its command was sent)
+//!   never replaces the newer holder's.
 //! - **Read** ([`fetch`]) before a replica decides on a UE it may not have the latest state
 //!   of: the first report after the UE was served by a cell of a node this replica does not
 //!   hold, or after the nodes held here changed. One `MGET` per indication that has such UEs,
-//!   with each UE's command claim: a record whose serving cell is the claimed command's source
-//!   while the UE is reported on its target was written before that handover, which is then
-//!   counted (the old holder counts its acknowledgement in its own metrics).
+//!   with each UE's command claim: a record naming the claimed command as in flight, from its
+//!   source, while the UE is reported on its target, was written before that handover, which
+//!   is then counted (the old holder counts its acknowledgement in its own metrics). A record
+//!   is taken up only by a session of the same plan.
 //!
 //! What is exact: the handovers and failed commands, written at the report after they are
 //! counted, which precedes the move. What may be short: a replica killed with `kill -9`
@@ -58,14 +61,34 @@ pub struct SessionRecord {
     /// The memory of the configured policy, if it keeps one.
     #[serde(default)]
     pub policy: Option<Memory>,
+    /// The instance of the command in flight (or about to be sent) when it was written.
+    #[serde(default)]
+    pub pending: Option<u32>,
+    /// The moves the session has made between replicas: each take-up writes on at one more,
+    /// and a record of an older generation never replaces a newer one (report counts of two
+    /// replicas are not comparable: the one taking up may start from a record a few reports
+    /// behind the real count).
+    #[serde(default)]
+    pub generation: u64,
+    /// The plan it was kept under ([`plan_id`]): a record of an earlier plan of the UE is not
+    /// taken up by a session of a new one.
+    #[serde(default)]
+    pub plan: Option<String>,
 }
 
-/// A record to write: the UE (its id as text), its report count (what orders records), and
-/// the record's JSON.
+/// The identity of a plan as a session record names it: `<flight id>@<first waypoint, ns>`.
+pub fn plan_id(plan: &crate::wire::plan::PlanRecord) -> String {
+    format!("{}@{}", plan.flight_id, plan.t0_unix_ns)
+}
+
+/// A record to write: the UE (its id as text), its generation and report count (what orders
+/// records), and the record's JSON.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Write {
     /// The UE.
     pub ue: String,
+    /// [`SessionRecord::generation`] of the record.
+    pub generation: u64,
     /// [`SessionStats::reports`] of the record.
     pub reports: u64,
     /// The record, as JSON.
@@ -77,8 +100,8 @@ pub struct Write {
 pub struct Found {
     /// The last record written of its session.
     pub record: Option<SessionRecord>,
-    /// The UE's command claim standing, as `(source, target)` cells.
-    pub command: Option<(usize, usize)>,
+    /// The UE's command claim standing, as `(instance, source, target)`.
+    pub command: Option<(u32, usize, usize)>,
 }
 
 /// The key of UE `ue`'s session record.
@@ -126,12 +149,14 @@ pub async fn fetch(
         .collect())
 }
 
-/// `(source, target)` of a claim's value (`<incarnation> <instance> <source> <target>`).
-fn parse_claim(v: &str) -> Option<(usize, usize)> {
-    let mut it = v.split(' ').skip(2);
+/// `(instance, source, target)` of a claim's value (`<incarnation> <instance> <source>
+/// <target>`).
+fn parse_claim(v: &str) -> Option<(u32, usize, usize)> {
+    let mut it = v.split(' ').skip(1);
+    let instance = it.next()?.parse().ok()?;
     let source = it.next()?.parse().ok()?;
     let target = it.next()?.parse().ok()?;
-    Some((source, target))
+    Some((instance, source, target))
 }
 
 /// Session writes to make in an indication's round trip, fenced by a node's lease.
@@ -162,7 +187,7 @@ mod tests {
 
     #[test]
     fn a_claims_value_gives_its_commands_source_and_target() {
-        assert_eq!(parse_claim("r1/ab12 7 3 4"), Some((3, 4)));
+        assert_eq!(parse_claim("r1/ab12 7 3 4"), Some((7, 3, 4)));
         assert_eq!(parse_claim("r1/ab12 7 3"), None);
         assert_eq!(parse_claim("garbage"), None);
     }
@@ -181,12 +206,16 @@ mod tests {
                 timer: Some((3, 9)),
             }),
             policy: None,
+            pending: Some(7),
+            generation: 2,
+            plan: Some("f1@5".into()),
         };
         let json = serde_json::to_string(&r).unwrap();
         assert_eq!(serde_json::from_str::<SessionRecord>(&json).unwrap(), r);
         let bare = r#"{"by":"r2/y","serving":null,"stats":{"reports":1,"handovers":0,
             "outage_reports":0,"fallbacks":0,"commands_failed":0}}"#;
         let b: SessionRecord = serde_json::from_str(bare).unwrap();
-        assert_eq!((b.fallback, b.policy), (None, None));
+        assert_eq!((b.fallback, b.policy, b.pending), (None, None, None));
+        assert_eq!((b.generation, b.plan), (0, None));
     }
 }

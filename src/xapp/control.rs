@@ -345,6 +345,7 @@ impl NodeWorker {
         self.infer(ind, &mut decided);
         let proposed = self.proposed(ind, decided);
         let controls = if self.claiming {
+            self.note_commanded(&proposed);
             proposed
         } else {
             let granted = vec![true; proposed.len()];
@@ -391,6 +392,20 @@ impl NodeWorker {
         fallback_decides: bool,
         records: &mut Vec<crate::replica::sessions::Write>,
     ) {
+        let pending = s.cmd.pending().map(|p| p.instance());
+        Self::note_record_pending(sh, ue, s, fallback_decides, pending, records);
+    }
+
+    /// [`NodeWorker::note_record`] naming `pending` as the command in flight (one proposed
+    /// and about to be claimed, not committed yet).
+    fn note_record_pending(
+        sh: &Shared,
+        ue: &str,
+        s: &mut crate::xapp::sessions::UavSession,
+        fallback_decides: bool,
+        pending: Option<u32>,
+        records: &mut Vec<crate::replica::sessions::Write>,
+    ) {
         let Some(r) = &sh.replica else {
             return;
         };
@@ -403,6 +418,7 @@ impl NodeWorker {
             commands_failed: stats.commands_failed,
             fallback,
             policy,
+            pending,
             reports: stats.reports,
         };
         if s.shared
@@ -416,17 +432,54 @@ impl NodeWorker {
             stats,
             fallback,
             policy,
+            pending,
+            generation: s.generation,
+            plan: s.plan.as_deref().map(crate::replica::sessions::plan_id),
         };
         match serde_json::to_string(&record) {
             Ok(json) => {
-                records.push(crate::replica::sessions::Write {
+                let w = crate::replica::sessions::Write {
                     ue: ue.to_string(),
+                    generation: s.generation,
                     reports: stats.reports,
                     json,
-                });
+                };
+                // One record a UE an indication: a later note replaces an earlier one (of the
+                // same report count, it would not land after it).
+                match records.iter_mut().rev().find(|x| x.ue == ue) {
+                    Some(x) => *x = w,
+                    None => records.push(w),
+                }
                 s.shared = Some(now);
             }
             Err(e) => tracing::warn!("session record of UE {ue} not written: {e}"),
+        }
+    }
+
+    /// Several replicas: notes the records of the UEs `commands` are for, naming each
+    /// command: they are written with its claim, before it is sent, so that the replica the UE
+    /// goes to finds the record the command left from, with the reports counted up to it.
+    fn note_commanded(&mut self, commands: &[Command]) {
+        let sh = self.shared.clone();
+        let Some(records) = self.records.as_mut() else {
+            return;
+        };
+        for c in commands {
+            let key = UeKey::new(c.ue);
+            let mut shard = sh.sessions.shard(key.as_str());
+            if let Some(s) = shard.get_mut(key.as_str()) {
+                Self::note_record_pending(&sh, key.as_str(), s, true, Some(c.instance), records);
+            }
+        }
+    }
+
+    /// Several replicas: the records of `written` did not land (Redis did not answer, or the
+    /// node's lease is another's): their sessions write a record again at their next report.
+    pub(crate) fn unmark(&self, written: &[crate::replica::sessions::Write]) {
+        for w in written {
+            self.shared
+                .sessions
+                .with_session(&w.ue, |s| s.shared = None);
         }
     }
 
@@ -483,10 +536,12 @@ impl NodeWorker {
     }
 
     /// Takes up what Redis holds of the `stale` UEs' sessions (`found`, in order): a record
-    /// another incarnation wrote, with as many reports as this replica counted or more, gives
-    /// the session its counters and its policies' memories; a handover it was written before
-    /// (its serving cell the claimed command's source, the UE reported on the target) is
-    /// counted. The next report writes this replica's own record.
+    /// another incarnation wrote of the same plan, of a newer generation than this session's
+    /// (or the same one with as many reports as this replica counted or more), gives the
+    /// session its counters and its policies' memories, and the next generation; a handover
+    /// it was written before (it names the claimed command in flight from its source, and the
+    /// UE is reported on the target) is counted. The next report writes this replica's own
+    /// record.
     pub(crate) fn take_up(
         &mut self,
         stale: &[(String, CellId)],
@@ -507,16 +562,28 @@ impl NodeWorker {
                 continue;
             }
             let outcome = sh.sessions.with_session(ue, |s| {
-                if rec.stats.reports < s.cmd.stats().reports {
+                let plan = s.plan.as_deref().map(crate::replica::sessions::plan_id);
+                if rec.plan != plan {
+                    return O::OtherPlan;
+                }
+                let newer = rec.generation > s.generation
+                    || (rec.generation == s.generation
+                        && rec.stats.reports >= s.cmd.stats().reports);
+                if !newer {
                     return O::OlderThanHere;
                 }
                 let mut stats = rec.stats;
-                let handed = f.command.is_some_and(|(source, target)| {
-                    rec.serving == Some(source) && source != *serving && target == *serving
+                // Written with the claim of the command that moved the UE here.
+                let handed = f.command.is_some_and(|(instance, source, target)| {
+                    rec.pending == Some(instance)
+                        && rec.serving == Some(source)
+                        && source != *serving
+                        && target == *serving
                 });
                 if handed {
-                    stats.handovers += 1;
+                    stats.handovers = stats.handovers.saturating_add(1);
                 }
+                s.generation = rec.generation.saturating_add(1);
                 s.cmd.adopt_stats(stats);
                 s.fallback.recall(&rec.fallback.unwrap_or_default());
                 if let (Some(p), Some(m)) = (s.policy.as_mut(), rec.policy.as_ref()) {

@@ -104,8 +104,11 @@ label_values! {
         Unwritten => "unwritten",
         /// Read and taken up by this replica's session of the UE.
         TakenUp => "taken-up",
-        /// Read and left: it counts fewer reports than this replica's session.
+        /// Read and left: older than this replica's session (an earlier generation, or fewer
+        /// reports).
         OlderThanHere => "older-than-here",
+        /// Read and left: written under another plan of the UE.
+        OtherPlan => "other-plan",
         /// Looked for and not found (the UE's first report anywhere, or expired).
         NoneFound => "none-found",
         /// Not read: Redis did not answer (the session goes on from what this replica holds).

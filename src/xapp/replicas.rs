@@ -47,6 +47,11 @@ pub const NAMESPACE: &str = "uav-handover";
 /// up to 256 MiB, a quarter of `deploy/`'s limit).
 const FETCH_BATCH: usize = 16;
 
+/// Most session records one script writes (~300 bytes each, a GET, a JSON decode and a SET
+/// in Redis each): a script blocks Redis while it runs, and a node taken over writes a record
+/// of every UE it serves at its first indication.
+pub const RECORDS_PER_SCRIPT: usize = 256;
+
 /// Longest a round trip of the map exchange may take: a base is the whole map in one value
 /// (~50 bytes a cell: a million squares of 5 cells is ~250 MB), far more than a lease's
 /// renewal, and it travels on a connection of its own so that it never holds a renewal up.
@@ -198,10 +203,12 @@ impl Replica {
     /// One indication's round trip to Redis: claims each of `commands`, whose calls give up
     /// after `timeout` ([`crate::replica::claim`]), and writes the session `records` of the UEs
     /// node `node` reported, fenced by its lease ([`crate::replica::sessions`]); whether each
-    /// command may be sent. A claim lasts `timeout` plus the round trip's own bound (the
-    /// call's deadline starts once the claim is answered). A Redis that does not answer
-    /// withholds no command and writes no record (both counted). `session_ttl`: how long a
-    /// record lives.
+    /// command may be sent, and whether the records landed (written, or standing back for a
+    /// newer one: not fenced off, and Redis answered). A claim lasts `timeout` plus the round
+    /// trip's own bound (the call's deadline starts once the claim is answered). A Redis that
+    /// does not answer withholds no command and writes no record (both counted).
+    /// `session_ttl`: how long a record lives. More than [`RECORDS_PER_SCRIPT`] records take
+    /// one more round trip each such batch (a script blocks Redis while it runs).
     pub(crate) async fn round(
         &self,
         node: &str,
@@ -210,7 +217,7 @@ impl Replica {
         records: &[crate::replica::sessions::Write],
         session_ttl: Duration,
         metrics: &crate::xapp::metrics::Metrics,
-    ) -> Vec<bool> {
+    ) -> (Vec<bool>, bool) {
         let ttl = timeout + self.claims.redis().deadline();
         use crate::xapp::session_store::UeKey;
         let keys: Vec<UeKey> = commands.iter().map(|c| UeKey::new(c.ue)).collect();
@@ -225,43 +232,60 @@ impl Replica {
             })
             .collect();
         let fence = crate::replica::sessions::node_lease_key(NAMESPACE, node);
-        let writes = crate::replica::sessions::Writes {
-            fence: &fence,
-            holder: &self.id,
-            ttl: session_ttl,
-            records,
-        };
         use crate::replica::sessions::Written;
         use crate::xapp::metrics::{ClaimOutcome, SessionRecordOutcome as R};
-        match self.claims.round(&claims, ttl, Some(writes)).await {
-            Ok((granted, written)) => {
-                let n = granted.iter().filter(|&&g| g).count() as u64;
-                metrics.claims(ClaimOutcome::Claimed, n);
-                metrics.claims(ClaimOutcome::HeldElsewhere, granted.len() as u64 - n);
-                match written {
-                    Some(Written::Some(w)) => {
-                        metrics.session_records(R::Written, w as u64);
-                        metrics.session_records(R::StoodNewer, (records.len() - w) as u64);
-                    }
-                    Some(Written::Fenced) => {
-                        metrics.session_records(R::Fenced, records.len() as u64)
-                    }
-                    None => {}
-                }
-                granted
+        let mut batches = records.chunks(RECORDS_PER_SCRIPT);
+        let mut granted = None;
+        let mut landed = true;
+        loop {
+            let batch = batches.next().unwrap_or_default();
+            let claims = if granted.is_none() { &claims[..] } else { &[] };
+            if granted.is_some() && batch.is_empty() {
+                break;
             }
-            Err(e) => {
-                metrics.redis_errors.inc();
-                metrics.claims(ClaimOutcome::Unclaimed, commands.len() as u64);
-                metrics.session_records(R::Unwritten, records.len() as u64);
-                if !commands.is_empty() {
-                    tracing::warn!("{} commands sent unclaimed: {e}", commands.len());
-                } else {
-                    tracing::debug!("{} session records not written: {e}", records.len());
+            let writes = crate::replica::sessions::Writes {
+                fence: &fence,
+                holder: &self.id,
+                ttl: session_ttl,
+                records: batch,
+            };
+            match self.claims.round(claims, ttl, Some(writes)).await {
+                Ok((g, written)) => {
+                    if granted.is_none() {
+                        let n = g.iter().filter(|&&g| g).count() as u64;
+                        metrics.claims(ClaimOutcome::Claimed, n);
+                        metrics.claims(ClaimOutcome::HeldElsewhere, g.len() as u64 - n);
+                        granted = Some(g);
+                    }
+                    match written {
+                        Some(Written::Some(w)) => {
+                            metrics.session_records(R::Written, w as u64);
+                            let stood = batch.len().saturating_sub(w) as u64;
+                            metrics.session_records(R::StoodNewer, stood);
+                        }
+                        Some(Written::Fenced) => {
+                            metrics.session_records(R::Fenced, batch.len() as u64);
+                            landed = false;
+                        }
+                        None => {}
+                    }
                 }
-                vec![true; commands.len()]
+                Err(e) => {
+                    metrics.redis_errors.inc();
+                    metrics.session_records(R::Unwritten, batch.len() as u64);
+                    landed = false;
+                    if granted.is_none() {
+                        metrics.claims(ClaimOutcome::Unclaimed, commands.len() as u64);
+                        if !commands.is_empty() {
+                            tracing::warn!("{} commands sent unclaimed: {e}", commands.len());
+                        }
+                        granted = Some(vec![true; commands.len()]);
+                    }
+                    tracing::debug!("{} session records not written: {e}", batch.len());
+                }
             }
         }
+        (granted.unwrap_or_default(), landed)
     }
 
     /// What Redis holds of the sessions of `ues` (another replica may have decided on them

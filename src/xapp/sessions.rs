@@ -71,6 +71,9 @@ pub struct UavSession {
     /// Several replicas: what the last session record this replica wrote of it to Redis held
     /// (`None`: none written since it was made or taken up here).
     pub(crate) shared: Option<SharedMark>,
+    /// Several replicas: the moves between replicas its state has made
+    /// ([`crate::replica::sessions::SessionRecord::generation`]).
+    pub(crate) generation: u64,
 }
 
 /// What a session record written to Redis held ([`crate::replica::sessions`]): the next one
@@ -88,6 +91,8 @@ pub(crate) struct SharedMark {
     pub fallback: Option<crate::policy::Memory>,
     /// The configured policy's memory.
     pub policy: Option<crate::policy::Memory>,
+    /// The instance of the command in flight.
+    pub pending: Option<u32>,
     /// Reports counted.
     pub reports: u64,
 }
@@ -97,7 +102,15 @@ impl SharedMark {
     /// whether a change of the A3 fallback's memory alone makes it due).
     pub fn due(&self, now: &SharedMark, with_fallback: bool) -> bool {
         let lag = crate::replica::sessions::REPORT_LAG;
-        let kept = |m: &SharedMark| (m.serving, m.handovers, m.commands_failed, m.policy);
+        let kept = |m: &SharedMark| {
+            (
+                m.serving,
+                m.handovers,
+                m.commands_failed,
+                m.policy,
+                m.pending,
+            )
+        };
         kept(self) != kept(now)
             || (with_fallback && self.fallback != now.fallback)
             || now.reports >= self.reports.saturating_add(lag)
@@ -144,6 +157,7 @@ impl UavSession {
             feed: ReportFeed::new(0, 0),
             saved: None,
             shared: None,
+            generation: 0,
         }
     }
 }

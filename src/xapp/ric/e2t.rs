@@ -750,6 +750,7 @@ impl Subscription<'_> {
                     );
                 }
                 Intake::Cancelled => {
+                    final_records(sh, &mut open.worker, node).await;
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }
@@ -772,9 +773,12 @@ impl Subscription<'_> {
             let commands = match sh.replica.as_ref() {
                 Some(r) if !commands.is_empty() || !records.is_empty() => {
                     let session_ttl = Duration::from_secs(sh.config.session_idle_expiry_s);
-                    let granted = r
+                    let (granted, landed) = r
                         .round(node, &commands, timeout, &records, session_ttl, &sh.metrics)
                         .await;
+                    if !landed {
+                        open.worker.unmark(&records);
+                    }
                     let claimed: Vec<(crate::e2::UeId, u32)> = commands
                         .iter()
                         .zip(&granted)
@@ -785,6 +789,7 @@ impl Subscription<'_> {
                     // (and gives its claims back).
                     if !r.holds(node) {
                         release_claims(sh, &claimed, false).await;
+                        final_records(sh, &mut open.worker, node).await;
                         unsubscribe(open.subs, node).await;
                         return end(indications, EndReason::Cancelled);
                     }
