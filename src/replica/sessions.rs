@@ -27,7 +27,9 @@
 //!   is taken up only by a session of the same plan.
 //!
 //! What is exact: the handovers and failed commands, written at the report after they are
-//! counted, which precedes the move. What may be short: a replica killed with `kill -9`
+//! counted, or with the claim of the command that moves the UE, which precede the move. Not
+//! carried: a UE without a plan (its session is made at its first report on each replica),
+//! and a late acknowledgement of a timed-out command after the UE moved. What may be short: a replica killed with `kill -9`
 //! takes the reports it counted since its last record (fewer than [`REPORT_LAG`] a UE) and a
 //! timer change of its last report with it. The journal stays each replica's own; the
 //! fleet's counters are the sum of the replicas' metrics, as before.
