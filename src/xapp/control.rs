@@ -564,6 +564,9 @@ impl NodeWorker {
             let outcome = sh.sessions.with_session(ue, |s| {
                 let plan = s.plan.as_deref().map(crate::replica::sessions::plan_id);
                 if rec.plan != plan {
+                    // Superseded: this session's records write on past it, from its own state.
+                    s.generation = s.generation.max(rec.generation.saturating_add(1));
+                    s.shared = None;
                     return O::OtherPlan;
                 }
                 let newer = rec.generation > s.generation

@@ -107,7 +107,8 @@ label_values! {
         /// Read and left: older than this replica's session (an earlier generation, or fewer
         /// reports).
         OlderThanHere => "older-than-here",
-        /// Read and left: written under another plan of the UE.
+        /// Read and left: written under another plan of the UE (this session's records
+        /// replace it).
         OtherPlan => "other-plan",
         /// Looked for and not found (the UE's first report anywhere, or expired).
         NoneFound => "none-found",
