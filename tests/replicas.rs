@@ -1310,6 +1310,75 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
     kill_one_of_three(PolicyKind::Greedy).await;
 }
 
+/// A record left by an earlier plan of a UE (another flight) is not taken up by the session
+/// of its new plan, which writes past it: the new flight's counters start from nothing.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_session_record_of_an_earlier_plan_is_superseded_not_taken_up() {
+    use uav_handover::replica::sessions::{self, SessionRecord};
+    use uav_handover::xapp::sessions::SessionStats;
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_session_record_of_an_earlier_plan_is_superseded_not_taken_up",
+        Duration::from_secs(240),
+    );
+    let Some(redis) = RedisServer::start() else {
+        return;
+    };
+    let (xs, ep, _) = replicas_over_e2t(&["r1"], &redis.url(), "greedy").await;
+    let http = all_live(&xs).await;
+    // UE 1's record from an earlier flight, of a later generation and with more reports
+    // than this flight will have.
+    let conn = Redis::open(&redis.url(), Duration::from_secs(1)).expect("a redis URL");
+    let old = SessionRecord {
+        by: "r9/old".into(),
+        serving: Some(0),
+        stats: SessionStats {
+            reports: 100_000,
+            handovers: 5_000,
+            ..Default::default()
+        },
+        fallback: None,
+        policy: None,
+        pending: None,
+        generation: 3,
+        plan: Some("an-earlier-flight@0".into()),
+    };
+    let _: () = conn
+        .run(
+            "SET",
+            redis::cmd("SET")
+                .arg(sessions::key(NS, "1"))
+                .arg(serde_json::to_string(&old).expect("json")),
+        )
+        .await
+        .expect("SET");
+    let o = crate::common::fleet(&http.join(","), vec![0], 300);
+    let r = crate::common::fly_over_e2t(o, ep).await;
+    let (off, reports) = session_counts(&r, &xs);
+    assert!(off.is_empty(), "the new flight's counters: {off:?}");
+    assert_eq!(
+        reports, r.ue_reports_sent,
+        "from nothing, not from the old record"
+    );
+    let counts = session_record_counts(&xs);
+    for x in xs {
+        x.stop().await;
+    }
+    let found = sessions::fetch(&conn, NS, &["1".to_string()])
+        .await
+        .expect("redis");
+    let rec = found[0].record.as_ref().expect("the new flight's record");
+    assert_eq!(rec.generation, 4, "written past the old record");
+    assert_ne!(rec.plan, old.plan);
+    // Its counts are the new flight's, as of its last record (the session's own are exact,
+    // above; a record may miss the acknowledgements after the UE's last report when the
+    // flight's end closed the streams before the stop: seen in 2 runs of 8).
+    assert!(
+        rec.stats.handovers <= u64::from(r.uavs[0].kpis.handovers)
+            && rec.stats.reports <= r.ue_reports_sent,
+        "{rec:?}; {counts}"
+    );
+}
+
 /// A replica that joins mid-flight takes its share of the nodes from the others, which write
 /// the records of the sessions they give up as they go: every UAV's episode is the offline
 /// one, and its counters are exact, reports included (nothing died).

@@ -409,18 +409,8 @@ impl NodeWorker {
         let Some(r) = &sh.replica else {
             return;
         };
-        let stats = s.cmd.stats();
-        let fallback = s.fallback.memory();
-        let policy = s.policy.as_ref().and_then(|p| p.memory());
-        let now = crate::xapp::sessions::SharedMark {
-            serving: s.cmd.serving(),
-            handovers: stats.handovers,
-            commands_failed: stats.commands_failed,
-            fallback,
-            policy,
-            pending,
-            reports: stats.reports,
-        };
+        let now = Self::mark_of(s, pending);
+        let (stats, fallback, policy) = (s.cmd.stats(), now.fallback, now.policy);
         if s.shared
             .is_some_and(|last| !last.due(&now, fallback_decides))
         {
@@ -456,6 +446,23 @@ impl NodeWorker {
         }
     }
 
+    /// What a record of `s` written now would hold (`pending`: its command in flight).
+    fn mark_of(
+        s: &crate::xapp::sessions::UavSession,
+        pending: Option<u32>,
+    ) -> crate::xapp::sessions::SharedMark {
+        let stats = s.cmd.stats();
+        crate::xapp::sessions::SharedMark {
+            serving: s.cmd.serving(),
+            handovers: stats.handovers,
+            commands_failed: stats.commands_failed,
+            fallback: s.fallback.memory(),
+            policy: s.policy.as_ref().and_then(|p| p.memory()),
+            pending,
+            reports: stats.reports,
+        }
+    }
+
     /// Several replicas: notes the records of the UEs `commands` are for, naming each
     /// command: they are written with its claim, before it is sent, so that the replica the UE
     /// goes to finds the record the command left from, with the reports counted up to it.
@@ -484,7 +491,8 @@ impl NodeWorker {
     }
 
     /// Several replicas: the records of every session this node serves that changed since its
-    /// last record, written when the node is given up (its lease given back or lapsed, or the
+    /// last record (an acknowledgement after its last report included), written when the node
+    /// is given up (its lease given back or lapsed, or the
     /// xApp stopping): the replica taking it over goes on from the last report decided here,
     /// its report counts included.
     pub(crate) fn final_records(&mut self) -> Vec<crate::replica::sessions::Write> {
@@ -499,7 +507,8 @@ impl NodeWorker {
                     .cmd
                     .serving()
                     .is_some_and(|c| self.served.get(c).copied().unwrap_or(false));
-                if here && s.shared.is_some_and(|m| m.reports != s.cmd.stats().reports) {
+                let pending = s.cmd.pending().map(|p| p.instance());
+                if here && s.shared.is_some_and(|m| m != Self::mark_of(s, pending)) {
                     s.shared = None;
                     Self::note_record(&sh, ue.as_str(), s, true, &mut records);
                 }
