@@ -434,9 +434,15 @@ impl NodeWorker {
                     reports: stats.reports,
                     json,
                 };
-                // One record a UE an indication: a later note replaces an earlier one (of the
-                // same report count, it would not land after it).
-                match records.iter_mut().rev().find(|x| x.ue == ue) {
+                // One record a UE an indication: a command's note replaces the loop's (of the
+                // same report count, it would not land after it). The loop notes each UE once,
+                // so only a command's note looks for an earlier one.
+                let earlier = if pending.is_some() && s.cmd.pending().is_none() {
+                    records.iter_mut().rev().find(|x| x.ue == ue)
+                } else {
+                    None
+                };
+                match earlier {
                     Some(x) => *x = w,
                     None => records.push(w),
                 }
