@@ -212,6 +212,64 @@ async fn a_ues_command_claim_holds_others_back_while_it_may_still_run() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_fleets_counters_add_each_processs_counts_once_however_often_it_syncs() {
+    use uav_handover::replica::counters::{self, FleetCounters};
+    let _watchdog = crate::common::Watchdog::arm(
+        "the_fleets_counters_add_each_processs_counts_once_however_often_it_syncs",
+        Duration::from_secs(60),
+    );
+    let Some(r) = RedisServer::start() else {
+        return;
+    };
+    let redis = Arc::new(Redis::open(&r.url(), Duration::from_millis(300)).expect("a redis URL"));
+    let a = FleetCounters::new(redis.clone(), NS, "r1/aa");
+    let b = FleetCounters::new(redis.clone(), NS, "r2/bb");
+    let t = |v: &[(&str, u64)]| -> Vec<(String, u64)> {
+        v.iter().map(|(n, v)| (n.to_string(), *v)).collect()
+    };
+    assert_eq!(a.totals().await.expect("redis"), t(&[]));
+    assert_eq!(
+        a.add(&[("sent", 3), ("acked", 1)]).await.expect("redis"),
+        t(&[("acked", 1), ("sent", 3)])
+    );
+    // The same sync again (its answer lost, say): nothing more.
+    assert_eq!(
+        a.add(&[("sent", 3), ("acked", 1)]).await.expect("redis"),
+        t(&[("acked", 1), ("sent", 3)])
+    );
+    // Grown counts add what grew; another process adds its own.
+    a.add(&[("sent", 5), ("acked", 1)]).await.expect("redis");
+    assert_eq!(
+        b.add(&[("sent", 2), ("acked", 2)]).await.expect("redis"),
+        t(&[("acked", 3), ("sent", 7)])
+    );
+    // A count that went back takes nothing away.
+    assert_eq!(
+        a.add(&[("sent", 4), ("acked", 0)]).await.expect("redis"),
+        t(&[("acked", 3), ("sent", 7)])
+    );
+    // SDL's layout, and what each process added, expiring.
+    let conn = Redis::open(&r.url(), Duration::from_secs(1)).expect("a redis URL");
+    assert_eq!(counters::totals_key(NS), sdl_key(NS, "counters"));
+    let added: Vec<String> = conn
+        .run(
+            "HGETALL",
+            redis::cmd("HGETALL").arg(counters::added_key(NS, "r1/aa")),
+        )
+        .await
+        .expect("HGETALL");
+    assert_eq!(added.len(), 4, "{added:?}");
+    let ttl: i64 = conn
+        .run(
+            "PTTL",
+            redis::cmd("PTTL").arg(counters::added_key(NS, "r2/bb")),
+        )
+        .await
+        .expect("PTTL");
+    assert!(ttl > 0, "what a process added expires: {ttl}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_newer_one() {
     use uav_handover::policy::Memory;
     use uav_handover::replica::claim::{Claim, Claims};
@@ -248,6 +306,7 @@ async fn a_session_record_is_written_only_by_its_nodes_holder_and_never_over_a_n
         pending: None,
         generation,
         plan: Some("f7@0".into()),
+        heard_ms: Some(1_000 + i64::try_from(reports).unwrap_or(0) * 100),
     };
     let write = |ue: &str, rec: &SessionRecord| Write {
         ue: ue.into(),
@@ -871,6 +930,8 @@ fn replica_config_with(
         redis_timeout_ms: 300,
         map_sync_ms: 200,
         map_base_ms: 2000,
+        // The fleet's counters synced several times a flight.
+        state_snapshot_ms: 200,
         ..crate::common::policy(policy)
     }
 }
@@ -1060,6 +1121,64 @@ fn session_record_counts(xs: &[crate::common::Running]) -> String {
     format!("session records: {}", parts.join(", "))
 }
 
+/// The durable counters the fleet's totals are checked on: (registered name, exported name).
+const FLEET_CHECKED: [(&str, &str); 5] = [
+    (
+        "handover_commands_sent",
+        "uav_handover_handover_commands_sent_total",
+    ),
+    (
+        "handover_commands_acknowledged",
+        "uav_handover_handover_commands_acknowledged_total",
+    ),
+    (
+        "ue_reports_received",
+        "uav_handover_ue_reports_received_total",
+    ),
+    ("ue_decisions", "uav_handover_ue_decisions_total"),
+    ("outage_reports", "uav_handover_outage_reports_total"),
+];
+
+/// Waits (up to 10 s) until the fleet's counters in the Redis at `url` are, for each of
+/// [`FLEET_CHECKED`], the sum over the replicas `xs` plus `gone` (counted by replicas no longer
+/// in `xs`, by registered name; absent: none), and every replica's `fleet_counts` says so;
+/// the totals, by registered name. Panics naming the counters that differ.
+async fn fleet_in_step(
+    url: &str,
+    xs: &[crate::common::Running],
+    gone: &[(&str, u64)],
+) -> std::collections::BTreeMap<String, u64> {
+    use uav_handover::replica::counters::FleetCounters;
+    let redis = Arc::new(Redis::open(url, Duration::from_secs(1)).expect("a redis URL"));
+    let reader = FleetCounters::new(redis, NS, "test/reader");
+    let started = Instant::now();
+    loop {
+        let totals: std::collections::BTreeMap<String, u64> =
+            reader.totals().await.expect("redis").into_iter().collect();
+        let off: Vec<String> = FLEET_CHECKED
+            .iter()
+            .filter_map(|(name, exported)| {
+                let own: f64 = xs.iter().map(|x| x.metric(exported)).sum();
+                let extra = gone.iter().find(|(n, _)| n == name).map_or(0, |(_, v)| *v);
+                let want = own as u64 + extra;
+                let got = totals.get(*name).copied().unwrap_or(0);
+                let gauge = format!("uav_handover_fleet_counts{{counter=\"{name}\"}}");
+                let shown: Vec<f64> = xs.iter().map(|x| x.metric(&gauge)).collect();
+                (got != want || shown.iter().any(|&g| g as u64 != got))
+                    .then(|| format!("{name}: redis {got}, replicas' sum {want}, shown {shown:?}"))
+            })
+            .collect();
+        if off.is_empty() {
+            return totals;
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(10),
+            "the fleet's counters: {off:?}"
+        );
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
 /// xApp replicas `ids` over the Redis at `redis` and an emulator E2T bound here (its address
 /// returned too), to fly with [`crate::common::fly_over_e2t`].
 async fn replicas_over_e2t(
@@ -1243,6 +1362,18 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
     for x in &xs {
         assert!(x.metric("uav_handover_map_reports_from_replicas_total") > 0.0);
     }
+    // The fleet's counters in Redis: every replica's counts added once, exact.
+    let fleet = fleet_in_step(&redis.url(), &xs, &[]).await;
+    assert_eq!(
+        fleet.get("handover_commands_acknowledged").copied(),
+        Some(r.handovers_applied),
+        "the fleet's acknowledgements are the handovers applied: {fleet:?}"
+    );
+    assert_eq!(
+        fleet.get("ue_reports_received").copied(),
+        Some(r.ue_reports_sent),
+        "{fleet:?}"
+    );
     // Redis is off the decision path: its commands come from the lease rounds and the plan
     // reads, whatever the decisions.
     eprintln!(
@@ -1341,6 +1472,7 @@ async fn a_session_record_of_an_earlier_plan_is_superseded_not_taken_up() {
         pending: None,
         generation: 3,
         plan: Some("an-earlier-flight@0".into()),
+        heard_ms: None,
     };
     let _: () = conn
         .run(
@@ -1582,6 +1714,38 @@ async fn kill_one_of_three(policy: PolicyKind) {
         reports <= r.ue_reports_sent && r.ue_reports_sent - reports < lag * uavs as u64,
         "the UEs' sessions count {reports} reports of {} sent",
         r.ue_reports_sent
+    );
+    // The fleet's counters hold every survivor's acknowledgements and the victim's up to its
+    // last sync, each once: never more than the handovers applied.
+    let reader = uav_handover::replica::counters::FleetCounters::new(
+        Arc::new(Redis::open(&redis.url(), Duration::from_secs(1)).expect("a redis URL")),
+        NS,
+        "test/reader",
+    );
+    let acked = async || {
+        reader
+            .totals()
+            .await
+            .expect("redis")
+            .into_iter()
+            .find(|(n, _)| n == "handover_commands_acknowledged")
+            .map_or(0, |(_, v)| v)
+    };
+    let survivors: f64 = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_handover_commands_acknowledged_total"))
+        .sum();
+    until(
+        Duration::from_secs(10),
+        "the survivors' acknowledgements in the fleet's counters",
+        async || acked().await >= survivors as u64,
+    )
+    .await;
+    let fleet_acked = acked().await;
+    assert!(
+        fleet_acked <= r.handovers_applied,
+        "the fleet's counters hold {fleet_acked} acknowledgements of {} handovers",
+        r.handovers_applied
     );
     eprintln!(
         "kill -9 of a replica holding {victim_nodes} nodes ({policy}, timer running at the \

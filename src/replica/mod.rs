@@ -13,11 +13,13 @@
 //!   once.
 //! - [`sessions`]: a UAV's session (counters, policy memory) carried to the replica a UE
 //!   moves to.
+//! - [`counters`]: the fleet's durable counters, each replica's counts added once.
 //!
 //! `serve` runs them with `redis_address` set (`crate::xapp::replicas`): over E2T, each
 //! replica subscribes only to the nodes whose leases it holds, and shares its A1 plans.
 
 pub mod claim;
+pub mod counters;
 pub mod lease;
 pub mod map;
 pub mod plans;

@@ -76,6 +76,11 @@ pub struct SessionRecord {
     /// taken up by a session of a new one.
     #[serde(default)]
     pub plan: Option<String>,
+    /// The collection time (Unix ms, the KPM indication header's) of the last report `stats`
+    /// counts: a replica taking the record up does not count that report again if the node's
+    /// new subscription delivers it once more.
+    #[serde(default)]
+    pub heard_ms: Option<i64>,
 }
 
 /// The identity of a plan as a session record names it: `<flight id>@<first waypoint, ns>`.
@@ -211,6 +216,7 @@ mod tests {
             pending: Some(7),
             generation: 2,
             plan: Some("f1@5".into()),
+            heard_ms: Some(1_797_195_600_500),
         };
         let json = serde_json::to_string(&r).unwrap();
         assert_eq!(serde_json::from_str::<SessionRecord>(&json).unwrap(), r);
@@ -218,6 +224,7 @@ mod tests {
             "outage_reports":0,"fallbacks":0,"commands_failed":0}}"#;
         let b: SessionRecord = serde_json::from_str(bare).unwrap();
         assert_eq!((b.fallback, b.policy, b.pending), (None, None, None));
+        assert_eq!(b.heard_ms, None);
         assert_eq!((b.generation, b.plan), (0, None));
     }
 }

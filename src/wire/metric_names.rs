@@ -171,6 +171,10 @@ pub const COMMAND_CLAIMS_TOTAL: &str = "uav_handover_command_claims_total";
 pub const SESSION_RECORDS: &str = "session_records";
 /// `uav_handover_session_records_total`, as exported.
 pub const SESSION_RECORDS_TOTAL: &str = "uav_handover_session_records_total";
+/// Registered name of `uav_handover_fleet_counts`.
+pub const FLEET_COUNTS: &str = "fleet_counts";
+/// `uav_handover_fleet_counts`, as exported.
+pub const FLEET_COUNTS_SAMPLE: &str = "uav_handover_fleet_counts";
 /// Registered name of `uav_handover_replica_info`.
 pub const REPLICA: &str = "replica";
 /// `uav_handover_replica_info`, as exported.
@@ -237,5 +241,6 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     ),
     (COMMAND_CLAIMS, COMMAND_CLAIMS_TOTAL, "_total"),
     (SESSION_RECORDS, SESSION_RECORDS_TOTAL, "_total"),
+    (FLEET_COUNTS, FLEET_COUNTS_SAMPLE, ""),
     (REPLICA, REPLICA_INFO, "_info"),
 ];

@@ -152,7 +152,7 @@ impl NodeWorker {
         self.queued.clear();
         // Counted locally and added once: thousands of UEs share one indication.
         let (mut n_decisions, mut n_outage, mut n_unknown) = (0u64, 0u64, 0u64);
-        let (mut n_mapped, mut n_unmapped) = (0u64, 0u64);
+        let (mut n_mapped, mut n_unmapped, mut n_counted) = (0u64, 0u64, 0u64);
         self.map_positions.clear();
         self.map_values.clear();
         m.ue_reports_received.inc_by(ind.received() as u64);
@@ -193,7 +193,10 @@ impl NodeWorker {
             if let (Some(cur), Some(heard)) = (s.cmd.serving(), s.serving_heard) {
                 if cur != serving && !self.served.get(cur).copied().unwrap_or(false) {
                     let commanded = s.cmd.pending().is_some_and(|p| p.target() == serving)
-                        || s.cmd.awaiting().iter().any(|a| a.target == serving);
+                        || s.cmd.awaiting().iter().any(|a| a.target == serving)
+                        || s.claimed_elsewhere.is_some_and(|(t, at)| {
+                            t == serving && received.saturating_duration_since(at) < timeout
+                        });
                     let silent = received.saturating_duration_since(heard)
                         >= crate::xapp::sessions::NODE_SILENCE;
                     // Several replicas: its last serving cell, or the target of the command in
@@ -214,13 +217,27 @@ impl NodeWorker {
                 }
             }
             s.serving_heard = Some(received);
+            if s.claimed_elsewhere.is_some_and(|(t, _)| t == serving) {
+                s.claimed_elsewhere = None;
+            }
             if let Some(r) = &sh.replica {
                 s.heard_epoch = r.epoch();
             }
             s.last_seen = received;
-            let outage = sinr_db[serving] < sh.params.sinr_threshold_db;
-            n_outage += outage as u64;
-            s.cmd.count_report(outage);
+            // Several replicas: a report the record taken up already counted (sent again to
+            // the node's new subscriber) is decided on, but not counted nor mapped again.
+            let counted = s
+                .counted_before
+                .take()
+                .is_some_and(|t| ind.collection_time_ms <= t);
+            if counted {
+                n_counted += 1;
+            } else {
+                let outage = sinr_db[serving] < sh.params.sinr_threshold_db;
+                n_outage += outage as u64;
+                s.cmd.count_report(outage);
+                s.counted_ms = Some(ind.collection_time_ms);
+            }
             let was_active = s.cmd.serving().is_some();
             // A command restored after a restart is settled by the first report collected after
             // it (or the third since the restart): executed when the UE is on its target.
@@ -255,7 +272,7 @@ impl NodeWorker {
             }
             s.cmd.prune(timeout, received);
             let located = s.locate(report_ns, sh.params.step_s, max_age_ns);
-            if let Some(l) = located {
+            if let Some(l) = located.filter(|_| !counted) {
                 // The map learns from every located report (telemetry's position when fresh),
                 // unmeasured cells as NaN, de-filtered along the UE's own report sequence.
                 for (v, &r) in self.map_row.iter_mut().zip(sinr_db) {
@@ -334,6 +351,10 @@ impl NodeWorker {
         m.ue_decisions.inc_by(n_decisions);
         m.outage_reports.inc_by(n_outage);
         m.unknown_ue_reports.inc_by(n_unknown);
+        m.session_records(
+            crate::xapp::metrics::SessionRecordOutcome::CountedAlready,
+            n_counted,
+        );
         for (step, n) in [(MapStep::Mapped, n_mapped), (MapStep::Unmapped, n_unmapped)] {
             if n > 0 {
                 m.map_decisions.get_or_create(&StepLabel { step }).inc_by(n);
@@ -425,6 +446,7 @@ impl NodeWorker {
             pending,
             generation: s.generation,
             plan: s.plan.as_deref().map(crate::replica::sessions::plan_id),
+            heard_ms: s.counted_ms,
         };
         match serde_json::to_string(&record) {
             Ok(json) => {
@@ -567,7 +589,18 @@ impl NodeWorker {
             return;
         };
         use crate::xapp::metrics::SessionRecordOutcome as O;
+        let now = Instant::now();
         for ((ue, serving), f) in stale.iter().zip(found) {
+            // A command claimed from the cell the UE is on may still run (even with no record:
+            // a Redis restarted empty holds only the claims made since): its target's report
+            // of the UE is then believed at once.
+            if let Some((_, _, target)) = f
+                .command
+                .filter(|&(_, source, target)| source == *serving && target != *serving)
+            {
+                sh.sessions
+                    .with_session(ue, |s| s.claimed_elsewhere = Some((target, now)));
+            }
             let Some(rec) = f.record else {
                 sh.metrics.session_records(O::NoneFound, 1);
                 continue;
@@ -603,6 +636,8 @@ impl NodeWorker {
                 }
                 s.generation = rec.generation.saturating_add(1);
                 s.cmd.adopt_stats(stats);
+                s.counted_ms = rec.heard_ms;
+                s.counted_before = rec.heard_ms;
                 s.fallback.recall(&rec.fallback.unwrap_or_default());
                 if let (Some(p), Some(m)) = (s.policy.as_mut(), rec.policy.as_ref()) {
                     p.recall(m);
@@ -1373,6 +1408,138 @@ mod tests {
             metric(
                 &sh,
                 "uav_handover_handover_commands_failed_total{cause=\"e2-node/control-processing-overload\"}"
+            ),
+            Some(1.0)
+        );
+    }
+
+    #[test]
+    fn a_report_the_record_taken_up_already_counted_is_decided_on_but_not_counted_again() {
+        use crate::replica::sessions::{Found, SessionRecord, plan_id};
+        let config = XappConfig {
+            policy: "greedy".into(),
+            // Never connected: the worker is driven by hand, as the node loop drives it.
+            redis_address: Some("redis://127.0.0.1:9".into()),
+            ..XappConfig::default()
+        };
+        let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+        sh.store_plans(vec![plan("1"), plan("2")]).unwrap();
+        let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1, 2, 3, 4], &[]).unwrap();
+        w.share_sessions();
+        // Another replica counted UE 1's reports up to the one collected at 500 ms, and UE
+        // 2's up to 400 ms.
+        let plan_of = |ue| {
+            sh.sessions
+                .with_session(ue, |s| s.plan.as_deref().map(plan_id))
+                .flatten()
+        };
+        let record = |reports, heard_ms| SessionRecord {
+            by: "r9/other".into(),
+            serving: Some(0),
+            stats: crate::xapp::sessions::SessionStats {
+                reports,
+                ..Default::default()
+            },
+            fallback: None,
+            policy: None,
+            pending: None,
+            generation: 1,
+            plan: plan_of("1"),
+            heard_ms: Some(heard_ms),
+        };
+        let mut r2 = record(5, T0_MS + 400);
+        r2.plan = plan_of("2");
+        assert!(r2.plan.is_some());
+        let strong = [10.0, 0.0, -5.0, -5.0, -5.0];
+        // This node's new subscriber is sent the 500 ms step again.
+        let ind = indication(
+            T0_MS + 500,
+            vec![report(1, 0, &strong), report(2, 0, &strong)],
+        );
+        let r = w.resolve(&ind);
+        let stale = w.stale(&r);
+        assert_eq!(stale.len(), 2, "neither UE was heard here");
+        let found = |rec| Found {
+            record: Some(rec),
+            command: None,
+        };
+        w.take_up(&stale, vec![found(record(6, T0_MS + 500)), found(r2)]);
+        w.on_indication(&r);
+        let reports = |ue| sh.session_view(ue).unwrap().stats.reports;
+        assert_eq!(reports("1"), 6, "UE 1's 500 ms report was counted already");
+        assert_eq!(reports("2"), 6, "UE 2's record ended a report before it");
+        assert_eq!(
+            metric(
+                &sh,
+                "uav_handover_session_records_total{outcome=\"counted-already\"}"
+            ),
+            Some(1.0)
+        );
+        assert_eq!(sh.session_view("1").unwrap().serving_cell, Some(0));
+        // Only the first report after the take-up can be one the record counted: later ones
+        // are counted whatever their time stamp says.
+        feed(&mut w, indication(T0_MS + 500, vec![report(1, 0, &strong)]));
+        assert_eq!(reports("1"), 7);
+    }
+
+    #[test]
+    fn a_command_another_replica_claimed_explains_the_ues_report_from_its_target() {
+        use crate::replica::sessions::Found;
+        let config = XappConfig {
+            policy: "greedy".into(),
+            // Never connected: the workers are driven by hand, as the node loop drives them.
+            redis_address: Some("redis://127.0.0.1:9".into()),
+            ..XappConfig::default()
+        };
+        let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
+        sh.store_plans(vec![plan("1"), plan("2")]).unwrap();
+        // This replica holds node A (cells 0 and 1) and node B (cells 2 to 4).
+        let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
+        let mut b = NodeWorker::new(sh.clone(), 2, "gnb-b", &[2, 3, 4], &[0, 1]).unwrap();
+        a.share_sessions();
+        b.share_sessions();
+        let t0 = Instant::now();
+        let strong0 = [10.0, 0.0, -5.0, -5.0, -5.0];
+        // Node A reports both UEs on cell 0, first here since A was taken over: UE 1's session
+        // in Redis holds another replica's claim of a handover from cell 0 to cell 2 (no
+        // record: Redis restarted empty, say); UE 2's holds nothing.
+        let r = a.resolve(&indication(
+            T0_MS,
+            vec![report(1, 0, &strong0), report(2, 0, &strong0)],
+        ));
+        let stale = a.stale(&r);
+        assert_eq!(stale.len(), 2);
+        let claim = Found {
+            record: None,
+            command: Some((7, 0, 2)),
+        };
+        let nothing = Found {
+            record: None,
+            command: None,
+        };
+        a.take_up(&stale, vec![claim, nothing]);
+        assert!(a.on_indication_at(&r, t0).is_empty());
+        // The claimed command ran: node B reports both on cell 2 at the next step.
+        let strong2 = [-5.0, -5.0, 10.0, 0.0, -5.0];
+        let r = b.resolve(&indication(
+            T0_MS + 100,
+            vec![report(1, 2, &strong2), report(2, 2, &strong2)],
+        ));
+        b.on_indication_at(&r, t0 + Duration::from_millis(100));
+        assert_eq!(
+            sh.session_view("1").unwrap().serving_cell,
+            Some(2),
+            "UE 1 went where the claim sent it"
+        );
+        assert_eq!(
+            sh.session_view("2").unwrap().serving_cell,
+            Some(0),
+            "UE 2's move is unexplained: node A has not been silent about it"
+        );
+        assert_eq!(
+            metric(
+                &sh,
+                "uav_handover_invalid_ue_reports_total{reason=\"other-nodes-ue\"}"
             ),
             Some(1.0)
         );

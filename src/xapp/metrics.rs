@@ -114,6 +114,9 @@ label_values! {
         NoneFound => "none-found",
         /// Not read: Redis did not answer (the session goes on from what this replica holds).
         Unread => "unread",
+        /// A report that the record just taken up already counts (its node's step sent again
+        /// to the node's new subscriber): decided on, not counted again.
+        CountedAlready => "counted-already",
     }
 }
 
@@ -328,6 +331,10 @@ pub struct Metrics {
     pub command_claims: Family<ClaimLabel, Counter>,
     /// UAV session records written to and read from Redis, by outcome (with `redis_address`).
     pub session_records: Family<SessionRecordLabel, Counter>,
+    /// The fleet's durable counters as Redis held them at this replica's last sync, every
+    /// replica's counts added once (`counter`: the counter's registered name; with
+    /// `redis_address`, [`crate::replica::counters`]): every replica exports the same values.
+    pub fleet_counts: Family<FleetLabel, Gauge>,
     /// What the CPU counters had been brought to, ns (the xApp's stages, then the process).
     cpu_synced: Mutex<[u64; 4]>,
 }
@@ -337,6 +344,13 @@ pub struct Metrics {
 pub struct StageLabel {
     /// The stage ([`Stage::label`]).
     pub stage: String,
+}
+
+/// The `counter` label of [`Metrics::fleet_counts`].
+#[derive(Debug, Clone, PartialEq, Eq, Hash, EncodeLabelSet)]
+pub struct FleetLabel {
+    /// The durable counter's registered name (`handover_commands_sent`, ...).
+    pub counter: String,
 }
 
 /// The `step` label of [`Metrics::map_decisions`].
@@ -392,6 +406,7 @@ impl Metrics {
             cpu_seconds: Family::default(),
             process_cpu_seconds: Counter::default(),
             replica_nodes_held: Gauge::default(),
+            fleet_counts: Family::default(),
             replicas_live: Gauge::default(),
             redis_errors: Counter::default(),
             plans_from_replicas: Counter::default(),
@@ -607,6 +622,12 @@ impl Metrics {
             "UAV session records written to and read from Redis, by outcome",
             m.session_records.clone(),
         );
+        r.register(
+            names::FLEET_COUNTS,
+            "The fleet's durable counters in Redis, every replica's counts added once, as of \
+             this replica's last sync (the same on every replica)",
+            m.fleet_counts.clone(),
+        );
         if let Some(id) = replica {
             r.register(
                 names::REPLICA,
@@ -677,6 +698,17 @@ impl Metrics {
             .into_iter()
             .find(|(n, _)| *n == name)
             .map(|(_, c)| c)
+    }
+
+    /// Sets the fleet's counters to `totals` (by registered name), as read from Redis.
+    pub fn set_fleet_counts(&self, totals: &[(String, u64)]) {
+        for (name, v) in totals {
+            self.fleet_counts
+                .get_or_create(&FleetLabel {
+                    counter: name.clone(),
+                })
+                .set(i64::try_from(*v).unwrap_or(i64::MAX));
+        }
     }
 
     /// Counts one failed command.
@@ -773,6 +805,7 @@ mod tests {
         Metrics::reason(&m.indications_shed, Shed::Stale);
         m.claims(ClaimOutcome::Claimed, 1);
         m.session_records(SessionRecordOutcome::Written, 1);
+        m.set_fleet_counts(&[("ue_decisions".to_string(), 1)]);
         m.map_decisions
             .get_or_create(&StepLabel {
                 step: MapStep::Mapped,

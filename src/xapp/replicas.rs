@@ -29,6 +29,7 @@ use tokio_util::sync::CancellationToken;
 
 use crate::replica::ReplicaError;
 use crate::replica::claim::{Claim, Claims};
+use crate::replica::counters::FleetCounters;
 use crate::replica::lease::{LeaseConfig, Leases};
 use crate::replica::map::{MapLog, MapSync};
 use crate::replica::plans::{Change, PlanExchange};
@@ -73,6 +74,11 @@ pub struct Replica {
     pub(crate) plans: PlanExchange,
     /// The commands in flight, claimed per UE.
     claims: Claims,
+    /// This process's share of the fleet's durable counters.
+    counters: FleetCounters,
+    /// The durable counters as restored from the state file at start (counted by an earlier
+    /// process, which added them to the fleet's): set once start-up has restored them.
+    counts_base: std::sync::OnceLock<Vec<(&'static str, u64)>>,
     /// The map exchange (set by [`Replica::share_map`] once the map's shape is known).
     map: std::sync::OnceLock<MapSync>,
     /// The Redis the map exchange uses (its own connection, [`MAP_DEADLINE`]).
@@ -110,6 +116,8 @@ impl Replica {
         // Claims on a connection of their own: a reconnect on it never holds a lease renewal up.
         let claims_redis = Arc::new(Redis::open(url, redis.deadline())?);
         Ok(Some(Replica {
+            counters: FleetCounters::new(redis.clone(), NAMESPACE, &incarnation),
+            counts_base: std::sync::OnceLock::new(),
             claims: Claims::new(claims_redis, NAMESPACE, &incarnation),
             plans: PlanExchange::new(redis.clone(), NAMESPACE, &id),
             map: std::sync::OnceLock::new(),
@@ -133,6 +141,12 @@ impl Replica {
     /// or lapsed is seen at once).
     pub fn holds(&self, node: &str) -> bool {
         self.held.borrow().holds(node)
+    }
+
+    /// Notes the durable counters restored at start (`counts`): the fleet's totals get only
+    /// what this process counts on top of them. Later calls are ignored.
+    pub(crate) fn restored_counts(&self, counts: Vec<(&'static str, u64)>) {
+        let _ = self.counts_base.set(counts);
     }
 
     /// Shares the radio map shaped as `like` (called once, at start-up; later calls are
@@ -378,7 +392,8 @@ pub async fn run(shared: Arc<Shared>, stop: CancellationToken) {
     );
     let plans = sync_plans(shared.clone(), stop.clone());
     let map = sync_map(shared.clone(), stop.clone());
-    tokio::join!(nodes, plans, map);
+    let counters = sync_counters(shared.clone(), stop.clone());
+    tokio::join!(nodes, plans, map, counters);
     metrics.replica_nodes_held.set(0);
 }
 
@@ -451,6 +466,48 @@ async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
         tokio::select! {
             _ = stop.cancelled() => return,
             _ = tokio::time::sleep(every) => {}
+        }
+    }
+}
+
+/// Adds this process's durable counts to the fleet's in Redis every `state_snapshot_ms`
+/// (and sets `fleet_counts` to the totals), until `stop`; once more then, so that a replica
+/// stopping adds what it counted last.
+async fn sync_counters(shared: Arc<Shared>, stop: CancellationToken) {
+    let Some(r) = &shared.replica else {
+        return;
+    };
+    let every = Duration::from_millis(shared.config.state_snapshot_ms);
+    let base = r.counts_base.get().cloned().unwrap_or_default();
+    let mut said = false;
+    loop {
+        let stopping = tokio::select! {
+            _ = stop.cancelled() => true,
+            _ = tokio::time::sleep(every) => false,
+        };
+        let own = crate::replica::counters::own_counts(&shared.metrics.durable_counters(), &base);
+        match r.counters.add(&own).await {
+            Ok(totals) => {
+                shared.metrics.set_fleet_counts(&totals);
+                if said {
+                    tracing::info!("Redis answers again: the fleet's counters are added to");
+                    said = false;
+                }
+            }
+            Err(e) => {
+                shared.metrics.redis_errors.inc();
+                if !said {
+                    said = true;
+                    tracing::warn!(
+                        "the fleet's counters: {e}; retrying every {} ms (nothing is counted \
+                         twice: each sync sends this process's whole counts)",
+                        every.as_millis()
+                    );
+                }
+            }
+        }
+        if stopping {
+            return;
         }
     }
 }

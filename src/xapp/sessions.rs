@@ -74,6 +74,21 @@ pub struct UavSession {
     /// Several replicas: the moves between replicas its state has made
     /// ([`crate::replica::sessions::SessionRecord::generation`]).
     pub(crate) generation: u64,
+    /// Several replicas: the collection time (Unix ms) of the last report this session
+    /// counted ([`crate::replica::sessions::SessionRecord::heard_ms`]).
+    pub(crate) counted_ms: Option<i64>,
+    /// Several replicas: the collection time of the last report the record taken up here
+    /// counted. The UE's first report after the take-up, if collected no later, is that
+    /// report sent again (a paced E2T sends a node's step again to its new subscriber) and is
+    /// not counted twice. Cleared at that report either way, so that a peer's clock stepping
+    /// back cannot stop the counts.
+    pub(crate) counted_before: Option<i64>,
+    /// Several replicas: the target of a command another replica claimed for the UE from the
+    /// cell it was reported on, found standing when this replica read the UE's session from
+    /// Redis, and when. A report of the UE on that cell within `control_timeout_ms` is the
+    /// command having run (its acknowledgement goes to the replica that sent it), not another
+    /// node's stray report.
+    pub(crate) claimed_elsewhere: Option<(crate::policy::CellId, Instant)>,
 }
 
 /// What a session record written to Redis held ([`crate::replica::sessions`]): the next one
@@ -158,6 +173,9 @@ impl UavSession {
             saved: None,
             shared: None,
             generation: 0,
+            counted_ms: None,
+            counted_before: None,
+            claimed_elsewhere: None,
         }
     }
 }

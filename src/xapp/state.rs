@@ -281,6 +281,10 @@ impl Shared {
         if let Some((loaded, replay)) = saved {
             shared.restore(loaded, replay)?;
         }
+        if let Some(r) = &shared.replica {
+            // Counted by an earlier process, which added them to the fleet's counters.
+            r.restored_counts(shared.metrics.durable_counters());
+        }
         Ok(shared)
     }
 
