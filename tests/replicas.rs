@@ -250,6 +250,23 @@ async fn the_fleets_counters_add_each_processs_counts_once_however_often_it_sync
     );
     // SDL's layout, and what each process added, expiring.
     let conn = Redis::open(&r.url(), Duration::from_secs(1)).expect("a redis URL");
+    // A total that is not a count (written by hand) stays as it is; the others still sync.
+    let _: () = conn
+        .run(
+            "HSET",
+            redis::cmd("HSET")
+                .arg(counters::totals_key(NS))
+                .arg("bogus")
+                .arg("x"),
+        )
+        .await
+        .expect("HSET");
+    assert_eq!(
+        b.add(&[("bogus", 9), ("sent", 3), ("acked", 2)])
+            .await
+            .expect("redis"),
+        t(&[("acked", 3), ("sent", 8)])
+    );
     assert_eq!(counters::totals_key(NS), sdl_key(NS, "counters"));
     let added: Vec<String> = conn
         .run(
@@ -259,6 +276,17 @@ async fn the_fleets_counters_add_each_processs_counts_once_however_often_it_sync
         .await
         .expect("HGETALL");
     assert_eq!(added.len(), 4, "{added:?}");
+    let added_b: Vec<String> = conn
+        .run(
+            "HGETALL",
+            redis::cmd("HGETALL").arg(counters::added_key(NS, "r2/bb")),
+        )
+        .await
+        .expect("HGETALL");
+    assert!(
+        !added_b.iter().any(|f| f == "bogus"),
+        "nothing noted as added to a total that is not a count: {added_b:?}"
+    );
     let ttl: i64 = conn
         .run(
             "PTTL",

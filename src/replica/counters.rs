@@ -38,9 +38,12 @@ for i = 2, #ARGV, 2 do
   local name = ARGV[i]
   local v = tonumber(ARGV[i + 1])
   local old = tonumber(redis.call('HGET', KEYS[2], name) or '0')
-  if v and old and v > old then
-    redis.call('HSET', KEYS[2], name, ARGV[i + 1])
+  local total = redis.call('HGET', KEYS[1], name)
+  -- A total that is not a count (written by something else) is left alone, and so is what
+  -- this incarnation added to it: the other counters still sync.
+  if v and old and v > old and (not total or tonumber(total)) then
     redis.call('HINCRBY', KEYS[1], name, string.format('%.0f', v - old))
+    redis.call('HSET', KEYS[2], name, ARGV[i + 1])
   end
 end
 redis.call('PEXPIRE', KEYS[2], ARGV[1])

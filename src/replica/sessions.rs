@@ -109,6 +109,8 @@ pub struct Found {
     pub record: Option<SessionRecord>,
     /// The UE's command claim standing, as `(instance, source, target)`.
     pub command: Option<(u32, usize, usize)>,
+    /// The incarnation that claimed it.
+    pub claimant: Option<String>,
 }
 
 /// The key of UE `ue`'s session record.
@@ -152,6 +154,7 @@ pub async fn fetch(
                 .as_deref()
                 .and_then(|v| serde_json::from_str(v).ok()),
             command: pair[1].as_deref().and_then(parse_claim),
+            claimant: pair[1].as_deref().and_then(claimant),
         })
         .collect())
 }
@@ -164,6 +167,12 @@ fn parse_claim(v: &str) -> Option<(u32, usize, usize)> {
     let source = it.next()?.parse().ok()?;
     let target = it.next()?.parse().ok()?;
     Some((instance, source, target))
+}
+
+/// The incarnation of a claim's value, if the value is a claim.
+fn claimant(v: &str) -> Option<String> {
+    parse_claim(v)?;
+    v.split(' ').next().map(str::to_string)
 }
 
 /// Session writes to make in an indication's round trip, fenced by a node's lease.
@@ -197,6 +206,8 @@ mod tests {
         assert_eq!(parse_claim("r1/ab12 7 3 4"), Some((7, 3, 4)));
         assert_eq!(parse_claim("r1/ab12 7 3"), None);
         assert_eq!(parse_claim("garbage"), None);
+        assert_eq!(claimant("r1/ab12 7 3 4").as_deref(), Some("r1/ab12"));
+        assert_eq!(claimant("r1/ab12 7"), None);
     }
 
     #[test]

@@ -194,8 +194,9 @@ impl NodeWorker {
                 if cur != serving && !self.served.get(cur).copied().unwrap_or(false) {
                     let commanded = s.cmd.pending().is_some_and(|p| p.target() == serving)
                         || s.cmd.awaiting().iter().any(|a| a.target == serving)
-                        || s.claimed_elsewhere.is_some_and(|(t, at)| {
-                            t == serving && received.saturating_duration_since(at) < timeout
+                        || s.claimed_elsewhere.is_some_and(|c| {
+                            c.target == serving
+                                && received.saturating_duration_since(c.at) < timeout
                         });
                     let silent = received.saturating_duration_since(heard)
                         >= crate::xapp::sessions::NODE_SILENCE;
@@ -217,8 +218,15 @@ impl NodeWorker {
                 }
             }
             s.serving_heard = Some(received);
-            if s.claimed_elsewhere.is_some_and(|(t, _)| t == serving) {
+            if let Some(c) = s.claimed_elsewhere.filter(|c| c.target == serving) {
+                // Another replica's command ran: its acknowledgement went to that replica, and
+                // the record taken up was written before it (or there was none).
                 s.claimed_elsewhere = None;
+                if c.count && s.cmd.serving() != Some(serving) {
+                    let mut stats = s.cmd.stats();
+                    stats.handovers = stats.handovers.saturating_add(1);
+                    s.cmd.adopt_stats(stats);
+                }
             }
             if let Some(r) = &sh.replica {
                 s.heard_epoch = r.epoch();
@@ -330,7 +338,10 @@ impl NodeWorker {
                     proposal
                 }
                 Err(why) => {
-                    s.cmd.count_fallback();
+                    // A report the record taken up counted already: its fallback too.
+                    if !counted {
+                        s.cmd.count_fallback();
+                    }
                     Metrics::reason(&m.fallback_decisions, why);
                     Proposal::Decided(a3)
                 }
@@ -591,20 +602,32 @@ impl NodeWorker {
         use crate::xapp::metrics::SessionRecordOutcome as O;
         let now = Instant::now();
         for ((ue, serving), f) in stale.iter().zip(found) {
-            // A command claimed from the cell the UE is on may still run (even with no record:
-            // a Redis restarted empty holds only the claims made since): its target's report
-            // of the UE is then believed at once.
-            if let Some((_, _, target)) = f
+            // Another replica's command claimed from the cell the UE is on may still run (even
+            // with no record: a Redis restarted empty holds only the claims made since): its
+            // target's report of the UE is then believed at once, and counted as its handover
+            // unless a record taken up counts it already.
+            let claim = f
                 .command
                 .filter(|&(_, source, target)| source == *serving && target != *serving)
-            {
-                sh.sessions
-                    .with_session(ue, |s| s.claimed_elsewhere = Some((target, now)));
-            }
+                .filter(|_| f.claimant.as_deref() != Some(r.incarnation()));
+            let note_claim = |count: bool| {
+                if let Some((instance, _, target)) = claim {
+                    sh.sessions.with_session(ue, |s| {
+                        s.claimed_elsewhere = Some(crate::xapp::sessions::ClaimedElsewhere {
+                            target,
+                            instance,
+                            count,
+                            at: now,
+                        });
+                    });
+                }
+            };
             let Some(rec) = f.record else {
+                note_claim(true);
                 sh.metrics.session_records(O::NoneFound, 1);
                 continue;
             };
+            note_claim(claim.is_some_and(|(instance, _, _)| rec.pending == Some(instance)));
             if rec.by == r.incarnation() {
                 // Its own: this replica's session is as new.
                 continue;
@@ -637,7 +660,9 @@ impl NodeWorker {
                 s.generation = rec.generation.saturating_add(1);
                 s.cmd.adopt_stats(stats);
                 s.counted_ms = rec.heard_ms;
-                s.counted_before = rec.heard_ms;
+                // Only a report on the record's own cell can be one it counted (its node's
+                // step sent again): another node's time stamps are another clock's.
+                s.counted_before = rec.heard_ms.filter(|_| rec.serving == Some(*serving));
                 s.fallback.recall(&rec.fallback.unwrap_or_default());
                 if let (Some(p), Some(m)) = (s.policy.as_mut(), rec.policy.as_ref()) {
                     p.recall(m);
@@ -1462,6 +1487,7 @@ mod tests {
         let found = |rec| Found {
             record: Some(rec),
             command: None,
+            claimant: None,
         };
         w.take_up(&stale, vec![found(record(6, T0_MS + 500)), found(r2)]);
         w.on_indication(&r);
@@ -1512,10 +1538,12 @@ mod tests {
         let claim = Found {
             record: None,
             command: Some((7, 0, 2)),
+            claimant: Some("r9/other".into()),
         };
         let nothing = Found {
             record: None,
             command: None,
+            claimant: None,
         };
         a.take_up(&stale, vec![claim, nothing]);
         assert!(a.on_indication_at(&r, t0).is_empty());
@@ -1530,6 +1558,11 @@ mod tests {
             sh.session_view("1").unwrap().serving_cell,
             Some(2),
             "UE 1 went where the claim sent it"
+        );
+        assert_eq!(
+            sh.session_view("1").unwrap().stats.handovers,
+            1,
+            "no record counts the claimed handover: this session does"
         );
         assert_eq!(
             sh.session_view("2").unwrap().serving_cell,

@@ -201,6 +201,11 @@ impl Shared {
                 }
             });
         }
+        // Several replicas: what the earlier process counted (the fleet's counters got it up to
+        // that process's last sync); what is settled next is this one's to add.
+        if let Some(r) = &self.replica {
+            r.restored_counts(self.metrics.durable_counters());
+        }
         // A command a report had shown done before the process died, whose acknowledgement
         // died with it, is counted acknowledged now (journalled as confirmed).
         for mut shard in self.sessions.each() {

@@ -363,6 +363,13 @@ pub async fn run(
     if tokio::time::timeout_at(deadline, replica).await.is_err() {
         tracing::warn!("shutdown grace period over before the node leases were given back");
     }
+    // Several replicas: the fleet's counters get what the E2 clients counted last.
+    if tokio::time::timeout_at(deadline, replicas::last_counter_sync(&shared))
+        .await
+        .is_err()
+    {
+        tracing::warn!("shutdown grace period over before the fleet's counters were synced");
+    }
     // The last snapshot, after the streams have drained.
     let last = async {
         let _ = snapshots.await;

@@ -471,31 +471,24 @@ async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
 }
 
 /// Adds this process's durable counts to the fleet's in Redis every `state_snapshot_ms`
-/// (and sets `fleet_counts` to the totals), until `stop`; once more then, so that a replica
-/// stopping adds what it counted last.
+/// (and sets `fleet_counts` to the totals), until `stop`. The last sync is
+/// [`last_counter_sync`], once the E2 clients have stopped counting.
 async fn sync_counters(shared: Arc<Shared>, stop: CancellationToken) {
-    let Some(r) = &shared.replica else {
-        return;
-    };
     let every = Duration::from_millis(shared.config.state_snapshot_ms);
-    let base = r.counts_base.get().cloned().unwrap_or_default();
     let mut said = false;
     loop {
-        let stopping = tokio::select! {
-            _ = stop.cancelled() => true,
-            _ = tokio::time::sleep(every) => false,
-        };
-        let own = crate::replica::counters::own_counts(&shared.metrics.durable_counters(), &base);
-        match r.counters.add(&own).await {
-            Ok(totals) => {
-                shared.metrics.set_fleet_counts(&totals);
+        tokio::select! {
+            _ = stop.cancelled() => return,
+            _ = tokio::time::sleep(every) => {}
+        }
+        match counter_sync(&shared).await {
+            Some(Ok(())) => {
                 if said {
                     tracing::info!("Redis answers again: the fleet's counters are added to");
                     said = false;
                 }
             }
-            Err(e) => {
-                shared.metrics.redis_errors.inc();
+            Some(Err(e)) => {
                 if !said {
                     said = true;
                     tracing::warn!(
@@ -505,10 +498,35 @@ async fn sync_counters(shared: Arc<Shared>, stop: CancellationToken) {
                     );
                 }
             }
+            None => return,
         }
-        if stopping {
-            return;
+    }
+}
+
+/// One sync of the fleet's counters (`None` for a single replica).
+async fn counter_sync(shared: &Shared) -> Option<Result<(), ReplicaError>> {
+    let r = shared.replica.as_ref()?;
+    let base = r.counts_base.get().cloned().unwrap_or_default();
+    let own = crate::replica::counters::own_counts(&shared.metrics.durable_counters(), &base);
+    Some(match r.counters.add(&own).await {
+        Ok(totals) => {
+            shared.metrics.set_fleet_counts(&totals);
+            Ok(())
         }
+        Err(e) => {
+            shared.metrics.redis_errors.inc();
+            Err(e)
+        }
+    })
+}
+
+/// The last sync of the fleet's counters, as the xApp stops: called once its E2 clients have
+/// ended, so that what they counted last is added too.
+pub async fn last_counter_sync(shared: &Shared) {
+    if let Some(Err(e)) = counter_sync(shared).await {
+        tracing::warn!(
+            "the fleet's counters: the last sync failed ({e}); what was counted since the one before is missing from them"
+        );
     }
 }
 

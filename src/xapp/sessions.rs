@@ -88,7 +88,22 @@ pub struct UavSession {
     /// Redis, and when. A report of the UE on that cell within `control_timeout_ms` is the
     /// command having run (its acknowledgement goes to the replica that sent it), not another
     /// node's stray report.
-    pub(crate) claimed_elsewhere: Option<(crate::policy::CellId, Instant)>,
+    pub(crate) claimed_elsewhere: Option<ClaimedElsewhere>,
+}
+
+/// A command another replica claimed for a UE, found standing when its session was read from
+/// Redis ([`UavSession::claimed_elsewhere`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct ClaimedElsewhere {
+    /// The cell it hands the UE to.
+    pub target: crate::policy::CellId,
+    /// Its instance.
+    pub instance: u32,
+    /// Whether the UE's arrival on `target` counts its handover here: no record taken up
+    /// counts it (none was found, or the one taken up was written with this command's claim).
+    pub count: bool,
+    /// When it was found.
+    pub at: Instant,
 }
 
 /// What a session record written to Redis held ([`crate::replica::sessions`]): the next one

@@ -282,7 +282,7 @@ impl Shared {
             shared.restore(loaded, replay)?;
         }
         if let Some(r) = &shared.replica {
-            // Counted by an earlier process, which added them to the fleet's counters.
+            // Without a state file: nothing was restored (with one, `restore` noted what was).
             r.restored_counts(shared.metrics.durable_counters());
         }
         Ok(shared)
