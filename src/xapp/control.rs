@@ -1438,17 +1438,23 @@ mod tests {
         );
     }
 
-    #[test]
-    fn a_report_the_record_taken_up_already_counted_is_decided_on_but_not_counted_again() {
-        use crate::replica::sessions::{Found, SessionRecord, plan_id};
+    /// A greedy xApp as one of several replicas, holding UEs 1 and 2's plans; its Redis is
+    /// never connected: the workers are driven by hand, as the node loop drives them.
+    fn one_of_several() -> Arc<Shared> {
         let config = XappConfig {
             policy: "greedy".into(),
-            // Never connected: the worker is driven by hand, as the node loop drives it.
             redis_address: Some("redis://127.0.0.1:9".into()),
             ..XappConfig::default()
         };
         let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
         sh.store_plans(vec![plan("1"), plan("2")]).unwrap();
+        sh
+    }
+
+    #[test]
+    fn a_report_the_record_taken_up_already_counted_is_decided_on_but_not_counted_again() {
+        use crate::replica::sessions::{Found, SessionRecord, plan_id};
+        let sh = one_of_several();
         let mut w = NodeWorker::new(sh.clone(), 1, "gnb-1", &[0, 1, 2, 3, 4], &[]).unwrap();
         w.share_sessions();
         // Another replica counted UE 1's reports up to the one collected at 500 ms, and UE
@@ -1511,14 +1517,7 @@ mod tests {
     #[test]
     fn a_command_another_replica_claimed_explains_the_ues_report_from_its_target() {
         use crate::replica::sessions::Found;
-        let config = XappConfig {
-            policy: "greedy".into(),
-            // Never connected: the workers are driven by hand, as the node loop drives them.
-            redis_address: Some("redis://127.0.0.1:9".into()),
-            ..XappConfig::default()
-        };
-        let sh = Shared::new(config, Scenario::default_scenario(), None).unwrap();
-        sh.store_plans(vec![plan("1"), plan("2")]).unwrap();
+        let sh = one_of_several();
         // This replica holds node A (cells 0 and 1) and node B (cells 2 to 4).
         let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
         let mut b = NodeWorker::new(sh.clone(), 2, "gnb-b", &[2, 3, 4], &[0, 1]).unwrap();
