@@ -257,12 +257,14 @@ async fn the_fleets_counters_add_each_processs_counts_once_however_often_it_sync
             redis::cmd("HSET")
                 .arg(counters::totals_key(NS))
                 .arg("bogus")
-                .arg("x"),
+                .arg("x")
+                .arg("half")
+                .arg("1.5"),
         )
         .await
         .expect("HSET");
     assert_eq!(
-        b.add(&[("bogus", 9), ("sent", 3), ("acked", 2)])
+        b.add(&[("bogus", 9), ("half", 4), ("sent", 3), ("acked", 2)])
             .await
             .expect("redis"),
         t(&[("acked", 3), ("sent", 8)])
@@ -284,9 +286,20 @@ async fn the_fleets_counters_add_each_processs_counts_once_however_often_it_sync
         .await
         .expect("HGETALL");
     assert!(
-        !added_b.iter().any(|f| f == "bogus"),
+        !added_b.iter().any(|f| f == "bogus" || f == "half"),
         "nothing noted as added to a total that is not a count: {added_b:?}"
     );
+    let left: Vec<Option<String>> = conn
+        .run(
+            "HMGET",
+            redis::cmd("HMGET")
+                .arg(counters::totals_key(NS))
+                .arg("bogus")
+                .arg("half"),
+        )
+        .await
+        .expect("HMGET");
+    assert_eq!(left, [Some("x".to_string()), Some("1.5".to_string())]);
     let ttl: i64 = conn
         .run(
             "PTTL",

@@ -39,9 +39,10 @@ for i = 2, #ARGV, 2 do
   local v = tonumber(ARGV[i + 1])
   local old = tonumber(redis.call('HGET', KEYS[2], name) or '0')
   local total = redis.call('HGET', KEYS[1], name)
-  -- A total that is not a count (written by something else) is left alone, and so is what
-  -- this incarnation added to it: the other counters still sync.
-  if v and old and v > old and (not total or tonumber(total)) then
+  -- A total that is not a count (written by something else: HINCRBY would refuse it) is left
+  -- alone, and so is what this incarnation added to it: the other counters still sync.
+  if v and old and v > old and string.match(ARGV[i + 1], '^%d+$')
+      and (not total or string.match(total, '^%d+$')) then
     redis.call('HINCRBY', KEYS[1], name, string.format('%.0f', v - old))
     redis.call('HSET', KEYS[2], name, ARGV[i + 1])
   end

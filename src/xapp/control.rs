@@ -53,8 +53,9 @@ pub struct NodeWorker {
     batch: Option<QBatch>,
     /// Their decisions.
     batched: Vec<Decision>,
-    /// Report index and serving cell of each batched decision.
-    queued: Vec<(usize, CellId)>,
+    /// Report index and serving cell of each batched decision, and whether its report was
+    /// one a record taken up counted already (its fallback is not counted again).
+    queued: Vec<(usize, CellId, bool)>,
     /// Whether the commands are returned proposed, to be claimed and committed by the caller
     /// ([`NodeWorker::claim_before_commit`]).
     claiming: bool,
@@ -218,11 +219,21 @@ impl NodeWorker {
                 }
             }
             s.serving_heard = Some(received);
-            if let Some(c) = s.claimed_elsewhere.filter(|c| c.target == serving) {
-                // Another replica's command ran: its acknowledgement went to that replica, and
-                // the record taken up was written before it (or there was none).
+            if let Some(c) = s.claimed_elsewhere.filter(|c| c.source != serving) {
+                // On the claim's target: another replica's command ran. Its acknowledgement
+                // went to that replica, and the record taken up was written before it (or
+                // there was none): counted here, unless a command of this replica's own to
+                // that cell will count it, or the claim is too old to be the one that ran.
+                // On a third cell: it went elsewhere; the claim explains nothing more.
                 s.claimed_elsewhere = None;
-                if c.count && s.cmd.serving() != Some(serving) {
+                let own = s.cmd.pending().is_some_and(|p| p.target() == serving)
+                    || s.cmd.awaiting().iter().any(|a| a.target == serving);
+                if c.target == serving
+                    && c.count
+                    && !own
+                    && s.cmd.serving() != Some(serving)
+                    && received.saturating_duration_since(c.at) < timeout
+                {
                     let mut stats = s.cmd.stats();
                     stats.handovers = stats.handovers.saturating_add(1);
                     s.cmd.adopt_stats(stats);
@@ -350,7 +361,7 @@ impl NodeWorker {
                 (Proposal::Decided(d), _) => decided.push((i, serving, d)),
                 (Proposal::Infer(obs), Some(b)) => {
                     b.push(obs, a3);
-                    self.queued.push((i, serving));
+                    self.queued.push((i, serving, counted));
                 }
                 // A learned policy without a model cannot be built; A3 decides if it was.
                 (Proposal::Infer(_), None) => decided.push((i, serving, a3)),
@@ -610,24 +621,33 @@ impl NodeWorker {
                 .command
                 .filter(|&(_, source, target)| source == *serving && target != *serving)
                 .filter(|_| f.claimant.as_deref() != Some(r.incarnation()));
-            let note_claim = |count: bool| {
-                if let Some((instance, _, target)) = claim {
-                    sh.sessions.with_session(ue, |s| {
-                        s.claimed_elsewhere = Some(crate::xapp::sessions::ClaimedElsewhere {
-                            target,
-                            instance,
-                            count,
-                            at: now,
+            // Counted on arrival unless the record names the target as serving (written after
+            // the acknowledgement, it counts the handover).
+            let count = f
+                .record
+                .as_ref()
+                .is_none_or(|rec| claim.is_some_and(|(_, _, t)| rec.serving != Some(t)));
+            sh.sessions.with_session(ue, |s| {
+                // Set outright: a claim gone since the last read explains nothing. One of this
+                // session's own commands (a restart's restored one) is left to it.
+                let own = s.cmd.pending().map(|p| p.instance());
+                s.claimed_elsewhere =
+                    claim
+                        .filter(|&(i, _, _)| own != Some(i))
+                        .map(|(instance, source, target)| {
+                            crate::xapp::sessions::ClaimedElsewhere {
+                                source,
+                                target,
+                                instance,
+                                count,
+                                at: now,
+                            }
                         });
-                    });
-                }
-            };
+            });
             let Some(rec) = f.record else {
-                note_claim(true);
                 sh.metrics.session_records(O::NoneFound, 1);
                 continue;
             };
-            note_claim(claim.is_some_and(|(instance, _, _)| rec.pending == Some(instance)));
             if rec.by == r.incarnation() {
                 // Its own: this replica's session is as new.
                 continue;
@@ -692,13 +712,13 @@ impl NodeWorker {
         if let Err(e) = &result {
             tracing::warn!("inference failed for {n} UEs, a3 decided: {e}");
         }
-        for (&(i, serving), &d) in self.queued.iter().zip(&self.batched) {
+        for (&(i, serving, counted), &d) in self.queued.iter().zip(&self.batched) {
             if result.is_err() {
                 Metrics::reason(
                     &sh.metrics.fallback_decisions,
                     FallbackReason::InferenceError,
                 );
-                if let Some(r) = ind.report(i) {
+                if let Some(r) = ind.report(i).filter(|_| !counted) {
                     let key = UeKey::new(r.ue);
                     sh.sessions
                         .with_session(key.as_str(), |s| s.cmd.count_fallback());
@@ -1575,5 +1595,35 @@ mod tests {
             ),
             Some(1.0)
         );
+    }
+
+    #[test]
+    fn a_claimed_handover_that_this_replica_commands_too_is_counted_once() {
+        use crate::replica::sessions::Found;
+        let sh = one_of_several();
+        let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
+        let mut b = NodeWorker::new(sh.clone(), 2, "gnb-b", &[2, 3, 4], &[0, 1]).unwrap();
+        a.share_sessions();
+        b.share_sessions();
+        let t0 = Instant::now();
+        // Node A's first report of UE 1 here: another replica's claim from cell 0 to 2
+        // stands, and no record. Cell 2 is strongest: greedy commands the same handover.
+        let strong2 = [0.0, -5.0, 20.0, -5.0, -5.0];
+        let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong2)]));
+        let stale = a.stale(&r);
+        let claim = Found {
+            record: None,
+            command: Some((7, 0, 2)),
+            claimant: Some("r9/other".into()),
+        };
+        a.take_up(&stale, vec![claim]);
+        let c = a.on_indication_at(&r, t0);
+        assert_eq!(c.len(), 1, "this replica commands the handover too");
+        // The UE is reported on cell 2, then this replica's command is acknowledged.
+        let r = b.resolve(&indication(T0_MS + 100, vec![report(1, 2, &strong2)]));
+        b.on_indication_at(&r, t0 + Duration::from_millis(100));
+        a.on_answer(&acked(&c[0]));
+        let v = sh.session_view("1").unwrap();
+        assert_eq!((v.serving_cell, v.stats.handovers), (Some(2), 1));
     }
 }

@@ -95,12 +95,14 @@ pub struct UavSession {
 /// Redis ([`UavSession::claimed_elsewhere`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct ClaimedElsewhere {
+    /// The cell it hands the UE from (where the UE was reported when it was found).
+    pub source: crate::policy::CellId,
     /// The cell it hands the UE to.
     pub target: crate::policy::CellId,
     /// Its instance.
     pub instance: u32,
-    /// Whether the UE's arrival on `target` counts its handover here: no record taken up
-    /// counts it (none was found, or the one taken up was written with this command's claim).
+    /// Whether the UE's arrival on `target` counts its handover here: no record counts it
+    /// (none was found, or the one found names another serving cell than `target`).
     pub count: bool,
     /// When it was found.
     pub at: Instant,
