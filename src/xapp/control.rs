@@ -1471,6 +1471,31 @@ mod tests {
         sh
     }
 
+    /// [`one_of_several`] holding node A (cells 0 and 1) and node B (cells 2 to 4), both
+    /// sharing sessions.
+    fn both_nodes() -> (Arc<Shared>, NodeWorker, NodeWorker) {
+        let sh = one_of_several();
+        let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
+        let mut b = NodeWorker::new(sh.clone(), 2, "gnb-b", &[2, 3, 4], &[0, 1]).unwrap();
+        a.share_sessions();
+        b.share_sessions();
+        (sh, a, b)
+    }
+
+    /// What Redis holds of a UE with no record and another replica's claim of command
+    /// `instance` from cell `source` to `target`.
+    fn others_claim(
+        instance: u32,
+        source: usize,
+        target: usize,
+    ) -> crate::replica::sessions::Found {
+        crate::replica::sessions::Found {
+            record: None,
+            command: Some((instance, source, target)),
+            claimant: Some("r9/other".into()),
+        }
+    }
+
     #[test]
     fn a_report_the_record_taken_up_already_counted_is_decided_on_but_not_counted_again() {
         use crate::replica::sessions::{Found, SessionRecord, plan_id};
@@ -1537,12 +1562,7 @@ mod tests {
     #[test]
     fn a_command_another_replica_claimed_explains_the_ues_report_from_its_target() {
         use crate::replica::sessions::Found;
-        let sh = one_of_several();
-        // This replica holds node A (cells 0 and 1) and node B (cells 2 to 4).
-        let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
-        let mut b = NodeWorker::new(sh.clone(), 2, "gnb-b", &[2, 3, 4], &[0, 1]).unwrap();
-        a.share_sessions();
-        b.share_sessions();
+        let (sh, mut a, mut b) = both_nodes();
         let t0 = Instant::now();
         let strong0 = [10.0, 0.0, -5.0, -5.0, -5.0];
         // Node A reports both UEs on cell 0, first here since A was taken over: UE 1's session
@@ -1554,11 +1574,7 @@ mod tests {
         ));
         let stale = a.stale(&r);
         assert_eq!(stale.len(), 2);
-        let claim = Found {
-            record: None,
-            command: Some((7, 0, 2)),
-            claimant: Some("r9/other".into()),
-        };
+        let claim = others_claim(7, 0, 2);
         let nothing = Found {
             record: None,
             command: None,
@@ -1599,24 +1615,14 @@ mod tests {
 
     #[test]
     fn a_claimed_handover_that_this_replica_commands_too_is_counted_once() {
-        use crate::replica::sessions::Found;
-        let sh = one_of_several();
-        let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
-        let mut b = NodeWorker::new(sh.clone(), 2, "gnb-b", &[2, 3, 4], &[0, 1]).unwrap();
-        a.share_sessions();
-        b.share_sessions();
+        let (sh, mut a, mut b) = both_nodes();
         let t0 = Instant::now();
         // Node A's first report of UE 1 here: another replica's claim from cell 0 to 2
         // stands, and no record. Cell 2 is strongest: greedy commands the same handover.
         let strong2 = [0.0, -5.0, 20.0, -5.0, -5.0];
         let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong2)]));
         let stale = a.stale(&r);
-        let claim = Found {
-            record: None,
-            command: Some((7, 0, 2)),
-            claimant: Some("r9/other".into()),
-        };
-        a.take_up(&stale, vec![claim]);
+        a.take_up(&stale, vec![others_claim(7, 0, 2)]);
         let c = a.on_indication_at(&r, t0);
         assert_eq!(c.len(), 1, "this replica commands the handover too");
         // The UE is reported on cell 2, then this replica's command is acknowledged.
