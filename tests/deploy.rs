@@ -337,3 +337,73 @@ fn the_replicas_manifest_runs_three_replicas_over_one_redis_with_a_disruption_bu
     assert!(text.contains("fieldPath: metadata.name"));
     assert!(!text.contains("type: Recreate\n  selector:\n    matchLabels: {app: uav-handover}\n"));
 }
+
+#[test]
+fn the_oran_sc_replicas_manifest_gives_each_replica_its_own_endpoint_over_sdls_redis() {
+    let text = std::fs::read_to_string("deploy/oran-sc/uav-handover-replicas.yaml").unwrap();
+    let block: String = text
+        .split("config-file.json: |")
+        .nth(1)
+        .and_then(|rest| rest.split("\n  topology.json: |").next())
+        .expect("the ConfigMap carries config-file.json")
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.starts_with('#'))
+        .collect();
+    let v: serde_json::Value = serde_json::from_str(&block).expect("config-file.json is JSON");
+    let validator = jsonschema::draft7::new(&json("deploy/controls-schema.json")).unwrap();
+    assert!(validator.is_valid(&v["controls"]), "{}", v["controls"]);
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("config-file.json");
+    std::fs::write(&f, block).unwrap();
+    let mut c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
+    // What the Downward API gives each pod (the manifest's environment).
+    assert!(text.contains("fieldPath: status.podIP"));
+    assert!(text.contains("{name: UAV_HANDOVER_ORAN_SC_CLIENT_HOST, value: \"$(POD_IP)\"}"));
+    assert!(text.contains("{name: UAV_HANDOVER_RMR_SOURCE, value: \"$(POD_IP):4560\"}"));
+    c.oran_sc_client_host = Some("10.1.2.3".into());
+    c.rmr_source = Some("10.1.2.3:4560".into());
+    assert!(c.validate().is_empty(), "{:?}", c.validate());
+    assert_eq!(c.ric, uav_handover::xapp::config::Ric::OranSc);
+    // The endpoint the subscription manager derives from the pod IP is the replica's RMR port.
+    let ep = uav_handover::e2::oransc::submgr::ClientEndpoint {
+        host: c.oran_sc_client_host.clone().unwrap(),
+        http_port: Some(8090),
+        rmr_port: Some(4560),
+    };
+    assert_eq!(ep.rmr_endpoint().as_deref(), c.rmr_source.as_deref());
+    assert!(c.rmr_listen.ends_with(":4560") && c.oran_sc_notify_listen.ends_with(":8090"));
+    // O-RAN SC's SDL Redis (the dbaas service), three replicas, a budget, spread by host.
+    assert_eq!(
+        c.redis_address.as_deref(),
+        Some("redis://service-ricplt-dbaas-tcp.ricplt:6379")
+    );
+    let line = |prefix: &str| {
+        text.lines()
+            .map(str::trim)
+            .filter(|l| l.starts_with(prefix))
+            .map(str::to_string)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(line("replicas:"), ["replicas: 3"]);
+    assert!(
+        text.contains("kind: PodDisruptionBudget") && line("minAvailable:") == ["minAvailable: 2"]
+    );
+    assert!(
+        text.contains("podAntiAffinity:") && text.contains("topologyKey: kubernetes.io/hostname")
+    );
+    assert!(text.contains("fieldPath: metadata.name"));
+    assert!(!text.contains("type: Recreate"));
+    // Its topology parses.
+    let topo: String = text
+        .split("topology.json: |")
+        .nth(1)
+        .and_then(|rest| rest.split("\n---").next())
+        .unwrap()
+        .lines()
+        .map(str::trim)
+        .collect();
+    let t = dir.path().join("topology.json");
+    std::fs::write(&t, topo).unwrap();
+    uav_handover::e2::topology::Topology::from_file(&t).expect("topology.json is a topology");
+}

@@ -1080,7 +1080,7 @@ async fn all_live(xs: &[crate::common::Running]) -> Vec<String> {
 fn fly_in_background(
     http: &[String],
     uavs: usize,
-    ep: uav_handover::emulator::e2t::E2tEndpoint,
+    ep: uav_handover::emulator::RicEndpoint,
     policy: uav_handover::policy::PolicyKind,
 ) -> (
     Vec<uav_handover::sim::Kpis>,
@@ -1099,6 +1099,17 @@ fn fly_in_background(
         uav_handover::emulator::run(&s, o, ep, CancellationToken::new(), &quiet).await
     });
     (offline, flight)
+}
+
+/// Flies `o` against the emulator's front `ep` (the default scenario).
+async fn fly(
+    o: uav_handover::emulator::EmulatorOptions,
+    ep: uav_handover::emulator::RicEndpoint,
+) -> uav_handover::emulator::EmulatorReport {
+    let s = uav_handover::scenario::Scenario::default_scenario();
+    uav_handover::emulator::run(&s, o, ep, CancellationToken::new(), &|_, _| {})
+        .await
+        .expect("flight")
 }
 
 /// The E2 nodes the replicas `xs` hold, summed.
@@ -1220,26 +1231,139 @@ async fn fleet_in_step(
     }
 }
 
-/// xApp replicas `ids` over the Redis at `redis` and an emulator E2T bound here (its address
-/// returned too), to fly with [`crate::common::fly_over_e2t`].
+/// The RIC the replicas reach their E2 nodes through (the emulator plays either).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Over {
+    /// SD-RAN's E2T (gRPC) and onos-topo.
+    E2t,
+    /// O-RAN SC: e2term over RMR with E2AP, the subscription and E2 managers' REST.
+    OranSc,
+}
+
+/// The emulator's front, bound (not yet serving), and what a replica's configuration needs
+/// of it.
+struct Front {
+    ep: uav_handover::emulator::RicEndpoint,
+    /// E2T's address, or O-RAN SC's REST address (subscription and E2 managers).
+    addr: String,
+    /// O-RAN SC: e2term's RMR address, and the directory of the topology file.
+    rmr: String,
+    topology: Option<(tempfile::TempDir, std::path::PathBuf)>,
+}
+
+impl Front {
+    async fn bind(over: Over) -> Self {
+        match over {
+            Over::E2t => {
+                let ep = uav_handover::emulator::e2t::E2tEndpoint::bind("127.0.0.1:0")
+                    .await
+                    .expect("bind E2T");
+                let addr = ep.local_addr().expect("addr").to_string();
+                Front {
+                    ep: ep.into(),
+                    addr,
+                    rmr: String::new(),
+                    topology: None,
+                }
+            }
+            Over::OranSc => {
+                let ep = uav_handover::emulator::oransc::OranScEndpoint::bind(
+                    "127.0.0.1:0",
+                    "127.0.0.1:0",
+                )
+                .await
+                .expect("bind O-RAN SC");
+                let dir = tempfile::tempdir().expect("a directory");
+                let (_, path) = crate::common::oran_sc_topology(dir.path());
+                let addr = ep.http_addr().expect("addr").to_string();
+                let rmr = ep.rmr_addr().to_string();
+                Front {
+                    ep: ep.into(),
+                    addr,
+                    rmr,
+                    topology: Some((dir, path)),
+                }
+            }
+        }
+    }
+
+    /// Replica `id`'s configuration (as [`replica_config_with`]) over this front.
+    fn config(&self, id: &str, redis: &str, policy: &str) -> uav_handover::xapp::XappConfig {
+        let c = replica_config_with(id, &self.addr, redis, policy);
+        let Some((_, path)) = &self.topology else {
+            return c;
+        };
+        uav_handover::xapp::XappConfig {
+            ric: uav_handover::xapp::config::Ric::OranSc,
+            e2t_address: None,
+            topo_address: None,
+            oran_sc_submgr: Some(self.addr.clone()),
+            oran_sc_e2mgr: Some(self.addr.clone()),
+            oran_sc_client_host: Some("127.0.0.1".into()),
+            oran_sc_notify_listen: "127.0.0.1:0".into(),
+            oran_sc_pacing: true,
+            oran_sc_audit_ms: 200,
+            rmr_listen: "127.0.0.1:0".into(),
+            rmr_e2term: Some(self.rmr.clone()),
+            topology_file: Some(path.clone()),
+            ..c
+        }
+    }
+
+    /// The arguments and environment of a `serve` process over this front.
+    fn serve_args(&self) -> (Vec<String>, Vec<(String, String)>) {
+        match &self.topology {
+            None => (vec!["--e2t".into(), self.addr.clone()], Vec::new()),
+            Some((_, path)) => {
+                let env = [
+                    ("RIC", "oran-sc".to_string()),
+                    ("ORAN_SC_SUBMGR", self.addr.clone()),
+                    ("ORAN_SC_E2MGR", self.addr.clone()),
+                    ("ORAN_SC_CLIENT_HOST", "127.0.0.1".into()),
+                    ("ORAN_SC_NOTIFY_LISTEN", "127.0.0.1:0".into()),
+                    ("ORAN_SC_PACING", "true".into()),
+                    ("ORAN_SC_AUDIT_MS", "200".into()),
+                    ("RMR_LISTEN", "127.0.0.1:0".into()),
+                    ("RMR_E2TERM", self.rmr.clone()),
+                    ("TOPOLOGY_FILE", path.display().to_string()),
+                ];
+                let env = env
+                    .into_iter()
+                    .map(|(k, v)| (format!("UAV_HANDOVER_{k}"), v))
+                    .collect();
+                (Vec::new(), env)
+            }
+        }
+    }
+}
+
+/// Replicas `ids` (in this process) over a front of `over`, bound for the flight.
+async fn replicas_over(
+    over: Over,
+    ids: &[&str],
+    redis: &str,
+    policy: &str,
+) -> (Vec<crate::common::Running>, Front) {
+    let front = Front::bind(over).await;
+    let mut xs = Vec::new();
+    for id in ids {
+        xs.push(crate::common::start(front.config(id, redis, policy), None).await);
+    }
+    (xs, front)
+}
+
+/// [`replicas_over`] E2T: the replicas, the bound E2T and its address.
 async fn replicas_over_e2t(
     ids: &[&str],
     redis: &str,
     policy: &str,
 ) -> (
     Vec<crate::common::Running>,
-    uav_handover::emulator::e2t::E2tEndpoint,
+    uav_handover::emulator::RicEndpoint,
     String,
 ) {
-    let ep = uav_handover::emulator::e2t::E2tEndpoint::bind("127.0.0.1:0")
-        .await
-        .expect("bind E2T");
-    let e2t = ep.local_addr().expect("addr").to_string();
-    let mut xs = Vec::new();
-    for id in ids {
-        xs.push(crate::common::start(replica_config_with(id, &e2t, redis, policy), None).await);
-    }
-    (xs, ep, e2t)
+    let (xs, front) = replicas_over(Over::E2t, ids, redis, policy).await;
+    (xs, front.ep, front.addr)
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -1248,7 +1372,19 @@ async fn three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes(
         "three_replicas_share_the_nodes_and_their_uavs_fly_the_offline_episodes",
         Duration::from_secs(240),
     );
-    fly_three_replicas(uav_handover::policy::PolicyKind::Greedy).await;
+    fly_three_replicas(uav_handover::policy::PolicyKind::Greedy, Over::E2t).await;
+}
+
+/// The same over O-RAN SC: each replica subscribes through the subscription manager to the
+/// nodes whose leases it holds, over its own RMR port, and a UAV handed to a node another
+/// replica holds is decided on there.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn three_replicas_over_oran_sc_share_the_nodes_and_their_uavs_fly_the_offline_episodes() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "three_replicas_over_oran_sc_share_the_nodes_and_their_uavs_fly_the_offline_episodes",
+        Duration::from_secs(240),
+    );
+    fly_three_replicas(uav_handover::policy::PolicyKind::Greedy, Over::OranSc).await;
 }
 
 /// A3 keeps a memory (its time-to-trigger timer) that does not move with a UE; a UE moves to
@@ -1260,18 +1396,19 @@ async fn three_replicas_fly_a3_the_offline_episodes_as_each_handover_ends_its_ti
         "three_replicas_fly_a3_the_offline_episodes_as_each_handover_ends_its_timer",
         Duration::from_secs(240),
     );
-    fly_three_replicas(uav_handover::policy::PolicyKind::A3).await;
+    fly_three_replicas(uav_handover::policy::PolicyKind::A3, Over::E2t).await;
 }
 
 /// Three replicas fly 10 UAVs under `policy`: nodes spread, counters summed = ground truth,
 /// every episode the offline one, plans and the map shared.
-async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
+async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind, over: Over) {
     use uav_handover::emulator;
     use uav_handover::policy::Artefacts;
     let Some(redis) = RedisServer::start() else {
         return;
     };
-    let (xs, ep, _) = replicas_over_e2t(&["r1", "r2", "r3"], &redis.url(), policy.as_str()).await;
+    let (xs, front) = replicas_over(over, &["r1", "r2", "r3"], &redis.url(), policy.as_str()).await;
+    let ep = front.ep;
     // Every replica counts the three live before the nodes are listed: they split them at
     // once instead of the first taking all and giving them back.
     let http = all_live(&xs).await;
@@ -1293,7 +1430,7 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
             .expect("total_commands_processed")
     };
     let before = processed().await;
-    let r = crate::common::fly_over_e2t(o, ep).await;
+    let r = fly(o, ep).await;
     let redis_commands = processed().await - before;
     let held: Vec<f64> = xs
         .iter()
@@ -1301,7 +1438,11 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
         .collect();
     let mut sorted = held.clone();
     sorted.sort_by(f64::total_cmp);
-    assert_eq!(sorted, [1.0, 2.0, 2.0], "5 nodes over 3 replicas: {held:?}");
+    assert_eq!(
+        sorted,
+        [1.0, 2.0, 2.0],
+        "5 nodes over 3 replicas ({over:?}): {held:?}"
+    );
     assert!(
         r.handovers_applied > 0,
         "{policy} hands over on these paths"
@@ -1331,7 +1472,10 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
         reports, r.ue_reports_sent,
         "the UEs' sessions count every report"
     );
-    eprintln!("three replicas ({policy}): {}", session_record_counts(&xs));
+    eprintln!(
+        "three replicas ({policy}, {over:?}): {}",
+        session_record_counts(&xs)
+    );
     // Each replica's reports counted once: their sum is what the emulator sent.
     let reports: f64 = xs
         .iter()
@@ -1418,12 +1562,12 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
     // Redis is off the decision path: its commands come from the lease rounds and the plan
     // reads, whatever the decisions.
     eprintln!(
-        "three replicas ({policy}): {mapped} reports mapped, every map holding all of them {:.2} s after \
+        "three replicas ({policy}, {over:?}): {mapped} reports mapped, every map holding all of them {:.2} s after \
          the flight",
         synced.as_secs_f64()
     );
     eprintln!(
-        "three replicas ({policy}): nodes held {held:?}; {moved} of {uavs} UAVs decided on by more than \
+        "three replicas ({policy}, {over:?}): nodes held {held:?}; {moved} of {uavs} UAVs decided on by more than \
          one replica; {} handovers; {redis_commands} Redis commands over {} UE decisions in \
          {:.2} s ({:.4} a decision, {:.0} a second)",
         r.handovers_applied,
@@ -1437,14 +1581,15 @@ async fn fly_three_replicas(policy: uav_handover::policy::PolicyKind) {
     }
 }
 
-/// `serve` as replica `id`, its HTTP on `http`.
+/// `serve` as replica `id` over `front`, its HTTP on `http`.
 fn spawn_replica(
     id: &str,
     http: &str,
-    e2t: &str,
+    front: &Front,
     redis: &str,
     policy: PolicyKind,
 ) -> std::process::Child {
+    let (args, env) = front.serve_args();
     std::process::Command::new(env!("CARGO_BIN_EXE_uav-handover"))
         .args([
             "serve",
@@ -1454,13 +1599,13 @@ fn spawn_replica(
             "127.0.0.1:0",
             "--http-listen",
             http,
-            "--e2t",
-            e2t,
             "--redis",
             redis,
             "--replica-id",
             id,
         ])
+        .args(args)
+        .envs(env)
         .envs([
             ("UAV_HANDOVER_LEASE_TTL_MS", "1000"),
             ("UAV_HANDOVER_LEASE_MARGIN_MS", "200"),
@@ -1479,7 +1624,18 @@ async fn a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is
         "a_replica_killed_mid_flight_has_its_nodes_taken_over_and_no_handover_is_lost_or_doubled",
         Duration::from_secs(240),
     );
-    kill_one_of_three(PolicyKind::Greedy).await;
+    kill_one_of_three(PolicyKind::Greedy, Over::E2t).await;
+}
+
+/// The same over O-RAN SC: the killed replica deleted none of its subscriptions; the nodes'
+/// new holders subscribe through the subscription manager.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_replica_killed_mid_flight_over_oran_sc_has_its_nodes_taken_over_and_loses_nothing() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_replica_killed_mid_flight_over_oran_sc_has_its_nodes_taken_over_and_loses_nothing",
+        Duration::from_secs(240),
+    );
+    kill_one_of_three(PolicyKind::Greedy, Over::OranSc).await;
 }
 
 /// A record left by an earlier plan of a UE (another flight) is not taken up by the session
@@ -1525,7 +1681,7 @@ async fn a_session_record_of_an_earlier_plan_is_superseded_not_taken_up() {
         .await
         .expect("SET");
     let o = crate::common::fleet(&http.join(","), vec![0], 300);
-    let r = crate::common::fly_over_e2t(o, ep).await;
+    let r = fly(o, ep).await;
     let (off, reports) = session_counts(&r, &xs);
     assert!(off.is_empty(), "the new flight's counters: {off:?}");
     assert_eq!(
@@ -1652,7 +1808,7 @@ async fn a_replica_killed_mid_flight_under_a3_hands_its_uavs_timers_and_counters
         "a_replica_killed_mid_flight_under_a3_hands_its_uavs_timers_and_counters_to_the_next",
         Duration::from_secs(240),
     );
-    kill_one_of_three(PolicyKind::A3).await;
+    kill_one_of_three(PolicyKind::A3, Over::E2t).await;
 }
 
 /// Polls the replica at `http` until a UE it is deciding on (its report count grew since the
@@ -1686,14 +1842,14 @@ async fn running_timer(http: &str) -> (String, serde_json::Value) {
 /// Three replicas fly 10 UAVs under `policy`; one, a process of its own, is killed with
 /// `kill -9` mid-flight: its nodes are taken over within the bound, every episode is the
 /// offline one, and every UE's session counters are the emulator's.
-async fn kill_one_of_three(policy: PolicyKind) {
+async fn kill_one_of_three(policy: PolicyKind, over: Over) {
     let Some(redis) = RedisServer::start() else {
         return;
     };
-    let (xs, ep, e2t) = replicas_over_e2t(&["r1", "r2"], &redis.url(), policy.as_str()).await;
+    let (xs, front) = replicas_over(over, &["r1", "r2"], &redis.url(), policy.as_str()).await;
     // The third is a process of its own, to be killed with SIGKILL.
     let victim_http = crate::common::free_addr();
-    let mut victim = spawn_replica("r3", &victim_http, &e2t, &redis.url(), policy);
+    let mut victim = spawn_replica("r3", &victim_http, &front, &redis.url(), policy);
     until(Duration::from_secs(30), "three live replicas", async || {
         xs.iter()
             .all(|x| x.metric("uav_handover_replicas_live") == 3.0)
@@ -1703,7 +1859,7 @@ async fn kill_one_of_three(policy: PolicyKind) {
     let mut http: Vec<String> = xs.iter().map(|x| x.http.clone()).collect();
     http.push(victim_http.clone());
     let uavs = 10;
-    let (offline, flight) = fly_in_background(&http, uavs, ep, policy);
+    let (offline, flight) = fly_in_background(&http, uavs, front.ep, policy);
     // Mid-flight: once the victim has decided a while, and holds nodes.
     until(Duration::from_secs(60), "the victim deciding", async || {
         metric_at(&victim_http, "uav_handover_ue_decisions_total")
@@ -1789,7 +1945,7 @@ async fn kill_one_of_three(policy: PolicyKind) {
         r.handovers_applied
     );
     eprintln!(
-        "kill -9 of a replica holding {victim_nodes} nodes ({policy}, timer running at the \
+        "kill -9 of a replica holding {victim_nodes} nodes ({policy}, {over:?}, timer running at the \
          kill: {timer:?}): taken over in {:.2} s; {} handovers applied, every episode the \
          offline one; {}",
         takeover.as_secs_f64(),
@@ -1827,7 +1983,7 @@ async fn a_replica_cut_off_from_redis_mid_flight_stops_commanding_before_its_nod
     }
     let http = all_live(&xs).await;
     let uavs = 10;
-    let (offline, flight) = fly_in_background(&http, uavs, ep, PolicyKind::Greedy);
+    let (offline, flight) = fly_in_background(&http, uavs, ep.into(), PolicyKind::Greedy);
     until(Duration::from_secs(60), "r3 deciding", async || {
         xs[2].metric("uav_handover_ue_decisions_total") > 500.0
             && xs[2].metric("uav_handover_replica_nodes_held") >= 1.0

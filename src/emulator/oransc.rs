@@ -38,6 +38,9 @@ pub type Events = mpsc::UnboundedSender<(usize, u32, NodeEvent)>;
 /// up; the subscription manager retries 10 times, 5 s apart, and so does this (100 ms apart).
 const NOTIFY_TRIES: u32 = 10;
 
+/// How often a paced run checks that each subscriber can still be reached.
+const REACH_EVERY: Duration = Duration::from_millis(100);
+
 /// The bound ports, not yet serving: e2term's RMR data port and the REST port (subscription
 /// manager and E2 manager).
 #[derive(Debug)]
@@ -292,9 +295,24 @@ async fn forward(
     let meid = hub.names[index].clone();
     let mut open = true;
     let mut sn: u16 = 0;
+    // Paced: the flight waits for this subscriber's notes, so a subscriber that went away
+    // (killed: it deleted nothing) must be noticed. Its endpoint is tried every
+    // [`REACH_EVERY`]; one that refuses ends the subscription, as if deleted. (The real
+    // subscription manager keeps it until the xApp or its deployment deletes it, and
+    // e2term's messages to the dead endpoint are lost: a real run goes on in real time.)
+    let mut reach = tokio::time::interval(REACH_EVERY);
+    reach.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     loop {
         let m = tokio::select! {
             m = from_loop.recv() => m,
+            _ = reach.tick(), if open && hub.pace => {
+                if let Err(e) = hub.rmr.reach(&s.xapp_rmr).await {
+                    tracing::info!(node = index, "the xApp at {} is gone ({e}): its subscription ended", s.xapp_rmr);
+                    lock(&hub.subs).retain(|_, x| x.serial != s.serial);
+                    s.ended.cancel();
+                }
+                continue;
+            }
             _ = s.ended.cancelled(), if open => {
                 open = false;
                 let why = format!("the xApp deleted its subscription to E2 node {meid}");

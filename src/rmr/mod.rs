@@ -460,6 +460,13 @@ impl Rmr {
             })
     }
 
+    /// Whether `to` (`host:port`) can be reached: a connection to it is held, or one is made
+    /// (and kept, as [`Rmr::send_to`] keeps it). A peer that went away closes the connection
+    /// held; the next call tries a new one and fails.
+    pub async fn reach(&self, to: &str) -> std::io::Result<()> {
+        self.connection(to).await.map(|_| ())
+    }
+
     /// Answers the sender of `to` with `msg`: over a connection to its `src`, else on the
     /// connection `to` came on (librmr's `rmr_rts_msg`).
     pub async fn rts(&self, to: &Received, mut msg: Message) -> Result<(), RmrError> {

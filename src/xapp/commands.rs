@@ -184,6 +184,23 @@ impl CommandState {
         self.stats
     }
 
+    /// The counters as another replica must go on from them: with the handovers a report
+    /// showed done whose acknowledgement has not come yet (each is counted here when it comes,
+    /// on expiry or at restore, so it is a handover already). A replica's nodes answer and
+    /// report on separate streams, so a UE may be decided on, and leave for another
+    /// replica's node, before the acknowledgement of the handover that brought it is read.
+    pub fn stats_for_record(&self) -> SessionStats {
+        let seen = self
+            .awaiting
+            .iter()
+            .filter(|a| a.why == AwaitingWhy::Seen)
+            .count() as u64;
+        SessionStats {
+            handovers: self.stats.handovers.saturating_add(seen),
+            ..self.stats
+        }
+    }
+
     /// The last journal record applied.
     pub fn journal_seq(&self) -> u64 {
         self.journal_seq

@@ -495,13 +495,6 @@ impl XappConfig {
         } else if let Err(e) = redis::Client::open(url.as_str()) {
             p.push(format!("redis_address: {url:?}: {e}"));
         }
-        if self.ric == Ric::OranSc {
-            p.push(
-                "redis_address: several replicas share E2 nodes over E2T only (ric = \"e2t\"); \
-                 over O-RAN SC run one replica (unset redis_address)"
-                    .into(),
-            );
-        }
         let id = self.replica_name();
         if id.is_empty()
             || id.len() > 128

@@ -435,8 +435,19 @@ impl NodeWorker {
         fallback_decides: bool,
         records: &mut Vec<crate::replica::sessions::Write>,
     ) {
-        let pending = s.cmd.pending().map(|p| p.instance());
+        let pending = Self::in_flight_of(s);
         Self::note_record_pending(sh, ue, s, fallback_decides, pending, records);
+    }
+
+    /// The command a record of `s` names as in flight: its own, or another replica's command
+    /// claimed from the UE's cell, taken up here while it may still run. When that one runs,
+    /// the UE is reported on its target's node, and that node's holder counts the handover
+    /// from this record (this replica sees neither the move nor the acknowledgement).
+    fn in_flight_of(s: &crate::xapp::sessions::UavSession) -> Option<u32> {
+        s.cmd
+            .pending()
+            .map(|p| p.instance())
+            .or_else(|| s.claimed_elsewhere.filter(|c| c.count).map(|c| c.instance))
     }
 
     /// [`NodeWorker::note_record`] naming `pending` as the command in flight (one proposed
@@ -453,7 +464,7 @@ impl NodeWorker {
             return;
         };
         let now = Self::mark_of(s, pending);
-        let (stats, fallback, policy) = (s.cmd.stats(), now.fallback, now.policy);
+        let (stats, fallback, policy) = (s.cmd.stats_for_record(), now.fallback, now.policy);
         if s.shared
             .is_some_and(|last| !last.due(&now, fallback_decides))
         {
@@ -501,7 +512,7 @@ impl NodeWorker {
         s: &crate::xapp::sessions::UavSession,
         pending: Option<u32>,
     ) -> crate::xapp::sessions::SharedMark {
-        let stats = s.cmd.stats();
+        let stats = s.cmd.stats_for_record();
         crate::xapp::sessions::SharedMark {
             serving: s.cmd.serving(),
             handovers: stats.handovers,
@@ -557,7 +568,7 @@ impl NodeWorker {
                     .cmd
                     .serving()
                     .is_some_and(|c| self.served.get(c).copied().unwrap_or(false));
-                let pending = s.cmd.pending().map(|p| p.instance());
+                let pending = Self::in_flight_of(s);
                 if here && s.shared.is_some_and(|m| m != Self::mark_of(s, pending)) {
                     s.shared = None;
                     Self::note_record(&sh, ue.as_str(), s, true, &mut records);
@@ -1610,6 +1621,79 @@ mod tests {
                 "uav_handover_invalid_ue_reports_total{reason=\"other-nodes-ue\"}"
             ),
             Some(1.0)
+        );
+    }
+
+    #[test]
+    fn a_record_written_while_anothers_claim_may_run_hands_its_handover_to_the_targets_holder() {
+        use crate::replica::sessions::{Found, SessionRecord};
+        // This replica took node A over from a replica killed with its command from cell 0 to
+        // cell 2 in flight; node A's step is sent again, UE 1 still on cell 0.
+        let (_, mut a, _) = both_nodes();
+        let t0 = Instant::now();
+        let strong0 = [10.0, 0.0, -5.0, -5.0, -5.0];
+        let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong0)]));
+        let stale = a.stale(&r);
+        a.take_up(&stale, vec![others_claim(7, 0, 2)]);
+        assert!(a.on_indication_at(&r, t0).is_empty());
+        let records = a.take_records();
+        assert_eq!(records.len(), 1);
+        let written: SessionRecord = serde_json::from_str(&records[0].json).unwrap();
+        assert_eq!(
+            (written.serving, written.pending),
+            (Some(0), Some(7)),
+            "the record names the claimed command as in flight from cell 0"
+        );
+        // The command runs: cell 2's node, held by a third replica, reports UE 1 there. It
+        // takes up this record with the claim standing, and counts the handover.
+        let (third, _, mut b) = both_nodes();
+        let strong2 = [-5.0, -5.0, 10.0, 0.0, -5.0];
+        let r = b.resolve(&indication(T0_MS + 100, vec![report(1, 2, &strong2)]));
+        let stale = b.stale(&r);
+        let found = Found {
+            record: Some(SessionRecord {
+                by: "r8/taker".into(),
+                ..written
+            }),
+            ..others_claim(7, 0, 2)
+        };
+        b.take_up(&stale, vec![found]);
+        b.on_indication_at(&r, t0 + Duration::from_millis(100));
+        let v = third.session_view("1").unwrap();
+        assert_eq!(
+            (v.serving_cell, v.stats.handovers),
+            (Some(2), 1),
+            "the killed replica's handover is counted once, by the target's holder"
+        );
+    }
+
+    #[test]
+    fn a_handover_seen_done_before_its_acknowledgement_is_in_the_record_the_ue_leaves_with() {
+        use crate::replica::sessions::SessionRecord;
+        // This replica holds both nodes: its command from cell 0 to cell 2 runs, and node B
+        // reports UE 1 on cell 2 before node A's stream brings the acknowledgement.
+        let (sh, mut a, mut b) = both_nodes();
+        let t0 = Instant::now();
+        let strong2 = [0.0, -5.0, 20.0, -5.0, -5.0];
+        let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong2)]));
+        let c = a.on_indication_at(&r, t0);
+        assert_eq!(c.len(), 1);
+        a.take_records();
+        let r = b.resolve(&indication(T0_MS + 100, vec![report(1, 2, &strong2)]));
+        b.on_indication_at(&r, t0 + Duration::from_millis(100));
+        let records = b.take_records();
+        let written: SessionRecord = serde_json::from_str(&records[0].json).unwrap();
+        assert_eq!(
+            (written.serving, written.stats.handovers),
+            (Some(2), 1),
+            "the record counts the handover the report showed done"
+        );
+        // The acknowledgement then counts it here, once.
+        a.on_answer(&acked(&c[0]));
+        assert_eq!(sh.session_view("1").unwrap().stats.handovers, 1);
+        assert!(
+            b.final_records().is_empty(),
+            "the record already says what the session holds"
         );
     }
 

@@ -22,10 +22,10 @@ use tokio_util::sync::CancellationToken;
 use tonic::transport::{Channel, Endpoint};
 
 use super::budget::{Bounded, ReceiveRefused};
+use super::decide::{self, Decided};
 use super::e2t_control;
 pub use super::error::{E2tSetupError, SubscriptionError};
 use super::{Backoff, Intake};
-use crate::cpu::{self, Stage};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, pacing, sm};
@@ -204,27 +204,10 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             said_nodes = Some(all.len());
             tracing::info!(e2t = %addr, nodes = all.len(), "E2T client: subscribing to every E2 node");
         }
-        if let Some(r) = &shared.replica {
-            r.set_nodes(all.iter().map(|n| n.id.clone()).collect());
-        }
         if let Some(h) = held.as_mut() {
             h.borrow_and_update();
         }
-        let wanted: Vec<&NodeTopology> = all
-            .iter()
-            .filter(|n| shared.replica.as_ref().is_none_or(|r| r.holds(&n.id)))
-            .collect();
-        if let Some(r) = &shared.replica {
-            let mut elsewhere = vec![false; shared.cells.len()];
-            for n in all.iter().filter(|n| !r.holds(&n.id)) {
-                for c in n.cells.iter().filter_map(|c| shared.cells.cell(c.0)) {
-                    elsewhere[c] = true;
-                }
-            }
-            r.set_cells_elsewhere(elsewhere);
-            shared.metrics.replica_nodes_held.set(wanted.len() as i64);
-            tracing::debug!(replica = %r.id, held = wanted.len(), "E2 nodes held");
-        }
+        let wanted = decide::held_nodes(&shared, all);
         // Nodes gone from the listing, listed with other cells, or no longer held: their task
         // ends. A task that ended by itself (its lease lapsed under it) is started again if
         // the node is held again.
@@ -413,7 +396,7 @@ async fn node_loop(
         }
         match &end.reason {
             EndReason::Cancelled => {
-                orphan(&shared, &node);
+                decide::orphan(&shared, &node.id);
                 return;
             }
             EndReason::Error(SubscriptionError::Subscribe(s))
@@ -444,23 +427,11 @@ async fn node_loop(
         }
         tokio::select! {
             _ = cancel.cancelled() => {
-                orphan(&shared, &node);
+                decide::orphan(&shared, &node.id);
                 return;
             }
             _ = tokio::time::sleep(backoff.next_wait()) => {}
         }
-    }
-}
-
-/// The node's loop ends (the node let go: no longer held, listed or the xApp stopping): the
-/// answers to the commands in flight on it can no longer come here.
-fn orphan(shared: &Shared, node: &NodeTopology) {
-    if shared.replica.is_none() {
-        return; // one replica: the node is let go only when it left the topology or at exit
-    }
-    let n = shared.orphan_commands(shared.nodes.key(&node.id));
-    if n > 0 {
-        tracing::debug!(node = %node.id, commands = n, "commands in flight on a node let go: settled by the next report");
     }
 }
 
@@ -610,12 +581,7 @@ impl Subscription<'_> {
         let stream = response.into_inner();
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
         let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)?;
-        if sh.replica.is_some() {
-            // Several replicas: a command is claimed in Redis before it is committed and sent,
-            // and the sessions' records are shared.
-            worker.claim_before_commit();
-            worker.share_sessions();
-        }
+        decide::share(sh, &mut worker);
         let info = NodeInfo {
             connection,
             global_e2_node_id: node.id.clone(),
@@ -665,22 +631,14 @@ impl Subscription<'_> {
             let next = tokio::select! {
                 biased;
                 _ = self.cancel.cancelled() => {
-                    final_records(sh, &mut open.worker, node).await;
+                    decide::final_records(sh, &mut open.worker, node).await;
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }
                 a = answers.recv() => {
                     let Some(a) = a else { continue };
                     if let Some(answer) = &a.answer {
-                        open.worker.on_answer(answer);
-                        // A failed command's claim is given back (paced, before the note, so
-                        // that the next step finds it free). An acknowledged one's is left to
-                        // expire: the UE has left its source, which frees it for anyone; a
-                        // timed-out one's expires.
-                        if sh.replica.is_some() && answer.outcome != crate::e2::Outcome::Acked {
-                            let c = [(answer.ue, answer.instance)];
-                            release_claims(sh, &c, open.pace.is_some()).await;
-                        }
+                        decide::answered(sh, &mut open.worker, answer, open.pace.is_some()).await;
                     }
                     // Paced: the emulator's next step waits until this subscription's
                     // answers are applied (those it gave: not a call it refused unread).
@@ -726,8 +684,8 @@ impl Subscription<'_> {
             };
             // Several replicas: a node whose lease this replica no longer holds is another's
             // (or soon will be): not decided on here. Its task is being ended.
-            if sh.replica.as_ref().is_some_and(|r| !r.holds(node)) {
-                final_records(sh, &mut open.worker, node).await;
+            if !decide::holds(sh, node) {
+                decide::final_records(sh, &mut open.worker, node).await;
                 unsubscribe(open.subs, node).await;
                 return end(indications, EndReason::Cancelled);
             }
@@ -750,66 +708,19 @@ impl Subscription<'_> {
                     );
                 }
                 Intake::Cancelled => {
-                    final_records(sh, &mut open.worker, node).await;
+                    decide::final_records(sh, &mut open.worker, node).await;
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }
             };
             let collected_ms = decoded.collection_time_ms;
-            let resolved = cpu::timed(Stage::XappDecide, || open.worker.resolve(&decoded));
-            // Several replicas: a UE another replica may have decided on since this one did
-            // takes up the session record it left in Redis before it is decided on here.
-            if let Some(r) = sh.replica.as_ref() {
-                let stale = open.worker.stale(&resolved);
-                if !stale.is_empty() {
-                    let found = r.fetch_sessions(&stale, &sh.metrics).await;
-                    open.worker.take_up(&stale, found);
+            let paced = open.pace.is_some();
+            let commands = match decide::decide(sh, &mut open.worker, node, &decoded, paced).await {
+                Decided::Send(commands) => commands,
+                Decided::LeaseLost => {
+                    unsubscribe(open.subs, node).await;
+                    return end(indications, EndReason::Cancelled);
                 }
-            }
-            let commands = cpu::timed(Stage::XappDecide, || open.worker.on_indication(&resolved));
-            let records = open.worker.take_records();
-            // Several replicas: sent only where no other replica's command for the UE stands;
-            // the session records due are written in the same round trip.
-            let commands = match sh.replica.as_ref() {
-                Some(r) if !commands.is_empty() || !records.is_empty() => {
-                    let session_ttl = Duration::from_secs(sh.config.session_idle_expiry_s);
-                    let (granted, landed) = r
-                        .round(node, &commands, timeout, &records, session_ttl, &sh.metrics)
-                        .await;
-                    if !landed {
-                        open.worker.unmark(&records);
-                    }
-                    let claimed: Vec<(crate::e2::UeId, u32)> = commands
-                        .iter()
-                        .zip(&granted)
-                        .filter(|(_, g)| **g)
-                        .map(|(c, _)| (c.ue, c.instance))
-                        .collect();
-                    // The claim waited on Redis: a lease that lapsed meanwhile sends nothing
-                    // (and gives its claims back).
-                    if !r.holds(node) {
-                        release_claims(sh, &claimed, false).await;
-                        final_records(sh, &mut open.worker, node).await;
-                        unsubscribe(open.subs, node).await;
-                        return end(indications, EndReason::Cancelled);
-                    }
-                    if commands.is_empty() {
-                        commands
-                    } else {
-                        let now = std::time::Instant::now();
-                        let sent =
-                            open.worker
-                                .commit_commands(collected_ms, now, commands, &granted);
-                        // Claimed, then found moved or in flight at the commit: given back.
-                        let unsent: Vec<_> = claimed
-                            .into_iter()
-                            .filter(|&(_, i)| !sent.iter().any(|c| c.instance == i))
-                            .collect();
-                        release_claims(sh, &unsent, open.pace.is_some()).await;
-                        sent
-                    }
-                }
-                _ => commands,
             };
             super::observe_report_age(sh, collected_ms, open.pace.is_some());
             controls += commands.len() as u64;
@@ -839,45 +750,6 @@ impl Subscription<'_> {
                 }
             }
         }
-    }
-}
-
-/// Several replicas: writes the records of the sessions `node` serves that changed since
-/// their last (the node given up: its lease is still this replica's in Redis for the lease
-/// margin after it is given back, which fences the write; a lapsed one fences it off).
-async fn final_records(sh: &Arc<Shared>, worker: &mut NodeWorker, node: &str) {
-    let Some(r) = &sh.replica else {
-        return;
-    };
-    let records = worker.final_records();
-    if records.is_empty() {
-        return;
-    }
-    let ttl = Duration::from_secs(sh.config.session_idle_expiry_s);
-    let timeout = Duration::from_millis(sh.config.control_timeout_ms);
-    r.round(node, &[], timeout, &records, ttl, &sh.metrics)
-        .await;
-}
-
-/// Gives back this replica's claims of the commands `(ue, instance)`: waited for when `wait`
-/// (paced: the next step must find them free), else off the node's loop.
-async fn release_claims(sh: &Arc<Shared>, commands: &[(crate::e2::UeId, u32)], wait: bool) {
-    if commands.is_empty() || sh.replica.is_none() {
-        return;
-    }
-    let sh2 = sh.clone();
-    let commands = commands.to_vec();
-    let release = async move {
-        if let Some(r) = &sh2.replica {
-            for (ue, instance) in commands {
-                r.release(ue, instance, &sh2.metrics).await;
-            }
-        }
-    };
-    if wait {
-        release.await;
-    } else {
-        tokio::spawn(release);
     }
 }
 

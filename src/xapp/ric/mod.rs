@@ -4,6 +4,8 @@
 //!
 //! - [`e2t`]: SD-RAN's E2T northbound API and onos-topo (one subscription per E2 node).
 //! - [`e2t_control`]: the E2SM-RC handover as an E2T `Control` call, and its answer.
+//! - [`oransc`]: O-RAN SC's RIC: RMR, E2AP, its subscription and E2 managers.
+//! - [`decide`]: one indication's decisions and a node's hand-over between replicas, for both.
 //! - [`error`]: why the client cannot start, why a subscription ended.
 //!
 //! What they share: [`KpmPlan`] (what a node is subscribed with), [`intake`] (one indication
@@ -11,6 +13,7 @@
 //! retry schedule).
 
 pub mod budget;
+pub(crate) mod decide;
 pub mod e2t;
 pub mod e2t_control;
 pub mod error;

@@ -40,6 +40,7 @@ use tokio::sync::mpsc;
 use tokio_util::sync::CancellationToken;
 
 use super::Backoff;
+use super::decide::{self, Decided};
 use crate::cpu::{self, Stage};
 use crate::e2::InvalidReport;
 use crate::e2::e2ap::{self, Pdu, RequestId};
@@ -245,103 +246,169 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
         }
     });
     // The nodes: the E2 manager's connected ones that the topology names, followed as they
-    // appear (asked again every `topology_refresh_ms`).
+    // appear (asked again every `topology_refresh_ms`). Several replicas: only those whose
+    // leases this replica holds, and a change of the leases held is acted on at once (with
+    // the last listing).
     let http = http_client();
     let refresh = Duration::from_millis(c.topology_refresh_ms.max(10));
-    // Each followed node's task, and what ends it when the node leaves the list.
-    let mut followed: HashMap<String, (tokio::task::JoinHandle<()>, CancellationToken)> =
-        HashMap::new();
-    // Tasks of nodes let go, until they have ended.
-    let mut leaving: HashMap<String, tokio::task::JoinHandle<()>> = HashMap::new();
+    let mut nodes = Followed {
+        shared: shared.clone(),
+        rmr: rmr.clone(),
+        http: http.clone(),
+        waiters,
+        inboxes,
+        notify_port,
+        cancel: cancel.clone(),
+        followed: HashMap::new(),
+        leaving: HashMap::new(),
+    };
+    let mut held = shared.replica.as_ref().map(|r| r.held());
+    // The last listing read (the nodes connected, as the topology names them).
+    let mut connected: Option<Vec<(usize, NodeTopology)>> = None;
     let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
+    let mut ask = true;
     loop {
-        let r = tokio::select! {
-            _ = cancel.cancelled() => break,
-            r = request(&http, hyper::Method::GET, &e2mgr_addr, e2mgr::STATES_PATH, Vec::new()) => r,
-        };
-        let listed: Option<Vec<e2mgr::NbIdentity>> = match r {
-            Ok((200, body)) => match serde_json::from_slice(&body) {
-                Ok(v) => Some(v),
-                Err(e) => {
-                    tracing::warn!("E2 manager's node list unreadable: {e}");
+        let mut wait = refresh;
+        if ask {
+            let r = tokio::select! {
+                _ = cancel.cancelled() => break,
+                r = request(&http, hyper::Method::GET, &e2mgr_addr, e2mgr::STATES_PATH, Vec::new()) => r,
+            };
+            let listed: Option<Vec<e2mgr::NbIdentity>> = match r {
+                Ok((200, body)) => match serde_json::from_slice(&body) {
+                    Ok(v) => Some(v),
+                    Err(e) => {
+                        tracing::warn!("E2 manager's node list unreadable: {e}");
+                        None
+                    }
+                },
+                Ok((code, _)) => {
+                    tracing::info!("E2 manager answered {code}; retrying");
                     None
                 }
-            },
-            Ok((code, _)) => {
-                tracing::info!("E2 manager answered {code}; retrying");
-                None
-            }
-            Err(e) => {
-                tracing::info!("E2 manager not reachable ({e}); retrying");
-                None
-            }
-        };
-        let wait = match listed {
-            Some(listed) => {
-                backoff.reset();
-                let wanted = to_follow(&topology.nodes, &listed, c.max_e2_streams);
-                // A node no longer connected is let go: its subscription deleted, its
-                // sessions' node forgotten (subscribed again if it comes back).
-                let gone: Vec<String> = followed
-                    .keys()
-                    .filter(|id| !wanted.iter().any(|(_, n)| &n.id == *id))
-                    .cloned()
-                    .collect();
-                for id in gone {
-                    if let Some((task, stop)) = followed.remove(&id) {
-                        tracing::info!(node = %id, "O-RAN SC: the E2 manager no longer lists the node as connected; let go");
-                        stop.cancel();
-                        leaving.insert(id, task);
-                    }
+                Err(e) => {
+                    tracing::info!("E2 manager not reachable ({e}); retrying");
+                    None
                 }
-                // A node let go is followed again only once its old task has ended (deleted
-                // its subscription): two tasks of one node would share its instance id.
-                leaving.retain(|_, t| !t.is_finished());
-                shared.nodes.set_listed(wanted.len());
-                for (index, node) in wanted {
-                    if followed.contains_key(&node.id)
-                        || leaving.contains_key(&node.id)
-                        || followed.len() >= c.max_e2_streams
-                    {
-                        continue;
-                    }
-                    tracing::info!(
-                        e2mgr = %e2mgr_addr,
-                        node = %node.id,
-                        rmr = %rmr.local_addr(),
-                        "O-RAN SC: following a connected E2 node of the topology"
-                    );
-                    let stop = cancel.child_token();
-                    let t = NodeTask {
-                        shared: shared.clone(),
-                        rmr: rmr.clone(),
-                        http: http.clone(),
-                        node: node.clone(),
-                        // Stable across listings: the node's place in the topology.
-                        xapp_event_instance_id: (index + 1) as u16,
-                        waiters: waiters.clone(),
-                        inboxes: inboxes.clone(),
-                        notify_port,
-                        cancel: stop.clone(),
-                    };
-                    followed.insert(node.id.clone(), (tokio::spawn(t.run()), stop));
+            };
+            match listed {
+                Some(listed) => {
+                    backoff.reset();
+                    let wanted = to_follow(&topology.nodes, &listed, c.max_e2_streams);
+                    connected = Some(wanted.into_iter().map(|(i, n)| (i, n.clone())).collect());
                 }
-                refresh
+                // The nodes followed go on; the listing is asked again sooner.
+                None => wait = backoff.next_wait(),
             }
-            None => backoff.next_wait(),
-        };
+        }
+        if let Some(h) = held.as_mut() {
+            h.borrow_and_update();
+        }
+        if let Some(connected) = &connected {
+            nodes.follow(connected, &e2mgr_addr, c.max_e2_streams);
+        }
+        let leases_changed = crate::replica::share::changed(held.as_mut());
         tokio::select! {
             _ = cancel.cancelled() => break,
-            _ = tokio::time::sleep(wait) => {}
+            _ = tokio::time::sleep(wait) => ask = true,
+            _ = leases_changed => ask = false,
         }
     }
-    for (_, (t, _)) in followed {
-        let _ = t.await;
-    }
-    for (_, t) in leaving {
-        let _ = t.await;
-    }
+    nodes.end().await;
     Ok(())
+}
+
+/// The node tasks the adapter runs, and what each needs.
+struct Followed {
+    shared: Arc<Shared>,
+    rmr: Rmr,
+    http: Http,
+    waiters: Waiters,
+    inboxes: Inboxes,
+    notify_port: u16,
+    cancel: CancellationToken,
+    /// Each followed node's task, and what ends it when the node is let go.
+    followed: HashMap<String, (tokio::task::JoinHandle<()>, CancellationToken)>,
+    /// Tasks of nodes let go, until they have ended.
+    leaving: HashMap<String, tokio::task::JoinHandle<()>>,
+}
+
+impl Followed {
+    /// Follows the nodes of `connected` (the E2 manager's connected ones, with their place in
+    /// the topology) that this replica holds, and lets the others go.
+    fn follow(&mut self, connected: &[(usize, NodeTopology)], e2mgr: &str, max: usize) {
+        let sh = &self.shared;
+        let all: Vec<NodeTopology> = connected.iter().map(|(_, n)| n.clone()).collect();
+        let wanted: Vec<String> = decide::held_nodes(sh, &all)
+            .into_iter()
+            .map(|n| n.id.clone())
+            .collect();
+        // A node no longer connected (or no longer held) is let go: its subscription deleted,
+        // its sessions' node forgotten (subscribed again if it comes back). A task that ended
+        // by itself (its lease lapsed under it) is let go too, and followed again if the node
+        // is held again.
+        let gone: Vec<String> = self
+            .followed
+            .iter()
+            .filter(|(id, (task, _))| task.is_finished() || !wanted.contains(id))
+            .map(|(id, _)| id.clone())
+            .collect();
+        for id in gone {
+            if let Some((task, stop)) = self.followed.remove(&id) {
+                if connected.iter().all(|(_, n)| n.id != id) {
+                    tracing::info!(node = %id, "O-RAN SC: the E2 manager no longer lists the node as connected; let go");
+                } else {
+                    tracing::debug!(node = %id, "O-RAN SC: the node's lease is no longer held here; let go");
+                }
+                stop.cancel();
+                self.leaving.insert(id, task);
+            }
+        }
+        // A node let go is followed again only once its old task has ended (deleted its
+        // subscription): two tasks of one node would share its instance id.
+        self.leaving.retain(|_, t| !t.is_finished());
+        sh.nodes.set_listed(connected.len());
+        for (index, node) in connected {
+            if !wanted.contains(&node.id)
+                || self.followed.contains_key(&node.id)
+                || self.leaving.contains_key(&node.id)
+                || self.followed.len() >= max
+            {
+                continue;
+            }
+            tracing::info!(
+                e2mgr,
+                node = %node.id,
+                rmr = %self.rmr.local_addr(),
+                "O-RAN SC: following a connected E2 node of the topology"
+            );
+            let stop = self.cancel.child_token();
+            let t = NodeTask {
+                shared: sh.clone(),
+                rmr: self.rmr.clone(),
+                http: self.http.clone(),
+                node: node.clone(),
+                // Stable across listings: the node's place in the topology.
+                xapp_event_instance_id: (index + 1) as u16,
+                waiters: self.waiters.clone(),
+                inboxes: self.inboxes.clone(),
+                notify_port: self.notify_port,
+                cancel: stop.clone(),
+            };
+            self.followed
+                .insert(node.id.clone(), (tokio::spawn(t.run()), stop));
+        }
+    }
+
+    /// Waits for every node task to end (the xApp stopping: each deletes its subscription).
+    async fn end(self) {
+        for (_, (t, _)) in self.followed {
+            let _ = t.await;
+        }
+        for (_, t) in self.leaving {
+            let _ = t.await;
+        }
+    }
 }
 
 /// The topology's nodes the E2 manager lists as connected, with their place in the topology,
@@ -411,7 +478,7 @@ impl NodeTask {
         while !self.cancel.is_cancelled() {
             let followed = std::sync::atomic::AtomicBool::new(false);
             match self.subscribe_and_follow(&followed).await {
-                Ok(()) => return,
+                Ok(()) => break,
                 Err(e) => {
                     if self.shared.peer_log() {
                         tracing::info!(node = %self.node.id, "O-RAN SC subscription: {e}");
@@ -424,14 +491,16 @@ impl NodeTask {
                 backoff.reset();
             }
             tokio::select! {
-                _ = self.cancel.cancelled() => return,
+                _ = self.cancel.cancelled() => break,
                 _ = tokio::time::sleep(backoff.next_wait()) => {}
             }
         }
+        decide::orphan(&self.shared, &self.node.id);
     }
 
     /// Subscribes and follows the node until the subscription ends; `followed` is set once
-    /// the subscription is open.
+    /// the subscription is open. `Ok`: the node let go (the xApp stopping, the node no longer
+    /// listed, or, several replicas, its lease no longer held here): its subscription deleted.
     async fn subscribe_and_follow(
         &self,
         followed: &std::sync::atomic::AtomicBool,
@@ -517,6 +586,7 @@ impl NodeTask {
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
         let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)
             .map_err(|e| e.to_string())?;
+        decide::share(sh, &mut worker);
         let info = NodeInfo {
             connection,
             global_e2_node_id: node.id.clone(),
@@ -555,6 +625,9 @@ impl NodeTask {
                 continue;
             }
             match got.msg.mtype {
+                // Several replicas: a node whose lease this replica no longer holds is
+                // another's (or soon will be): not decided on here. Its task is being ended.
+                rmr::mtype::RIC_INDICATION if !decide::holds(sh, &node.id) => break Ok(()),
                 rmr::mtype::RIC_INDICATION => {
                     let Received { msg, held, .. } = got;
                     let ind = match e2ap::decode(&msg.payload) {
@@ -584,10 +657,12 @@ impl NodeTask {
                         super::Intake::Shed | super::Intake::Undecodable(_) => continue,
                         super::Intake::Cancelled => break Ok(()),
                     };
-                    let commands = cpu::timed(Stage::XappDecide, || {
-                        let resolved = worker.resolve(&decoded);
-                        worker.on_indication(&resolved)
-                    });
+                    let paced = c.oran_sc_pacing;
+                    let commands =
+                        match decide::decide(sh, &mut worker, &node.id, &decoded, paced).await {
+                            Decided::Send(commands) => commands,
+                            Decided::LeaseLost => break Ok(()),
+                        };
                     super::observe_report_age(sh, decoded.collection_time_ms, c.oran_sc_pacing);
                     let now = Instant::now();
                     pending.retain(|_, (_, at)| now.duration_since(*at) < timeout * 2);
@@ -672,19 +747,26 @@ impl NodeTask {
                         continue;
                     };
                     if let Some((ue, _)) = pending.remove(&cmd) {
-                        worker.on_answer(&Answer {
+                        let answer = Answer {
                             ue,
                             instance: cmd,
                             outcome,
-                        });
+                        };
+                        decide::answered(sh, &mut worker, &answer, c.oran_sc_pacing).await;
                     }
                 }
                 other => tracing::debug!(node = %node.id, "RMR type {other} ignored"),
             }
         };
         lock(&self.inboxes).remove(&instance);
+        // Let go (not a subscription that ended under it): several replicas write the last
+        // records of the node's sessions, for the replica taking it over, before the
+        // subscription is deleted.
+        if end.is_ok() {
+            decide::final_records(sh, &mut worker, &node.id).await;
+        }
         sh.node_disconnected(connection);
-        if self.cancel.is_cancelled() {
+        if end.is_ok() {
             self.delete(&submgr_addr, &created.subscription_id).await;
         }
         end
