@@ -102,8 +102,9 @@ spec:
                 topologyKey: kubernetes.io/hostname
                 labelSelector:
                   matchLabels: {app: ricxapp-uav-handover-replicas}
-      # Leases are given back at shutdown (SIGTERM), after each node's last session records
-      # are written and its subscription deleted; the grace covers the 5 s drain.
+      # Leases are given back at shutdown (SIGTERM); each node's task then writes its last
+      # session records (they land if written within the lease margin: docs/replicas.md) and
+      # deletes its subscription. The grace covers the 5 s drain.
       terminationGracePeriodSeconds: 15
       containers:
         - name: uav-handover

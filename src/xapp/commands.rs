@@ -190,11 +190,7 @@ impl CommandState {
     /// report on separate streams, so a UE may be decided on, and leave for another
     /// replica's node, before the acknowledgement of the handover that brought it is read.
     pub fn stats_for_record(&self) -> SessionStats {
-        let seen = self
-            .awaiting
-            .iter()
-            .filter(|a| a.why == AwaitingWhy::Seen)
-            .count() as u64;
+        let seen = self.seen() as u64;
         SessionStats {
             handovers: self.stats.handovers.saturating_add(seen),
             ..self.stats
@@ -473,6 +469,27 @@ impl CommandState {
     /// the last snapshot here, and as the record in Redis.
     pub fn adopt_stats(&mut self, stats: SessionStats) {
         self.stats = stats;
+    }
+
+    /// [`CommandState::adopt_stats`] for a record another replica wrote on from this session's
+    /// own: that one counted the handovers seen done here ([`CommandState::stats_for_record`]),
+    /// which are still counted here when their answers come (or on expiry), so they are left
+    /// out of the counters taken up. A UE that left this replica's nodes and came back while
+    /// an acknowledgement was late is not counted twice.
+    pub fn take_up_stats(&mut self, stats: SessionStats) {
+        let seen = self.seen() as u64;
+        self.stats = SessionStats {
+            handovers: stats.handovers.saturating_sub(seen),
+            ..stats
+        };
+    }
+
+    /// Commands a report showed done whose answer has not come.
+    fn seen(&self) -> usize {
+        self.awaiting
+            .iter()
+            .filter(|a| a.why == AwaitingWhy::Seen)
+            .count()
     }
 
     /// Counts a decision the A3 fallback took (as fresh as the last snapshot).

@@ -551,6 +551,29 @@ impl NodeWorker {
         }
     }
 
+    /// Several replicas: the records of the UEs whose commands another replica's claim refused.
+    /// Each was written naming the refused command as in flight (with its claim, in the same
+    /// round trip); it is written again as the session stands, naming the other replica's
+    /// command if it was taken up here, which the holder of that command's target needs.
+    pub(crate) fn records_after_refusal(
+        &mut self,
+        ues: &[crate::e2::UeId],
+    ) -> Vec<crate::replica::sessions::Write> {
+        let sh = self.shared.clone();
+        let mut records = Vec::new();
+        if sh.replica.is_none() || self.records.is_none() {
+            return records;
+        }
+        for &ue in ues {
+            let key = UeKey::new(ue);
+            sh.sessions.with_session(key.as_str(), |s| {
+                s.shared = None;
+                Self::note_record(&sh, key.as_str(), s, true, &mut records);
+            });
+        }
+        records
+    }
+
     /// Several replicas: the records of every session this node serves that changed since its
     /// last record (an acknowledgement after its last report included), written when the node
     /// is given up (its lease given back or lapsed, or the
@@ -623,6 +646,10 @@ impl NodeWorker {
         };
         use crate::xapp::metrics::SessionRecordOutcome as O;
         let now = Instant::now();
+        let live = Origin::Live {
+            node: self.node_id,
+            now,
+        };
         for ((ue, serving), f) in stale.iter().zip(found) {
             // Another replica's command claimed from the cell the UE is on may still run (even
             // with no record: a Redis restarted empty holds only the claims made since): its
@@ -689,7 +716,17 @@ impl NodeWorker {
                     stats.handovers = stats.handovers.saturating_add(1);
                 }
                 s.generation = rec.generation.saturating_add(1);
-                s.cmd.adopt_stats(stats);
+                // A command of this replica's own still in flight, from a cell the UE has left
+                // for one that is neither its source nor its target, ran: the replicas the UE
+                // went to since counted it (the record goes on from its claim's). It is seen
+                // done before the counters are taken up, so that its acknowledgement, when it
+                // comes, counts it here once.
+                if let Some(target) = s.cmd.pending().map(|p| p.target()).filter(|&t| {
+                    t != *serving && s.cmd.serving() != Some(*serving) && r.cell_elsewhere(t)
+                }) {
+                    sh.commit(s, Event::Serving { cell: target }, live, None);
+                }
+                s.cmd.take_up_stats(stats);
                 s.counted_ms = rec.heard_ms;
                 // Only a report on the record's own cell can be one it counted (its node's
                 // step sent again): another node's time stamps are another clock's.
@@ -1695,6 +1732,103 @@ mod tests {
             b.final_records().is_empty(),
             "the record already says what the session holds"
         );
+    }
+
+    #[test]
+    fn a_late_acknowledgement_after_the_ue_left_and_came_back_is_not_counted_twice() {
+        use crate::replica::sessions::{Found, SessionRecord, plan_id};
+        // This replica holds both nodes. Its command from cell 0 to cell 2 runs, and node B
+        // reports UE 1 on cell 2 before node A's acknowledgement is read (seen done: 1).
+        let (sh, mut a, mut b) = both_nodes();
+        let t0 = Instant::now();
+        let strong2 = [0.0, -5.0, 20.0, -5.0, -5.0];
+        let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong2)]));
+        let c = a.on_indication_at(&r, t0);
+        assert_eq!(c.len(), 1);
+        let r = b.resolve(&indication(T0_MS + 100, vec![report(1, 2, &strong2)]));
+        b.on_indication_at(&r, t0 + Duration::from_millis(100));
+        // The UE went to other replicas (two more handovers, on a record that went on from
+        // this replica's, which counted the seen one) and is back on cell 3.
+        let plan = sh
+            .sessions
+            .with_session("1", |s| s.plan.as_deref().map(plan_id))
+            .flatten();
+        let theirs = SessionRecord {
+            by: "r9/other".into(),
+            serving: Some(4),
+            stats: crate::xapp::sessions::SessionStats {
+                reports: 10,
+                handovers: 3,
+                ..Default::default()
+            },
+            fallback: None,
+            policy: None,
+            pending: None,
+            generation: 5,
+            plan,
+            heard_ms: None,
+        };
+        let found = Found {
+            record: Some(theirs),
+            command: None,
+            claimant: None,
+        };
+        b.take_up(&[("1".into(), 3)], vec![found]);
+        // The late acknowledgement of the first command counts nothing more.
+        a.on_answer(&acked(&c[0]));
+        assert_eq!(sh.session_view("1").unwrap().stats.handovers, 3);
+    }
+
+    #[test]
+    fn a_command_in_flight_when_the_ue_comes_back_through_other_replicas_is_counted_once() {
+        use crate::replica::sessions::{Found, SessionRecord, plan_id};
+        // This replica commands UE 1 from cell 0 (node A, held) to cell 2, on a node another
+        // replica holds; it went there, that replica counted it and handed it back to cell 1.
+        let sh = one_of_several();
+        let mut a = NodeWorker::new(sh.clone(), 1, "gnb-a", &[0, 1], &[2, 3, 4]).unwrap();
+        a.share_sessions();
+        sh.replica
+            .as_ref()
+            .unwrap()
+            .set_cells_elsewhere(vec![false, false, true, true, true]);
+        let t0 = Instant::now();
+        let strong2 = [0.0, -5.0, 20.0, -5.0, -5.0];
+        let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong2)]));
+        let c = a.on_indication_at(&r, t0);
+        assert_eq!(c.len(), 1);
+        let plan = sh
+            .sessions
+            .with_session("1", |s| s.plan.as_deref().map(plan_id))
+            .flatten();
+        let theirs = SessionRecord {
+            by: "r9/other".into(),
+            serving: Some(2),
+            stats: crate::xapp::sessions::SessionStats {
+                reports: 3,
+                handovers: 2,
+                ..Default::default()
+            },
+            fallback: None,
+            policy: None,
+            pending: Some(99),
+            generation: 4,
+            plan,
+            heard_ms: None,
+        };
+        let found = Found {
+            record: Some(theirs),
+            command: Some((99, 2, 1)),
+            claimant: Some("r9/other".into()),
+        };
+        let strong1 = [0.0, 20.0, -5.0, -5.0, -5.0];
+        let r = a.resolve(&indication(T0_MS + 200, vec![report(1, 1, &strong1)]));
+        a.take_up(&[("1".into(), 1)], vec![found]);
+        a.on_indication_at(&r, t0 + Duration::from_millis(200));
+        // Theirs counts both moves (2 + the one handed back = 3); the late acknowledgement of
+        // this replica's command counts nothing more.
+        a.on_answer(&acked(&c[0]));
+        let v = sh.session_view("1").unwrap();
+        assert_eq!((v.serving_cell, v.stats.handovers), (Some(1), 3));
     }
 
     #[test]

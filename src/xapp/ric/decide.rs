@@ -11,7 +11,9 @@
 //!    trip, before any is sent;
 //! 3. a node whose lease lapsed while that round trip waited sends nothing: its claims are
 //!    given back and its last records written ([`Decided::LeaseLost`]);
-//! 4. a command claimed but found moved or in flight at its commit gives its claim back.
+//! 4. a command another replica's claim refused has its UE's record written again, as the
+//!    session stands (it was written naming the refused command);
+//! 5. a command claimed but found moved or in flight at its commit gives its claim back.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -105,6 +107,26 @@ pub(crate) async fn decide(
         .await;
     if !landed {
         worker.unmark(&records);
+    }
+    // A command another replica's claim refused was written into its UE's record as in
+    // flight: the record is written again as the session stands (one more round trip, only
+    // around a takeover, while another replica's command may still run).
+    let refused: Vec<UeId> = commands
+        .iter()
+        .zip(&granted)
+        .filter(|(_, g)| !**g)
+        .map(|(c, _)| c.ue)
+        .collect();
+    if landed && !refused.is_empty() {
+        let again = worker.records_after_refusal(&refused);
+        if !again.is_empty() {
+            let (_, ok) = r
+                .round(node, &[], timeout, &again, session_ttl, &sh.metrics)
+                .await;
+            if !ok {
+                worker.unmark(&again);
+            }
+        }
     }
     let claimed: Vec<(UeId, u32)> = commands
         .iter()

@@ -266,10 +266,11 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
     // The last listing read (the nodes connected, as the topology names them).
     let mut connected: Option<Vec<(usize, NodeTopology)>> = None;
     let mut backoff = Backoff::new(Duration::from_millis(50), MAX_BACKOFF);
-    let mut ask = true;
+    // When to ask the E2 manager next: a fixed deadline, which a change of the leases (every
+    // lease round renews them) does not put off.
+    let mut next_ask = tokio::time::Instant::now();
     loop {
-        let mut wait = refresh;
-        if ask {
+        if tokio::time::Instant::now() >= next_ask {
             let r = tokio::select! {
                 _ = cancel.cancelled() => break,
                 r = request(&http, hyper::Method::GET, &e2mgr_addr, e2mgr::STATES_PATH, Vec::new()) => r,
@@ -294,11 +295,12 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
             match listed {
                 Some(listed) => {
                     backoff.reset();
+                    next_ask = tokio::time::Instant::now() + refresh;
                     let wanted = to_follow(&topology.nodes, &listed, c.max_e2_streams);
                     connected = Some(wanted.into_iter().map(|(i, n)| (i, n.clone())).collect());
                 }
                 // The nodes followed go on; the listing is asked again sooner.
-                None => wait = backoff.next_wait(),
+                None => next_ask = tokio::time::Instant::now() + backoff.next_wait(),
             }
         }
         if let Some(h) = held.as_mut() {
@@ -310,8 +312,8 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
         let leases_changed = crate::replica::share::changed(held.as_mut());
         tokio::select! {
             _ = cancel.cancelled() => break,
-            _ = tokio::time::sleep(wait) => ask = true,
-            _ = leases_changed => ask = false,
+            _ = tokio::time::sleep_until(next_ask) => {}
+            _ = leases_changed => {}
         }
     }
     nodes.end().await;
