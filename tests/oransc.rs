@@ -188,6 +188,23 @@ async fn hostile_rmr_frames_mid_flight_end_their_connection_or_are_counted_and_l
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_node_that_joins_the_e2_manager_later_is_followed_and_one_that_leaves_let_go() {
+    joins_and_leaves(None).await;
+}
+
+/// The same as one of several replicas (`redis_address`): the node's lease is taken once the
+/// E2 manager lists it, and the listing is asked again every `topology_refresh_ms` however
+/// often the lease rounds (here twice as often) renew the leases.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_node_that_joins_later_is_followed_by_a_replica_whose_leases_renew_meanwhile() {
+    let Some(redis) = common::redis_server::RedisServer::start() else {
+        return;
+    };
+    joins_and_leaves(Some(redis.url())).await;
+}
+
+/// A node connects to the E2 manager after the xApp started, and later disconnects: followed,
+/// then let go (its subscription deleted). `redis`: as one replica over that Redis.
+async fn joins_and_leaves(redis: Option<String>) {
     use std::sync::{Arc, Mutex};
     use uav_handover::e2::oransc::{e2mgr, inventory_name};
     // The emulator's subscription manager, and an E2 manager the test controls: it lists the
@@ -239,6 +256,12 @@ async fn a_node_that_joins_the_e2_manager_later_is_followed_and_one_that_leaves_
             rmr_e2term: Some(e2term),
             topology_file: Some(path),
             topology_refresh_ms: 200,
+            lease_ttl_ms: 1000,
+            lease_margin_ms: 200,
+            lease_round_ms: 100,
+            redis_timeout_ms: 300,
+            replica_id: redis.as_ref().map(|_| "r1".into()),
+            redis_address: redis,
             ..common::policy("a3")
         },
         None,

@@ -46,17 +46,18 @@ const REACH_EVERY: Duration = Duration::from_millis(100);
 #[derive(Debug)]
 pub struct OranScEndpoint {
     rmr: SocketAddr,
+    rmr_listener: tokio::net::TcpListener,
     http: tokio::net::TcpListener,
 }
 
 impl OranScEndpoint {
-    /// Binds the REST port `http` and reserves the RMR port `rmr` (port 0 picks one).
+    /// Binds the REST port `http` and e2term's RMR port `rmr` (port 0 picks one); both serve
+    /// from [`OranScServer::start`] on.
     pub async fn bind(rmr: &str, http: &str) -> std::io::Result<Self> {
-        let rmr_l = std::net::TcpListener::bind(rmr)?;
-        let rmr = rmr_l.local_addr()?;
-        drop(rmr_l);
+        let rmr_listener = tokio::net::TcpListener::bind(rmr).await?;
         Ok(OranScEndpoint {
-            rmr,
+            rmr: rmr_listener.local_addr()?,
+            rmr_listener,
             http: tokio::net::TcpListener::bind(http).await?,
         })
     }
@@ -159,11 +160,14 @@ impl OranScServer {
         pace: bool,
         events: Events,
     ) -> Result<Self, String> {
-        let (rmr, rmr_rx) = Rmr::start(RmrConfig {
-            listen: endpoint.rmr,
-            source: endpoint.rmr.to_string(),
-            ..RmrConfig::default()
-        })
+        let (rmr, rmr_rx) = Rmr::start_on(
+            endpoint.rmr_listener,
+            RmrConfig {
+                listen: endpoint.rmr,
+                source: endpoint.rmr.to_string(),
+                ..RmrConfig::default()
+            },
+        )
         .await
         .map_err(|e| format!("emulator e2term: {e}"))?;
         let (tx, rx) = mpsc::unbounded_channel();

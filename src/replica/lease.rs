@@ -104,6 +104,8 @@ pub struct Leases {
     cfg: LeaseConfig,
     renew: Arc<Script>,
     release: Arc<Script>,
+    /// Told each time leases are marked revoked, before they are deleted.
+    revoked: Arc<tokio::sync::Notify>,
 }
 
 impl Leases {
@@ -116,7 +118,15 @@ impl Leases {
             cfg,
             renew: Arc::new(Script::new(RENEW)),
             release: Arc::new(Script::new(RELEASE)),
+            revoked: Arc::new(tokio::sync::Notify::new()),
         }
+    }
+
+    /// Told each time [`Leases::release_all`] marks leases revoked, `margin` before it deletes
+    /// them: whoever acts on the leases held can let those nodes go while Redis still names
+    /// this replica (a node's last session records are fenced by its lease).
+    pub fn revocations(&self) -> Arc<tokio::sync::Notify> {
+        self.revoked.clone()
     }
 
     /// This replica's id.
@@ -209,6 +219,7 @@ impl Leases {
         for l in &leases {
             l.revoked.store(true, Ordering::Release);
         }
+        self.revoked.notify_one();
         tokio::time::sleep(self.cfg.margin).await;
         let mut deleted = 0;
         let mut first_error = None;

@@ -377,12 +377,16 @@ pub async fn run_following(
             // (readers check the clock; the E2T client ends that node's subscription).
             let mut lapses = share.lapses().into_iter();
             let mut lapse = lapses.next();
+            // A lease given back is announced when it is marked revoked, `margin` before it is
+            // deleted, not when the round returns: the node's last records land meanwhile.
+            let revoked = share.leases.revocations();
             let r = {
                 let mut round = std::pin::pin!(share.round());
                 loop {
                     let at = lapse.map(tokio::time::Instant::from_std);
                     tokio::select! {
                         r = &mut round => break r,
+                        _ = revoked.notified() => held.send_modify(|_| {}),
                         _ = async { tokio::time::sleep_until(at.unwrap_or_else(tokio::time::Instant::now)).await }, if at.is_some() => {
                             held.send_modify(|_| {});
                             lapse = lapses.next();

@@ -298,6 +298,16 @@ impl Rmr {
                 key: "rmr.listen",
                 source,
             })?;
+        Self::start_on(listener, cfg).await
+    }
+
+    /// [`Rmr::start`] with the data port bound already (`cfg.listen` is not bound again): a
+    /// port picked early stays this endpoint's, where binding it again later could find it
+    /// taken.
+    pub async fn start_on(
+        listener: TcpListener,
+        cfg: RmrConfig,
+    ) -> Result<(Rmr, mpsc::UnboundedReceiver<Received>), RmrError> {
         let local = listener.local_addr().map_err(|source| RmrError::Bind {
             addr: cfg.listen,
             key: "rmr.listen",
