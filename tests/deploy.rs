@@ -319,6 +319,13 @@ fn the_replicas_manifest_runs_three_replicas_over_one_redis_with_a_disruption_bu
     );
     // The Redis it names is the one the manifest ships, on the port its Service opens.
     assert!(text.contains("name: uav-handover-redis") && text.contains("port: 6379"));
+    three_replicas_with_a_budget(&text);
+    assert!(!text.contains("type: Recreate\n  selector:\n    matchLabels: {app: uav-handover}\n"));
+}
+
+/// A replicas manifest's deployment: three replicas, a disruption budget of one, spread by
+/// host, each replica's id in Redis its pod's name.
+fn three_replicas_with_a_budget(text: &str) {
     let line = |prefix: &str| {
         text.lines()
             .map(str::trim)
@@ -333,9 +340,7 @@ fn the_replicas_manifest_runs_three_replicas_over_one_redis_with_a_disruption_bu
     assert!(
         text.contains("podAntiAffinity:") && text.contains("topologyKey: kubernetes.io/hostname")
     );
-    // Each replica's id in Redis is its pod's name.
     assert!(text.contains("fieldPath: metadata.name"));
-    assert!(!text.contains("type: Recreate\n  selector:\n    matchLabels: {app: uav-handover}\n"));
 }
 
 #[test]
@@ -378,21 +383,7 @@ fn the_oran_sc_replicas_manifest_gives_each_replica_its_own_endpoint_over_sdls_r
         c.redis_address.as_deref(),
         Some("redis://service-ricplt-dbaas-tcp.ricplt:6379")
     );
-    let line = |prefix: &str| {
-        text.lines()
-            .map(str::trim)
-            .filter(|l| l.starts_with(prefix))
-            .map(str::to_string)
-            .collect::<Vec<_>>()
-    };
-    assert_eq!(line("replicas:"), ["replicas: 3"]);
-    assert!(
-        text.contains("kind: PodDisruptionBudget") && line("minAvailable:") == ["minAvailable: 2"]
-    );
-    assert!(
-        text.contains("podAntiAffinity:") && text.contains("topologyKey: kubernetes.io/hostname")
-    );
-    assert!(text.contains("fieldPath: metadata.name"));
+    three_replicas_with_a_budget(&text);
     assert!(!text.contains("type: Recreate"));
     // Its topology parses.
     let topo: String = text

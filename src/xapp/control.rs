@@ -1704,11 +1704,10 @@ mod tests {
         );
     }
 
-    #[test]
-    fn a_handover_seen_done_before_its_acknowledgement_is_in_the_record_the_ue_leaves_with() {
-        use crate::replica::sessions::SessionRecord;
-        // This replica holds both nodes: its command from cell 0 to cell 2 runs, and node B
-        // reports UE 1 on cell 2 before node A's stream brings the acknowledgement.
+    /// [`both_nodes`] after this replica's command from cell 0 (node A) to cell 2 (node B)
+    /// ran and node B reported UE 1 on cell 2 before node A's stream brought the
+    /// acknowledgement: the command, seen done, and its claim's records taken.
+    fn seen_before_its_ack() -> (Arc<Shared>, NodeWorker, NodeWorker, Command) {
         let (sh, mut a, mut b) = both_nodes();
         let t0 = Instant::now();
         let strong2 = [0.0, -5.0, 20.0, -5.0, -5.0];
@@ -1718,6 +1717,14 @@ mod tests {
         a.take_records();
         let r = b.resolve(&indication(T0_MS + 100, vec![report(1, 2, &strong2)]));
         b.on_indication_at(&r, t0 + Duration::from_millis(100));
+        let c = c.into_iter().next().expect("one command");
+        (sh, a, b, c)
+    }
+
+    #[test]
+    fn a_handover_seen_done_before_its_acknowledgement_is_in_the_record_the_ue_leaves_with() {
+        use crate::replica::sessions::SessionRecord;
+        let (sh, mut a, mut b, c) = seen_before_its_ack();
         let records = b.take_records();
         let written: SessionRecord = serde_json::from_str(&records[0].json).unwrap();
         assert_eq!(
@@ -1726,7 +1733,7 @@ mod tests {
             "the record counts the handover the report showed done"
         );
         // The acknowledgement then counts it here, once.
-        a.on_answer(&acked(&c[0]));
+        a.on_answer(&acked(&c));
         assert_eq!(sh.session_view("1").unwrap().stats.handovers, 1);
         assert!(
             b.final_records().is_empty(),
@@ -1737,16 +1744,7 @@ mod tests {
     #[test]
     fn a_late_acknowledgement_after_the_ue_left_and_came_back_is_not_counted_twice() {
         use crate::replica::sessions::{Found, SessionRecord, plan_id};
-        // This replica holds both nodes. Its command from cell 0 to cell 2 runs, and node B
-        // reports UE 1 on cell 2 before node A's acknowledgement is read (seen done: 1).
-        let (sh, mut a, mut b) = both_nodes();
-        let t0 = Instant::now();
-        let strong2 = [0.0, -5.0, 20.0, -5.0, -5.0];
-        let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong2)]));
-        let c = a.on_indication_at(&r, t0);
-        assert_eq!(c.len(), 1);
-        let r = b.resolve(&indication(T0_MS + 100, vec![report(1, 2, &strong2)]));
-        b.on_indication_at(&r, t0 + Duration::from_millis(100));
+        let (sh, mut a, mut b, c) = seen_before_its_ack();
         // The UE went to other replicas (two more handovers, on a record that went on from
         // this replica's, which counted the seen one) and is back on cell 3.
         let plan = sh
@@ -1775,7 +1773,7 @@ mod tests {
         };
         b.take_up(&[("1".into(), 3)], vec![found]);
         // The late acknowledgement of the first command counts nothing more.
-        a.on_answer(&acked(&c[0]));
+        a.on_answer(&acked(&c));
         assert_eq!(sh.session_view("1").unwrap().stats.handovers, 3);
     }
 
