@@ -181,15 +181,26 @@ fn the_dashboard_and_alert_rules_use_only_metrics_the_xapp_exports() {
 }
 
 /// The configuration a manifest's ConfigMap gives (its `config-file.json: |` block, up to the
-/// next document): valid against the controls schema, loaded and validated as the xApp does.
+/// next key or document): valid against the controls schema, loaded and validated as the xApp
+/// does.
 fn manifest_config(text: &str) -> uav_handover::xapp::XappConfig {
+    let c = manifest_controls(text);
+    assert!(c.validate().is_empty(), "{:?}", c.validate());
+    c
+}
+
+/// [`manifest_config`] before the xApp's own validation (a key the pod's environment sets
+/// may be missing).
+fn manifest_controls(text: &str) -> uav_handover::xapp::XappConfig {
     let block: String = text
         .split("config-file.json: |")
         .nth(1)
         .and_then(|rest| rest.split("\n---").next())
+        .and_then(|rest| rest.split("\n  topology.json: |").next())
         .expect("the ConfigMap carries config-file.json")
         .lines()
         .map(str::trim)
+        .filter(|l| !l.starts_with('#'))
         .collect();
     let v: serde_json::Value = serde_json::from_str(&block).expect("config-file.json is JSON");
     let validator = jsonschema::draft7::new(&json("deploy/controls-schema.json")).unwrap();
@@ -197,9 +208,7 @@ fn manifest_config(text: &str) -> uav_handover::xapp::XappConfig {
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("config-file.json");
     std::fs::write(&f, block).unwrap();
-    let c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
-    assert!(c.validate().is_empty(), "{:?}", c.validate());
-    c
+    uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load")
 }
 
 #[test]
@@ -346,22 +355,7 @@ fn three_replicas_with_a_budget(text: &str) {
 #[test]
 fn the_oran_sc_replicas_manifest_gives_each_replica_its_own_endpoint_over_sdls_redis() {
     let text = std::fs::read_to_string("deploy/oran-sc/uav-handover-replicas.yaml").unwrap();
-    let block: String = text
-        .split("config-file.json: |")
-        .nth(1)
-        .and_then(|rest| rest.split("\n  topology.json: |").next())
-        .expect("the ConfigMap carries config-file.json")
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.starts_with('#'))
-        .collect();
-    let v: serde_json::Value = serde_json::from_str(&block).expect("config-file.json is JSON");
-    let validator = jsonschema::draft7::new(&json("deploy/controls-schema.json")).unwrap();
-    assert!(validator.is_valid(&v["controls"]), "{}", v["controls"]);
-    let dir = tempfile::tempdir().unwrap();
-    let f = dir.path().join("config-file.json");
-    std::fs::write(&f, block).unwrap();
-    let mut c = uav_handover::xapp::XappConfig::load(None, Some(&f)).expect("controls load");
+    let mut c = manifest_controls(&text);
     // What the Downward API gives each pod (the manifest's environment).
     assert!(text.contains("fieldPath: status.podIP"));
     assert!(text.contains("{name: UAV_HANDOVER_ORAN_SC_CLIENT_HOST, value: \"$(POD_IP)\"}"));
@@ -394,6 +388,7 @@ fn the_oran_sc_replicas_manifest_gives_each_replica_its_own_endpoint_over_sdls_r
         .lines()
         .map(str::trim)
         .collect();
+    let dir = tempfile::tempdir().unwrap();
     let t = dir.path().join("topology.json");
     std::fs::write(&t, topo).unwrap();
     uav_handover::e2::topology::Topology::from_file(&t).expect("topology.json is a topology");

@@ -1741,31 +1741,44 @@ mod tests {
         );
     }
 
-    #[test]
-    fn a_late_acknowledgement_after_the_ue_left_and_came_back_is_not_counted_twice() {
-        use crate::replica::sessions::{Found, SessionRecord, plan_id};
-        let (sh, mut a, mut b, c) = seen_before_its_ack();
-        // The UE went to other replicas (two more handovers, on a record that went on from
-        // this replica's, which counted the seen one) and is back on cell 3.
-        let plan = sh
-            .sessions
-            .with_session("1", |s| s.plan.as_deref().map(plan_id))
-            .flatten();
-        let theirs = SessionRecord {
+    /// A record another replica wrote of UE 1's plan: on `serving`, with `reports` and
+    /// `handovers` counted, `pending` in flight, of `generation`.
+    fn others_record(
+        sh: &Shared,
+        serving: Option<usize>,
+        reports: u64,
+        handovers: u64,
+        pending: Option<u32>,
+        generation: u64,
+    ) -> crate::replica::sessions::SessionRecord {
+        use crate::replica::sessions::plan_id;
+        crate::replica::sessions::SessionRecord {
             by: "r9/other".into(),
-            serving: Some(4),
+            serving,
             stats: crate::xapp::sessions::SessionStats {
-                reports: 10,
-                handovers: 3,
+                reports,
+                handovers,
                 ..Default::default()
             },
             fallback: None,
             policy: None,
-            pending: None,
-            generation: 5,
-            plan,
+            pending,
+            generation,
+            plan: sh
+                .sessions
+                .with_session("1", |s| s.plan.as_deref().map(plan_id))
+                .flatten(),
             heard_ms: None,
-        };
+        }
+    }
+
+    #[test]
+    fn a_late_acknowledgement_after_the_ue_left_and_came_back_is_not_counted_twice() {
+        use crate::replica::sessions::Found;
+        let (sh, mut a, mut b, c) = seen_before_its_ack();
+        // The UE went to other replicas (two more handovers, on a record that went on from
+        // this replica's, which counted the seen one) and is back on cell 3.
+        let theirs = others_record(&sh, Some(4), 10, 3, None, 5);
         let found = Found {
             record: Some(theirs),
             command: None,
@@ -1779,7 +1792,7 @@ mod tests {
 
     #[test]
     fn a_command_in_flight_when_the_ue_comes_back_through_other_replicas_is_counted_once() {
-        use crate::replica::sessions::{Found, SessionRecord, plan_id};
+        use crate::replica::sessions::Found;
         // This replica commands UE 1 from cell 0 (node A, held) to cell 2, on a node another
         // replica holds; it went there, that replica counted it and handed it back to cell 1.
         let sh = one_of_several();
@@ -1794,25 +1807,7 @@ mod tests {
         let r = a.resolve(&indication(T0_MS, vec![report(1, 0, &strong2)]));
         let c = a.on_indication_at(&r, t0);
         assert_eq!(c.len(), 1);
-        let plan = sh
-            .sessions
-            .with_session("1", |s| s.plan.as_deref().map(plan_id))
-            .flatten();
-        let theirs = SessionRecord {
-            by: "r9/other".into(),
-            serving: Some(2),
-            stats: crate::xapp::sessions::SessionStats {
-                reports: 3,
-                handovers: 2,
-                ..Default::default()
-            },
-            fallback: None,
-            policy: None,
-            pending: Some(99),
-            generation: 4,
-            plan,
-            heard_ms: None,
-        };
+        let theirs = others_record(&sh, Some(2), 3, 2, Some(99), 4);
         let found = Found {
             record: Some(theirs),
             command: Some((99, 2, 1)),
