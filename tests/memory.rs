@@ -364,11 +364,7 @@ fn the_worst_allowed_rmr_input_stays_within_its_budgets() {
         let server = OranScServer::start(ep, &layout, CellTable::new(&s), false, tx)
             .await
             .unwrap();
-        let rmr = std::net::TcpListener::bind("127.0.0.1:0")
-            .unwrap()
-            .local_addr()
-            .unwrap()
-            .to_string();
+        let rmr = common::free_addr();
         let config = XappConfig {
             policy: "a3".into(),
             ric: uav_handover::xapp::config::Ric::OranSc,

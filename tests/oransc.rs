@@ -144,12 +144,7 @@ async fn hostile_rmr_frames_mid_flight_end_their_connection_or_are_counted_and_l
     use tokio::io::AsyncWriteExt;
     use uav_handover::rmr::{Message, mtype};
     // A free port for the xApp's RMR (bound, then let go).
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
-    let rmr = format!("127.0.0.1:{port}");
+    let rmr = common::free_addr();
     let dir = tempfile::tempdir().unwrap();
     let (x, ep, o) = over_oran_sc_on("greedy", vec![4, 0, 7], 600, &dir, &rmr).await;
     let s = Scenario::default_scenario();

@@ -14,12 +14,9 @@ use uav_handover::wire::prometheus::sample;
 
 use crate::common;
 
+/// A port for a listener bound, let go and bound again across restarts ([`common::free_addr`]).
 fn free() -> String {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .to_string()
+    common::free_addr()
 }
 
 /// `serve --state-dir state` over E2T at `e2t`, not yet ready.

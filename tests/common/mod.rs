@@ -108,7 +108,8 @@ pub async fn start_over_e2t(
     mut config: XappConfig,
     model: Option<QModel>,
 ) -> (Running, uav_handover::emulator::e2t::E2tEndpoint) {
-    let ep = uav_handover::emulator::e2t::E2tEndpoint::bind("127.0.0.1:0")
+    // Not port 0: a test may fly a second emulator on the same address once the first is gone.
+    let ep = uav_handover::emulator::e2t::E2tEndpoint::bind(&free_addr())
         .await
         .unwrap();
     let addr = ep.local_addr().unwrap().to_string();
@@ -202,13 +203,33 @@ pub async fn try_request(
     ))
 }
 
-/// A loopback address with a port free now, for a child process to listen on.
+/// A loopback address with a port free now, for a child process (or a later bind) to listen on.
+///
+/// The port is let go before it is used, so it must not be one the kernel hands out meanwhile:
+/// a port from `bind(":0")` or a `connect()` elsewhere in the tests could take it (CI once
+/// failed with "Address already in use" on a port picked that way and bound again after a
+/// restart). So it is picked below the ephemeral range (`ip_local_port_range`), which the kernel
+/// never hands out, each call in this process a different one, and checked free by binding it.
 pub fn free_addr() -> String {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .to_string()
+    use std::sync::atomic::{AtomicU32, Ordering};
+    static NEXT: AtomicU32 = AtomicU32::new(0);
+    // The ephemeral range's low end (Linux default 32768); the ports used lie in its lower half.
+    let low = std::fs::read_to_string("/proc/sys/net/ipv4/ip_local_port_range")
+        .ok()
+        .and_then(|r| r.split_whitespace().next()?.parse::<u32>().ok())
+        .filter(|&l| l >= 4096)
+        .unwrap_or(32768);
+    let (base, span) = (low / 2, low / 2);
+    // Another test binary running beside this one starts elsewhere in the span.
+    let start = std::process::id().wrapping_mul(7919) % span;
+    for _ in 0..span {
+        let port = base + (start + NEXT.fetch_add(1, Ordering::Relaxed)) % span;
+        let addr = format!("127.0.0.1:{port}");
+        if std::net::TcpListener::bind(&addr).is_ok() {
+            return addr;
+        }
+    }
+    panic!("no free loopback port in {base}..{}", base + span)
 }
 
 /// A chaos run lost nothing: handovers happened, counters = ground truth, and each of the 10
