@@ -535,6 +535,70 @@ async fn a_node_lease_is_held_by_one_replica_and_taken_within_its_ttl_after_its_
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_lease_given_back_is_deleted_once_its_node_is_let_go_and_at_its_deadline_at_the_latest() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "a_lease_given_back_is_deleted_once_its_node_is_let_go_and_at_its_deadline_at_the_latest",
+        Duration::from_secs(240),
+    );
+    let Some(r) = RedisServer::start() else {
+        return;
+    };
+    let a = leases(&r.url(), "a");
+    let holder = async |name: &str| a.holder(name).await.expect("redis");
+    // A task follows the node (its last records not yet written): the lease given back stays
+    // a's, marked revoked at once, until the task lets go.
+    let lease = a.acquire("node:n1").await.expect("redis").expect("free");
+    let revoked = lease.revocation();
+    let task = a.followers().follow("node:n1");
+    assert_eq!(a.followers().count("node:n1"), 1);
+    let given = Instant::now();
+    a.give_back(vec![lease]);
+    assert!(revoked.load(std::sync::atomic::Ordering::Acquire));
+    tokio::time::sleep(cfg().margin + Duration::from_millis(200)).await;
+    assert_eq!(
+        holder("node:n1").await.as_deref(),
+        Some("a"),
+        "deleted under its follower"
+    );
+    drop(task);
+    let deleted = loop {
+        if holder("node:n1").await.is_none() {
+            break given.elapsed();
+        }
+        assert!(
+            given.elapsed() < cfg().ttl,
+            "never deleted after its follower let go"
+        );
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    };
+    // Nobody follows it: deleted `margin` after the give-back.
+    let lease = a.acquire("node:n2").await.expect("redis").expect("free");
+    let t = Instant::now();
+    assert_eq!(a.release_all(vec![lease]).await.expect("redis"), 1);
+    let unfollowed = t.elapsed();
+    assert!(
+        unfollowed >= cfg().margin && unfollowed < cfg().margin * 2,
+        "{unfollowed:?}"
+    );
+    // A follower that never lets go: deleted at the lease's own deadline, before Redis's ttl.
+    let lease = a.acquire("node:n3").await.expect("redis").expect("free");
+    let deadline = lease.valid_until();
+    let _stuck = a.followers().follow("node:n3");
+    assert_eq!(a.release_all(vec![lease]).await.expect("redis"), 1);
+    let at = Instant::now();
+    assert!(
+        at >= deadline && at < deadline + cfg().margin,
+        "deleted {:?} after its deadline",
+        at - deadline
+    );
+    eprintln!(
+        "replicas: a lease given back under a follower deleted {deleted:?} after the give-back \
+         (its follower let go after {:?}); with none, {unfollowed:?}",
+        cfg().margin + Duration::from_millis(200)
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_replica_cut_off_from_redis_stops_holding_before_another_takes_its_node() {
     let _watchdog = crate::common::Watchdog::arm(
         "a_replica_cut_off_from_redis_stops_holding_before_another_takes_its_node",
@@ -1709,8 +1773,8 @@ async fn a_session_record_of_an_earlier_plan_is_superseded_not_taken_up() {
 }
 
 /// A replica that joins mid-flight takes its share of the nodes from the others, which write
-/// the records of the sessions they give up as they go: every UAV's episode is the offline
-/// one, its handovers exact, and its reports too unless a last record came late.
+/// the records of the sessions they give up before their leases go: every UAV's episode is the
+/// offline one, its handovers and reports exact.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_replica_joining_mid_flight_takes_its_share_and_every_uavs_handovers_stay_exact() {
     let _watchdog = crate::common::Watchdog::arm(
@@ -1770,24 +1834,16 @@ async fn a_replica_joining_mid_flight_takes_its_share_and_every_uavs_handovers_s
         acked as u64, r.handovers_applied,
         "handovers acknowledged, summed over the three, = applied"
     );
-    // Handovers exact; the reports too when the nodes given up wrote their last records
-    // within the lease margin (200 ms), which a loaded machine does not always do: then the
-    // joiner starts from the record before, fewer than REPORT_LAG reports behind a UE.
+    // Handovers and reports exact: a lease given back is deleted only once its node's task
+    // has written the node's last records, so the joiner takes each session up where it was
+    // left (before 2026-12-24 the lease went after a fixed margin, and a loaded machine's last
+    // record could come after it: reports were then missing).
     let (off, reports) = session_counts(&r, &xs);
     assert!(off.is_empty(), "session counters: {off:?}");
-    let lag = uav_handover::replica::sessions::REPORT_LAG;
-    assert!(
-        reports <= r.ue_reports_sent && r.ue_reports_sent - reports < lag * uavs as u64,
-        "the UEs' sessions count {reports} reports of {} sent through the join",
-        r.ue_reports_sent
+    assert_eq!(
+        reports, r.ue_reports_sent,
+        "the UEs' sessions count every report sent through the join"
     );
-    if reports != r.ue_reports_sent {
-        eprintln!(
-            "a replica joining mid-flight: {} reports missing from the sessions (a last record \
-             late)",
-            r.ue_reports_sent - reports
-        );
-    }
     eprintln!(
         "a replica joining mid-flight ({policy}): its share held {:.2} s after it started \
          ({:.2} s measured from the join); every episode the offline one; {}",

@@ -14,15 +14,20 @@
 //! failover to a replica that missed the last writes is not covered: run one Redis (O-RAN SC's
 //! dbaas is one), or one whose replicas acknowledge writes before they are answered.
 //!
-//! A lease given back ([`Leases::release_all`]) is first marked revoked (every
-//! [`crate::replica::share::HeldNodes`] snapshot sees that at once), then deleted from Redis
-//! `margin` later, the time a decision already started has to finish.
+//! A lease given back ([`Leases::release_all`], [`Leases::give_back`]) is first marked revoked
+//! (every [`crate::replica::share::HeldNodes`] snapshot sees that at once), then deleted from
+//! Redis once every task acting on it has let it go ([`Followers`]: for a node, its last session
+//! records written and its subscription ended), and no sooner than `margin` after the mark. The
+//! wait ends at the lease's own deadline by this replica's clock: past it the lease fences
+//! nothing, and Redis lets it go `margin` later anyway.
 
+use std::collections::BTreeMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use redis::Script;
+use tokio::sync::watch;
 
 use super::ReplicaError;
 use super::redis::{Redis, sdl_key};
@@ -88,6 +93,64 @@ impl Lease {
     }
 }
 
+/// The tasks acting on leases of this replica, by lease name: a lease given back is deleted
+/// once none of them acts on it any more (each drops its [`Following`] when done).
+#[derive(Debug, Clone)]
+pub struct Followers(Arc<watch::Sender<BTreeMap<String, usize>>>);
+
+impl Default for Followers {
+    fn default() -> Self {
+        Followers(Arc::new(watch::channel(BTreeMap::new()).0))
+    }
+}
+
+impl Followers {
+    /// Notes a task acting on lease `name` until the returned guard is dropped.
+    pub fn follow(&self, name: &str) -> Following {
+        self.0
+            .send_modify(|m| *m.entry(name.to_string()).or_default() += 1);
+        Following {
+            of: self.clone(),
+            name: name.to_string(),
+        }
+    }
+
+    /// How many tasks act on lease `name` now.
+    pub fn count(&self, name: &str) -> usize {
+        self.0.borrow().get(name).copied().unwrap_or(0)
+    }
+
+    /// Waits until no task acts on any of `names`, or until `until`: true if none does.
+    async fn none_of(&self, names: &[&str], until: Instant) -> bool {
+        let mut rx = self.0.subscribe();
+        let free = rx.wait_for(|m| names.iter().all(|n| !m.contains_key(*n)));
+        matches!(
+            tokio::time::timeout_at(tokio::time::Instant::from_std(until), free).await,
+            Ok(Ok(_))
+        )
+    }
+}
+
+/// A task acting on a lease ([`Followers::follow`]); dropped when it has let the lease go.
+#[derive(Debug)]
+pub struct Following {
+    of: Followers,
+    name: String,
+}
+
+impl Drop for Following {
+    fn drop(&mut self) {
+        self.of.0.send_modify(|m| {
+            if let Some(n) = m.get_mut(&self.name) {
+                *n = n.saturating_sub(1);
+                if *n == 0 {
+                    m.remove(&self.name);
+                }
+            }
+        });
+    }
+}
+
 /// Extends `KEYS[1]`'s expiry to `ARGV[2]` ms if it holds `ARGV[1]`: 1 if so, else 0.
 const RENEW: &str = "if redis.call('get', KEYS[1]) == ARGV[1] then \
                      return redis.call('pexpire', KEYS[1], ARGV[2]) else return 0 end";
@@ -106,6 +169,8 @@ pub struct Leases {
     release: Arc<Script>,
     /// Told each time leases are marked revoked, before they are deleted.
     revoked: Arc<tokio::sync::Notify>,
+    /// The tasks acting on the leases: a lease given back is deleted once they have let go.
+    followers: Followers,
 }
 
 impl Leases {
@@ -119,12 +184,25 @@ impl Leases {
             renew: Arc::new(Script::new(RENEW)),
             release: Arc::new(Script::new(RELEASE)),
             revoked: Arc::new(tokio::sync::Notify::new()),
+            followers: Followers::default(),
         }
     }
 
-    /// Told each time [`Leases::release_all`] marks leases revoked, `margin` before it deletes
-    /// them: whoever acts on the leases held can let those nodes go while Redis still names
-    /// this replica (a node's last session records are fenced by its lease).
+    /// These leases, with `followers` as the tasks acting on them (shared with whoever starts
+    /// those tasks).
+    pub fn with_followers(mut self, followers: Followers) -> Self {
+        self.followers = followers;
+        self
+    }
+
+    /// The tasks acting on the leases.
+    pub fn followers(&self) -> &Followers {
+        &self.followers
+    }
+
+    /// Told each time leases given back are marked revoked, before they are deleted: whoever
+    /// acts on the leases held can let those nodes go while Redis still names this replica (a
+    /// node's last session records are fenced by its lease).
     pub fn revocations(&self) -> Arc<tokio::sync::Notify> {
         self.revoked.clone()
     }
@@ -209,18 +287,61 @@ impl Leases {
         Ok(self.release_all(vec![lease]).await? == 1)
     }
 
-    /// Gives `leases` back: each marked revoked at once, then, `margin` later, deleted from
-    /// Redis where Redis still names this replica (another replica may take them from then
-    /// on, not after `ttl`). Returns how many were deleted.
+    /// Gives `leases` back: each marked revoked at once, then deleted from Redis where Redis
+    /// still names this replica once its [`Followers`] have let it go (no sooner than `margin`
+    /// after the mark, no later than its own deadline); another replica may take them from
+    /// then on, not after `ttl`. Returns how many were deleted.
     pub async fn release_all(&self, leases: Vec<Lease>) -> Result<usize, ReplicaError> {
         if leases.is_empty() {
             return Ok(0);
         }
-        for l in &leases {
+        self.revoke(&leases);
+        self.settle(&leases).await;
+        self.delete(leases).await
+    }
+
+    /// [`Leases::release_all`] without waiting: the leases are marked revoked now, and deleted
+    /// by a task of their own (the caller goes on renewing the others meanwhile).
+    pub fn give_back(&self, leases: Vec<Lease>) {
+        if leases.is_empty() {
+            return;
+        }
+        self.revoke(&leases);
+        let me = self.clone();
+        tokio::spawn(async move {
+            me.settle(&leases).await;
+            if let Err(e) = me.delete(leases).await {
+                tracing::debug!("leases given back, not deleted (they expire by themselves): {e}");
+            }
+        });
+    }
+
+    fn revoke(&self, leases: &[Lease]) {
+        for l in leases {
             l.revoked.store(true, Ordering::Release);
         }
         self.revoked.notify_one();
+    }
+
+    /// Waits `margin`, then until no follower acts on `leases`, or their deadline.
+    async fn settle(&self, leases: &[Lease]) {
         tokio::time::sleep(self.cfg.margin).await;
+        let names: Vec<&str> = leases.iter().map(|l| l.name.as_str()).collect();
+        let Some(until) = leases.iter().map(|l| l.valid_until).min() else {
+            return;
+        };
+        if !self.followers.none_of(&names, until).await {
+            tracing::warn!(
+                leases = ?names,
+                "a lease given back reached its deadline before its node was let go: the \
+                 node's last session records may be fenced off (the next holder then starts \
+                 from the records before)"
+            );
+        }
+    }
+
+    /// Deletes `leases` where Redis still names this replica.
+    async fn delete(&self, leases: Vec<Lease>) -> Result<usize, ReplicaError> {
         let mut deleted = 0;
         let mut first_error = None;
         for l in leases {

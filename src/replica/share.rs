@@ -7,7 +7,9 @@
 //! A replica that dies stops renewing: its heartbeat and leases expire within `ttl`, and the
 //! others take its nodes at their next round, so a node is without a holder for at most
 //! `ttl + every` (3 s + 1 s with the defaults). A replica that joins raises the live count;
-//! the others release what is above their new share at their next round and it takes them.
+//! the others release what is above their new share at their next round and it takes them
+//! once they have let those nodes go (their last session records written: see
+//! [`crate::replica::lease::Followers`]).
 //!
 //! A Redis restarted without its data has lost every lease: no replica takes one from it
 //! until it has been up for `ttl` (`INFO server`'s uptime), by which time every holder from
@@ -222,7 +224,7 @@ impl NodeShare {
         }
         self.held.retain(|_, l| l.valid());
         if let Some(detail) = first_error {
-            let _ = self.leases.release_all(give_back).await;
+            self.leases.give_back(give_back);
             return Err(ReplicaError::Redis {
                 op: "round",
                 detail,
@@ -235,7 +237,8 @@ impl NodeShare {
             };
             give_back.push(lease);
         }
-        let _ = self.leases.release_all(give_back).await;
+        // Deleted once their nodes are let go, by a task of their own: the round goes on.
+        self.leases.give_back(give_back);
         // A Redis up for less than `ttl` may have lost keys that holders still count on (it
         // restarted without them): nothing is taken from it until every lease taken before has
         // lapsed by its holder's clock.
@@ -252,7 +255,7 @@ impl NodeShare {
                     break;
                 }
                 let node = &self.nodes[(start + i) % self.nodes.len()];
-                let name = format!("node:{node}");
+                let name = lease_name(node);
                 if self.held.contains_key(&name) {
                     continue;
                 }
@@ -328,6 +331,12 @@ pub async fn changed<T>(rx: Option<&mut watch::Receiver<T>>) {
     }
 }
 
+/// The name of `node`'s lease (`node:<id>`): what a task following the node names in
+/// [`crate::replica::lease::Followers::follow`].
+pub fn lease_name(node: &str) -> String {
+    format!("node:{node}")
+}
+
 /// The node a lease of [`NodeShare`] names.
 fn node_of(lease: &str) -> &str {
     lease.strip_prefix("node:").unwrap_or(lease)
@@ -377,8 +386,8 @@ pub async fn run_following(
             // (readers check the clock; the E2T client ends that node's subscription).
             let mut lapses = share.lapses().into_iter();
             let mut lapse = lapses.next();
-            // A lease given back is announced when it is marked revoked, `margin` before it is
-            // deleted, not when the round returns: the node's last records land meanwhile.
+            // A lease given back is announced when it is marked revoked, not when the round
+            // returns: it is deleted once the node is let go (its last records written).
             let revoked = share.leases.revocations();
             let r = {
                 let mut round = std::pin::pin!(share.round());

@@ -30,7 +30,7 @@ use tokio_util::sync::CancellationToken;
 use crate::replica::ReplicaError;
 use crate::replica::claim::{Claim, Claims};
 use crate::replica::counters::FleetCounters;
-use crate::replica::lease::{LeaseConfig, Leases};
+use crate::replica::lease::{Followers, Following, LeaseConfig, Leases};
 use crate::replica::map::{MapLog, MapSync};
 use crate::replica::plans::{Change, PlanExchange};
 use crate::replica::redis::Redis;
@@ -86,6 +86,9 @@ pub struct Replica {
     /// Cells served by the nodes of the topology that this replica does not hold (by
     /// scenario index): a UE served there is another replica's.
     elsewhere: std::sync::RwLock<Vec<bool>>,
+    /// The node tasks following held nodes: a lease given back is deleted once its node's
+    /// task has let it go (its last session records written).
+    followers: Followers,
     /// Bumped whenever `elsewhere` changes (a node taken over or given back): a session last
     /// heard under another epoch may have moved through nodes this replica did not hold.
     epoch: std::sync::atomic::AtomicU64,
@@ -134,6 +137,7 @@ impl Replica {
             nodes_rx: std::sync::Mutex::new(Some(nodes_rx)),
             elsewhere: std::sync::RwLock::new(Vec::new()),
             epoch: std::sync::atomic::AtomicU64::new(0),
+            followers: Followers::default(),
         }))
     }
 
@@ -160,6 +164,13 @@ impl Replica {
     /// The map exchange, once shared.
     pub(crate) fn map_sync(&self) -> Option<&MapSync> {
         self.map.get()
+    }
+
+    /// Notes a task following `node` (its subscription, its sessions' records) until the
+    /// guard is dropped: if the node's lease is given back meanwhile, it is deleted from Redis
+    /// only then, so the replica taking the node over finds the node's last records.
+    pub fn follow(&self, node: &str) -> Following {
+        self.followers.follow(&share::lease_name(node))
     }
 
     /// The leases held, to wait on their changes.
@@ -364,7 +375,8 @@ pub async fn run(shared: Arc<Shared>, stop: CancellationToken) {
         return; // already running
     };
     let c = &shared.config;
-    let leases = Leases::new(r.redis.clone(), NAMESPACE, &r.id, r.leases);
+    let leases = Leases::new(r.redis.clone(), NAMESPACE, &r.id, r.leases)
+        .with_followers(r.followers.clone());
     let node_share = NodeShare::new(leases, Vec::new());
     let metrics = &shared.metrics;
     tracing::info!(

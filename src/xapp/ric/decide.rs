@@ -21,6 +21,7 @@ use std::time::{Duration, Instant};
 use crate::cpu::{self, Stage};
 use crate::e2::topology::NodeTopology;
 use crate::e2::{Answer, Command, Outcome, UeId, sm};
+use crate::replica::lease::Following;
 use crate::xapp::control::NodeWorker;
 use crate::xapp::state::Shared;
 
@@ -42,6 +43,13 @@ pub(crate) fn share(sh: &Shared, worker: &mut NodeWorker) {
         worker.claim_before_commit();
         worker.share_sessions();
     }
+}
+
+/// Several replicas: notes the task following `node` until the guard is dropped (when the
+/// node is let go: its last records written, its subscription ended), so that a lease given
+/// back meanwhile is deleted only then. One replica: nothing to note.
+pub(crate) fn following(sh: &Shared, node: &str) -> Option<Following> {
+    sh.replica.as_ref().map(|r| r.follow(node))
 }
 
 /// Several replicas: true while this replica holds `node`'s lease (one replica: always).

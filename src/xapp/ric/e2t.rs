@@ -29,6 +29,7 @@ use super::{Backoff, Intake};
 use crate::e2::onos::{e2t, topo};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, pacing, sm};
+use crate::replica::lease::Following;
 use crate::xapp::XappError;
 use crate::xapp::control::NodeWorker;
 use crate::xapp::metrics::{ConnectionRefused, Metrics, ProtocolError};
@@ -228,6 +229,7 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
                 e2t_channel.clone(),
                 node.clone(),
                 token.clone(),
+                decide::following(&shared, &node.id),
             ));
             running.insert(
                 node.id.clone(),
@@ -365,6 +367,8 @@ async fn node_loop(
     ch: Channel,
     node: NodeTopology,
     cancel: CancellationToken,
+    // Several replicas: held until the node is let go (a lease given back waits for it).
+    _following: Option<Following>,
 ) {
     let mut backoff = Backoff::new(Duration::from_millis(20), MAX_BACKOFF);
     // Answers to control calls outlive a subscription: an acknowledgement of a command sent on

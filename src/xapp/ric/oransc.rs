@@ -47,6 +47,7 @@ use crate::e2::e2ap::{self, Pdu, RequestId};
 use crate::e2::oransc::{self, e2mgr, submgr};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, Answer, Cause, CauseGroup, CauseValue, Outcome, sm};
+use crate::replica::lease::Following;
 use crate::rmr::{self, Message, Received, Rmr, RmrConfig, route};
 use crate::xapp::XappError;
 use crate::xapp::config::Ric;
@@ -396,6 +397,7 @@ impl Followed {
                 inboxes: self.inboxes.clone(),
                 notify_port: self.notify_port,
                 cancel: stop.clone(),
+                _following: decide::following(sh, &node.id),
             };
             self.followed
                 .insert(node.id.clone(), (tokio::spawn(t.run()), stop));
@@ -472,6 +474,9 @@ struct NodeTask {
     inboxes: Inboxes,
     notify_port: u16,
     cancel: CancellationToken,
+    /// Several replicas: held until the node is let go (its last records written, its
+    /// subscription deleted): a lease given back meanwhile is deleted only then.
+    _following: Option<Following>,
 }
 
 impl NodeTask {
