@@ -333,7 +333,10 @@ async fn a_realtime_flight_takes_the_subscriptions_of_an_xapp_restarted_mid_flig
         state_dir: Some(dir.path().to_path_buf()),
         ..common::policy("greedy")
     };
-    let http = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    // Bound again after the restart: a port the kernel never hands out meanwhile.
+    let http = tokio::net::TcpListener::bind(common::free_addr())
+        .await
+        .unwrap();
     let http_addr = http.local_addr().unwrap().to_string();
     let first = common::start_on(config(), None, http).await;
     let mut o = common::fleet(&http_addr, vec![4], 60);
@@ -349,12 +352,17 @@ async fn a_realtime_flight_takes_the_subscriptions_of_an_xapp_restarted_mid_flig
         tokio::time::sleep(std::time::Duration::from_millis(10)).await;
     }
     first.stop().await;
-    let second = common::start_on(
-        config(),
-        None,
-        tokio::net::TcpListener::bind(&http_addr).await.unwrap(),
-    )
-    .await;
+    let rebound = std::time::Instant::now();
+    let http = loop {
+        match tokio::net::TcpListener::bind(&http_addr).await {
+            Ok(l) => break l,
+            Err(_) if rebound.elapsed() < std::time::Duration::from_secs(10) => {
+                tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+            }
+            Err(e) => panic!("{http_addr}: {e}"),
+        }
+    };
+    let second = common::start_on(config(), None, http).await;
     let at_restart = second.metric(received);
     let r = flight.await.expect("the flight ended without stalling");
     assert_eq!(r.steps, 60);

@@ -208,18 +208,31 @@ pub async fn try_request(
 /// The port is let go before it is used, so it must not be one the kernel hands out meanwhile:
 /// a port from `bind(":0")` or a `connect()` elsewhere in the tests could take it (CI once
 /// failed with "Address already in use" on a port picked that way and bound again after a
-/// restart). So it is picked below the ephemeral range (`ip_local_port_range`), which the kernel
-/// never hands out, each call in this process a different one, and checked free by binding it.
+/// restart). So it is picked outside the ephemeral range (`ip_local_port_range`), whose ports
+/// alone the kernel hands out, each call in this process a different one, and checked free by
+/// binding it.
 pub fn free_addr() -> String {
     use std::sync::atomic::{AtomicU32, Ordering};
     static NEXT: AtomicU32 = AtomicU32::new(0);
-    // The ephemeral range's low end (Linux default 32768); the ports used lie in its lower half.
-    let low = std::fs::read_to_string("/proc/sys/net/ipv4/ip_local_port_range")
+    // The ephemeral range (Linux default 32768-60999); the ports used lie below it, from
+    // 10000 and below 30000 (Kubernetes' NodePorts start at 30000), or above it.
+    let (low, high) = std::fs::read_to_string("/proc/sys/net/ipv4/ip_local_port_range")
         .ok()
-        .and_then(|r| r.split_whitespace().next()?.parse::<u32>().ok())
-        .filter(|&l| l >= 4096)
-        .unwrap_or(32768);
-    let (base, span) = (low / 2, low / 2);
+        .and_then(|r| {
+            let mut it = r.split_whitespace().map(|v| v.parse::<u32>().ok());
+            Some((it.next()??, it.next()??))
+        })
+        .unwrap_or((32768, 60999));
+    let (base, span) = if low.min(30000) >= 12000 {
+        (10000, low.min(30000) - 10000)
+    } else if high < 63000 {
+        (high + 1, 65535 - high)
+    } else {
+        panic!(
+            "the ephemeral port range {low}-{high} leaves no room for ports the tests let go \
+             and bind again: narrow net.ipv4.ip_local_port_range"
+        )
+    };
     // Another test binary running beside this one starts elsewhere in the span.
     let start = std::process::id().wrapping_mul(7919) % span;
     for _ in 0..span {
