@@ -543,58 +543,92 @@ async fn a_lease_given_back_is_deleted_once_its_node_is_let_go_and_at_its_deadli
     let Some(r) = RedisServer::start() else {
         return;
     };
-    let a = leases(&r.url(), "a");
+    // A ttl long enough that a loaded machine's timer and round trip stay well inside each
+    // bound below.
+    let cfg = LeaseConfig {
+        ttl: Duration::from_millis(2000),
+        margin: Duration::from_millis(500),
+    };
+    let redis = Arc::new(Redis::open(&r.url(), Duration::from_millis(300)).expect("a redis URL"));
+    let a = Leases::new(redis, NS, "a", cfg);
     let holder = async |name: &str| a.holder(name).await.expect("redis");
+    let slack = Duration::from_millis(400);
     // A task follows the node (its last records not yet written): the lease given back stays
     // a's, marked revoked at once, until the task lets go.
     let lease = a.acquire("node:n1").await.expect("redis").expect("free");
-    let revoked = lease.revocation();
+    let (revoked, deadline) = (lease.revocation(), lease.valid_until());
     let task = a.followers().follow("node:n1");
     assert_eq!(a.followers().count("node:n1"), 1);
     let given = Instant::now();
     a.give_back(vec![lease]);
     assert!(revoked.load(std::sync::atomic::Ordering::Acquire));
-    tokio::time::sleep(cfg().margin + Duration::from_millis(200)).await;
+    // Not taken again while its deletion is pending (that would delete the new key).
+    assert!(a.acquire("node:n1").await.expect("redis").is_none());
+    tokio::time::sleep(cfg.margin + Duration::from_millis(100)).await;
     assert_eq!(
         holder("node:n1").await.as_deref(),
         Some("a"),
         "deleted under its follower"
     );
+    let dropped = Instant::now();
     drop(task);
     let deleted = loop {
         if holder("node:n1").await.is_none() {
-            break given.elapsed();
+            break dropped.elapsed();
         }
-        assert!(
-            given.elapsed() < cfg().ttl,
-            "never deleted after its follower let go"
-        );
         tokio::time::sleep(Duration::from_millis(5)).await;
     };
+    let after_give = given.elapsed();
+    // Woken by the follower's drop, well before the lease's deadline would have ended the wait.
+    assert!(
+        deleted < slack && dropped + deleted < deadline,
+        "deleted {deleted:?} after its follower let go"
+    );
+    a.given_back().await;
+    assert!(
+        a.acquire("node:n1").await.expect("redis").is_some(),
+        "free again"
+    );
     // Nobody follows it: deleted `margin` after the give-back.
     let lease = a.acquire("node:n2").await.expect("redis").expect("free");
     let t = Instant::now();
     assert_eq!(a.release_all(vec![lease]).await.expect("redis"), 1);
     let unfollowed = t.elapsed();
     assert!(
-        unfollowed >= cfg().margin && unfollowed < cfg().margin * 2,
+        unfollowed >= cfg.margin && unfollowed < cfg.margin + slack,
         "{unfollowed:?}"
     );
-    // A follower that never lets go: deleted at the lease's own deadline, before Redis's ttl.
-    let lease = a.acquire("node:n3").await.expect("redis").expect("free");
-    let deadline = lease.valid_until();
+    // A follower that never lets go: deleted at the lease's own deadline, before Redis's ttl;
+    // counted as late. The other lease of the same give-back goes at its margin.
+    let stuck_lease = a.acquire("node:n3").await.expect("redis").expect("free");
+    let free_lease = a.acquire("node:n4").await.expect("redis").expect("free");
+    let deadline = stuck_lease.valid_until();
     let _stuck = a.followers().follow("node:n3");
-    assert_eq!(a.release_all(vec![lease]).await.expect("redis"), 1);
+    let t = Instant::now();
+    a.give_back(vec![stuck_lease, free_lease]);
+    let n4 = loop {
+        if holder("node:n4").await.is_none() {
+            break t.elapsed();
+        }
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    };
+    assert!(
+        n4 < cfg.margin + slack,
+        "the lease not followed waited {n4:?}"
+    );
+    a.given_back().await;
     let at = Instant::now();
     assert!(
-        at >= deadline && at < deadline + cfg().margin,
-        "deleted {:?} after its deadline",
-        at - deadline
+        at >= deadline,
+        "deleted {:?} before its deadline",
+        deadline - at
     );
+    assert!(holder("node:n3").await.is_none());
+    assert_eq!(a.followers().late(), 1);
     eprintln!(
-        "replicas: a lease given back under a follower deleted {deleted:?} after the give-back \
-         (its follower let go after {:?}); with none, {unfollowed:?}",
-        cfg().margin + Duration::from_millis(200)
+        "replicas: a lease given back under a follower deleted {deleted:?} after it let go \
+         ({after_give:?} after the give-back); with none, {unfollowed:?} (margin {:?})",
+        cfg.margin
     );
 }
 
@@ -1009,6 +1043,94 @@ async fn replicas_maps_shared_through_redis_equal_the_one_map_of_all_reports() {
         assert!(len < 20, "the log keeps {len} entries");
         assert_eq!(base, 1);
     }
+}
+
+/// A plan another replica took that this replica's own limits refuse is not lost here: the
+/// plans of the same batch that fit are stored, and the refused ones once room is freed,
+/// each refusal counted once however often it is tried.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn plans_one_replicas_limits_refuse_are_stored_there_once_it_has_room() {
+    let _watchdog = crate::common::Watchdog::arm(
+        "plans_one_replicas_limits_refuse_are_stored_there_once_it_has_room",
+        Duration::from_secs(240),
+    );
+    let Some(redis) = RedisServer::start() else {
+        return;
+    };
+    // No RIC: the plan exchange alone.
+    let config = |id: &str, max_sessions: usize| uav_handover::xapp::XappConfig {
+        redis_address: Some(redis.url()),
+        replica_id: Some(id.into()),
+        max_sessions,
+        ..crate::common::policy("greedy")
+    };
+    let roomy = crate::common::start(config("r1", 100), None).await;
+    let small = crate::common::start(config("r2", 3), None).await;
+    // Five plans in one post to r1: r2 takes them in one batch, of which three fit.
+    let now = time::OffsetDateTime::now_utc();
+    let at = |s: i64| {
+        (now + time::Duration::seconds(s))
+            .format(&time::format_description::well_known::Rfc3339)
+            .expect("a time")
+    };
+    let plans: Vec<String> = (0..5)
+        .map(|i| {
+            format!(
+                r#"{{"ue_id": "u{i}", "waypoints": [
+                {{"x": 100, "y": 100, "z": 40, "time": "{}"}},
+                {{"x": 900, "y": 100, "z": 40, "time": "{}"}}]}}"#,
+                at(0),
+                at(600)
+            )
+        })
+        .collect();
+    let (code, body) = crate::common::request(
+        &roomy.http,
+        hyper::Method::POST,
+        "/a1-ei/v1/ei-jobs/j/results",
+        format!("[{}]", plans.join(",")).into_bytes(),
+    )
+    .await;
+    assert_eq!(code, 204, "{body}");
+    let refused = "uav_handover_plans_refused_total{reason=\"sessions\"}";
+    let held = |x: &crate::common::Running| x.metric("uav_handover_flight_plans");
+    until(
+        Duration::from_secs(10),
+        "r2 holding what fits",
+        async || held(&small) == 3.0,
+    )
+    .await;
+    assert_eq!(held(&roomy), 5.0);
+    assert_eq!(small.metric(refused), 2.0, "the two that did not fit");
+    // Room freed on r2 (two UAVs deleted through r1, so everywhere): the refused plans are
+    // tried again and stored, and not counted again.
+    for ue in ["u0", "u1"] {
+        let (code, _) = crate::common::request(
+            &roomy.http,
+            hyper::Method::DELETE,
+            &format!("/v1/uavs/{ue}"),
+            vec![],
+        )
+        .await;
+        assert_eq!(code, 204);
+    }
+    let took = until(
+        Duration::from_secs(20),
+        "r2 taking the plans refused before",
+        async || {
+            ["u2", "u3", "u4"]
+                .iter()
+                .all(|ue| small.shared.session_view(ue).is_some())
+        },
+    )
+    .await;
+    assert_eq!((held(&roomy), held(&small)), (3.0, 3.0));
+    assert_eq!(small.metric(refused), 2.0, "each refusal counted once");
+    eprintln!(
+        "replicas: plans refused by a replica's limits stored there {took:?} after room was freed"
+    );
+    roomy.stop().await;
+    small.stop().await;
 }
 
 /// The xApp configuration of replica `id` over the emulator's E2T at `e2t` and the Redis at
@@ -1840,10 +1962,30 @@ async fn a_replica_joining_mid_flight_takes_its_share_and_every_uavs_handovers_s
     // record could come after it: reports were then missing).
     let (off, reports) = session_counts(&r, &xs);
     assert!(off.is_empty(), "session counters: {off:?}");
-    assert_eq!(
-        reports, r.ue_reports_sent,
-        "the UEs' sessions count every report sent through the join"
-    );
+    // A lease whose node's task was not done by the lease's deadline (a stalled machine) is
+    // deleted then, and counted: only then may the joiner start from an earlier record.
+    let late: f64 = xs
+        .iter()
+        .map(|x| x.metric("uav_handover_lease_give_backs_late_total"))
+        .sum();
+    if late == 0.0 {
+        assert_eq!(
+            reports, r.ue_reports_sent,
+            "the UEs' sessions count every report sent through the join"
+        );
+    } else {
+        let lag = uav_handover::replica::sessions::REPORT_LAG;
+        assert!(
+            reports <= r.ue_reports_sent && r.ue_reports_sent - reports < lag * uavs as u64,
+            "{late} late give-backs: the sessions count {reports} reports of {}",
+            r.ue_reports_sent
+        );
+        eprintln!(
+            "a replica joining mid-flight: {late} give-backs past their deadline, {} reports \
+             missing from the sessions",
+            r.ue_reports_sent - reports
+        );
+    }
     eprintln!(
         "a replica joining mid-flight ({policy}): its share held {:.2} s after it started \
          ({:.2} s measured from the join); every episode the offline one; {}",

@@ -17,11 +17,11 @@
 //! A lease given back ([`Leases::release_all`], [`Leases::give_back`]) is first marked revoked
 //! (every [`crate::replica::share::HeldNodes`] snapshot sees that at once), then deleted from
 //! Redis once every task acting on it has let it go ([`Followers`]: for a node, its last session
-//! records written and its subscription ended), and no sooner than `margin` after the mark. The
-//! wait ends at the lease's own deadline by this replica's clock: past it the lease fences
-//! nothing, and Redis lets it go `margin` later anyway.
+//! records written), and no sooner than `margin` after the mark. The wait ends at the lease's
+//! own deadline by this replica's clock: past it this replica no longer counts on the lease,
+//! and Redis lets it go `margin` later anyway.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -96,18 +96,25 @@ impl Lease {
 /// The tasks acting on leases of this replica, by lease name: a lease given back is deleted
 /// once none of them acts on it any more (each drops its [`Following`] when done).
 #[derive(Debug, Clone)]
-pub struct Followers(Arc<watch::Sender<BTreeMap<String, usize>>>);
+pub struct Followers {
+    by_lease: Arc<watch::Sender<BTreeMap<String, usize>>>,
+    /// Leases given back that reached their deadline with a follower still acting on them.
+    late: Arc<std::sync::atomic::AtomicU64>,
+}
 
 impl Default for Followers {
     fn default() -> Self {
-        Followers(Arc::new(watch::channel(BTreeMap::new()).0))
+        Followers {
+            by_lease: Arc::new(watch::channel(BTreeMap::new()).0),
+            late: Arc::default(),
+        }
     }
 }
 
 impl Followers {
     /// Notes a task acting on lease `name` until the returned guard is dropped.
     pub fn follow(&self, name: &str) -> Following {
-        self.0
+        self.by_lease
             .send_modify(|m| *m.entry(name.to_string()).or_default() += 1);
         Following {
             of: self.clone(),
@@ -117,12 +124,18 @@ impl Followers {
 
     /// How many tasks act on lease `name` now.
     pub fn count(&self, name: &str) -> usize {
-        self.0.borrow().get(name).copied().unwrap_or(0)
+        self.by_lease.borrow().get(name).copied().unwrap_or(0)
+    }
+
+    /// How many leases given back reached their deadline with a task still acting on them
+    /// (its node's last records may have been fenced off).
+    pub fn late(&self) -> u64 {
+        self.late.load(Ordering::Relaxed)
     }
 
     /// Waits until no task acts on any of `names`, or until `until`: true if none does.
     async fn none_of(&self, names: &[&str], until: Instant) -> bool {
-        let mut rx = self.0.subscribe();
+        let mut rx = self.by_lease.subscribe();
         let free = rx.wait_for(|m| names.iter().all(|n| !m.contains_key(*n)));
         matches!(
             tokio::time::timeout_at(tokio::time::Instant::from_std(until), free).await,
@@ -140,13 +153,28 @@ pub struct Following {
 
 impl Drop for Following {
     fn drop(&mut self) {
-        self.of.0.send_modify(|m| {
+        self.of.by_lease.send_modify(|m| {
             if let Some(n) = m.get_mut(&self.name) {
                 *n = n.saturating_sub(1);
                 if *n == 0 {
                     m.remove(&self.name);
                 }
             }
+        });
+    }
+}
+
+/// A lease given back whose deletion is under way, until dropped.
+#[derive(Debug)]
+struct Pending {
+    of: Arc<watch::Sender<BTreeSet<String>>>,
+    name: String,
+}
+
+impl Drop for Pending {
+    fn drop(&mut self) {
+        self.of.send_modify(|p| {
+            p.remove(&self.name);
         });
     }
 }
@@ -171,6 +199,8 @@ pub struct Leases {
     revoked: Arc<tokio::sync::Notify>,
     /// The tasks acting on the leases: a lease given back is deleted once they have let go.
     followers: Followers,
+    /// The leases given back and not yet deleted.
+    pending: Arc<watch::Sender<BTreeSet<String>>>,
 }
 
 impl Leases {
@@ -185,6 +215,7 @@ impl Leases {
             release: Arc::new(Script::new(RELEASE)),
             revoked: Arc::new(tokio::sync::Notify::new()),
             followers: Followers::default(),
+            pending: Arc::new(watch::channel(BTreeSet::new()).0),
         }
     }
 
@@ -240,8 +271,11 @@ impl Leases {
         sent + self.cfg.ttl.saturating_sub(self.cfg.margin)
     }
 
-    /// Takes lease `name` if no replica holds it.
+    /// Takes lease `name` if no replica holds it (nor is this one still giving it back).
     pub async fn acquire(&self, name: &str) -> Result<Option<Lease>, ReplicaError> {
+        if self.pending.borrow().contains(name) {
+            return Ok(None);
+        }
         let sent = Instant::now();
         let ok: Option<String> = self
             .redis
@@ -289,80 +323,104 @@ impl Leases {
 
     /// Gives `leases` back: each marked revoked at once, then deleted from Redis where Redis
     /// still names this replica once its [`Followers`] have let it go (no sooner than `margin`
-    /// after the mark, no later than its own deadline); another replica may take them from
-    /// then on, not after `ttl`. Returns how many were deleted.
+    /// after the mark, no later than its own deadline), each on its own; another replica may
+    /// take them from then on, not after `ttl`. Returns how many were deleted.
     pub async fn release_all(&self, leases: Vec<Lease>) -> Result<usize, ReplicaError> {
         if leases.is_empty() {
             return Ok(0);
         }
-        self.revoke(&leases);
-        self.settle(&leases).await;
-        self.delete(leases).await
-    }
-
-    /// [`Leases::release_all`] without waiting: the leases are marked revoked now, and deleted
-    /// by a task of their own (the caller goes on renewing the others meanwhile).
-    pub fn give_back(&self, leases: Vec<Lease>) {
-        if leases.is_empty() {
-            return;
+        let pending = self.revoke(&leases);
+        let mut each = tokio::task::JoinSet::new();
+        for (l, p) in leases.into_iter().zip(pending) {
+            let me = self.clone();
+            each.spawn(async move { me.finish(l, p).await });
         }
-        self.revoke(&leases);
-        let me = self.clone();
-        tokio::spawn(async move {
-            me.settle(&leases).await;
-            if let Err(e) = me.delete(leases).await {
-                tracing::debug!("leases given back, not deleted (they expire by themselves): {e}");
-            }
-        });
-    }
-
-    fn revoke(&self, leases: &[Lease]) {
-        for l in leases {
-            l.revoked.store(true, Ordering::Release);
-        }
-        self.revoked.notify_one();
-    }
-
-    /// Waits `margin`, then until no follower acts on `leases`, or their deadline.
-    async fn settle(&self, leases: &[Lease]) {
-        tokio::time::sleep(self.cfg.margin).await;
-        let names: Vec<&str> = leases.iter().map(|l| l.name.as_str()).collect();
-        let Some(until) = leases.iter().map(|l| l.valid_until).min() else {
-            return;
-        };
-        if !self.followers.none_of(&names, until).await {
-            tracing::warn!(
-                leases = ?names,
-                "a lease given back reached its deadline before its node was let go: the \
-                 node's last session records may be fenced off (the next holder then starts \
-                 from the records before)"
-            );
-        }
-    }
-
-    /// Deletes `leases` where Redis still names this replica.
-    async fn delete(&self, leases: Vec<Lease>) -> Result<usize, ReplicaError> {
-        let mut deleted = 0;
-        let mut first_error = None;
-        for l in leases {
-            let key = self.key(&l.name);
-            match self
-                .redis
-                .script::<i64>("release lease", &self.release, &[&key], &[&self.me])
-                .await
-            {
-                Ok(n) => deleted += n as usize,
-                // Not deleted (nor the rest): they expire by themselves.
-                Err(e) => {
-                    first_error = Some(e);
-                    break;
+        let (mut deleted, mut first_error) = (0, None);
+        while let Some(r) = each.join_next().await {
+            match r {
+                Ok(Ok(true)) => deleted += 1,
+                Ok(Ok(false)) => {}
+                Ok(Err(e)) => {
+                    first_error.get_or_insert(e);
                 }
+                Err(e) => tracing::warn!("a lease's give-back task failed: {e}"),
             }
         }
         match first_error {
             Some(e) if deleted == 0 => Err(e),
             _ => Ok(deleted),
         }
+    }
+
+    /// [`Leases::release_all`] without waiting: the leases are marked revoked now, and each is
+    /// deleted by a task of its own (the caller goes on renewing the others meanwhile). Until
+    /// it is, [`Leases::acquire`] does not take its name again (the deletion would remove the
+    /// new key, which names this replica too); [`Leases::given_back`] waits for them all.
+    pub fn give_back(&self, leases: Vec<Lease>) {
+        if leases.is_empty() {
+            return;
+        }
+        let pending = self.revoke(&leases);
+        for (l, p) in leases.into_iter().zip(pending) {
+            let me = self.clone();
+            tokio::spawn(async move {
+                let name = l.name.clone();
+                if let Err(e) = me.finish(l, p).await {
+                    tracing::debug!(lease = %name, "given back, not deleted (it expires by itself): {e}");
+                }
+            });
+        }
+    }
+
+    /// Waits until every lease given back has been deleted (or found not this replica's).
+    pub async fn given_back(&self) {
+        let mut rx = self.pending.subscribe();
+        let _ = rx.wait_for(BTreeSet::is_empty).await;
+    }
+
+    /// Marks `leases` revoked and their deletion pending (until each guard returned is
+    /// dropped, by its deletion task: also if that task is aborted), and tells
+    /// [`Leases::revocations`].
+    fn revoke(&self, leases: &[Lease]) -> Vec<Pending> {
+        self.pending
+            .send_modify(|p| p.extend(leases.iter().map(|l| l.name.clone())));
+        for l in leases {
+            l.revoked.store(true, Ordering::Release);
+        }
+        self.revoked.notify_one();
+        leases
+            .iter()
+            .map(|l| Pending {
+                of: self.pending.clone(),
+                name: l.name.clone(),
+            })
+            .collect()
+    }
+
+    /// Waits `margin`, then until no follower acts on `lease` or its deadline, deletes it
+    /// where Redis still names this replica, and ends its pending deletion: true if deleted.
+    async fn finish(&self, lease: Lease, pending: Pending) -> Result<bool, ReplicaError> {
+        tokio::time::sleep(self.cfg.margin).await;
+        if !self
+            .followers
+            .none_of(&[lease.name.as_str()], lease.valid_until)
+            .await
+        {
+            self.followers.late.fetch_add(1, Ordering::Relaxed);
+            tracing::warn!(
+                lease = %lease.name,
+                "a lease given back reached its deadline before its node was let go: the \
+                 node's last session records may be fenced off (the next holder then starts \
+                 from the records before)"
+            );
+        }
+        let key = self.key(&lease.name);
+        let r = self
+            .redis
+            .script::<i64>("release lease", &self.release, &[&key], &[&self.me])
+            .await;
+        drop(pending);
+        Ok(r? == 1)
     }
 
     /// The replica Redis names as the holder of `name`, if any.

@@ -306,6 +306,8 @@ impl NodeShare {
     pub async fn release_all(&mut self) {
         let all: Vec<Lease> = std::mem::take(&mut self.held).into_values().collect();
         let _ = self.leases.release_all(all).await;
+        // And those given back at earlier rounds whose deletion is still under way.
+        self.leases.given_back().await;
         // Not live any more: the others' shares grow at their next round, not after `ttl`.
         let key = sdl_key(self.leases.namespace(), "replicas");
         let _: Result<i64, _> = self

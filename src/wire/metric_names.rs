@@ -155,6 +155,10 @@ pub const REPLICAS_LIVE_SAMPLE: &str = "uav_handover_replicas_live";
 pub const REDIS_ERRORS: &str = "redis_errors";
 /// `uav_handover_redis_errors_total`, as exported.
 pub const REDIS_ERRORS_TOTAL: &str = "uav_handover_redis_errors_total";
+/// Registered name of `uav_handover_lease_give_backs_late_total`.
+pub const LEASE_GIVE_BACKS_LATE: &str = "lease_give_backs_late";
+/// `uav_handover_lease_give_backs_late_total`, as exported.
+pub const LEASE_GIVE_BACKS_LATE_TOTAL: &str = "uav_handover_lease_give_backs_late_total";
 /// Registered name of `uav_handover_plans_from_replicas_total`.
 pub const PLANS_FROM_REPLICAS: &str = "plans_from_replicas";
 /// `uav_handover_plans_from_replicas_total`, as exported.
@@ -233,6 +237,7 @@ pub const EXPORTED: &[(&str, &str, &str)] = &[
     (REPLICA_NODES_HELD, REPLICA_NODES_HELD_SAMPLE, ""),
     (REPLICAS_LIVE, REPLICAS_LIVE_SAMPLE, ""),
     (REDIS_ERRORS, REDIS_ERRORS_TOTAL, "_total"),
+    (LEASE_GIVE_BACKS_LATE, LEASE_GIVE_BACKS_LATE_TOTAL, "_total"),
     (PLANS_FROM_REPLICAS, PLANS_FROM_REPLICAS_TOTAL, "_total"),
     (
         MAP_REPORTS_FROM_REPLICAS,

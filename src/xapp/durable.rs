@@ -170,7 +170,7 @@ impl Shared {
         }
         let (n_plans, n_sessions) = (loaded.plans.len(), loaded.sessions.len());
         // Plans already on disk: store them in memory only (limits as for a post).
-        self.insert_plans(loaded.plans, false)
+        self.insert_plans(loaded.plans, false, true)
             .map_err(XappError::RestorePlans)?;
         let now = std::time::Instant::now();
         for (ue, st) in &loaded.sessions {

@@ -323,6 +323,9 @@ pub struct Metrics {
     pub replicas_live: Gauge,
     /// Round trips to Redis that failed (lease rounds, plan exchange).
     pub redis_errors: Counter,
+    /// Leases given back that reached their deadline before their node's task let go (its
+    /// last session records may have been fenced off; with `redis_address`).
+    pub lease_give_backs_late: Counter,
     /// Flight plans taken from other replicas (posted to them over A1).
     pub plans_from_replicas: Counter,
     /// Radio map reports merged from other replicas' entries (with `redis_address`).
@@ -409,6 +412,7 @@ impl Metrics {
             fleet_counts: Family::default(),
             replicas_live: Gauge::default(),
             redis_errors: Counter::default(),
+            lease_give_backs_late: Counter::default(),
             plans_from_replicas: Counter::default(),
             map_reports_from_replicas: Counter::default(),
             command_claims: Family::default(),
@@ -601,6 +605,11 @@ impl Metrics {
             names::REDIS_ERRORS,
             "Round trips to Redis that failed",
             m.redis_errors.clone(),
+        );
+        r.register(
+            names::LEASE_GIVE_BACKS_LATE,
+            "Leases given back that reached their deadline before their node was let go",
+            m.lease_give_backs_late.clone(),
         );
         r.register(
             names::PLANS_FROM_REPLICAS,

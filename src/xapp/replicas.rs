@@ -48,6 +48,11 @@ pub const NAMESPACE: &str = "uav-handover";
 /// up to 256 MiB, a quarter of `deploy/`'s limit).
 const FETCH_BATCH: usize = 16;
 
+/// How often plans in Redis that this replica's own limits refused (`max_sessions`,
+/// `max_session_memory_bytes`, or a state file that could not be written) are tried again:
+/// room freed here (a UAV deleted, a session expired) takes them then.
+const REFUSED_RETRY_EVERY: Duration = Duration::from_secs(5);
+
 /// Most session records one script writes (~300 bytes each, a GET, a JSON decode and a SET
 /// in Redis each): a script blocks Redis while it runs, and a node taken over writes a record
 /// of every UE it serves at its first indication.
@@ -393,6 +398,12 @@ pub async fn run(shared: Arc<Shared>, stop: CancellationToken) {
         stop.clone(),
         |s, result| {
             // `replica_nodes_held` is the E2T client's (the held nodes it subscribes to).
+            // Counted by the leases' give-back tasks: brought into the metric each round.
+            let late = r.followers.late();
+            let shown = metrics.lease_give_backs_late.get();
+            if late > shown {
+                metrics.lease_give_backs_late.inc_by(late - shown);
+            }
             if result.is_err() {
                 metrics.redis_errors.inc();
                 // Unknown while Redis is away.
@@ -418,6 +429,9 @@ async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
     // Where this replica is in the change stream; `None`: read every plan first.
     let mut since: Option<String> = None;
     let mut said = false;
+    // Plans in Redis refused here, tried again every REFUSED_RETRY_EVERY.
+    let mut refused = Refused::default();
+    let mut retry_at = tokio::time::Instant::now() + REFUSED_RETRY_EVERY;
     loop {
         let step = async {
             match &since {
@@ -426,7 +440,7 @@ async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
                     // are read is read again next time (taking a plan twice stores it once).
                     let head = r.plans.head().await?;
                     let ues = r.plans.all().await?;
-                    take_plans(&shared, r, ues).await?;
+                    take_plans(&shared, r, ues, &mut refused).await?;
                     Ok::<_, ReplicaError>(Some(head))
                 }
                 Some(at) => {
@@ -440,14 +454,20 @@ async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
                             );
                             return Ok(None);
                         }
-                        apply(&shared, r, changes.changes).await?;
+                        apply(&shared, r, changes.changes, &mut refused).await?;
                         if let Some(last) = changes.last {
                             at = last;
                         }
                         if !full {
-                            return Ok(Some(at));
+                            break;
                         }
                     }
+                    if !refused.0.is_empty() && tokio::time::Instant::now() >= retry_at {
+                        retry_at = tokio::time::Instant::now() + REFUSED_RETRY_EVERY;
+                        let again: Vec<String> = refused.0.iter().cloned().collect();
+                        take_plans(&shared, r, again, &mut refused).await?;
+                    }
+                    Ok(Some(at))
                 }
             }
         };
@@ -618,13 +638,14 @@ async fn apply(
     shared: &Arc<Shared>,
     r: &Replica,
     changes: Vec<Change>,
+    refused: &mut Refused,
 ) -> Result<(), ReplicaError> {
     let mut puts: Vec<String> = Vec::new();
     for c in changes {
         match c {
             Change::Put(ue) => puts.push(ue),
             Change::Removed(ue) => {
-                take_plans(shared, r, std::mem::take(&mut puts)).await?;
+                take_plans(shared, r, std::mem::take(&mut puts), refused).await?;
                 // Posted again since (by any replica): the put that follows brings it back.
                 if r.plans.plans(std::slice::from_ref(&ue)).await?.is_empty() {
                     shared.remove_uav(&ue);
@@ -632,8 +653,13 @@ async fn apply(
             }
         }
     }
-    take_plans(shared, r, puts).await
+    take_plans(shared, r, puts, refused).await
 }
+
+/// The UEs whose plans in Redis this replica refused (its own limits, or its state file), to
+/// be tried again; each counted once in `plans_refused`, when first refused.
+#[derive(Debug, Default)]
+struct Refused(std::collections::BTreeSet<String>);
 
 /// Fetches the plans of `ues` and stores those this replica does not hold yet (a plan it
 /// holds already, the same flight, is left as it is: storing it again would reset its
@@ -642,10 +668,19 @@ async fn take_plans(
     shared: &Arc<Shared>,
     r: &Replica,
     mut ues: Vec<String>,
+    refused: &mut Refused,
 ) -> Result<(), ReplicaError> {
     ues.sort();
     ues.dedup();
     for chunk in ues.chunks(FETCH_BATCH) {
+        // Gone from Redis since, or held here: nothing to try again (one refused again below
+        // goes back in).
+        let mut again = std::collections::BTreeSet::new();
+        for ue in chunk {
+            if refused.0.remove(ue) {
+                again.insert(ue.clone());
+            }
+        }
         let mut new = Vec::new();
         for p in r.plans.plans(chunk).await? {
             // What Redis holds is checked as a posted plan is: another writer of the keys may
@@ -668,15 +703,55 @@ async fn take_plans(
         if new.is_empty() {
             continue;
         }
-        let n = new.len() as u64;
         let sh = shared.clone();
-        match tokio::task::spawn_blocking(move || sh.store_plans(new)).await {
-            Ok(Ok(())) => {
+        let stored = tokio::task::spawn_blocking(move || store_taken(&sh, new, &again)).await;
+        match stored {
+            Ok((n, refusals)) => {
                 shared.metrics.plans_from_replicas.inc_by(n);
+                if let Some((_, e)) = refusals.first() {
+                    tracing::warn!(
+                        refused = refusals.len(),
+                        "plans from another replica not stored here (tried again every {} s): \
+                         the first: {e}",
+                        REFUSED_RETRY_EVERY.as_secs()
+                    );
+                }
+                refused.0.extend(refusals.into_iter().map(|(ue, _)| ue));
             }
-            Ok(Err(e)) => tracing::warn!("plans from another replica not stored here: {e}"),
             Err(e) => tracing::warn!("storing plans from another replica: {e}"),
         }
     }
     Ok(())
+}
+
+/// Stores plans taken from Redis: all at once, or, when this replica refuses them together
+/// (all or nothing: [`Shared::store_plans`]), each one that fits. Returns how many were stored
+/// and the refused ones with why. A plan refused before (`again`) is not counted in
+/// `plans_refused` a second time.
+fn store_taken(
+    sh: &Shared,
+    plans: Vec<crate::wire::plan::PlanRecord>,
+    again: &std::collections::BTreeSet<String>,
+) -> (u64, Vec<(String, crate::xapp::state::StoreError)>) {
+    let n = plans.len() as u64;
+    let Err(first) = sh.store_plans_counted(plans.clone(), false) else {
+        return (n, Vec::new());
+    };
+    if plans.len() == 1 {
+        let ue = plans[0].ue_id.clone();
+        sh.count_plan_refused(&first, again.contains(&ue));
+        return (0, vec![(ue, first)]);
+    }
+    let (mut stored, mut refusals) = (0, Vec::new());
+    for p in plans {
+        let ue = p.ue_id.clone();
+        match sh.store_plans_counted(vec![p], false) {
+            Ok(()) => stored += 1,
+            Err(e) => {
+                sh.count_plan_refused(&e, again.contains(&ue));
+                refusals.push((ue, e));
+            }
+        }
+    }
+    (stored, refusals)
 }

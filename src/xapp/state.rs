@@ -352,15 +352,40 @@ impl Shared {
     /// would take the held plans past `max_session_memory_bytes`, or the sessions past
     /// `max_sessions`, none is stored.
     pub fn store_plans(&self, plans: Vec<PlanRecord>) -> Result<(), StoreError> {
-        self.insert_plans(plans, true)
+        self.insert_plans(plans, true, true)
+    }
+
+    /// [`Shared::store_plans`], a refusal counted in `plans_refused` only when `count` (plans
+    /// taken from another replica are counted by [`Shared::count_plan_refused`], once each
+    /// however often they are tried).
+    pub(crate) fn store_plans_counted(
+        &self,
+        plans: Vec<PlanRecord>,
+        count: bool,
+    ) -> Result<(), StoreError> {
+        self.insert_plans(plans, true, count)
+    }
+
+    /// Counts `e` in `plans_refused` (a limit's refusal; a state file error is not one),
+    /// unless `already` counted.
+    pub(crate) fn count_plan_refused(&self, e: &StoreError, already: bool) {
+        let reason = match e {
+            StoreError::Sessions { .. } => PlanRefused::Sessions,
+            StoreError::PlanMemory { .. } => PlanRefused::Memory,
+            StoreError::Durable(_) => return,
+        };
+        if !already {
+            Metrics::reason(&self.metrics.plans_refused, reason);
+        }
     }
 
     /// [`Shared::store_plans`], writing them to the state file first when `durable` (a
-    /// restore inserts plans already there).
+    /// restore inserts plans already there), counting a refusal when `count`.
     pub(crate) fn insert_plans(
         &self,
         plans: Vec<PlanRecord>,
         durable: bool,
+        count: bool,
     ) -> Result<(), StoreError> {
         let need: u64 = plans.iter().map(|p| self.session_memory_bytes(p)).sum();
         // What the plans they replace free (a UE's new plan replaces its old one), and how many
@@ -384,17 +409,19 @@ impl Shared {
         };
         let planned = held_sessions.saturating_sub(self.sessions.unplanned());
         if planned + new_ues + converted > self.config.max_sessions.saturating_sub(reserve) {
-            Metrics::reason(&self.metrics.plans_refused, PlanRefused::Sessions);
-            return Err(StoreError::Sessions {
+            let e = StoreError::Sessions {
                 held: held_sessions,
                 new: new_ues,
                 cap: self.config.max_sessions,
-            });
+            };
+            self.count_plan_refused(&e, !count);
+            return Err(e);
         }
         let cap = self.config.max_session_memory_bytes;
         if let Err(held) = self.sessions.reserve_plan_bytes(need, freed, cap) {
-            Metrics::reason(&self.metrics.plans_refused, PlanRefused::Memory);
-            return Err(StoreError::PlanMemory { need, held, cap });
+            let e = StoreError::PlanMemory { need, held, cap };
+            self.count_plan_refused(&e, !count);
+            return Err(e);
         }
         // Durable before it is answered: a plan answered 204 survives a crash.
         if let (true, Some(d)) = (durable, &self.durable) {

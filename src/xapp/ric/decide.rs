@@ -36,20 +36,15 @@ pub(crate) enum Decided {
     LeaseLost,
 }
 
-/// Sets `worker` up for the xApp's mode: several replicas claim each command in Redis before
-/// it is committed and sent, and share the sessions' records.
-pub(crate) fn share(sh: &Shared, worker: &mut NodeWorker) {
-    if sh.replica.is_some() {
-        worker.claim_before_commit();
-        worker.share_sessions();
-    }
-}
-
-/// Several replicas: notes the task following `node` until the guard is dropped (when the
-/// node is let go: its last records written, its subscription ended), so that a lease given
-/// back meanwhile is deleted only then. One replica: nothing to note.
-pub(crate) fn following(sh: &Shared, node: &str) -> Option<Following> {
-    sh.replica.as_ref().map(|r| r.follow(node))
+/// Sets `worker` (of `node`) up for the xApp's mode: several replicas claim each command in
+/// Redis before it is committed and sent, and share the sessions' records. They also note the
+/// worker as following the node: drop the guard returned once the node's last records are
+/// written ([`final_records`]), as a lease given back meanwhile is deleted only then.
+pub(crate) fn share(sh: &Shared, worker: &mut NodeWorker, node: &str) -> Option<Following> {
+    let r = sh.replica.as_ref()?;
+    worker.claim_before_commit();
+    worker.share_sessions();
+    Some(r.follow(node))
 }
 
 /// Several replicas: true while this replica holds `node`'s lease (one replica: always).

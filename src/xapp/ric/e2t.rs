@@ -229,7 +229,6 @@ pub async fn run(shared: Arc<Shared>, cancel: CancellationToken) -> Result<(), X
                 e2t_channel.clone(),
                 node.clone(),
                 token.clone(),
-                decide::following(&shared, &node.id),
             ));
             running.insert(
                 node.id.clone(),
@@ -367,8 +366,6 @@ async fn node_loop(
     ch: Channel,
     node: NodeTopology,
     cancel: CancellationToken,
-    // Several replicas: held until the node is let go (a lease given back waits for it).
-    _following: Option<Following>,
 ) {
     let mut backoff = Backoff::new(Duration::from_millis(20), MAX_BACKOFF);
     // Answers to control calls outlive a subscription: an acknowledgement of a command sent on
@@ -486,6 +483,8 @@ struct Open {
     /// The emulator's pacing offer (the subscription's serial), if any.
     pace: Option<u64>,
     worker: NodeWorker,
+    /// Several replicas: the worker following the node, until its last records are written.
+    following: Option<Following>,
     /// The subscription's measurement list when it names one per cell (how nameless UE
     /// reports are read); `None` for a subscription of the base names.
     layout: Option<Arc<sm::MeasurementLayout>>,
@@ -585,7 +584,7 @@ impl Subscription<'_> {
         let stream = response.into_inner();
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
         let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)?;
-        decide::share(sh, &mut worker);
+        let following = decide::share(sh, &mut worker, &node.id);
         let info = NodeInfo {
             connection,
             global_e2_node_id: node.id.clone(),
@@ -605,6 +604,7 @@ impl Subscription<'_> {
             connection,
             pace,
             worker,
+            following,
             layout,
         }))
     }
@@ -636,6 +636,7 @@ impl Subscription<'_> {
                 biased;
                 _ = self.cancel.cancelled() => {
                     decide::final_records(sh, &mut open.worker, node).await;
+                    drop(open.following.take());
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }
@@ -690,6 +691,7 @@ impl Subscription<'_> {
             // (or soon will be): not decided on here. Its task is being ended.
             if !decide::holds(sh, node) {
                 decide::final_records(sh, &mut open.worker, node).await;
+                drop(open.following.take());
                 unsubscribe(open.subs, node).await;
                 return end(indications, EndReason::Cancelled);
             }
@@ -713,6 +715,7 @@ impl Subscription<'_> {
                 }
                 Intake::Cancelled => {
                     decide::final_records(sh, &mut open.worker, node).await;
+                    drop(open.following.take());
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }
@@ -722,6 +725,8 @@ impl Subscription<'_> {
             let commands = match decide::decide(sh, &mut open.worker, node, &decoded, paced).await {
                 Decided::Send(commands) => commands,
                 Decided::LeaseLost => {
+                    // Its last records are written (`decide` wrote them).
+                    drop(open.following.take());
                     unsubscribe(open.subs, node).await;
                     return end(indications, EndReason::Cancelled);
                 }

@@ -47,7 +47,6 @@ use crate::e2::e2ap::{self, Pdu, RequestId};
 use crate::e2::oransc::{self, e2mgr, submgr};
 use crate::e2::topology::{NodeTopology, Topology};
 use crate::e2::{self, Answer, Cause, CauseGroup, CauseValue, Outcome, sm};
-use crate::replica::lease::Following;
 use crate::rmr::{self, Message, Received, Rmr, RmrConfig, route};
 use crate::xapp::XappError;
 use crate::xapp::config::Ric;
@@ -397,7 +396,6 @@ impl Followed {
                 inboxes: self.inboxes.clone(),
                 notify_port: self.notify_port,
                 cancel: stop.clone(),
-                _following: decide::following(sh, &node.id),
             };
             self.followed
                 .insert(node.id.clone(), (tokio::spawn(t.run()), stop));
@@ -474,9 +472,6 @@ struct NodeTask {
     inboxes: Inboxes,
     notify_port: u16,
     cancel: CancellationToken,
-    /// Several replicas: held until the node is let go (its last records written, its
-    /// subscription deleted): a lease given back meanwhile is deleted only then.
-    _following: Option<Following>,
 }
 
 impl NodeTask {
@@ -593,7 +588,7 @@ impl NodeTask {
         let connection = NEXT_CONNECTION.fetch_add(1, Ordering::Relaxed);
         let mut worker = NodeWorker::new(sh.clone(), connection, &node.id, &served, &neighbours)
             .map_err(|e| e.to_string())?;
-        decide::share(sh, &mut worker);
+        let following = decide::share(sh, &mut worker, &node.id);
         let info = NodeInfo {
             connection,
             global_e2_node_id: node.id.clone(),
@@ -772,6 +767,7 @@ impl NodeTask {
         if end.is_ok() {
             decide::final_records(sh, &mut worker, &node.id).await;
         }
+        drop(following);
         sh.node_disconnected(connection);
         if end.is_ok() {
             self.delete(&submgr_addr, &created.subscription_id).await;
