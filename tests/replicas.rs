@@ -562,14 +562,28 @@ async fn a_lease_given_back_is_deleted_once_its_node_is_let_go_and_at_its_deadli
     let given = Instant::now();
     a.give_back(vec![lease]);
     assert!(revoked.load(std::sync::atomic::Ordering::Acquire));
-    // Not taken again while its deletion is pending (that would delete the new key).
-    assert!(a.acquire("node:n1").await.expect("redis").is_none());
     tokio::time::sleep(cfg.margin + Duration::from_millis(100)).await;
     assert_eq!(
         holder("node:n1").await.as_deref(),
         Some("a"),
         "deleted under its follower"
     );
+    // Not taken again while its deletion is pending, even with the key gone from Redis (the
+    // pending deletion would remove the new key, which names this replica too).
+    let _: i64 = a
+        .redis()
+        .run("DEL", redis::cmd("DEL").arg(a.key("node:n1")))
+        .await
+        .expect("redis");
+    assert!(
+        a.acquire("node:n1").await.expect("redis").is_none(),
+        "taken while pending"
+    );
+    let _: () = a
+        .redis()
+        .run("SET", redis::cmd("SET").arg(a.key("node:n1")).arg("a"))
+        .await
+        .expect("redis");
     let dropped = Instant::now();
     drop(task);
     let deleted = loop {
@@ -1097,14 +1111,21 @@ async fn plans_one_replicas_limits_refuse_are_stored_there_once_it_has_room() {
     until(
         Duration::from_secs(10),
         "r2 holding what fits",
-        async || held(&small) == 3.0,
+        async || held(&small) == 3.0 && small.metric(refused) == 2.0,
     )
     .await;
     assert_eq!(held(&roomy), 5.0);
-    assert_eq!(small.metric(refused), 2.0, "the two that did not fit");
-    // Room freed on r2 (two UAVs deleted through r1, so everywhere): the refused plans are
-    // tried again and stored, and not counted again.
-    for ue in ["u0", "u1"] {
+    // Past a retry period with no room freed: not tried, nor counted, again.
+    tokio::time::sleep(Duration::from_secs(6)).await;
+    assert_eq!(held(&small), 3.0);
+    assert_eq!(
+        small.metric(refused),
+        2.0,
+        "the two that did not fit, counted once"
+    );
+    // Room for one freed on r2 (a UAV deleted through r1, so everywhere): the refused plans
+    // are tried again, one stored, the other refused again and not counted again.
+    let delete = async |ue: &str| {
         let (code, _) = crate::common::request(
             &roomy.http,
             hyper::Method::DELETE,
@@ -1112,18 +1133,21 @@ async fn plans_one_replicas_limits_refuse_are_stored_there_once_it_has_room() {
             vec![],
         )
         .await;
-        assert_eq!(code, 204);
-    }
-    let took = until(
-        Duration::from_secs(20),
-        "r2 taking the plans refused before",
-        async || {
-            ["u2", "u3", "u4"]
-                .iter()
-                .all(|ue| small.shared.session_view(ue).is_some())
-        },
-    )
-    .await;
+        assert_eq!(code, 204, "DELETE {ue}");
+    };
+    let has = |ue: &str| small.shared.session_view(ue).is_some();
+    delete("u0").await;
+    let took = until(Duration::from_secs(20), "r2 taking u3", async || has("u3")).await;
+    assert!(!has("u4") && held(&small) == 3.0);
+    assert_eq!(
+        small.metric(refused),
+        2.0,
+        "u4 refused again, not counted again"
+    );
+    // Room for the last.
+    delete("u1").await;
+    until(Duration::from_secs(20), "r2 taking u4", async || has("u4")).await;
+    assert!(["u2", "u3", "u4"].iter().all(|ue| has(ue)));
     assert_eq!((held(&roomy), held(&small)), (3.0, 3.0));
     assert_eq!(small.metric(refused), 2.0, "each refusal counted once");
     eprintln!(

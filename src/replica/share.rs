@@ -302,12 +302,22 @@ impl NodeShare {
     }
 
     /// Gives every held lease back and deletes the heartbeat (a replica shutting down: the
-    /// others take its nodes at their next round instead of after `ttl`).
+    /// others take its nodes at their next round instead of after `ttl`). Bounded by `margin`
+    /// and two Redis deadlines (the nodes' last records, then the deletions): a lease not
+    /// deleted by then (Redis away, a node's task slow) lapses by itself.
     pub async fn release_all(&mut self) {
         let all: Vec<Lease> = std::mem::take(&mut self.held).into_values().collect();
-        let _ = self.leases.release_all(all).await;
-        // And those given back at earlier rounds whose deletion is still under way.
-        self.leases.given_back().await;
+        let bound = self.leases.config().margin + 2 * self.leases.redis().deadline();
+        let give_back = async {
+            let _ = self.leases.release_all(all).await;
+            // And those given back at earlier rounds whose deletion is still under way.
+            self.leases.given_back().await;
+        };
+        if tokio::time::timeout(bound, give_back).await.is_err() {
+            tracing::warn!(
+                "node leases not all given back within {bound:?}: the rest lapse by themselves"
+            );
+        }
         // Not live any more: the others' shares grow at their next round, not after `ttl`.
         let key = sdl_key(self.leases.namespace(), "replicas");
         let _: Result<i64, _> = self

@@ -48,9 +48,10 @@ pub const NAMESPACE: &str = "uav-handover";
 /// up to 256 MiB, a quarter of `deploy/`'s limit).
 const FETCH_BATCH: usize = 16;
 
-/// How often plans in Redis that this replica's own limits refused (`max_sessions`,
+/// How often, at most, plans in Redis that this replica refused (its `max_sessions` or
 /// `max_session_memory_bytes`, or a state file that could not be written) are tried again:
-/// room freed here (a UAV deleted, a session expired) takes them then.
+/// once room was freed here since (a UAV deleted, a session expired, a smaller plan), or at
+/// every period after a state file error.
 const REFUSED_RETRY_EVERY: Duration = Duration::from_secs(5);
 
 /// Most session records one script writes (~300 bytes each, a GET, a JSON decode and a SET
@@ -398,12 +399,7 @@ pub async fn run(shared: Arc<Shared>, stop: CancellationToken) {
         stop.clone(),
         |s, result| {
             // `replica_nodes_held` is the E2T client's (the held nodes it subscribes to).
-            // Counted by the leases' give-back tasks: brought into the metric each round.
-            let late = r.followers.late();
-            let shown = metrics.lease_give_backs_late.get();
-            if late > shown {
-                metrics.lease_give_backs_late.inc_by(late - shown);
-            }
+            late_give_backs(r, metrics);
             if result.is_err() {
                 metrics.redis_errors.inc();
                 // Unknown while Redis is away.
@@ -417,7 +413,18 @@ pub async fn run(shared: Arc<Shared>, stop: CancellationToken) {
     let map = sync_map(shared.clone(), stop.clone());
     let counters = sync_counters(shared.clone(), stop.clone());
     tokio::join!(nodes, plans, map, counters);
+    // Those of the leases given back at the stop too.
+    late_give_backs(r, metrics);
     metrics.replica_nodes_held.set(0);
+}
+
+/// Brings the give-backs the leases' tasks counted late into `lease_give_backs_late`.
+fn late_give_backs(r: &Replica, metrics: &crate::xapp::metrics::Metrics) {
+    let late = r.followers.late();
+    let shown = metrics.lease_give_backs_late.get();
+    if late > shown {
+        metrics.lease_give_backs_late.inc_by(late - shown);
+    }
 }
 
 /// Takes the plans the other replicas took, every `plan_sync_ms`, until `stop`.
@@ -462,9 +469,10 @@ async fn sync_plans(shared: Arc<Shared>, stop: CancellationToken) {
                             break;
                         }
                     }
-                    if !refused.0.is_empty() && tokio::time::Instant::now() >= retry_at {
+                    if tokio::time::Instant::now() >= retry_at && refused.worth_trying(&shared) {
                         retry_at = tokio::time::Instant::now() + REFUSED_RETRY_EVERY;
-                        let again: Vec<String> = refused.0.iter().cloned().collect();
+                        refused.durable = false;
+                        let again: Vec<String> = refused.ues.iter().cloned().collect();
                         take_plans(&shared, r, again, &mut refused).await?;
                     }
                     Ok(Some(at))
@@ -646,6 +654,8 @@ async fn apply(
             Change::Put(ue) => puts.push(ue),
             Change::Removed(ue) => {
                 take_plans(shared, r, std::mem::take(&mut puts), refused).await?;
+                // A plan posted again after this is a new one (counted if refused).
+                refused.ues.remove(&ue);
                 // Posted again since (by any replica): the put that follows brings it back.
                 if r.plans.plans(std::slice::from_ref(&ue)).await?.is_empty() {
                     shared.remove_uav(&ue);
@@ -659,7 +669,22 @@ async fn apply(
 /// The UEs whose plans in Redis this replica refused (its own limits, or its state file), to
 /// be tried again; each counted once in `plans_refused`, when first refused.
 #[derive(Debug, Default)]
-struct Refused(std::collections::BTreeSet<String>);
+struct Refused {
+    ues: std::collections::BTreeSet<String>,
+    /// [`room`] after the last refusal.
+    room: (usize, u64),
+    /// A refusal was the state file's (not written): tried again every period, room or not.
+    durable: bool,
+}
+
+impl Refused {
+    /// True when a retry may store some: room was freed since the last refusal, or the state
+    /// file refused one.
+    fn worth_trying(&self, shared: &Shared) -> bool {
+        let (sessions, bytes) = room(shared);
+        !self.ues.is_empty() && (self.durable || sessions < self.room.0 || bytes < self.room.1)
+    }
+}
 
 /// Fetches the plans of `ues` and stores those this replica does not hold yet (a plan it
 /// holds already, the same flight, is left as it is: storing it again would reset its
@@ -673,16 +698,20 @@ async fn take_plans(
     ues.sort();
     ues.dedup();
     for chunk in ues.chunks(FETCH_BATCH) {
-        // Gone from Redis since, or held here: nothing to try again (one refused again below
-        // goes back in).
-        let mut again = std::collections::BTreeSet::new();
+        // Refused before (not counted again); left in the set should the fetch fail.
+        let again: std::collections::BTreeSet<String> = chunk
+            .iter()
+            .filter(|ue| refused.ues.contains(*ue))
+            .cloned()
+            .collect();
+        let fetched = r.plans.plans(chunk).await?;
+        // Gone from Redis since, held here, or stored now: nothing to try again (one refused
+        // again below goes back in).
         for ue in chunk {
-            if refused.0.remove(ue) {
-                again.insert(ue.clone());
-            }
+            refused.ues.remove(ue);
         }
         let mut new = Vec::new();
-        for p in r.plans.plans(chunk).await? {
+        for p in fetched {
             // What Redis holds is checked as a posted plan is: another writer of the keys may
             // not be a replica of ours.
             let p = p.and_then(|p| {
@@ -704,54 +733,77 @@ async fn take_plans(
             continue;
         }
         let sh = shared.clone();
+        let ues_new: Vec<String> = new.iter().map(|p| p.ue_id.clone()).collect();
         let stored = tokio::task::spawn_blocking(move || store_taken(&sh, new, &again)).await;
         match stored {
-            Ok((n, refusals)) => {
+            Ok((n, refusals, first_time)) => {
                 shared.metrics.plans_from_replicas.inc_by(n);
-                if let Some((_, e)) = refusals.first() {
+                // Said once per plan: a retry refused again is quiet.
+                if let Some((_, e)) = refusals.iter().find(|(ue, _)| first_time.contains(ue)) {
                     tracing::warn!(
-                        refused = refusals.len(),
-                        "plans from another replica not stored here (tried again every {} s): \
-                         the first: {e}",
-                        REFUSED_RETRY_EVERY.as_secs()
+                        refused = first_time.len(),
+                        "plans from another replica not stored here (tried again once room \
+                         is freed here): the first: {e}"
                     );
                 }
-                refused.0.extend(refusals.into_iter().map(|(ue, _)| ue));
+                refused.durable |= refusals
+                    .iter()
+                    .any(|(_, e)| matches!(e, crate::xapp::state::StoreError::Durable(_)));
+                refused.ues.extend(refusals.into_iter().map(|(ue, _)| ue));
+                refused.room = room(shared);
             }
-            Err(e) => tracing::warn!("storing plans from another replica: {e}"),
+            Err(e) => {
+                tracing::warn!("storing plans from another replica: {e}");
+                refused.durable = true;
+                refused.ues.extend(ues_new);
+            }
         }
     }
     Ok(())
 }
 
 /// Stores plans taken from Redis: all at once, or, when this replica refuses them together
-/// (all or nothing: [`Shared::store_plans`]), each one that fits. Returns how many were stored
-/// and the refused ones with why. A plan refused before (`again`) is not counted in
-/// `plans_refused` a second time.
+/// (all or nothing: [`Shared::store_plans`]), each one that fits. Returns how many were stored,
+/// the refused ones with why, and those of them refused for the first time (counted in
+/// `plans_refused`; one refused before, in `again`, is not counted a second time).
 fn store_taken(
     sh: &Shared,
     plans: Vec<crate::wire::plan::PlanRecord>,
     again: &std::collections::BTreeSet<String>,
-) -> (u64, Vec<(String, crate::xapp::state::StoreError)>) {
+) -> (
+    u64,
+    Vec<(String, crate::xapp::state::StoreError)>,
+    std::collections::BTreeSet<String>,
+) {
     let n = plans.len() as u64;
     let Err(first) = sh.store_plans_counted(plans.clone(), false) else {
-        return (n, Vec::new());
+        return (n, Vec::new(), Default::default());
     };
+    let mut refusals = Vec::new();
+    let mut stored = 0;
     if plans.len() == 1 {
-        let ue = plans[0].ue_id.clone();
-        sh.count_plan_refused(&first, again.contains(&ue));
-        return (0, vec![(ue, first)]);
-    }
-    let (mut stored, mut refusals) = (0, Vec::new());
-    for p in plans {
-        let ue = p.ue_id.clone();
-        match sh.store_plans_counted(vec![p], false) {
-            Ok(()) => stored += 1,
-            Err(e) => {
-                sh.count_plan_refused(&e, again.contains(&ue));
-                refusals.push((ue, e));
+        refusals.push((plans[0].ue_id.clone(), first));
+    } else {
+        for p in plans {
+            let ue = p.ue_id.clone();
+            match sh.store_plans_counted(vec![p], false) {
+                Ok(()) => stored += 1,
+                Err(e) => refusals.push((ue, e)),
             }
         }
     }
-    (stored, refusals)
+    let mut first_time = std::collections::BTreeSet::new();
+    for (ue, e) in &refusals {
+        sh.count_plan_refused(e, again.contains(ue));
+        if !again.contains(ue) {
+            first_time.insert(ue.clone());
+        }
+    }
+    (stored, refusals, first_time)
+}
+
+/// What room this replica's plans leave (sessions held, plan bytes held): a refused plan is
+/// tried again once either is lower than when it was refused.
+fn room(shared: &Shared) -> (usize, u64) {
+    (shared.sessions.held(), shared.held_session_bytes())
 }

@@ -9,8 +9,9 @@
 //!    their records in Redis before they are decided on ([`NodeWorker::stale`]);
 //! 2. the commands are claimed in Redis and the session records due are written, in one round
 //!    trip, before any is sent;
-//! 3. a node whose lease lapsed while that round trip waited sends nothing: its claims are
-//!    given back and its last records written ([`Decided::LeaseLost`]);
+//! 3. a node whose lease lapsed while a round trip waited (the take-up's read, the claims)
+//!    decides or sends nothing: its claims are given back and its last records written
+//!    ([`Decided::LeaseLost`]);
 //! 4. a command another replica's claim refused has its UE's record written again, as the
 //!    session stands (it was written naming the refused command);
 //! 5. a command claimed but found moved or in flight at its commit gives its claim back.
@@ -30,9 +31,9 @@ use crate::xapp::state::Shared;
 pub(crate) enum Decided {
     /// The commands to send (each claimed first where several replicas run).
     Send(Vec<Command>),
-    /// Several replicas: the node's lease lapsed while its claims waited on Redis. Nothing is
-    /// sent, the claims are given back and the node's last records written: the caller ends
-    /// the node's subscription.
+    /// Several replicas: the node's lease lapsed (or was given back) while a round trip waited
+    /// on Redis. Nothing is decided or sent, any claims are given back and the node's last
+    /// records written: the caller ends the node's subscription.
     LeaseLost,
 }
 
@@ -95,6 +96,12 @@ pub(crate) async fn decide(
     if !stale.is_empty() {
         let found = r.fetch_sessions(&stale, &sh.metrics).await;
         worker.take_up(&stale, found);
+    }
+    // The read (or the intake) may have waited on Redis past the lease: a node no longer held
+    // decides nothing (another replica may hold it by now).
+    if !r.holds(node) {
+        final_records(sh, worker, node).await;
+        return Decided::LeaseLost;
     }
     let commands = cpu::timed(Stage::XappDecide, || worker.on_indication(&resolved));
     let records = worker.take_records();
