@@ -133,10 +133,10 @@ impl Followers {
         self.late.load(Ordering::Relaxed)
     }
 
-    /// Waits until no task acts on any of `names`, or until `until`: true if none does.
-    async fn none_of(&self, names: &[&str], until: Instant) -> bool {
+    /// Waits until no task acts on lease `name`, or until `until`: true if none does.
+    async fn none_on(&self, name: &str, until: Instant) -> bool {
         let mut rx = self.by_lease.subscribe();
-        let free = rx.wait_for(|m| names.iter().all(|n| !m.contains_key(*n)));
+        let free = rx.wait_for(|m| !m.contains_key(name));
         matches!(
             tokio::time::timeout_at(tokio::time::Instant::from_std(until), free).await,
             Ok(Ok(_))
@@ -401,11 +401,7 @@ impl Leases {
     /// where Redis still names this replica, and ends its pending deletion: true if deleted.
     async fn finish(&self, lease: Lease, pending: Pending) -> Result<bool, ReplicaError> {
         tokio::time::sleep(self.cfg.margin).await;
-        if !self
-            .followers
-            .none_of(&[lease.name.as_str()], lease.valid_until)
-            .await
-        {
+        if !self.followers.none_on(&lease.name, lease.valid_until).await {
             self.followers.late.fetch_add(1, Ordering::Relaxed);
             tracing::warn!(
                 lease = %lease.name,

@@ -733,15 +733,19 @@ async fn take_plans(
             continue;
         }
         let sh = shared.clone();
-        let ues_new: Vec<String> = new.iter().map(|p| p.ue_id.clone()).collect();
-        let stored = tokio::task::spawn_blocking(move || store_taken(&sh, new, &again)).await;
-        match stored {
-            Ok((n, refusals, first_time)) => {
+        match tokio::task::spawn_blocking(move || store_taken(&sh, new)).await {
+            Ok((n, refusals)) => {
                 shared.metrics.plans_from_replicas.inc_by(n);
-                // Said once per plan: a retry refused again is quiet.
-                if let Some((_, e)) = refusals.iter().find(|(ue, _)| first_time.contains(ue)) {
+                // Counted, and said, once per plan: a retry refused again is quiet.
+                let mut first = None;
+                for (ue, e) in &refusals {
+                    shared.count_plan_refused(e, again.contains(ue));
+                    if !again.contains(ue) {
+                        first.get_or_insert(e);
+                    }
+                }
+                if let Some(e) = first {
                     tracing::warn!(
-                        refused = first_time.len(),
                         "plans from another replica not stored here (tried again once room \
                          is freed here): the first: {e}"
                     );
@@ -752,54 +756,35 @@ async fn take_plans(
                 refused.ues.extend(refusals.into_iter().map(|(ue, _)| ue));
                 refused.room = room(shared);
             }
-            Err(e) => {
-                tracing::warn!("storing plans from another replica: {e}");
-                refused.durable = true;
-                refused.ues.extend(ues_new);
-            }
+            Err(e) => tracing::warn!("storing plans from another replica: {e}"),
         }
     }
     Ok(())
 }
 
 /// Stores plans taken from Redis: all at once, or, when this replica refuses them together
-/// (all or nothing: [`Shared::store_plans`]), each one that fits. Returns how many were stored,
-/// the refused ones with why, and those of them refused for the first time (counted in
-/// `plans_refused`; one refused before, in `again`, is not counted a second time).
+/// (all or nothing: [`Shared::store_plans`]), each one that fits. Returns how many were stored
+/// and the refused ones with why (not counted in `plans_refused`: the caller counts each once).
 fn store_taken(
     sh: &Shared,
     plans: Vec<crate::wire::plan::PlanRecord>,
-    again: &std::collections::BTreeSet<String>,
-) -> (
-    u64,
-    Vec<(String, crate::xapp::state::StoreError)>,
-    std::collections::BTreeSet<String>,
-) {
+) -> (u64, Vec<(String, crate::xapp::state::StoreError)>) {
     let n = plans.len() as u64;
-    let Err(first) = sh.store_plans_counted(plans.clone(), false) else {
-        return (n, Vec::new(), Default::default());
+    let Err(first) = sh.store_plans_uncounted(plans.clone()) else {
+        return (n, Vec::new());
     };
-    let mut refusals = Vec::new();
-    let mut stored = 0;
     if plans.len() == 1 {
-        refusals.push((plans[0].ue_id.clone(), first));
-    } else {
-        for p in plans {
-            let ue = p.ue_id.clone();
-            match sh.store_plans_counted(vec![p], false) {
-                Ok(()) => stored += 1,
-                Err(e) => refusals.push((ue, e)),
-            }
+        return (0, vec![(plans[0].ue_id.clone(), first)]);
+    }
+    let (mut stored, mut refusals) = (0, Vec::new());
+    for p in plans {
+        let ue = p.ue_id.clone();
+        match sh.store_plans_uncounted(vec![p]) {
+            Ok(()) => stored += 1,
+            Err(e) => refusals.push((ue, e)),
         }
     }
-    let mut first_time = std::collections::BTreeSet::new();
-    for (ue, e) in &refusals {
-        sh.count_plan_refused(e, again.contains(ue));
-        if !again.contains(ue) {
-            first_time.insert(ue.clone());
-        }
-    }
-    (stored, refusals, first_time)
+    (stored, refusals)
 }
 
 /// What room this replica's plans leave (sessions held, plan bytes held): a refused plan is

@@ -355,15 +355,11 @@ impl Shared {
         self.insert_plans(plans, true, true)
     }
 
-    /// [`Shared::store_plans`], a refusal counted in `plans_refused` only when `count` (plans
-    /// taken from another replica are counted by [`Shared::count_plan_refused`], once each
-    /// however often they are tried).
-    pub(crate) fn store_plans_counted(
-        &self,
-        plans: Vec<PlanRecord>,
-        count: bool,
-    ) -> Result<(), StoreError> {
-        self.insert_plans(plans, true, count)
+    /// [`Shared::store_plans`], a refusal not counted in `plans_refused` (plans taken from
+    /// another replica are counted by [`Shared::count_plan_refused`], once each however often
+    /// they are tried).
+    pub(crate) fn store_plans_uncounted(&self, plans: Vec<PlanRecord>) -> Result<(), StoreError> {
+        self.insert_plans(plans, true, false)
     }
 
     /// Counts `e` in `plans_refused` (a limit's refusal; a state file error is not one),
